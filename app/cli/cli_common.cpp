@@ -1,0 +1,34 @@
+#include "cli_common.hpp"
+
+#include <fstream>
+#include <iostream>
+
+#include "srs/error.hpp"
+
+namespace srs::cli {
+
+Parameters parametersFromOption(const std::string& paramsFile) {
+    if (paramsFile.empty()) return Parameters{};
+    return loadParameters(paramsFile);
+}
+
+void writeTextFile(const std::filesystem::path& file, const std::string& text) {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(ErrorKind::Io, file.string() + ": cannot open for writing");
+    out << text;
+    if (!out) throw Error(ErrorKind::Io, file.string() + ": write failed");
+}
+
+ProgressLine::ProgressLine(std::string label, std::size_t total)
+    : label_(std::move(label)), total_(total) {}
+
+void ProgressLine::update(std::size_t done) {
+    std::cerr << '\r' << label_ << ": " << done << '/' << total_ << std::flush;
+    shown_ = true;
+}
+
+ProgressLine::~ProgressLine() {
+    if (shown_) std::cerr << '\n';
+}
+
+}  // namespace srs::cli

@@ -1,0 +1,31 @@
+#pragma once
+// Helpers shared by the subcommands of `srs`.
+#include <filesystem>
+#include <string>
+
+#include "srs/parameters.hpp"
+
+namespace srs::cli {
+
+/// The thesis defaults, overridden by --params FILE when given.
+[[nodiscard]] Parameters parametersFromOption(const std::string& paramsFile);
+
+/// Writes text to a file; throws Error(Io) naming the file.
+void writeTextFile(const std::filesystem::path& file, const std::string& text);
+
+/// A progress line on stderr ("label: k/n"), rewritten in place.
+class ProgressLine {
+public:
+    explicit ProgressLine(std::string label, std::size_t total);
+    void update(std::size_t done);
+    ~ProgressLine();
+    ProgressLine(const ProgressLine&) = delete;
+    ProgressLine& operator=(const ProgressLine&) = delete;
+
+private:
+    std::string label_;
+    std::size_t total_;
+    bool shown_ = false;
+};
+
+}  // namespace srs::cli

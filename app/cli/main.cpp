@@ -1,0 +1,55 @@
+// `srs`: the command line of the Scene Recognition Strategy workbench.
+#include <algorithm>
+#include <iostream>
+
+#include "command_registry.hpp"
+#include "srs/error.hpp"
+#include "srs/version.hpp"
+
+namespace srs::cli {
+
+std::vector<Command>& registeredCommands() {
+    static std::vector<Command> commands;
+    return commands;
+}
+
+bool registerCommand(std::string name, std::function<void(CLI::App&)> setup) {
+    registeredCommands().push_back({std::move(name), std::move(setup)});
+    return true;
+}
+
+int& requestedExitCode() {
+    static int code = kExitOk;
+    return code;
+}
+
+}  // namespace srs::cli
+
+int main(int argc, char** argv) {
+    using namespace srs::cli;
+    CLI::App app{"srs " + std::string(srs::kVersion) +
+                 " - the Scene Recognition Strategy workbench (Teo, NUS): saliency, SURF in "
+                 "H/S/V, ordinal depth from a sideways pair, the Global Configuration "
+                 "Coefficient and the adaptive decision threshold.\n"
+                 "Exit codes: 0 done, 2 bad input (the message names the file and the "
+                 "problem), 1 internal error."};
+    app.set_version_flag("--version", std::string(srs::kVersion));
+    app.require_subcommand(1);
+    auto& commands = registeredCommands();
+    std::sort(commands.begin(), commands.end(),
+              [](const Command& a, const Command& b) { return a.name < b.name; });
+    for (const auto& c : commands) c.setup(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : kExitBadInput;
+    } catch (const srs::Error& e) {
+        std::cerr << "srs: error: " << e.what() << '\n';
+        return e.kind() == srs::ErrorKind::Internal ? kExitFailure : kExitBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "srs: internal error: " << e.what() << '\n';
+        return kExitFailure;
+    }
+    return requestedExitCode();
+}

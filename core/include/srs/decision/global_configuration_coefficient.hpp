@@ -1,0 +1,26 @@
+#pragma once
+// The Global Configuration Coefficient G_c (eq 6.3-6.7).
+#include <cstddef>
+#include <string>
+
+#include "srs/decision/match_statistics.hpp"
+#include "srs/decision/matching_matrix.hpp"
+#include "srs/parameters/decision_parameters.hpp"
+
+namespace srs {
+
+/// Computes a Π_s row from the Matching matrix of a test scene against one
+/// reference. N%test = 100·N_match/N_1d (eq 6.4); ρ and τ per dimension on
+/// (x1,x2), (y1,y2), (d1,d2) (eq 6.6, 6.7); G_c = N%/200·(S̄ρ + K̄τ) (eq 6.3).
+///
+/// Settled ambiguities (SPEC §6.3, docs/decision.md):
+///  - fewer than minMatchesForCorrelation matches, or a constant column: the
+///    correlation is undefined, counts 0 in the means and is flagged;
+///  - an unavailable dimension (single-frame scene: no z) is left out of the
+///    means (they run over x and y only);
+///  - negative correlations are not clipped (App. C.2).
+[[nodiscard]] MatchStatisticRow globalConfigurationCoefficient(
+    const MatchingMatrix& matches, std::size_t testKeypoints, const DimensionMask& available,
+    const DecisionParameters& parameters, std::string referenceId = {});
+
+}  // namespace srs

@@ -1,0 +1,57 @@
+#pragma once
+// Every thesis parameter with its default, grouped by stage (SPEC.md §4).
+// Readable and writable as JSON; every output of srs records the Parameters it used.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "srs/parameters/decision_parameters.hpp"
+#include "srs/parameters/depth_parameters.hpp"
+#include "srs/parameters/evaluation_parameters.hpp"
+#include "srs/parameters/feature_parameters.hpp"
+#include "srs/parameters/saliency_parameters.hpp"
+
+namespace srs {
+
+struct Parameters {
+    SaliencyParameters saliency;
+    FeatureParameters features;
+    DepthParameters depth;
+    DecisionParameters decision;
+    EvaluationParameters evaluation;
+};
+
+/// Visits every group ("saliency", "features", "depth", "decision", "evaluation").
+class GroupVisitor {
+public:
+    virtual ~GroupVisitor() = default;
+    virtual void group(std::string_view name, void (*describeGroup)(void*, FieldVisitor&),
+                       void* groupObject) = 0;
+};
+void describe(Parameters& p, GroupVisitor& v);
+
+/// JSON object {"saliency": {...}, "features": {...}, ...} with every key.
+[[nodiscard]] std::string toJson(const Parameters& p, int indent = 2);
+
+/// Reads a (possibly partial) JSON object over `base`: keys absent keep their
+/// value from `base`. Unknown keys, wrong types and out-of-range values throw
+/// Error(BadInput) naming `source`, the key and the allowed range.
+[[nodiscard]] Parameters parametersFromJson(std::string_view json, std::string_view source,
+                                            const Parameters& base = Parameters{});
+[[nodiscard]] Parameters loadParameters(const std::filesystem::path& file,
+                                        const Parameters& base = Parameters{});
+void saveParameters(const Parameters& p, const std::filesystem::path& file);
+
+/// Checks cross-field constraints (roi_min <= roi_max, ...); throws Error(BadInput).
+void validate(const Parameters& p);
+
+/// 64-bit FNV-1a hash of the parameters that change an encoding (saliency,
+/// features except threads, depth): equal hashes mean a cached encoding is reusable.
+[[nodiscard]] std::uint64_t encodingHash(const Parameters& p);
+[[nodiscard]] std::string encodingHashHex(const Parameters& p);
+
+/// One line per key: "group.key  default  [min, max]  doc" (for --help).
+[[nodiscard]] std::string describeParameters();
+
+}  // namespace srs

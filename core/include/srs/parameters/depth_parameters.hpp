@@ -1,0 +1,28 @@
+#pragma once
+// Parameters of the ordinal depth from the sideways frame pair (thesis 5.2, App. B).
+// See docs/depth.md for the sign convention and every choice the thesis leaves open.
+#include "srs/parameters/field_visitor.hpp"
+
+namespace srs {
+
+/// Linkage of the 1-D agglomerative hierarchical clustering (sec 5.2.3; the thesis
+/// says only "distance based"). Enumerator order is the JSON choice order.
+enum class AhcLinkage { Single, Average, Ward };
+
+struct DepthParameters {
+    double focalLengthPx = 700.0;   ///< f in eq 5.5 (cancels in the normalised depth when ω_y = 0)
+    double omegaY = 0.0;            ///< ω_y in eq 5.5, radians per frame pair (App. B: 0)
+    bool cameraMovesRight = true;   ///< frames[1] taken with the camera to the right of frames[0]
+    double zMax = 100.0;            ///< Z_max: normalised depths lie in [1, Z_max]; farther dropped
+    double maxFlowFraction = 0.25;  ///< flows longer than this x frame width are dropped (5.2.2)
+    double minFlowPx = 0.5;         ///< |horizontal flow| at or below this: no displacement
+    double clusterFraction = 0.2;   ///< N_clust as a fraction of the usable flows (5.2.3)
+    AhcLinkage linkage = AhcLinkage::Average;  ///< AHC linkage (5.2.3)
+    double proximitySigmaFraction = 0.08;  ///< σ of G_large as a fraction of the frame width (5.7)
+    double proximitySupportSigmas = 3.0;  ///< D̂_prox fades to the farthest layer this many σ away
+    bool proximityMapsAfterAhc = true;    ///< D_prox, D̂_prox from the AHC-adjusted d_prox
+};
+
+void describe(DepthParameters& p, FieldVisitor& v);
+
+}  // namespace srs

@@ -1,0 +1,35 @@
+#pragma once
+// Parameters of SURF, matching and epipolar verification (thesis 3.2, 5.1, 5.2.2).
+#include "srs/parameters/field_visitor.hpp"
+
+namespace srs {
+
+struct FeatureParameters {
+    // SURF (Bay et al. 2008)
+    int surfOctaves = 4;               ///< octaves of the Fast-Hessian pyramid
+    int surfLayers = 4;                ///< filter sizes per octave (9, 15, 21, 27 in octave 1)
+    int surfInitialSampling = 1;       ///< sampling step of the first octave, in pixels
+    double surfHessianThreshold = 10;  ///< on det(H) of the image scaled to [0, 255]
+    bool surfUpright = false;          ///< U-SURF: no orientation assignment
+    int surfMaxKeypoints = 0;          ///< 0: no cap; else keep the strongest by response
+    int threads = 0;                   ///< 0: all hardware threads
+    // Colour channels (sec 5.1.1)
+    double hueMinSaturation = 0.1;     ///< hue is masked where saturation (0..1) is below this
+    int hueWrapMargin = 3;             ///< no hue keypoints within this many pixels of the red wrap
+    // Matching (sec 5.1.3)
+    double dRatio = 0.83;              ///< accept a mutual best if θ1/θ2 < d_ratio
+    // RANSAC fundamental matrix (sec 5.2.2, App. D console)
+    double ransacTolerance = 0.02;     ///< Sampson distance, in normalised image coordinates
+    int ransacMinPoints = 20;          ///< below this many matches verification is skipped
+    int ransacPointsPerTrial = 10;     ///< points per minimal-set trial
+    int ransacRuns = 5;                ///< independent runs; the one with most inliers wins
+    int ransacMaxTrials = 500;         ///< trials per run
+    double ransacConfidence = 0.99;    ///< adaptive stop: P(one all-inlier sample)
+    /// Fewer matches than ransacMinPoints: Drop marks none verified, Keep marks all.
+    enum class BelowMinimum { Drop = 0, Keep = 1 };
+    BelowMinimum ransacBelowMinimum = BelowMinimum::Drop;
+};
+
+void describe(FeatureParameters& p, FieldVisitor& v);
+
+}  // namespace srs

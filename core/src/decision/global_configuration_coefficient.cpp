@@ -1,0 +1,64 @@
+#include "srs/decision/global_configuration_coefficient.hpp"
+
+#include <vector>
+
+#include "srs/decision/rank_correlation.hpp"
+#include "srs/error.hpp"
+
+namespace srs {
+
+MatchStatisticRow globalConfigurationCoefficient(const MatchingMatrix& matches,
+                                                 std::size_t testKeypoints,
+                                                 const DimensionMask& available,
+                                                 const DecisionParameters& parameters,
+                                                 std::string referenceId) {
+    MatchStatisticRow row;
+    row.referenceId = std::move(referenceId);
+    row.place = row.referenceId;
+    row.available = available;
+    row.matches = matches.rows.size();
+    row.testKeypoints = testKeypoints;
+    if (testKeypoints == 0) {
+        if (!matches.rows.empty())
+            throwBadInput("G_c: " + std::to_string(matches.rows.size()) +
+                          " matches but the test scene has no keypoints");
+    } else {
+        if (matches.rows.size() > testKeypoints)
+            throwBadInput("G_c: more matches (" + std::to_string(matches.rows.size()) +
+                          ") than test keypoints (" + std::to_string(testKeypoints) + ")");
+        row.nPercent = 100.0 * static_cast<double>(matches.rows.size()) /
+                       static_cast<double>(testKeypoints);  // eq 6.4
+    }
+    const std::size_t n = matches.rows.size();
+    std::array<std::vector<double>, 3> first, second;
+    for (auto& v : first) v.reserve(n);
+    for (auto& v : second) v.reserve(n);
+    for (const auto& m : matches.rows) {
+        first[0].push_back(m.x1);
+        first[1].push_back(m.y1);
+        first[2].push_back(m.d1);
+        second[0].push_back(m.x2);
+        second[1].push_back(m.y2);
+        second[2].push_back(m.d2);
+    }
+    const bool enough = n >= static_cast<std::size_t>(parameters.minMatchesForCorrelation);
+    for (int i = 0; i < 3; ++i) {
+        row.rhoDefined[i] = false;
+        row.tauDefined[i] = false;
+        row.rho[i] = 0.0;
+        row.tau[i] = 0.0;
+        if (!available[i] || !enough) continue;
+        if (const auto rho = spearmanRho(first[i], second[i])) {  // eq 6.6
+            row.rho[i] = *rho;
+            row.rhoDefined[i] = true;
+        }
+        if (const auto tau = kendallTauB(first[i], second[i]).tau) {  // eq 6.7
+            row.tau[i] = *tau;
+            row.tauDefined[i] = true;
+        }
+    }
+    row.gc = configurationScore(row.nPercent, row.rho, row.tau, available);  // eq 6.3
+    return row;
+}
+
+}  // namespace srs

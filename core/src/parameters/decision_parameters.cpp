@@ -1,0 +1,19 @@
+#include "srs/parameters/decision_parameters.hpp"
+
+namespace srs {
+
+void describe(DecisionParameters& p, FieldVisitor& v) {
+    v.field("t_percent", p.tPercent, 0.0, 100.0, "t_%: Δ_s keeps rows with N% > t_% (sec 6.2.2)");
+    v.field("n_top", p.nTop, 1, 1000000, "N_top: Δ_s keeps the N_top largest G_c (sec 6.2.2)");
+    v.field("t_rank_cap", p.tRankCap, -1.0, 1.0, "maximum of t_rank (sec 6.2.2)");
+    v.field("d_min", p.dMin, 0.0, 1.0, "D_min: absolute minimum of G_cand (eq 6.18)");
+    v.field("d_min_ambiguous", p.dMinAmbiguous, 0.0, 1.0,
+            "D*_min: D_min when Δ_s is empty (sec 6.2.4)");
+    visitChoice(v, "t_rank_rule", p.tRankRule, {"per_family", "min_of_families"},
+                "per_family: each family by its own median (reproduces App. C); "
+                "min_of_families: the prose of eq 6.16");
+    v.field("min_matches_for_correlation", p.minMatchesForCorrelation, 2, 1000000,
+            "below this many matches a rank correlation is undefined and counts 0");
+}
+
+}  // namespace srs

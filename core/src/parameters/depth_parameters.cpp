@@ -1,0 +1,28 @@
+#include "srs/parameters/depth_parameters.hpp"
+
+namespace srs {
+
+void describe(DepthParameters& p, FieldVisitor& v) {
+    v.field("focal_length_px", p.focalLengthPx, 1e-3, 1e6, "f in pixels (eq 5.5)");
+    v.field("omega_y", p.omegaY, -1.0, 1.0, "ω_y, radians between the frames (eq 5.5, App. B)");
+    v.field("camera_moves_right", p.cameraMovesRight,
+            "frame 2 was taken with the camera moved to the right of frame 1");
+    v.field("z_max", p.zMax, 1.0, 1e6,
+            "Z_max: depths are normalised to [1, Z_max] (nearest = 1), farther ones dropped");
+    v.field("max_flow_fraction", p.maxFlowFraction, 1e-4, 10.0,
+            "flows longer than this x frame width are dropped (sec 5.2.2)");
+    v.field("min_flow_px", p.minFlowPx, 0.0, 1e4,
+            "a horizontal flow of at most this many pixels counts as no displacement");
+    v.field("cluster_fraction", p.clusterFraction, 0.001, 1.0,
+            "N_clust / usable flows (sec 5.2.3: 0.20-0.25)");
+    visitChoice(v, "linkage", p.linkage, {"single", "average", "ward"},
+                "AHC linkage of the d_prox values (sec 5.2.3)");
+    v.field("proximity_sigma_fraction", p.proximitySigmaFraction, 1e-4, 2.0,
+            "σ of G_large / frame width (eq 5.7)");
+    v.field("proximity_support_sigmas", p.proximitySupportSigmas, 0.5, 20.0,
+            "D̂_prox fades to the farthest layer this many σ from any keypoint");
+    v.field("proximity_maps_after_ahc", p.proximityMapsAfterAhc,
+            "build D_prox and D̂_prox from the AHC-adjusted d_prox (else from the raw d_prox)");
+}
+
+}  // namespace srs

@@ -1,0 +1,35 @@
+#include "srs/parameters/feature_parameters.hpp"
+
+namespace srs {
+
+void describe(FeatureParameters& p, FieldVisitor& v) {
+    v.field("surf_octaves", p.surfOctaves, 1, 6, "SURF octaves");
+    v.field("surf_layers", p.surfLayers, 3, 8, "SURF filter sizes per octave");
+    v.field("surf_initial_sampling", p.surfInitialSampling, 1, 8,
+            "SURF sampling step of the first octave (pixels)");
+    v.field("surf_hessian_threshold", p.surfHessianThreshold, 0.0, 1e12,
+            "SURF threshold on det(H), image in [0,255] (Fig 3.9: 10 inside ROIs)");
+    v.field("surf_upright", p.surfUpright, "U-SURF: no orientation");
+    v.field("surf_max_keypoints", p.surfMaxKeypoints, 0, 10000000,
+            "keep at most this many keypoints by response (0: all)");
+    v.field("threads", p.threads, 0, 256, "worker threads (0: all)");
+    v.field("hue_min_saturation", p.hueMinSaturation, 0.0, 1.0,
+            "no hue keypoints where saturation is below this (sec 5.1.1)");
+    v.field("hue_wrap_margin", p.hueWrapMargin, 0, 100,
+            "no hue keypoints within this many pixels of a red wrap-around edge (docs/features.md)");
+    v.field("d_ratio", p.dRatio, 0.0, 1.0, "d_ratio: θ1/θ2 below this accepts a match (5.1.3)");
+    v.field("ransac_tolerance", p.ransacTolerance, 0.0, 1.0,
+            "RANSAC inlier tolerance, normalised coordinates (App. D)");
+    v.field("ransac_min_points", p.ransacMinPoints, 8, 100000,
+            "RANSAC is skipped below this many matches (App. D)");
+    v.field("ransac_points_per_trial", p.ransacPointsPerTrial, 8, 1000,
+            "points per RANSAC trial (App. D)");
+    v.field("ransac_runs", p.ransacRuns, 1, 1000, "RANSAC runs (App. D)");
+    v.field("ransac_max_trials", p.ransacMaxTrials, 1, 1000000, "RANSAC trials per run");
+    v.field("ransac_confidence", p.ransacConfidence, 0.0, 0.999999,
+            "RANSAC stops a run once an all-inlier sample has this probability");
+    visitChoice(v, "ransac_below_minimum", p.ransacBelowMinimum, {"drop", "keep"},
+                "below ransac_min_points matches: drop (none verified) or keep (all, unverified)");
+}
+
+}  // namespace srs

@@ -1,0 +1,111 @@
+#include "srs/variant.hpp"
+
+#include "srs/error.hpp"
+
+namespace srs {
+
+bool Variant::changesEncoding() const {
+    return channels != ChannelMask{true, true, true} || !useRoi || !useDepthWeight;
+}
+
+std::string Variant::encodingKey() const {
+    if (!useRoi) return "no_roi";
+    if (!useDepthWeight) return "no_depth_weight";
+    return "srs";  // channel masks select among the channels of the full encoding
+}
+
+const std::vector<std::string>& allVariantNames() {
+    static const std::vector<std::string> names = {
+        "srs",    "simp10",  "simp5",   "dis_x",  "dis_y",  "dis_z",
+        "en_x",   "en_y",    "en_z",    "dis_gs", "dis_sat", "dis_hue",
+        "en_gs",  "en_sat",  "en_hue",  "bow",    "no_roi", "no_depth_weight"};
+    return names;
+}
+
+Variant variantFromName(std::string_view name) {
+    Variant v;
+    v.name = std::string(name);
+    // Thesis short forms: gs = V (value, greyscale), sat = S, hue = H.
+    auto channelIndex = [](std::string_view c) {
+        return c == "hue" ? 0 : c == "sat" ? 1 : 2;
+    };
+    auto dimIndex = [](char c) { return c == 'x' ? 0 : c == 'y' ? 1 : 2; };
+    if (name == "srs") return v;
+    if (name == "simp10" || name == "simp5") {
+        v.rule = DecisionRule::Simple;
+        v.simplePercent = name == "simp10" ? 10.0 : 5.0;
+        return v;
+    }
+    if (name == "bow") {
+        v.rule = DecisionRule::BagOfWords;
+        return v;
+    }
+    if (name == "no_roi") {
+        v.useRoi = false;
+        return v;
+    }
+    if (name == "no_depth_weight") {
+        v.useDepthWeight = false;
+        return v;
+    }
+    if ((name == "dis_x" || name == "dis_y" || name == "dis_z")) {
+        v.dimensions[dimIndex(name[4])] = false;
+        return v;
+    }
+    if ((name == "en_x" || name == "en_y" || name == "en_z")) {
+        v.dimensions = {false, false, false};
+        v.dimensions[dimIndex(name[3])] = true;
+        return v;
+    }
+    if (name == "dis_gs" || name == "dis_sat" || name == "dis_hue") {
+        v.channels[channelIndex(name.substr(4))] = false;
+        return v;
+    }
+    if (name == "en_gs" || name == "en_sat" || name == "en_hue") {
+        v.channels = {false, false, false};
+        v.channels[channelIndex(name.substr(3))] = true;
+        return v;
+    }
+    std::string known;
+    for (const auto& n : allVariantNames()) known += (known.empty() ? "" : " ") + n;
+    throwBadInput("unknown variant \"" + std::string(name) + "\"; variants: " + known);
+}
+
+std::vector<Variant> variantsFromList(std::string_view list) {
+    std::vector<Variant> out;
+    if (list == "all") {
+        for (const auto& n : allVariantNames()) out.push_back(variantFromName(n));
+        return out;
+    }
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const auto comma = list.find(',', start);
+        const auto item = list.substr(start, comma == std::string_view::npos ? list.npos
+                                                                              : comma - start);
+        if (item.empty()) throwBadInput("empty variant name in list \"" + std::string(list) + "\"");
+        out.push_back(variantFromName(item));
+        if (comma == std::string_view::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+std::string_view dimensionName(Dimension d) {
+    switch (d) {
+        case Dimension::X: return "x";
+        case Dimension::Y: return "y";
+        case Dimension::Z: return "z";
+    }
+    return "?";
+}
+
+std::string_view channelName(Channel c) {
+    switch (c) {
+        case Channel::H: return "H";
+        case Channel::S: return "S";
+        case Channel::V: return "V";
+    }
+    return "?";
+}
+
+}  // namespace srs

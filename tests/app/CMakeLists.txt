@@ -1,0 +1,17 @@
+# Qt Test for the applications: the srs command line through QProcess, and the
+# studio's windows. One executable per test_*.cpp, headless (offscreen).
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${sources})
+  get_filename_component(name ${source} NAME_WE)
+  set(target app_${name})
+  add_executable(${target} ${source})
+  set_target_properties(${target} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${target} PRIVATE srs_studio_lib Qt6::Test)
+  add_dependencies(${target} srs srs-studio)
+  srs_test_definitions(${target})
+  target_compile_definitions(${target} PRIVATE SRS_STUDIO_PATH="$<TARGET_FILE:srs-studio>")
+  add_test(NAME ${target} COMMAND ${target})
+  set_tests_properties(${target} PROPERTIES TIMEOUT 600 LABELS app
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg;SRS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}")
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg)

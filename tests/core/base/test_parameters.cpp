@@ -1,0 +1,114 @@
+// Parameters: the thesis defaults (SPEC §4), JSON round trip, and rejection of
+// unknown keys and out-of-range values with a message naming the key and range.
+#include <gtest/gtest.h>
+
+#include "srs/error.hpp"
+#include "srs/parameters.hpp"
+
+namespace {
+std::string errorOf(const std::string& json) {
+    try {
+        (void)srs::parametersFromJson(json, "p.json");
+    } catch (const srs::Error& e) {
+        EXPECT_EQ(e.kind(), srs::ErrorKind::BadInput);
+        return e.what();
+    }
+    return {};
+}
+}  // namespace
+
+TEST(Parameters, ThesisDefaults) {
+    const srs::Parameters p;
+    EXPECT_EQ(p.saliency.workingWidth, 512);  // sec 4.4
+    EXPECT_EQ(p.saliency.workingHeight, 384);
+    EXPECT_EQ(p.saliency.pyramidScales, 8);  // eq 4.1
+    EXPECT_EQ(p.saliency.centreMin, 2);      // c ∈ {2,3,4}, s = c + {3,4}
+    EXPECT_EQ(p.saliency.centreMax, 4);
+    EXPECT_EQ(p.saliency.deltaMin, 3);
+    EXPECT_EQ(p.saliency.deltaMax, 4);
+    EXPECT_DOUBLE_EQ(p.features.dRatio, 0.83);  // sec 5.1.3
+    EXPECT_DOUBLE_EQ(p.features.ransacTolerance, 0.02);  // App. D console
+    EXPECT_EQ(p.features.ransacMinPoints, 20);
+    EXPECT_EQ(p.features.ransacPointsPerTrial, 10);
+    EXPECT_EQ(p.features.ransacRuns, 5);
+    EXPECT_DOUBLE_EQ(p.decision.tPercent, 10.0);  // sec 6.2.2
+    EXPECT_EQ(p.decision.nTop, 5);
+    EXPECT_DOUBLE_EQ(p.decision.tRankCap, 0.6);
+    EXPECT_DOUBLE_EQ(p.decision.dMin, 0.01);           // sec 6.2.3
+    EXPECT_DOUBLE_EQ(p.decision.dMinAmbiguous, 0.05);  // sec 6.2.4
+    EXPECT_EQ(p.evaluation.iterations, 20);            // sec 7.2
+    EXPECT_GE(p.depth.clusterFraction, 0.2);           // sec 5.2.3: 20-25 %
+    EXPECT_LE(p.depth.clusterFraction, 0.25);
+}
+
+TEST(Parameters, JsonRoundTripKeepsEveryValue) {
+    srs::Parameters p;
+    p.decision.dMin = 0.025;
+    p.decision.tRankRule = srs::TRankRule::MinOfFamilies;
+    p.features.surfUpright = true;
+    p.saliency.roiMax = 11;
+    const auto again = srs::parametersFromJson(srs::toJson(p), "round-trip");
+    EXPECT_EQ(srs::toJson(again), srs::toJson(p));
+    EXPECT_DOUBLE_EQ(again.decision.dMin, 0.025);
+    EXPECT_EQ(again.decision.tRankRule, srs::TRankRule::MinOfFamilies);
+    EXPECT_TRUE(again.features.surfUpright);
+    EXPECT_EQ(again.saliency.roiMax, 11);
+}
+
+TEST(Parameters, PartialJsonKeepsTheRest) {
+    const auto p = srs::parametersFromJson(R"({"decision": {"d_min_ambiguous": 0.03}})", "p.json");
+    EXPECT_DOUBLE_EQ(p.decision.dMinAmbiguous, 0.03);
+    EXPECT_DOUBLE_EQ(p.decision.dMin, 0.01);
+    EXPECT_EQ(p.decision.nTop, 5);
+}
+
+TEST(Parameters, RejectsUnknownKeysNamingThem) {
+    const auto e = errorOf(R"({"decision": {"t_pct": 3}})");
+    EXPECT_NE(e.find("p.json"), std::string::npos);
+    EXPECT_NE(e.find("decision.t_pct"), std::string::npos);
+    EXPECT_NE(e.find("t_percent"), std::string::npos);  // lists the known keys
+    EXPECT_NE(errorOf(R"({"decisions": {}})").find("unknown group \"decisions\""), std::string::npos);
+}
+
+TEST(Parameters, RejectsOutOfRangeNamingTheRange) {
+    const auto e = errorOf(R"({"decision": {"t_percent": 150}})");
+    EXPECT_NE(e.find("decision.t_percent"), std::string::npos);
+    EXPECT_NE(e.find("[0, 100]"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"decision": {"n_top": 0}})").find("decision.n_top"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"decision": {"n_top": 2.5}})").find("integer"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"features": {"surf_upright": 1}})").find("true or false"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"decision": {"t_rank_rule": "mean"}})").find("per_family"),
+              std::string::npos);
+    EXPECT_NE(errorOf("{not json").find("not valid JSON"), std::string::npos);
+    EXPECT_NE(errorOf("[1, 2]").find("JSON object"), std::string::npos);
+}
+
+TEST(Parameters, RejectsInconsistentCombinations) {
+    EXPECT_NE(errorOf(R"({"saliency": {"roi_min": 9, "roi_max": 4}})").find("roi_min"),
+              std::string::npos);
+}
+
+TEST(Parameters, EncodingHashFollowsEncodingParametersOnly) {
+    const srs::Parameters base;
+    srs::Parameters decisionChanged = base;
+    decisionChanged.decision.dMin = 0.03;
+    decisionChanged.evaluation.iterations = 3;
+    srs::Parameters threadsChanged = base;
+    threadsChanged.features.threads = 1;
+    srs::Parameters saliencyChanged = base;
+    saliencyChanged.saliency.roiMax += 1;
+    srs::Parameters featuresChanged = base;
+    featuresChanged.features.surfHessianThreshold *= 2;
+    EXPECT_EQ(srs::encodingHash(base), srs::encodingHash(decisionChanged));
+    EXPECT_EQ(srs::encodingHash(base), srs::encodingHash(threadsChanged));
+    EXPECT_NE(srs::encodingHash(base), srs::encodingHash(saliencyChanged));
+    EXPECT_NE(srs::encodingHash(base), srs::encodingHash(featuresChanged));
+    EXPECT_EQ(srs::encodingHashHex(base).size(), 16u);
+}
+
+TEST(Parameters, DescribeListsEveryGroup) {
+    const auto text = srs::describeParameters();
+    for (const char* key : {"saliency.working_width", "features.d_ratio", "depth.z_max",
+                            "decision.d_min_ambiguous", "evaluation.iterations"})
+        EXPECT_NE(text.find(key), std::string::npos) << key;
+}
