@@ -55,6 +55,12 @@ if(SRS_DEPTH_SOURCES)
     PUBLIC_DEPS srs_base ${SRS_OPENCV} PRIVATE_DEPS Threads::Threads)
 endif()
 
+file(GLOB SRS_SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
+srs_core_stage(scene SOURCES ${SRS_SCENE_SOURCES} PUBLIC_DEPS srs_base opencv_core)
+
+srs_core_stage(database SOURCES src/database/reference_database.cpp
+  PUBLIC_DEPS srs_scene PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+
 add_library(srs_core INTERFACE)
 add_library(srs::core ALIAS srs_core)
 set_target_properties(srs_core PROPERTIES EXPORT_NAME core)

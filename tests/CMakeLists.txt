@@ -34,7 +34,7 @@ srs_add_core_tests(features)
 srs_add_core_tests(saliency)
 srs_add_core_tests(depth)
 srs_add_core_tests(scene srs_core)
-srs_add_core_tests(database srs_core)
+srs_add_core_tests(database srs_core SQLite::SQLite3)
 srs_add_core_tests(evaluation srs_core)
 
 if(SRS_BUILD_STUDIO)

@@ -1,0 +1,102 @@
+#pragma once
+// The reference database D_ref (thesis sec 6.2) as one SQLite file (.srsdb):
+// scenes with their source frames, thumbnail, tags, notes, the parameters
+// used and the encoded Scene cell. WAL journal; every change is one
+// transaction; opening checks integrity and never overwrites a damaged or
+// foreign file.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "srs/scene/scene_cell.hpp"
+
+struct sqlite3;
+
+namespace srs {
+
+inline constexpr int kDatabaseSchemaVersion = 2;
+
+/// What a new reference scene brings.
+struct NewScene {
+    std::string name;                       ///< unique in the database
+    std::string place;                      ///< the place it shows; empty: its name
+    std::vector<std::string> framePaths;    ///< f1[, f2]
+    std::vector<unsigned char> thumbnailPng;
+    std::vector<std::string> tags;
+    std::string notes;
+    std::string parametersJson;             ///< parameters of the encoding
+    SceneCell cell;                         ///< the encoded Scene cell (its hash is stored)
+};
+
+/// A scene without its Scene cell (cheap to list).
+struct SceneSummary {
+    std::int64_t id = 0;
+    std::string name;
+    std::string place;
+    std::string created;                    ///< ISO 8601, UTC
+    std::vector<std::string> framePaths;
+    std::vector<std::string> tags;
+    std::string notes;
+    std::uint64_t parametersHash = 0;
+    std::size_t keypoints = 0;              ///< N_d over H, S, V
+    bool hasDepth = true;
+};
+
+struct SceneRecord {
+    SceneSummary summary;
+    std::vector<unsigned char> thumbnailPng;
+    std::string parametersJson;
+    SceneCell cell;
+};
+
+class ReferenceDatabase {
+public:
+    /// Creates a new database; throws Error(Io) if the file exists.
+    [[nodiscard]] static ReferenceDatabase create(const std::filesystem::path& file);
+    /// Opens an existing database: quick_check, application id, schema
+    /// version (older schemas are migrated in one transaction; newer ones are
+    /// refused). Throws Error(Corrupt) for a damaged or foreign file, which is
+    /// left untouched.
+    [[nodiscard]] static ReferenceDatabase open(const std::filesystem::path& file);
+
+    ReferenceDatabase(ReferenceDatabase&&) noexcept;
+    ReferenceDatabase& operator=(ReferenceDatabase&&) noexcept;
+    ~ReferenceDatabase();
+
+    [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+    [[nodiscard]] int schemaVersion() const;
+
+    /// Adds one scene in one transaction; returns its id. Throws
+    /// Error(BadInput) for a duplicate or empty name.
+    std::int64_t addScene(const NewScene& scene);
+    /// Adds scenes one transaction each (a kill keeps every scene committed
+    /// before it); `progress(done, total)` after each.
+    std::vector<std::int64_t> addScenes(const std::vector<NewScene>& scenes,
+                                        const std::function<void(std::size_t, std::size_t)>& progress = {});
+    void removeScene(std::int64_t id);
+    void renameScene(std::int64_t id, const std::string& name);
+    void setTags(std::int64_t id, const std::vector<std::string>& tags);
+    void setNotes(std::int64_t id, const std::string& notes);
+    void setPlace(std::int64_t id, const std::string& place);
+    /// Replaces the encoding of a scene (re-encoding with other parameters).
+    void updateEncoding(std::int64_t id, const SceneCell& cell, const std::string& parametersJson);
+
+    [[nodiscard]] std::vector<SceneSummary> listScenes() const;
+    [[nodiscard]] std::optional<std::int64_t> findScene(const std::string& name) const;
+    [[nodiscard]] SceneRecord scene(std::int64_t id) const;
+    [[nodiscard]] std::size_t sceneCount() const;
+
+private:
+    ReferenceDatabase(std::filesystem::path path, sqlite3* db);
+    struct Closer {
+        void operator()(sqlite3* db) const;
+    };
+    std::filesystem::path path_;
+    std::unique_ptr<sqlite3, Closer> db_;
+};
+
+}  // namespace srs

@@ -1,0 +1,413 @@
+#include "srs/database/reference_database.hpp"
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <ctime>
+#include <nlohmann/json.hpp>
+
+#include "srs/error.hpp"
+#include "srs/scene/scene_cell_file.hpp"
+
+namespace srs {
+
+namespace {
+
+constexpr int kApplicationId = 0x53525344;  // "SRSD"
+
+// Schema history. Each entry migrates version i to i + 1 inside one transaction.
+// v1: scenes, tags. v2: places (several snapshots per place, sec 7.1.4).
+const char* const kMigrations[] = {
+    // 0 -> 1
+    "CREATE TABLE scenes ("
+    "  id INTEGER PRIMARY KEY,"
+    "  name TEXT NOT NULL UNIQUE,"
+    "  created TEXT NOT NULL,"
+    "  frames TEXT NOT NULL,"
+    "  thumbnail BLOB,"
+    "  notes TEXT NOT NULL DEFAULT '',"
+    "  parameters TEXT NOT NULL,"
+    "  parameters_hash TEXT NOT NULL,"
+    "  keypoints INTEGER NOT NULL,"
+    "  has_depth INTEGER NOT NULL,"
+    "  cell BLOB NOT NULL);"
+    "CREATE TABLE tags ("
+    "  scene_id INTEGER NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,"
+    "  tag TEXT NOT NULL,"
+    "  PRIMARY KEY (scene_id, tag));",
+    // 1 -> 2
+    "ALTER TABLE scenes ADD COLUMN place TEXT NOT NULL DEFAULT '';"
+    "UPDATE scenes SET place = name WHERE place = '';",
+};
+static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kDatabaseSchemaVersion);
+
+[[noreturn]] void fail(sqlite3* db, const std::filesystem::path& file, const std::string& what,
+                       ErrorKind kind = ErrorKind::Io) {
+    throw Error(kind, file.string() + ": " + what + (db ? std::string(" (") + sqlite3_errmsg(db) + ")" : ""));
+}
+
+class Statement {
+public:
+    Statement(sqlite3* db, const std::filesystem::path& file, const char* sql) : db_(db), file_(file) {
+        if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
+            fail(db, file, std::string("cannot prepare \"") + sql + "\"");
+    }
+    ~Statement() { sqlite3_finalize(stmt_); }
+    Statement(const Statement&) = delete;
+    Statement& operator=(const Statement&) = delete;
+
+    Statement& bind(int i, std::int64_t v) { check(sqlite3_bind_int64(stmt_, i, v)); return *this; }
+    Statement& bind(int i, const std::string& v) {
+        check(sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
+        return *this;
+    }
+    Statement& bindBlob(int i, const void* data, std::size_t n) {
+        check(sqlite3_bind_blob64(stmt_, i, data, n, SQLITE_TRANSIENT));
+        return *this;
+    }
+    /// true while a row is available
+    bool step() {
+        const int rc = sqlite3_step(stmt_);
+        if (rc == SQLITE_ROW) return true;
+        if (rc == SQLITE_DONE) return false;
+        if (rc == SQLITE_CONSTRAINT) fail(db_, file_, "constraint violated", ErrorKind::BadInput);
+        fail(db_, file_, "query failed", rc == SQLITE_CORRUPT || rc == SQLITE_NOTADB ? ErrorKind::Corrupt : ErrorKind::Io);
+    }
+    std::int64_t integer(int c) const { return sqlite3_column_int64(stmt_, c); }
+    std::string text(int c) const {
+        const auto* p = sqlite3_column_text(stmt_, c);
+        return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c))) : std::string();
+    }
+    std::string blob(int c) const {
+        const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt_, c));
+        return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c))) : std::string();
+    }
+
+private:
+    void check(int rc) {
+        if (rc != SQLITE_OK) fail(db_, file_, "cannot bind a value");
+    }
+    sqlite3* db_;
+    const std::filesystem::path& file_;
+    sqlite3_stmt* stmt_ = nullptr;
+};
+
+void exec(sqlite3* db, const std::filesystem::path& file, const char* sql) {
+    char* message = nullptr;
+    if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
+        const std::string m = message ? message : "unknown error";
+        sqlite3_free(message);
+        throw Error(ErrorKind::Io, file.string() + ": " + m + " in \"" + sql + "\"");
+    }
+}
+
+/// BEGIN IMMEDIATE ... COMMIT, rolled back when the scope is left by an exception.
+class Transaction {
+public:
+    Transaction(sqlite3* db, const std::filesystem::path& file) : db_(db), file_(file) {
+        exec(db, file, "BEGIN IMMEDIATE");
+    }
+    void commit() {
+        exec(db_, file_, "COMMIT");
+        done_ = true;
+    }
+    ~Transaction() {
+        if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    }
+    Transaction(const Transaction&) = delete;
+    Transaction& operator=(const Transaction&) = delete;
+
+private:
+    sqlite3* db_;
+    const std::filesystem::path& file_;
+    bool done_ = false;
+};
+
+int pragmaInt(sqlite3* db, const std::filesystem::path& file, const char* sql) {
+    Statement s(db, file, sql);
+    return s.step() ? static_cast<int>(s.integer(0)) : 0;
+}
+
+std::string nowIso8601() {
+    const auto t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return b;
+}
+
+std::string hashHex(std::uint64_t h) {
+    char b[17];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+    return b;
+}
+
+void configure(sqlite3* db, const std::filesystem::path& file) {
+    sqlite3_busy_timeout(db, 5000);
+    exec(db, file, "PRAGMA foreign_keys = ON");
+    exec(db, file, "PRAGMA journal_mode = WAL");
+    exec(db, file, "PRAGMA synchronous = NORMAL");
+}
+
+void migrate(sqlite3* db, const std::filesystem::path& file, int from) {
+    for (int v = from; v < kDatabaseSchemaVersion; ++v) {
+        Transaction t(db, file);
+        exec(db, file, kMigrations[v]);
+        exec(db, file, ("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
+        t.commit();
+    }
+}
+
+std::vector<std::string> tagsOf(sqlite3* db, const std::filesystem::path& file, std::int64_t id) {
+    Statement s(db, file, "SELECT tag FROM tags WHERE scene_id = ? ORDER BY tag");
+    s.bind(1, id);
+    std::vector<std::string> tags;
+    while (s.step()) tags.push_back(s.text(0));
+    return tags;
+}
+
+void writeTags(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
+               const std::vector<std::string>& tags) {
+    Statement del(db, file, "DELETE FROM tags WHERE scene_id = ?");
+    del.bind(1, id);
+    del.step();
+    for (const auto& tag : tags) {
+        if (tag.empty()) continue;
+        Statement ins(db, file, "INSERT OR IGNORE INTO tags(scene_id, tag) VALUES (?, ?)");
+        ins.bind(1, id).bind(2, tag);
+        ins.step();
+    }
+}
+
+void requireChanged(sqlite3* db, const std::filesystem::path& file, std::int64_t id) {
+    if (sqlite3_changes(db) == 0)
+        throw Error(ErrorKind::BadInput, file.string() + ": no scene with id " + std::to_string(id));
+}
+
+constexpr const char* kSummaryColumns =
+    "SELECT id, name, place, created, frames, notes, parameters_hash, keypoints, has_depth FROM scenes";
+
+SceneSummary summaryFrom(sqlite3* db, const std::filesystem::path& file, const Statement& s) {
+    SceneSummary r;
+    r.id = s.integer(0);
+    r.name = s.text(1);
+    r.place = s.text(2);
+    r.created = s.text(3);
+    try {
+        for (const auto& f : nlohmann::json::parse(s.text(4))) r.framePaths.push_back(f.get<std::string>());
+    } catch (const nlohmann::json::exception&) {
+        throw Error(ErrorKind::Corrupt, file.string() + ": scene " + std::to_string(r.id) + " has damaged frame paths");
+    }
+    r.notes = s.text(5);
+    r.parametersHash = std::stoull(s.text(6), nullptr, 16);
+    r.keypoints = static_cast<std::size_t>(s.integer(7));
+    r.hasDepth = s.integer(8) != 0;
+    r.tags = tagsOf(db, file, r.id);
+    return r;
+}
+
+}  // namespace
+
+void ReferenceDatabase::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+
+ReferenceDatabase::ReferenceDatabase(std::filesystem::path path, sqlite3* db)
+    : path_(std::move(path)), db_(db) {}
+ReferenceDatabase::ReferenceDatabase(ReferenceDatabase&&) noexcept = default;
+ReferenceDatabase& ReferenceDatabase::operator=(ReferenceDatabase&&) noexcept = default;
+ReferenceDatabase::~ReferenceDatabase() = default;
+
+ReferenceDatabase ReferenceDatabase::create(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (std::filesystem::exists(file, ec))
+        throw Error(ErrorKind::Io, file.string() + ": already exists; refusing to overwrite it");
+    sqlite3* raw = nullptr;
+    const int rc = sqlite3_open_v2(file.string().c_str(), &raw,
+                                   SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, nullptr);
+    ReferenceDatabase db(file, raw);
+    if (rc != SQLITE_OK) fail(raw, file, "cannot create the database");
+    configure(raw, file);
+    exec(raw, file, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
+    migrate(raw, file, 0);
+    return db;
+}
+
+ReferenceDatabase ReferenceDatabase::open(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) throw Error(ErrorKind::Io, file.string() + ": no such database");
+    sqlite3* raw = nullptr;
+    const int rc = sqlite3_open_v2(file.string().c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_FULLMUTEX, nullptr);
+    ReferenceDatabase db(file, raw);
+    if (rc != SQLITE_OK) fail(raw, file, "cannot open the database");
+    // Read-only checks first: nothing is written to a damaged or foreign file.
+    int appId = 0;
+    try {
+        appId = pragmaInt(raw, file, "PRAGMA application_id");
+    } catch (const Error&) {
+        throw Error(ErrorKind::Corrupt, file.string() + ": not an SQLite database, or damaged");
+    }
+    if (appId != kApplicationId)
+        throw Error(ErrorKind::Corrupt, file.string() + ": not an srs reference database (application id " +
+                                            std::to_string(appId) + ")");
+    {
+        Statement check(raw, file, "PRAGMA quick_check");
+        std::string result;
+        try {
+            while (check.step()) result += check.text(0) + " ";
+        } catch (const Error&) {
+            throw Error(ErrorKind::Corrupt, file.string() + ": the database is damaged (quick_check failed)");
+        }
+        if (result != "ok ")
+            throw Error(ErrorKind::Corrupt, file.string() + ": the database is damaged: " + result);
+    }
+    const int version = pragmaInt(raw, file, "PRAGMA user_version");
+    if (version > kDatabaseSchemaVersion)
+        throw Error(ErrorKind::Corrupt, file.string() + ": schema version " + std::to_string(version) +
+                                            " is newer than this srs (" + std::to_string(kDatabaseSchemaVersion) + ")");
+    configure(raw, file);
+    migrate(raw, file, version);
+    return db;
+}
+
+int ReferenceDatabase::schemaVersion() const { return pragmaInt(db_.get(), path_, "PRAGMA user_version"); }
+
+std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
+    if (scene.name.empty()) throw Error(ErrorKind::BadInput, path_.string() + ": a scene needs a name");
+    if (findScene(scene.name))
+        throw Error(ErrorKind::BadInput, path_.string() + ": a scene named \"" + scene.name + "\" exists already");
+    const std::string cell = serialiseSceneCell(scene.cell);
+    nlohmann::json frames = scene.framePaths;
+    Transaction t(db_.get(), path_);
+    Statement s(db_.get(), path_,
+                "INSERT INTO scenes(name, place, created, frames, thumbnail, notes, parameters, "
+                "parameters_hash, keypoints, has_depth, cell) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+    s.bind(1, scene.name)
+        .bind(2, scene.place.empty() ? scene.name : scene.place)
+        .bind(3, nowIso8601())
+        .bind(4, frames.dump())
+        .bindBlob(5, scene.thumbnailPng.data(), scene.thumbnailPng.size())
+        .bind(6, scene.notes)
+        .bind(7, scene.parametersJson)
+        .bind(8, hashHex(scene.cell.parametersHash))
+        .bind(9, static_cast<std::int64_t>(scene.cell.keypointCount()))
+        .bind(10, static_cast<std::int64_t>(scene.cell.hasDepth ? 1 : 0))
+        .bindBlob(11, cell.data(), cell.size());
+    s.step();
+    const std::int64_t id = sqlite3_last_insert_rowid(db_.get());
+    writeTags(db_.get(), path_, id, scene.tags);
+    t.commit();
+    return id;
+}
+
+std::vector<std::int64_t> ReferenceDatabase::addScenes(const std::vector<NewScene>& scenes,
+                                                       const std::function<void(std::size_t, std::size_t)>& progress) {
+    std::vector<std::int64_t> ids;
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        ids.push_back(addScene(scenes[i]));
+        if (progress) progress(i + 1, scenes.size());
+    }
+    return ids;
+}
+
+void ReferenceDatabase::removeScene(std::int64_t id) {
+    Transaction t(db_.get(), path_);
+    Statement s(db_.get(), path_, "DELETE FROM scenes WHERE id = ?");
+    s.bind(1, id);
+    s.step();
+    requireChanged(db_.get(), path_, id);
+    t.commit();
+}
+
+void ReferenceDatabase::renameScene(std::int64_t id, const std::string& name) {
+    if (name.empty()) throw Error(ErrorKind::BadInput, path_.string() + ": a scene needs a name");
+    if (const auto other = findScene(name); other && *other != id)
+        throw Error(ErrorKind::BadInput, path_.string() + ": a scene named \"" + name + "\" exists already");
+    Transaction t(db_.get(), path_);
+    Statement s(db_.get(), path_, "UPDATE scenes SET name = ? WHERE id = ?");
+    s.bind(1, name).bind(2, id);
+    s.step();
+    requireChanged(db_.get(), path_, id);
+    t.commit();
+}
+
+void ReferenceDatabase::setTags(std::int64_t id, const std::vector<std::string>& tags) {
+    Transaction t(db_.get(), path_);
+    {
+        Statement s(db_.get(), path_, "SELECT 1 FROM scenes WHERE id = ?");
+        s.bind(1, id);
+        if (!s.step()) throw Error(ErrorKind::BadInput, path_.string() + ": no scene with id " + std::to_string(id));
+    }
+    writeTags(db_.get(), path_, id, tags);
+    t.commit();
+}
+
+void ReferenceDatabase::setNotes(std::int64_t id, const std::string& notes) {
+    Transaction t(db_.get(), path_);
+    Statement s(db_.get(), path_, "UPDATE scenes SET notes = ? WHERE id = ?");
+    s.bind(1, notes).bind(2, id);
+    s.step();
+    requireChanged(db_.get(), path_, id);
+    t.commit();
+}
+
+void ReferenceDatabase::setPlace(std::int64_t id, const std::string& place) {
+    Transaction t(db_.get(), path_);
+    Statement s(db_.get(), path_, "UPDATE scenes SET place = ? WHERE id = ?");
+    s.bind(1, place).bind(2, id);
+    s.step();
+    requireChanged(db_.get(), path_, id);
+    t.commit();
+}
+
+void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell, const std::string& parametersJson) {
+    const std::string bytes = serialiseSceneCell(cell);
+    Transaction t(db_.get(), path_);
+    Statement s(db_.get(), path_,
+                "UPDATE scenes SET cell = ?, parameters = ?, parameters_hash = ?, keypoints = ?, has_depth = ? "
+                "WHERE id = ?");
+    s.bindBlob(1, bytes.data(), bytes.size())
+        .bind(2, parametersJson)
+        .bind(3, hashHex(cell.parametersHash))
+        .bind(4, static_cast<std::int64_t>(cell.keypointCount()))
+        .bind(5, static_cast<std::int64_t>(cell.hasDepth ? 1 : 0))
+        .bind(6, id);
+    s.step();
+    requireChanged(db_.get(), path_, id);
+    t.commit();
+}
+
+std::vector<SceneSummary> ReferenceDatabase::listScenes() const {
+    Statement s(db_.get(), path_, (std::string(kSummaryColumns) + " ORDER BY id").c_str());
+    std::vector<SceneSummary> out;
+    while (s.step()) out.push_back(summaryFrom(db_.get(), path_, s));
+    return out;
+}
+
+std::optional<std::int64_t> ReferenceDatabase::findScene(const std::string& name) const {
+    Statement s(db_.get(), path_, "SELECT id FROM scenes WHERE name = ?");
+    s.bind(1, name);
+    if (s.step()) return s.integer(0);
+    return std::nullopt;
+}
+
+SceneRecord ReferenceDatabase::scene(std::int64_t id) const {
+    Statement s(db_.get(), path_, (std::string(kSummaryColumns) + " WHERE id = ?").c_str());
+    s.bind(1, id);
+    if (!s.step()) throw Error(ErrorKind::BadInput, path_.string() + ": no scene with id " + std::to_string(id));
+    SceneRecord r;
+    r.summary = summaryFrom(db_.get(), path_, s);
+    Statement b(db_.get(), path_, "SELECT thumbnail, parameters, cell FROM scenes WHERE id = ?");
+    b.bind(1, id);
+    b.step();
+    const std::string thumb = b.blob(0);
+    r.thumbnailPng.assign(thumb.begin(), thumb.end());
+    r.parametersJson = b.text(1);
+    r.cell = deserialiseSceneCell(b.blob(2), path_.string() + " scene " + std::to_string(id));
+    return r;
+}
+
+std::size_t ReferenceDatabase::sceneCount() const {
+    return static_cast<std::size_t>(pragmaInt(db_.get(), path_, "SELECT COUNT(*) FROM scenes"));
+}
+
+}  // namespace srs

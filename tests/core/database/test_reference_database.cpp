@@ -1,0 +1,290 @@
+// The SQLite reference database: transactions, integrity on open, migrations,
+// damaged and foreign files left untouched, and a kill in the middle of a
+// batch import that loses nothing committed and leaves nothing half written.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <thread>
+
+#include "srs/database/reference_database.hpp"
+#include "srs/error.hpp"
+#include "srs/scene/scene_cell_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class TempDir {
+public:
+    TempDir() {
+        path_ = fs::temp_directory_path() / ("srs-db-test-" + std::to_string(::getpid()) + "-" +
+                                             std::to_string(counter_++));
+        fs::remove_all(path_);
+        fs::create_directories(path_);
+    }
+    ~TempDir() { fs::remove_all(path_); }
+    fs::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+    static inline int counter_ = 0;
+    fs::path path_;
+};
+
+srs::NewScene makeScene(const std::string& name, int keypoints, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    srs::NewScene s;
+    s.name = name;
+    s.framePaths = {"/data/" + name + "_f1.png", "/data/" + name + "_f2.png"};
+    s.thumbnailPng = {0x89, 'P', 'N', 'G'};
+    s.tags = {"indoor"};
+    s.parametersJson = "{}";
+    s.cell.frameSize = {640, 480};
+    s.cell.parametersHash = 42;
+    for (auto& m : s.cell.channels) {
+        m.descriptors.create(keypoints, 64, CV_32F);
+        for (int i = 0; i < keypoints; ++i) {
+            m.keypoints.push_back({u(rng) * 640, u(rng) * 480, u(rng), 2, 100, 0, 1});
+            for (int d = 0; d < 64; ++d) m.descriptors.at<float>(i, d) = u(rng);
+        }
+    }
+    return s;
+}
+
+std::string fileBytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+srs::ErrorKind openErrorKind(const fs::path& p, std::string* message = nullptr) {
+    try {
+        (void)srs::ReferenceDatabase::open(p);
+    } catch (const srs::Error& e) {
+        if (message) *message = e.what();
+        return e.kind();
+    }
+    return srs::ErrorKind::Internal;  // no error
+}
+
+}  // namespace
+
+TEST(ReferenceDatabase, AddListShowAndEdit) {
+    TempDir dir;
+    auto db = srs::ReferenceDatabase::create(dir / "refs.srsdb");
+    EXPECT_EQ(db.schemaVersion(), srs::kDatabaseSchemaVersion);
+    const auto a = makeScene("Art", 5, 1);
+    const auto id = db.addScene(a);
+    auto b = makeScene("Books", 3, 2);
+    b.place = "Shelf";
+    db.addScene(b);
+    EXPECT_EQ(db.sceneCount(), 2u);
+    const auto list = db.listScenes();
+    ASSERT_EQ(list.size(), 2u);
+    EXPECT_EQ(list[0].name, "Art");
+    EXPECT_EQ(list[0].place, "Art");  // default place: its name
+    EXPECT_EQ(list[1].place, "Shelf");
+    EXPECT_EQ(list[0].keypoints, 15u);
+    EXPECT_EQ(list[0].framePaths, a.framePaths);
+    EXPECT_EQ(list[0].tags, std::vector<std::string>{"indoor"});
+    const auto record = db.scene(id);
+    EXPECT_TRUE(srs::identical(record.cell, a.cell));
+    EXPECT_EQ(record.thumbnailPng, a.thumbnailPng);
+
+    db.renameScene(id, "Art gallery");
+    db.setTags(id, {"museum", "indoor", "museum"});
+    db.setNotes(id, "view 1 and 5");
+    db.setPlace(id, "Gallery");
+    const auto edited = db.scene(id).summary;
+    EXPECT_EQ(edited.name, "Art gallery");
+    EXPECT_EQ(edited.tags, (std::vector<std::string>{"indoor", "museum"}));
+    EXPECT_EQ(edited.notes, "view 1 and 5");
+    EXPECT_EQ(edited.place, "Gallery");
+
+    auto changed = a.cell;
+    changed.parametersHash = 43;
+    changed.channels[0].keypoints.pop_back();
+    changed.channels[0].descriptors = changed.channels[0].descriptors.rowRange(0, 4).clone();
+    db.updateEncoding(id, changed, R"({"x":1})");
+    EXPECT_EQ(db.scene(id).summary.parametersHash, 43u);
+    EXPECT_EQ(db.scene(id).summary.keypoints, 14u);
+
+    db.removeScene(id);
+    EXPECT_EQ(db.sceneCount(), 1u);
+    EXPECT_FALSE(db.findScene("Art gallery").has_value());
+}
+
+TEST(ReferenceDatabase, BadEditsAreRejectedAndChangeNothing) {
+    TempDir dir;
+    auto db = srs::ReferenceDatabase::create(dir / "refs.srsdb");
+    db.addScene(makeScene("Art", 2, 1));
+    const auto books = db.addScene(makeScene("Books", 2, 2));
+    EXPECT_THROW(db.addScene(makeScene("Art", 2, 3)), srs::Error);
+    EXPECT_THROW(db.renameScene(books, "Art"), srs::Error);
+    EXPECT_THROW(db.renameScene(books, ""), srs::Error);
+    EXPECT_THROW(db.removeScene(999), srs::Error);
+    EXPECT_THROW((void)db.scene(999), srs::Error);
+    EXPECT_EQ(db.sceneCount(), 2u);
+    EXPECT_EQ(db.scene(books).summary.name, "Books");
+    EXPECT_THROW((void)srs::ReferenceDatabase::create(dir / "refs.srsdb"), srs::Error);  // never overwrite
+}
+
+TEST(ReferenceDatabase, ReopenKeepsEverything) {
+    TempDir dir;
+    {
+        auto db = srs::ReferenceDatabase::create(dir / "refs.srsdb");
+        db.addScene(makeScene("Art", 4, 1));
+    }
+    auto db = srs::ReferenceDatabase::open(dir / "refs.srsdb");
+    ASSERT_EQ(db.sceneCount(), 1u);
+    EXPECT_TRUE(srs::identical(db.scene(*db.findScene("Art")).cell, makeScene("Art", 4, 1).cell));
+}
+
+TEST(ReferenceDatabase, ForeignFilesAreRefusedAndLeftUntouched) {
+    TempDir dir;
+    const auto text = dir / "notes.srsdb";
+    { std::ofstream(text) << "this is not a database\n"; }
+    const auto before = fileBytes(text);
+    std::string message;
+    EXPECT_EQ(openErrorKind(text, &message), srs::ErrorKind::Corrupt);
+    EXPECT_NE(message.find("notes.srsdb"), std::string::npos);
+    EXPECT_EQ(fileBytes(text), before);
+
+    // an SQLite database of another application
+    const auto other = dir / "other.sqlite";
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(other.string().c_str(), &raw), SQLITE_OK);
+    sqlite3_exec(raw, "CREATE TABLE t(x); INSERT INTO t VALUES (1);", nullptr, nullptr, nullptr);
+    sqlite3_close(raw);
+    const auto otherBefore = fileBytes(other);
+    EXPECT_EQ(openErrorKind(other, &message), srs::ErrorKind::Corrupt);
+    EXPECT_NE(message.find("not an srs reference database"), std::string::npos);
+    EXPECT_EQ(fileBytes(other), otherBefore);
+    EXPECT_EQ(openErrorKind(dir / "missing.srsdb"), srs::ErrorKind::Io);
+}
+
+TEST(ReferenceDatabase, DamagedFileIsRefusedAndLeftUntouched) {
+    TempDir dir;
+    const auto path = dir / "refs.srsdb";
+    {
+        auto db = srs::ReferenceDatabase::create(path);
+        for (int i = 0; i < 20; ++i) db.addScene(makeScene("scene" + std::to_string(i), 20, i));
+        sqlite3* raw = nullptr;
+        sqlite3_open(path.string().c_str(), &raw);
+        sqlite3_exec(raw, "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
+        sqlite3_close(raw);
+    }
+    // overwrite pages 3.. with garbage (the header page stays valid)
+    std::string bytes = fileBytes(path);
+    ASSERT_GT(bytes.size(), 4096u * 6);
+    std::mt19937 rng(5);
+    for (std::size_t i = 4096 * 2; i < 4096 * 5; ++i) bytes[i] = static_cast<char>(rng());
+    { std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes; }
+    std::string message;
+    EXPECT_EQ(openErrorKind(path, &message), srs::ErrorKind::Corrupt) << message;
+    EXPECT_NE(message.find("refs.srsdb"), std::string::npos);
+    EXPECT_EQ(fileBytes(path), bytes);
+}
+
+TEST(ReferenceDatabase, NewerSchemaIsRefused) {
+    TempDir dir;
+    const auto path = dir / "refs.srsdb";
+    { auto db = srs::ReferenceDatabase::create(path); }
+    sqlite3* raw = nullptr;
+    sqlite3_open(path.string().c_str(), &raw);
+    sqlite3_exec(raw, "PRAGMA user_version = 99", nullptr, nullptr, nullptr);
+    sqlite3_close(raw);
+    std::string message;
+    EXPECT_EQ(openErrorKind(path, &message), srs::ErrorKind::Corrupt);
+    EXPECT_NE(message.find("schema version 99"), std::string::npos);
+}
+
+TEST(ReferenceDatabase, SchemaOneIsMigrated) {
+    TempDir dir;
+    const auto path = dir / "old.srsdb";
+    // a version-1 database as srs 0.1 before places wrote it
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(path.string().c_str(), &raw), SQLITE_OK);
+    const std::string cell = srs::serialiseSceneCell(makeScene("Old", 2, 9).cell);
+    sqlite3_exec(raw,
+                 "PRAGMA application_id = 1397904196; PRAGMA user_version = 1;"
+                 "CREATE TABLE scenes (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, created TEXT NOT NULL,"
+                 " frames TEXT NOT NULL, thumbnail BLOB, notes TEXT NOT NULL DEFAULT '', parameters TEXT NOT NULL,"
+                 " parameters_hash TEXT NOT NULL, keypoints INTEGER NOT NULL, has_depth INTEGER NOT NULL,"
+                 " cell BLOB NOT NULL);"
+                 "CREATE TABLE tags (scene_id INTEGER NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,"
+                 " tag TEXT NOT NULL, PRIMARY KEY (scene_id, tag));",
+                 nullptr, nullptr, nullptr);
+    sqlite3_stmt* s = nullptr;
+    sqlite3_prepare_v2(raw,
+                       "INSERT INTO scenes(name, created, frames, parameters, parameters_hash, keypoints, has_depth,"
+                       " cell) VALUES ('Old', '2026-01-01T00:00:00Z', '[\"a.png\"]', '{}', '000000000000002a', 6, 1, ?)",
+                       -1, &s, nullptr);
+    sqlite3_bind_blob(s, 1, cell.data(), static_cast<int>(cell.size()), SQLITE_TRANSIENT);
+    ASSERT_EQ(sqlite3_step(s), SQLITE_DONE);
+    sqlite3_finalize(s);
+    sqlite3_close(raw);
+
+    auto db = srs::ReferenceDatabase::open(path);
+    EXPECT_EQ(db.schemaVersion(), 2);
+    const auto list = db.listScenes();
+    ASSERT_EQ(list.size(), 1u);
+    EXPECT_EQ(list[0].place, "Old");  // the migration gives every scene its own place
+    EXPECT_EQ(db.scene(list[0].id).cell.keypointCount(), 6u);
+}
+
+// A child process imports scenes, one transaction each; the parent kills it
+// with SIGKILL mid-batch. The database must open, pass its integrity check,
+// and hold only complete scenes: the first k of the batch, none half written.
+TEST(ReferenceDatabase, KillDuringBatchImportLosesNothingCommitted) {
+    TempDir dir;
+    const auto path = dir / "import.srsdb";
+    { auto db = srs::ReferenceDatabase::create(path); }
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        try {
+            auto db = srs::ReferenceDatabase::open(path);
+            for (int i = 0; i < 100000; ++i) db.addScene(makeScene("scene" + std::to_string(i), 50, i));
+        } catch (...) {
+        }
+        ::_exit(0);
+    }
+    // wait until a few scenes are committed, then kill without warning
+    std::size_t seen = 0;
+    for (int attempt = 0; attempt < 600 && seen < 5; ++attempt) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        sqlite3* raw = nullptr;
+        if (sqlite3_open_v2(path.string().c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+            sqlite3_busy_timeout(raw, 1000);
+            sqlite3_stmt* s = nullptr;
+            if (sqlite3_prepare_v2(raw, "SELECT COUNT(*) FROM scenes", -1, &s, nullptr) == SQLITE_OK &&
+                sqlite3_step(s) == SQLITE_ROW)
+                seen = static_cast<std::size_t>(sqlite3_column_int64(s, 0));
+            sqlite3_finalize(s);
+        }
+        sqlite3_close(raw);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(37));  // land somewhere inside a write
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the importer finished before it was killed";
+    ASSERT_GE(seen, 5u);
+
+    auto db = srs::ReferenceDatabase::open(path);  // quick_check inside
+    const auto list = db.listScenes();
+    ASSERT_GE(list.size(), seen);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        EXPECT_EQ(list[i].name, "scene" + std::to_string(i));  // a prefix of the batch
+        const auto record = db.scene(list[i].id);               // checksum of the cell verified
+        EXPECT_TRUE(srs::identical(record.cell, makeScene(list[i].name, 50, static_cast<std::uint64_t>(i)).cell));
+        EXPECT_EQ(list[i].tags, std::vector<std::string>{"indoor"});  // tags in the same transaction
+    }
+}

@@ -1,0 +1,110 @@
+// The .srsc file: exact round trip; every truncation and thousands of random
+// byte flips of a valid file give a clear error, never a crash or a silent change.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "srs/error.hpp"
+#include "srs/scene/scene_cell_file.hpp"
+
+namespace {
+
+srs::SceneCell sampleCell(std::uint64_t seed, int perChannel) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    srs::SceneCell cell;
+    cell.frameSize = {640, 480};
+    cell.parametersHash = 0x0123456789abcdefULL;
+    cell.parametersJson = R"({"decision": {"d_min": 0.01}})";
+    cell.warnings = {"vertical motion dominates"};
+    for (int c = 0; c < 3; ++c) {
+        auto& m = cell.channels[static_cast<std::size_t>(c)];
+        const int n = perChannel + c;
+        m.descriptors.create(n, 64, CV_32F);
+        for (int i = 0; i < n; ++i) {
+            m.keypoints.push_back({u(rng) * 640, u(rng) * 480, u(rng), 1.2f + u(rng) * 10, u(rng) * 1e4f,
+                                   u(rng) * 6.28f, static_cast<std::int8_t>(i % 2 ? 1 : -1)});
+            for (int d = 0; d < 64; ++d) m.descriptors.at<float>(i, d) = u(rng) - 0.5f;
+        }
+    }
+    return cell;
+}
+
+std::string errorOf(std::string_view bytes) {
+    try {
+        (void)srs::deserialiseSceneCell(bytes, "scene.srsc");
+    } catch (const srs::Error& e) {
+        EXPECT_EQ(e.kind(), srs::ErrorKind::Corrupt);
+        return e.what();
+    }
+    return {};
+}
+
+}  // namespace
+
+TEST(SceneCellFile, RoundTripIsExact) {
+    const auto cell = sampleCell(1, 17);
+    const auto again = srs::deserialiseSceneCell(srs::serialiseSceneCell(cell), "memory");
+    EXPECT_TRUE(srs::identical(cell, again));
+    EXPECT_EQ(again.keypointCount(), 17u + 18u + 19u);
+    EXPECT_EQ(again.keypointCount({false, false, true}), 19u);
+    // and through a file
+    const auto path = std::filesystem::temp_directory_path() / "srs_test_roundtrip.srsc";
+    srs::writeSceneCell(path, cell);
+    EXPECT_TRUE(srs::identical(cell, srs::readSceneCell(path)));
+    std::filesystem::remove(path);
+}
+
+TEST(SceneCellFile, EmptyChannelsAndNoDepth) {
+    srs::SceneCell cell;
+    cell.hasDepth = false;
+    cell.greyscale = true;
+    cell.frameSize = {160, 120};
+    const auto again = srs::deserialiseSceneCell(srs::serialiseSceneCell(cell), "memory");
+    EXPECT_TRUE(srs::identical(cell, again));
+    EXPECT_FALSE(again.hasDepth);
+    EXPECT_TRUE(again.greyscale);
+    EXPECT_EQ(again.keypointCount(), 0u);
+}
+
+TEST(SceneCellFile, AsMatrixHas71Columns) {
+    const auto cell = sampleCell(2, 3);
+    const cv::Mat m = cell.channels[0].asMatrix();
+    EXPECT_EQ(m.rows, 3);
+    EXPECT_EQ(m.cols, 71);  // def 5.9: 7 localisation + 64 descriptor columns
+    EXPECT_FLOAT_EQ(m.at<float>(1, 0), cell.channels[0].keypoints[1].x);
+    EXPECT_FLOAT_EQ(m.at<float>(1, 7 + 5), cell.channels[0].descriptors.at<float>(1, 5));
+}
+
+TEST(SceneCellFile, EveryTruncationIsAnError) {
+    const std::string bytes = srs::serialiseSceneCell(sampleCell(3, 4));
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+        const auto e = errorOf(std::string_view(bytes).substr(0, n));
+        ASSERT_FALSE(e.empty()) << "truncation to " << n << " bytes was accepted";
+        ASSERT_NE(e.find("scene.srsc"), std::string::npos);
+    }
+}
+
+TEST(SceneCellFile, RandomByteFlipsAreDetected) {
+    const std::string bytes = srs::serialiseSceneCell(sampleCell(4, 5));
+    std::mt19937_64 rng(99);
+    for (int trial = 0; trial < 4000; ++trial) {
+        std::string damaged = bytes;
+        const std::size_t pos = rng() % damaged.size();
+        const auto flip = static_cast<char>(1 + rng() % 255);  // never 0: the byte changes
+        damaged[pos] = static_cast<char>(damaged[pos] ^ flip);
+        ASSERT_FALSE(errorOf(damaged).empty()) << "flip at " << pos << " was not detected";
+    }
+}
+
+TEST(SceneCellFile, ForeignAndNewerFilesSayWhatTheyAre) {
+    EXPECT_NE(errorOf("\x89PNG\r\n\x1a\n0000000000000000").find("bad magic"), std::string::npos);
+    std::string bytes = srs::serialiseSceneCell(sampleCell(5, 1));
+    bytes[8] = 7;  // version 7
+    EXPECT_NE(errorOf(bytes).find("format version 7"), std::string::npos);
+    bytes = srs::serialiseSceneCell(sampleCell(5, 1));
+    bytes[bytes.size() / 2] ^= 0x10;
+    EXPECT_NE(errorOf(bytes).find("checksum"), std::string::npos);
+    EXPECT_THROW((void)srs::readSceneCell("/nonexistent/x.srsc"), srs::Error);
+}
