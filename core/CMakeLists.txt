@@ -56,10 +56,15 @@ if(SRS_DEPTH_SOURCES)
 endif()
 
 file(GLOB SRS_SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
-srs_core_stage(scene SOURCES ${SRS_SCENE_SOURCES} PUBLIC_DEPS srs_base opencv_core)
+srs_core_stage(scene SOURCES ${SRS_SCENE_SOURCES}
+  PUBLIC_DEPS srs_base srs_decision srs_features srs_saliency srs_depth opencv_core)
 
 srs_core_stage(database SOURCES src/database/reference_database.cpp
   PUBLIC_DEPS srs_scene PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+
+file(GLOB SRS_EVALUATION_SOURCES CONFIGURE_DEPENDS src/evaluation/*.cpp)
+srs_core_stage(evaluation SOURCES ${SRS_EVALUATION_SOURCES}
+  PUBLIC_DEPS srs_scene srs_database PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(srs_core INTERFACE)
 add_library(srs::core ALIAS srs_core)

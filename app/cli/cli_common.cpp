@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -10,6 +11,12 @@ namespace srs::cli {
 Parameters parametersFromOption(const std::string& paramsFile) {
     if (paramsFile.empty()) return Parameters{};
     return loadParameters(paramsFile);
+}
+
+std::string hexOf(std::uint64_t value) {
+    char b[17];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(value));
+    return b;
 }
 
 void writeTextFile(const std::filesystem::path& file, const std::string& text) {

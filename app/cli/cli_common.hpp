@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the subcommands of `srs`.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -9,6 +10,9 @@ namespace srs::cli {
 
 /// The thesis defaults, overridden by --params FILE when given.
 [[nodiscard]] Parameters parametersFromOption(const std::string& paramsFile);
+
+/// 16 hex digits.
+[[nodiscard]] std::string hexOf(std::uint64_t value);
 
 /// Writes text to a file; throws Error(Io) naming the file.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);

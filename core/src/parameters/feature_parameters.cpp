@@ -15,8 +15,9 @@ void describe(FeatureParameters& p, FieldVisitor& v) {
     v.field("threads", p.threads, 0, 256, "worker threads (0: all)");
     v.field("hue_min_saturation", p.hueMinSaturation, 0.0, 1.0,
             "no hue keypoints where saturation is below this (sec 5.1.1)");
-    v.field("hue_wrap_margin", p.hueWrapMargin, 0, 100,
-            "no hue keypoints within this many pixels of a red wrap-around edge (docs/features.md)");
+    v.field(
+        "hue_wrap_margin", p.hueWrapMargin, 0, 100,
+        "no hue keypoints within this many pixels of a red wrap-around edge (docs/features.md)");
     v.field("d_ratio", p.dRatio, 0.0, 1.0, "d_ratio: θ1/θ2 below this accepts a match (5.1.3)");
     v.field("ransac_tolerance", p.ransacTolerance, 0.0, 1.0,
             "RANSAC inlier tolerance, normalised coordinates (App. D)");

@@ -14,17 +14,17 @@ struct FeatureParameters {
     int surfMaxKeypoints = 0;          ///< 0: no cap; else keep the strongest by response
     int threads = 0;                   ///< 0: all hardware threads
     // Colour channels (sec 5.1.1)
-    double hueMinSaturation = 0.1;     ///< hue is masked where saturation (0..1) is below this
-    int hueWrapMargin = 3;             ///< no hue keypoints within this many pixels of the red wrap
+    double hueMinSaturation = 0.1;  ///< hue is masked where saturation (0..1) is below this
+    int hueWrapMargin = 3;          ///< no hue keypoints within this many pixels of the red wrap
     // Matching (sec 5.1.3)
-    double dRatio = 0.83;              ///< accept a mutual best if θ1/θ2 < d_ratio
+    double dRatio = 0.83;  ///< accept a mutual best if θ1/θ2 < d_ratio
     // RANSAC fundamental matrix (sec 5.2.2, App. D console)
-    double ransacTolerance = 0.02;     ///< Sampson distance, in normalised image coordinates
-    int ransacMinPoints = 20;          ///< below this many matches verification is skipped
-    int ransacPointsPerTrial = 10;     ///< points per minimal-set trial
-    int ransacRuns = 5;                ///< independent runs; the one with most inliers wins
-    int ransacMaxTrials = 500;         ///< trials per run
-    double ransacConfidence = 0.99;    ///< adaptive stop: P(one all-inlier sample)
+    double ransacTolerance = 0.02;   ///< Sampson distance, in normalised image coordinates
+    int ransacMinPoints = 20;        ///< below this many matches verification is skipped
+    int ransacPointsPerTrial = 10;   ///< points per minimal-set trial
+    int ransacRuns = 5;              ///< independent runs; the one with most inliers wins
+    int ransacMaxTrials = 500;       ///< trials per run
+    double ransacConfidence = 0.99;  ///< adaptive stop: P(one all-inlier sample)
     /// Fewer matches than ransacMinPoints: Drop marks none verified, Keep marks all.
     enum class BelowMinimum { Drop = 0, Keep = 1 };
     BelowMinimum ransacBelowMinimum = BelowMinimum::Drop;

@@ -1,0 +1,203 @@
+// srs db create|add|list|show|remove|rename|tag|export: the reference database.
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "scene_import.hpp"
+#include "srs/database/reference_database.hpp"
+#include "srs/error.hpp"
+#include "srs/evaluation/manifest.hpp"
+#include "srs/scene/scene_cell_file.hpp"
+
+namespace srs::cli {
+namespace {
+
+struct DbOptions {
+    std::string db, params, manifest, name, place, target, newName, dir;
+    std::vector<std::string> frames, tags;
+    bool json = false;
+};
+
+std::int64_t sceneId(const ReferenceDatabase& db, const std::string& nameOrId) {
+    if (const auto id = db.findScene(nameOrId)) return *id;
+    try {
+        std::size_t used = 0;
+        const auto id = std::stoll(nameOrId, &used);
+        if (used == nameOrId.size()) {
+            (void)db.scene(id);
+            return id;
+        }
+    } catch (const std::logic_error&) {
+    }
+    throwBadInput(db.path().string() + ": no scene named or numbered \"" + nameOrId + "\"");
+}
+
+nlohmann::ordered_json summaryJson(const SceneSummary& s) {
+    return {{"id", s.id},         {"name", s.name},   {"place", s.place},
+            {"created", s.created}, {"frames", s.framePaths}, {"tags", s.tags},
+            {"notes", s.notes},   {"keypoints", s.keypoints}, {"has_depth", s.hasDepth},
+            {"parameters_hash", hexOf(s.parametersHash)}};
+}
+
+void add(const DbOptions& o) {
+    const Parameters parameters = parametersFromOption(o.params);
+    auto db = ReferenceDatabase::open(o.db);
+    const std::string hash = encodingHashHex(parameters);
+    if (!o.manifest.empty()) {
+        const auto manifest = readRecognitionManifest(o.manifest);
+        ProgressLine progress("srs db add: encoding " + manifest.name, manifest.references.size());
+        std::size_t added = 0, reused = 0, reencoded = 0, done = 0;
+        for (const auto& r : manifest.references) {
+            std::vector<std::filesystem::path> frames(r.frames.begin(), r.frames.end());
+            if (const auto id = db.findScene(r.id)) {
+                if (db.scene(*id).summary.parametersHash == encodingHash(parameters)) {
+                    ++reused;  // cached: same encoding parameters
+                } else {
+                    auto s = encodeNewScene(r.id, r.place, frames, o.tags, parameters);
+                    db.updateEncoding(*id, s.cell, s.parametersJson);
+                    ++reencoded;
+                }
+            } else {
+                db.addScene(encodeNewScene(r.id, r.place, frames, o.tags, parameters));
+                ++added;
+            }
+            progress.update(++done);
+        }
+        std::cout << "added " << added << ", re-encoded " << reencoded << ", unchanged " << reused
+                  << " (parameters " << hash << ") -> " << o.db << '\n';
+        return;
+    }
+    if (o.frames.empty() || o.frames.size() > 2) throwBadInput("srs db add: give one or two frames, or --manifest");
+    if (o.name.empty()) throwBadInput("srs db add: --name is required with frames");
+    std::vector<std::filesystem::path> frames(o.frames.begin(), o.frames.end());
+    const auto id = db.addScene(encodeNewScene(o.name, o.place, frames, o.tags, parameters));
+    const auto s = db.scene(id).summary;
+    std::cout << "added scene " << id << " \"" << s.name << "\": " << s.keypoints << " keypoints"
+              << (s.hasDepth ? "" : " (single frame: no depth)") << '\n';
+}
+
+void list(const DbOptions& o) {
+    const auto db = ReferenceDatabase::open(o.db);
+    const auto scenes = db.listScenes();
+    if (o.json) {
+        nlohmann::ordered_json j = nlohmann::ordered_json::array();
+        for (const auto& s : scenes) j.push_back(summaryJson(s));
+        std::cout << j.dump(2) << '\n';
+        return;
+    }
+    std::cout << scenes.size() << " scene" << (scenes.size() == 1 ? "" : "s") << " in " << o.db << '\n';
+    for (const auto& s : scenes) {
+        std::cout << "  " << s.id << "  " << s.name;
+        if (s.place != s.name) std::cout << "  [place " << s.place << "]";
+        std::cout << "  " << s.keypoints << " keypoints" << (s.hasDepth ? "" : ", no depth");
+        if (!s.tags.empty()) {
+            std::cout << "  tags:";
+            for (const auto& t : s.tags) std::cout << ' ' << t;
+        }
+        std::cout << '\n';
+    }
+}
+
+void show(const DbOptions& o) {
+    const auto db = ReferenceDatabase::open(o.db);
+    const auto r = db.scene(sceneId(db, o.target));
+    auto j = summaryJson(r.summary);
+    nlohmann::ordered_json channels;
+    const char* names[3] = {"H", "S", "V"};
+    for (int c = 0; c < 3; ++c) channels[names[c]] = r.cell.channels[static_cast<std::size_t>(c)].size();
+    j["channels"] = channels;
+    j["frame_size"] = {r.cell.frameSize.width, r.cell.frameSize.height};
+    j["warnings"] = r.cell.warnings;
+    j["parameters"] = nlohmann::ordered_json::parse(r.parametersJson.empty() ? "{}" : r.parametersJson);
+    std::cout << j.dump(2) << '\n';
+}
+
+void setupDb(CLI::App& app) {
+    auto o = std::make_shared<DbOptions>();
+    auto* db = app.add_subcommand("db", "Create and curate a reference database (.srsdb, SQLite).");
+    db->require_subcommand(1);
+    auto dbArg = [&](CLI::App* sub) { sub->add_option("db", o->db, "the .srsdb file")->required(); };
+
+    auto* create = db->add_subcommand("create", "Create an empty database (never overwrites).");
+    dbArg(create);
+    create->callback([o] {
+        (void)ReferenceDatabase::create(o->db);
+        std::cout << "created " << o->db << '\n';
+    });
+
+    auto* addCmd = db->add_subcommand("add", "Encode and add one scene (one or two frames), or every "
+                                             "reference of a manifest (cached by parameters hash).");
+    dbArg(addCmd);
+    addCmd->add_option("frames", o->frames, "f1 [f2]");
+    addCmd->add_option("--name", o->name, "scene name (unique)");
+    addCmd->add_option("--place", o->place, "the place it shows (default: its name)");
+    addCmd->add_option("--tag", o->tags, "a tag (repeatable)");
+    addCmd->add_option("--manifest", o->manifest, "add every reference of a recognition manifest");
+    addCmd->add_option("--params", o->params, "parameters JSON");
+    addCmd->callback([o] { add(*o); });
+
+    auto* listCmd = db->add_subcommand("list", "List the scenes.");
+    dbArg(listCmd);
+    listCmd->add_flag("--json", o->json, "as JSON");
+    listCmd->callback([o] { list(*o); });
+
+    auto* showCmd = db->add_subcommand("show", "Show one scene (name or id) as JSON.");
+    dbArg(showCmd);
+    showCmd->add_option("scene", o->target, "name or id")->required();
+    showCmd->callback([o] { show(*o); });
+
+    auto* removeCmd = db->add_subcommand("remove", "Remove a scene.");
+    dbArg(removeCmd);
+    removeCmd->add_option("scene", o->target, "name or id")->required();
+    removeCmd->callback([o] {
+        auto d = ReferenceDatabase::open(o->db);
+        d.removeScene(sceneId(d, o->target));
+        std::cout << "removed " << o->target << '\n';
+    });
+
+    auto* renameCmd = db->add_subcommand("rename", "Rename a scene.");
+    dbArg(renameCmd);
+    renameCmd->add_option("scene", o->target, "name or id")->required();
+    renameCmd->add_option("new_name", o->newName, "new name")->required();
+    renameCmd->callback([o] {
+        auto d = ReferenceDatabase::open(o->db);
+        d.renameScene(sceneId(d, o->target), o->newName);
+        std::cout << "renamed " << o->target << " to " << o->newName << '\n';
+    });
+
+    auto* tagCmd = db->add_subcommand("tag", "Set the tags of a scene (none: clear them).");
+    dbArg(tagCmd);
+    tagCmd->add_option("scene", o->target, "name or id")->required();
+    tagCmd->add_option("tags", o->tags, "tags");
+    tagCmd->callback([o] {
+        auto d = ReferenceDatabase::open(o->db);
+        d.setTags(sceneId(d, o->target), o->tags);
+        std::cout << "tagged " << o->target << '\n';
+    });
+
+    auto* exportCmd = db->add_subcommand("export", "Write every scene's Scene cell (.srsc) and scenes.json into DIR.");
+    dbArg(exportCmd);
+    exportCmd->add_option("dir", o->dir, "output folder")->required();
+    exportCmd->callback([o] {
+        const auto d = ReferenceDatabase::open(o->db);
+        std::filesystem::create_directories(o->dir);
+        nlohmann::ordered_json all = nlohmann::ordered_json::array();
+        for (const auto& s : d.listScenes()) {
+            const auto r = d.scene(s.id);
+            const std::string file = std::to_string(s.id) + ".srsc";
+            writeSceneCell(std::filesystem::path(o->dir) / file, r.cell);
+            auto j = summaryJson(s);
+            j["cell"] = file;
+            all.push_back(j);
+        }
+        writeTextFile(std::filesystem::path(o->dir) / "scenes.json", all.dump(2) + "\n");
+        std::cout << "exported " << all.size() << " scenes to " << o->dir << '\n';
+    });
+}
+
+const bool registered = registerCommand("db", setupDb);
+
+}  // namespace
+}  // namespace srs::cli

@@ -1,0 +1,150 @@
+// srs query <db> <f1> [<f2>] [--seed N] [--json] [--draw out.png]: a test
+// scene against every reference, reported like thesis Appendix D.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "scene_import.hpp"
+#include "srs/error.hpp"
+#include "srs/features/feature_drawing.hpp"
+#include "srs/image/image_io.hpp"
+#include "srs/scene/scene_encoder.hpp"
+
+namespace srs::cli {
+namespace {
+
+struct QueryOptions {
+    std::string db, f1, f2, params, draw, variant = "srs";
+    std::uint64_t seed = 0;
+    int threads = 0;
+    bool json = false;
+};
+
+void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef, std::ostream& out) {
+    const auto& t = q.trace;
+    const auto& fp = p.features;
+    char line[256];
+    out << "***** Scene Recognition Strategy (srs) *****\n\n";
+    out << "Running scene matching routines with " << nRef << " reference scenes... done ("
+        << static_cast<int>(q.milliseconds) << " ms).\n";
+    out << "***** Global Statistics *****\n";
+    out << "Threshold for SURF matching: " << fp.dRatio << "\n";
+    std::snprintf(line, sizeof line, "Threshold (adaptive) for decision metric: %.6g\n", t.dT);
+    out << line;
+    out << "Threshold for statistical significance: " << p.decision.tRankCap << "\n";
+    out << "Absolute min for decision metric: " << t.dMinUsed << (t.ambiguous ? " (D*_min: ambiguous)" : "") << "\n";
+    out << "Threshold for RANSAC tolerance: " << fp.ransacTolerance << "\n";
+    out << "Number of RANSAC iterations performed: " << fp.ransacRuns << "\n";
+    out << "Threshold for min RANSAC points: " << fp.ransacMinPoints
+        << ", Points per RANSAC trials used: " << fp.ransacPointsPerTrial << "\n";
+    if (!t.candidate) {
+        out << "The reference database is empty.\n";
+        return;
+    }
+    const auto& c = t.pi[*t.candidate];
+    out << "Number of matches found: " << c.matches << "\n";
+    std::snprintf(line, sizeof line, "Percentage of matches found: %.6g percent\n", c.nPercent);
+    out << line;
+    out << "***** Detailed results (candidate " << c.referenceId << ") *****\n";
+    const char* axis[3] = {"x coordinate", "y coordinate", "depth"};
+    for (int i = 0; i < 3; ++i) {
+        if (!c.available[static_cast<std::size_t>(i)]) {
+            out << "Spearman's rho / Kendall's tau for depth: unavailable (single-frame scene)\n";
+            continue;
+        }
+        std::snprintf(line, sizeof line, "Spearman's rho for %s: %.6g%s\nKendall's tau for %s: %.6g%s\n", axis[i],
+                      c.rho[static_cast<std::size_t>(i)], c.rhoDefined[static_cast<std::size_t>(i)] ? "" : " (undefined)",
+                      axis[i], c.tau[static_cast<std::size_t>(i)], c.tauDefined[static_cast<std::size_t>(i)] ? "" : " (undefined)");
+        out << line;
+    }
+    const int k = c.available[2] ? 3 : 2;
+    double sr = 0, st = 0;
+    for (int i = 0; i < k; ++i) {
+        sr += c.rho[static_cast<std::size_t>(i)] / k;
+        st += c.tau[static_cast<std::size_t>(i)] / k;
+    }
+    std::snprintf(line, sizeof line,
+                  "matched weighted Global correlation using Spearman's rho: %.6g\n"
+                  "matched weighted Global correlation using Kendall's tau: %.6g\n"
+                  "Mean of the Global correlation (G_cand): %.6g\n",
+                  c.nPercent / 200 * sr, c.nPercent / 200 * st, t.gCand);
+    out << line;
+    out << "***** Match Decision *****\n";
+    if (const auto* m = t.match())
+        out << "Match is found with: " << m->referenceId << (m->place != m->referenceId ? " (place " + m->place + ")" : "")
+            << "\n";
+    else
+        out << "No reliable matches were found in the database.\n";
+    out << "\nWhy:\n" << t.explanation() << '\n';
+}
+
+void runQuery(const QueryOptions& o) {
+    const Parameters parameters = parametersFromOption(o.params);
+    const Variant variant = variantFromName(o.variant);
+    if (variant.rule == DecisionRule::BagOfWords) throwBadInput("srs query: the bow variant runs in srs evaluate");
+    const auto db = ReferenceDatabase::open(o.db);
+    const auto references = loadReferences(db);
+    const SceneCapture capture = loadSceneCapture(o.f1, o.f2);
+    EncodingOptions encoding = EncodingOptions::fromVariant(variant);
+    const auto encoded = encodeScene(capture, parameters, encoding);
+    const auto q = queryScene(encoded.cell, references, parameters, variant, o.seed, o.threads);
+    if (!o.draw.empty() && q.trace.candidate) {
+        const std::size_t k = *q.trace.candidate;
+        const auto& ref = db.scene(*db.findScene(references[k].id));
+        cv::Mat refImage;
+        if (!ref.summary.framePaths.empty() && std::filesystem::exists(ref.summary.framePaths[0]))
+            refImage = readImage(ref.summary.framePaths[0]).bgr;
+        else
+            refImage = cv::Mat(ref.cell.frameSize, CV_8UC3, cv::Scalar(40, 40, 40));
+        std::vector<cv::Point2f> p1, p2;
+        for (const auto& m : q.comparisons[k].matching.rows) {
+            p1.emplace_back(static_cast<float>(m.x2), static_cast<float>(m.y2));  // reference on the left (Fig D.1)
+            p2.emplace_back(static_cast<float>(m.x1), static_cast<float>(m.y1));
+        }
+        writeImage(o.draw, drawCorrespondences(refImage, capture.f1, p1, p2));
+    }
+    if (o.json) {
+        auto j = nlohmann::ordered_json::parse(q.trace.toJson());
+        j["test"] = {o.f1};
+        if (!o.f2.empty()) j["test"].push_back(o.f2);
+        j["database"] = o.db;
+        j["seed"] = o.seed;
+        j["test_keypoints"] = encoded.cell.keypointCount(variant.channels);
+        j["test_has_depth"] = encoded.cell.hasDepth;
+        j["query_ms"] = q.milliseconds;
+        j["warnings"] = encoded.warnings;
+        j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
+        std::cout << j.dump(2) << '\n';
+        return;
+    }
+    printAppendixD(q, parameters, references.size(), std::cout);
+    for (const auto& w : encoded.warnings) std::cout << "warning (test scene): " << w << '\n';
+    std::cout << "\nParameters (encoding hash " << encodingHashHex(parameters) << ", seed " << o.seed << "):\n"
+              << toJson(parameters, -1) << '\n';
+}
+
+void setupQuery(CLI::App& app) {
+    auto o = std::make_shared<QueryOptions>();
+    auto* sub = app.add_subcommand("query", "Recognise a test scene against a reference database: the "
+                                            "Appendix D report, the decision trace and its explanation.");
+    sub->add_option("db", o->db, "reference database (.srsdb)")->required();
+    sub->add_option("f1", o->f1, "test frame 1")->required();
+    sub->add_option("f2", o->f2, "test frame 2 (camera moved sideways; optional)");
+    sub->add_option("--seed", o->seed, "RANSAC seed (run k of N_iter uses seed k)");
+    sub->add_option("--variant", o->variant, "srs, simp10, simp5, dis_x, ..., en_hue (see srs evaluate)");
+    sub->add_option("--threads", o->threads, "worker threads over the references (0: all)");
+    sub->add_option("--params", o->params, "parameters JSON");
+    sub->add_option("--draw", o->draw, "PNG: the candidate reference beside the test, cyan correspondences");
+    sub->add_flag("--json", o->json, "the decision trace as JSON");
+    sub->callback([o] { runQuery(*o); });
+}
+
+const bool registered = registerCommand("query", setupQuery);
+
+}  // namespace
+}  // namespace srs::cli

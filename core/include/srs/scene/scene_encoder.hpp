@@ -1,0 +1,95 @@
+#pragma once
+// The encoder (thesis chapters 4 and 5): from a scene capture — two frames
+// f1, f2 with the camera moved sideways, or one frame — to the Scene cell M_s.
+//
+// The circularity of the thesis (S_dm needs depth, depth needs the salient
+// keypoints found in the ROIs of S_dm; SPEC §2.5) is resolved in two passes:
+//  (a) SURF over the whole of f1 and f2 per channel, matched f1→f2 and
+//      epipolar-verified per channel; the pooled flows give d_prox, the AHC
+//      layers, D_prox and D̂_prox (eq 5.4-5.7), hence S_dm = D̂_prox × S_m;
+//  (b) the ROIs of S_dm (L_m) select, among the pass-(a) keypoints of f1 that
+//      are epipolar-verified and have a depth, the salient-SURF keypoints;
+//      each keeps the d_prox (after AHC) of its own flow.
+// A single frame: no depth; the ROIs of S_m select the keypoints, z is
+// marked unavailable. docs/encoding.md records every decision.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "srs/depth/ordinal_depth.hpp"
+#include "srs/features/channel_keypoints.hpp"
+#include "srs/features/descriptor_matcher.hpp"
+#include "srs/features/epipolar_verification.hpp"
+#include "srs/parameters.hpp"
+#include "srs/saliency/saliency_map.hpp"
+#include "srs/saliency/salient_rois.hpp"
+#include "srs/scene/scene_cell.hpp"
+#include "srs/variant.hpp"
+
+namespace srs {
+
+/// One or two frames of a scene (frames[1] taken with the camera moved sideways).
+struct SceneCapture {
+    cv::Mat f1;                     ///< CV_8UC3 BGR
+    cv::Mat f2;                     ///< empty for a single-frame scene
+    bool greyscale = false;         ///< the frames carry no colour (only V is encoded)
+    std::filesystem::path f1Path;   ///< for messages and the database
+    std::filesystem::path f2Path;
+
+    [[nodiscard]] bool isPair() const { return !f2.empty(); }
+};
+
+/// Reads f1 (and f2); throws Error naming the file for a missing or corrupt
+/// image and Error(BadInput) for frames of different sizes.
+[[nodiscard]] SceneCapture loadSceneCapture(const std::filesystem::path& f1,
+                                            const std::filesystem::path& f2 = {});
+
+/// The encoding options a variant sets (thesis sec 7.3 channel masks, the ablations).
+struct EncodingOptions {
+    ChannelMask channels{true, true, true};
+    bool useRoi = true;          ///< false (no_roi): keypoints over the whole frame
+    bool useDepthWeight = true;  ///< false (no_depth_weight): S_dm = S_m
+    std::uint64_t seed = 0;      ///< seeds the f1→f2 RANSAC
+
+    [[nodiscard]] static EncodingOptions fromVariant(const Variant& v, std::uint64_t seed = 0);
+};
+
+/// Per channel, the f1→f2 matching of pass (a).
+struct ChannelFlow {
+    MatchResult matches;                 ///< mutual-ratio matches f1→f2
+    EpipolarResult epipolar;             ///< RANSAC inliers among them
+    std::vector<int> correspondenceOf;   ///< per f1 keypoint: index into correspondences, or -1
+};
+
+/// Everything the encoder computed.
+struct SceneEncoding {
+    SceneCell cell;                                ///< M_s: the result
+    ChannelKeypoints keypoints1;                   ///< pass (a): whole-frame SURF in f1
+    ChannelKeypoints keypoints2;                   ///< pass (a): whole-frame SURF in f2 (pairs)
+    std::array<ChannelFlow, 3> flows;              ///< pass (a) per channel (pairs)
+    std::vector<FlowCorrespondence> correspondences;  ///< pooled verified matches, all channels
+    std::vector<Channel> correspondenceChannel;    ///< channel of each correspondence
+    std::optional<OrdinalDepthResult> depth;       ///< pairs only
+    SaliencyResult saliency;                       ///< S_m, D̂_prox, S_dm and every map
+    RoiResult rois;                                ///< L_m and every step
+    /// Per channel: keypoints of f1 before the filters, after the ROI filter,
+    /// after the epipolar/depth filter (= in the Scene matrix).
+    std::array<std::array<int, 3>, 3> keypointCounts{};
+    std::vector<std::string> warnings;
+    std::map<std::string, double> timingMs;        ///< per stage, wall clock
+    EncodingOptions options;
+};
+
+/// Encodes one scene. Never throws on the content of the frames (no
+/// keypoints, identical frames, a pair moved the wrong way, too few matches
+/// for RANSAC: warnings, and a scene without depth where there is none);
+/// throws Error(BadInput) for unusable input (an empty frame, frames of
+/// different sizes). Deterministic for the parameters and options.seed.
+[[nodiscard]] SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& parameters,
+                                        const EncodingOptions& options = {});
+
+}  // namespace srs

@@ -1,0 +1,56 @@
+#pragma once
+// Comparing a test scene with reference scenes (thesis sec 6.1-6.2.1): per
+// channel one-to-one matching and RANSAC verification, the Matching matrix
+// Ṁ_kp pooled over the channels, the rank correlations and G_c, then Π_s and
+// the decision of sec 6.2.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "srs/decision/decision_trace.hpp"
+#include "srs/decision/matching_matrix.hpp"
+#include "srs/decision/match_statistics.hpp"
+#include "srs/features/descriptor_matcher.hpp"
+#include "srs/features/epipolar_verification.hpp"
+#include "srs/parameters.hpp"
+#include "srs/scene/scene_cell.hpp"
+#include "srs/variant.hpp"
+
+namespace srs {
+
+/// A reference scene as the query sees it.
+struct ReferenceScene {
+    std::string id;     ///< unique name
+    std::string place;  ///< the place it shows (several snapshots may share one)
+    SceneCell cell;
+};
+
+/// What matching one reference gave, per channel (for the correspondence views).
+struct SceneComparison {
+    std::array<MatchResult, 3> matches;      ///< mutual-ratio matches test→reference
+    std::array<EpipolarResult, 3> epipolar;  ///< RANSAC on each channel's matches
+    MatchingMatrix matching;                 ///< Ṁ_kp: the verified matches, pooled (eq 6.2)
+    MatchStatisticRow row;                   ///< the Π_s row (eq 6.8)
+};
+
+/// Compares the test scene with one reference. Channels off in the variant's
+/// mask are neither matched nor counted in N_1d; z is available only when
+/// both scenes have depth. `seed` seeds the RANSAC of each channel.
+[[nodiscard]] SceneComparison compareScenes(const SceneCell& test, const ReferenceScene& reference,
+                                            const Parameters& parameters, const Variant& variant,
+                                            std::uint64_t seed);
+
+struct QueryResult {
+    std::vector<SceneComparison> comparisons;  ///< one per reference, in order
+    DecisionTrace trace;                       ///< Π_s, Δ_s, Ξ_s, D_t, D_f
+    double milliseconds = 0;
+};
+
+/// The test scene against every reference, `threads` workers (0: all) over the
+/// references; the same result for any thread count. Reference k's RANSAC is
+/// seeded from (seed, k), so run k of N_iter uses seed k (sec 7.2).
+[[nodiscard]] QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>& references,
+                                     const Parameters& parameters, const Variant& variant,
+                                     std::uint64_t seed, int threads = 0);
+
+}  // namespace srs
