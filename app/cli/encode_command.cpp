@@ -47,6 +47,7 @@ nlohmann::ordered_json summary(const SceneEncoding& e) {
     }
     j["channels"] = channels;
     j["keypoints"] = e.cell.keypointCount();
+    if (e.proximityDepth) j["proximity_flows"] = e.proximityDepth->kept.size();
     j["rois"] = e.rois.rois.size();
     if (e.depth) {
         j["depth_kept"] = e.depth->kept.size();
@@ -76,11 +77,21 @@ void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture, cons
         save("L_m", e.rois.labels);  // 16-bit labels, 0 = background
         save("L_m_colour", labelsToFalseColour(e.rois.labels));
     }
-    if (e.depth) {
+    if (e.proximityDepth) {  // pass (a): the maps that weight S_dm
         cv::Mat sparse;
-        cv::dilate(e.depth->sparseProximity, sparse, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+        cv::dilate(e.proximityDepth->sparseProximity, sparse, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
         save("D_prox", mapToPicture(sparse, cv::COLORMAP_JET));
-        save("D_hat_prox", mapToPicture(e.depth->denseProximity, cv::COLORMAP_JET));
+        save("D_hat_prox", mapToPicture(e.proximityDepth->denseProximity, cv::COLORMAP_JET));
+        cv::Mat arrows = capture.f1.clone();
+        for (std::size_t i = 0; i < e.proximityCorrespondences.size(); ++i) {
+            const auto& c = e.proximityCorrespondences[i];
+            const bool kept = e.proximityDepth->status[i] == FlowStatus::Kept;
+            cv::arrowedLine(arrows, {cvRound(c.x1), cvRound(c.y1)}, {cvRound(c.x2), cvRound(c.y2)},
+                            kept ? cv::Scalar(255, 255, 0) : cv::Scalar(0, 0, 255), 1, cv::LINE_AA, 0, 0.3);
+        }
+        save("flow_pass_a", arrows);
+    }
+    if (e.depth) {  // pass (b): the salient keypoints' own flows and AHC layers
         // flow arrows f1 -> f2 (Fig 5.9) and the depth layers after AHC (Fig 5.10)
         cv::Mat arrows = capture.f1.clone(), layers = capture.f1.clone();
         const int n = e.depth->clusterCount;

@@ -5,6 +5,8 @@ namespace srs {
 void describe(DepthParameters& p, FieldVisitor& v) {
     v.field("focal_length_px", p.focalLengthPx, 1e-3, 1e6, "f in pixels (eq 5.5)");
     v.field("omega_y", p.omegaY, -1.0, 1.0, "ω_y, radians between the frames (eq 5.5, App. B)");
+    v.field("flow_keypoints_per_channel", p.flowKeypointsPerChannel, 8, 1000000,
+            "encoder pass (a): the strongest SURF keypoints per channel whose f1-f2 flow gives D_prox");
     v.field("camera_moves_right", p.cameraMovesRight,
             "frame 2 was taken with the camera moved to the right of frame 1");
     v.field("z_max", p.zMax, 1.0, 1e6,

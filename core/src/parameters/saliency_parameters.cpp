@@ -15,7 +15,8 @@ void describe(SaliencyParameters& p, FieldVisitor& v) {
     v.field("colour_intensity_threshold", p.colourIntensityThreshold, 0.0, 1.0,
             "opponent colour only where intensity exceeds this fraction of its max (Itti 1998)");
     v.field("gabor_wavelength", p.gaborWavelength, 1.0, 100.0, "Gabor wavelength (pixels)");
-    v.field("gabor_sigma", p.gaborSigma, 0.5, 50.0, "Gabor envelope sigma (pixels, isotropic: Greenspan 1994)");
+    v.field("gabor_sigma", p.gaborSigma, 0.5, 50.0,
+            "Gabor envelope sigma (pixels, isotropic: Greenspan 1994)");
     v.field("edge_canny_low", p.edgeCannyLow, 0.0, 1000.0, "long edges: Canny low threshold");
     v.field("edge_canny_high", p.edgeCannyHigh, 0.0, 1000.0, "long edges: Canny high threshold");
     v.field("long_edge_min_length", p.longEdgeMinLength, 1, 10000,

@@ -1,5 +1,6 @@
 #include "srs/scene/scene_encoder.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -61,6 +62,64 @@ EncodingOptions EncodingOptions::fromVariant(const Variant& v, std::uint64_t see
     return o;
 }
 
+namespace {
+
+/// Indices of the `limit` strongest keypoints (all when limit >= size), in detection order.
+std::vector<int> strongest(const SurfResult& r, int limit) {
+    std::vector<int> idx(r.keypoints.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+    if (limit > 0 && idx.size() > static_cast<std::size_t>(limit)) {
+        std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
+            return r.keypoints[static_cast<std::size_t>(a)].response > r.keypoints[static_cast<std::size_t>(b)].response;
+        });
+        idx.resize(static_cast<std::size_t>(limit));
+        std::sort(idx.begin(), idx.end());
+    }
+    return idx;
+}
+
+cv::Mat descriptorRows(const cv::Mat& descriptors, const std::vector<int>& rows) {
+    cv::Mat out(static_cast<int>(rows.size()), descriptors.cols, CV_32F);
+    for (std::size_t r = 0; r < rows.size(); ++r) descriptors.row(rows[r]).copyTo(out.row(static_cast<int>(r)));
+    return out;
+}
+
+/// Matches the f1 keypoints `rows1` with the f2 keypoints `rows2` of one
+/// channel, verifies them by RANSAC and appends the verified flows.
+void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1,
+                const std::vector<int>& rows2, Channel channel, const FeatureParameters& fp, std::uint64_t seed,
+                ChannelFlow& flow, std::vector<FlowCorrespondence>& correspondences,
+                std::vector<Channel>* channels, std::vector<std::string>& warnings) {
+    flow.correspondenceOf.assign(k1.keypoints.size(), -1);
+    if (rows1.empty() || rows2.empty()) return;
+    flow.matches = matchDescriptors(descriptorRows(k1.descriptors, rows1), descriptorRows(k2.descriptors, rows2), fp.dRatio);
+    // report indices of keypoints1 / keypoints2, not of the subsets
+    for (auto& m : flow.matches.matches) {
+        m.index1 = rows1[static_cast<std::size_t>(m.index1)];
+        m.index2 = rows2[static_cast<std::size_t>(m.index2)];
+    }
+    std::vector<cv::Point2f> p1, p2;
+    for (const auto& m : flow.matches.matches) {
+        const auto& a = k1.keypoints[static_cast<std::size_t>(m.index1)];
+        const auto& b = k2.keypoints[static_cast<std::size_t>(m.index2)];
+        p1.emplace_back(a.x, a.y);
+        p2.emplace_back(b.x, b.y);
+    }
+    flow.epipolar = verifyEpipolar(p1, p2, fp, seed);
+    for (std::size_t i = 0; i < flow.matches.matches.size(); ++i) {
+        if (!flow.epipolar.inliers[i]) continue;
+        const auto& m = flow.matches.matches[i];
+        flow.correspondenceOf[static_cast<std::size_t>(m.index1)] = static_cast<int>(correspondences.size());
+        correspondences.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, m.index1});
+        if (channels) channels->push_back(channel);
+    }
+    if (!flow.epipolar.ransacRan && !flow.matches.matches.empty())
+        warnings.push_back(std::string("channel ") + kChannelNames[static_cast<int>(channel)] + ": " +
+                           flow.epipolar.skippedReason);
+}
+
+}  // namespace
+
 SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& parameters,
                           const EncodingOptions& options) {
     if (capture.f1.empty()) throwBadInput("encode: the first frame is empty");
@@ -74,75 +133,50 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
     const cv::Size frameSize = capture.f1.size();
     const auto& fp = parameters.features;
 
-    // Pass (a): whole-frame SURF per channel in f1 (and f2).
+    // Whole-frame SURF per channel in f1 (and f2), detected once for both passes.
     e.keypoints1 = detectChannelKeypoints(capture.f1, capture.greyscale, fp, {}, options.channels);
     timer.lap("surf_f1");
-    bool hasDepth = false;
+    bool proximityAvailable = false;
     if (capture.isPair()) {
         e.keypoints2 = detectChannelKeypoints(capture.f2, capture.greyscale, fp, {}, options.channels);
         timer.lap("surf_f2");
+        // Pass (a): the strongest keypoints' flow -> D_prox, D̂_prox.
+        std::vector<std::string> passWarnings;
         for (int c = 0; c < 3; ++c) {
-            auto& flow = e.flows[static_cast<std::size_t>(c)];
-            const auto& k1 = e.keypoints1.channels[static_cast<std::size_t>(c)];
-            const auto& k2 = e.keypoints2.channels[static_cast<std::size_t>(c)];
-            flow.correspondenceOf.assign(k1.keypoints.size(), -1);
-            if (!e.keypoints1.computed[static_cast<std::size_t>(c)] || k1.keypoints.empty() ||
-                k2.keypoints.empty())
-                continue;
-            flow.matches = matchDescriptors(k1.descriptors, k2.descriptors, fp.dRatio);
-            std::vector<cv::Point2f> p1, p2;
-            for (const auto& m : flow.matches.matches) {
-                const auto& a = k1.keypoints[static_cast<std::size_t>(m.index1)];
-                const auto& b = k2.keypoints[static_cast<std::size_t>(m.index2)];
-                p1.emplace_back(a.x, a.y);
-                p2.emplace_back(b.x, b.y);
-            }
-            flow.epipolar = verifyEpipolar(p1, p2, fp, channelSeed(options.seed, c));
-            for (std::size_t i = 0; i < flow.matches.matches.size(); ++i) {
-                if (!flow.epipolar.inliers[i]) continue;
-                const auto& m = flow.matches.matches[i];
-                flow.correspondenceOf[static_cast<std::size_t>(m.index1)] =
-                    static_cast<int>(e.correspondences.size());
-                e.correspondences.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, m.index1});
-                e.correspondenceChannel.push_back(static_cast<Channel>(c));
-            }
-            if (!flow.epipolar.ransacRan && !flow.matches.matches.empty())
-                e.warnings.push_back(std::string("channel ") + kChannelNames[c] + ": " +
-                                     flow.epipolar.skippedReason);
+            const auto cu = static_cast<std::size_t>(c);
+            if (!e.keypoints1.computed[cu]) continue;
+            const auto& k1 = e.keypoints1.channels[cu];
+            const auto& k2 = e.keypoints2.channels[cu];
+            e.proximityKeypoints1[cu] = strongest(k1, parameters.depth.flowKeypointsPerChannel);
+            e.proximityKeypoints2[cu] = strongest(k2, parameters.depth.flowKeypointsPerChannel);
+            matchFlows(k1, k2, e.proximityKeypoints1[cu], e.proximityKeypoints2[cu], static_cast<Channel>(c), fp,
+                       channelSeed(options.seed, c), e.proximityFlows[cu], e.proximityCorrespondences, nullptr,
+                       passWarnings);
         }
-        timer.lap("match_f1_f2");
-        e.depth = estimateOrdinalDepth(e.correspondences, frameSize, parameters.depth);
-        timer.lap("depth");
-        for (const auto& w : e.depth->warnings) e.warnings.push_back("depth: " + w);
-        hasDepth = e.depth->hasDepth();
-        if (!hasDepth)
-            e.warnings.push_back("no usable f1→f2 flow: the scene is encoded without depth (z unavailable)");
+        timer.lap("match_pass_a");
+        e.proximityDepth = estimateOrdinalDepth(e.proximityCorrespondences, frameSize, parameters.depth);
+        timer.lap("depth_pass_a");
+        for (const auto& w : e.proximityDepth->warnings) e.warnings.push_back("depth (D̂_prox): " + w);
+        proximityAvailable = e.proximityDepth->hasDepth();
+        if (!proximityAvailable)
+            e.warnings.push_back("no usable f1→f2 flow: no D̂_prox, S_dm = S_m");
     }
 
     // S_m, D̂_prox, S_dm and the ROIs L_m.
-    const bool weight = hasDepth && options.useDepthWeight && parameters.saliency.depthWeighting;
+    const bool weight = proximityAvailable && options.useDepthWeight && parameters.saliency.depthWeighting;
     e.saliency = computeSaliency(capture.f1, parameters.saliency,
-                                 weight ? e.depth->denseProximity : cv::Mat());
+                                 weight ? e.proximityDepth->denseProximity : cv::Mat());
     timer.lap("saliency");
     e.rois = extractSalientRois(e.saliency.depthWeighted, frameSize, parameters.saliency);
     timer.lap("rois");
     if (options.useRoi && e.rois.rois.empty())
         e.warnings.push_back("no salient ROI was found: the scene has no salient-SURF keypoints");
 
-    // Pass (b): salient-SURF keypoints with their own d_prox.
-    SceneCell& cell = e.cell;
-    cell.hasDepth = hasDepth;
-    cell.greyscale = e.keypoints1.greyscale;
-    cell.frameSize = frameSize;
-    cell.parametersHash = encodingHash(parameters);
-    cell.parametersJson = toJson(parameters, -1);
+    // Pass (b): the f1 keypoints inside L_m, their own flow and d_prox.
     const cv::Mat& labels = e.rois.labels;
+    std::array<std::vector<int>, 3> salient;
     for (int c = 0; c < 3; ++c) {
-        const auto cu = static_cast<std::size_t>(c);
-        const auto& k1 = e.keypoints1.channels[cu];
-        auto& matrix = cell.channels[cu];
-        std::vector<int> rows;
-        int inRoi = 0;
+        const auto& k1 = e.keypoints1.channels[static_cast<std::size_t>(c)];
         for (std::size_t i = 0; i < k1.keypoints.size(); ++i) {
             const auto& k = k1.keypoints[i];
             if (options.useRoi) {
@@ -150,23 +184,55 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
                 const int y = std::clamp(static_cast<int>(std::lround(k.y)), 0, frameSize.height - 1);
                 if (labels.empty() || labels.at<std::uint16_t>(y, x) == 0) continue;
             }
-            ++inRoi;
+            salient[static_cast<std::size_t>(c)].push_back(static_cast<int>(i));
+        }
+    }
+    bool hasDepth = false;
+    if (capture.isPair()) {
+        for (int c = 0; c < 3; ++c) {
+            const auto cu = static_cast<std::size_t>(c);
+            if (!e.keypoints1.computed[cu]) continue;
+            const auto& k2 = e.keypoints2.channels[cu];
+            std::vector<int> all2(k2.keypoints.size());
+            for (std::size_t i = 0; i < all2.size(); ++i) all2[i] = static_cast<int>(i);
+            matchFlows(e.keypoints1.channels[cu], k2, salient[cu], all2, static_cast<Channel>(c), fp,
+                       channelSeed(options.seed, c + 3), e.flows[cu], e.correspondences, &e.correspondenceChannel,
+                       e.warnings);
+        }
+        timer.lap("match_pass_b");
+        e.depth = estimateOrdinalDepth(e.correspondences, frameSize, parameters.depth);
+        timer.lap("depth_pass_b");
+        for (const auto& w : e.depth->warnings) e.warnings.push_back("depth: " + w);
+        hasDepth = e.depth->hasDepth();
+        if (!hasDepth)
+            e.warnings.push_back("no usable flow of the salient keypoints: the scene is encoded without depth (z unavailable)");
+    }
+
+    SceneCell& cell = e.cell;
+    cell.hasDepth = hasDepth;
+    cell.greyscale = e.keypoints1.greyscale;
+    cell.frameSize = frameSize;
+    cell.parametersHash = encodingHash(parameters);
+    cell.parametersJson = toJson(parameters, -1);
+    for (int c = 0; c < 3; ++c) {
+        const auto cu = static_cast<std::size_t>(c);
+        const auto& k1 = e.keypoints1.channels[cu];
+        auto& matrix = cell.channels[cu];
+        std::vector<int> rows;
+        for (int i : salient[cu]) {
+            const auto& k = k1.keypoints[static_cast<std::size_t>(i)];
             float dProx = 0.0f;
             if (hasDepth) {
-                const int j = e.flows[cu].correspondenceOf.empty() ? -1 : e.flows[cu].correspondenceOf[i];
+                const int j = e.flows[cu].correspondenceOf.empty() ? -1 : e.flows[cu].correspondenceOf[static_cast<std::size_t>(i)];
                 if (j < 0 || e.depth->status[static_cast<std::size_t>(j)] != FlowStatus::Kept) continue;
                 dProx = static_cast<float>(e.depth->proximityAfterAhc[static_cast<std::size_t>(j)]);
             }
-            rows.push_back(static_cast<int>(i));
+            rows.push_back(i);
             matrix.keypoints.push_back({k.x, k.y, dProx, k.scale, k.response, k.orientation,
                                         static_cast<std::int8_t>(k.laplacian >= 0 ? 1 : -1)});
         }
-        if (!rows.empty()) {
-            matrix.descriptors.create(static_cast<int>(rows.size()), 64, CV_32F);
-            for (std::size_t r = 0; r < rows.size(); ++r)
-                k1.descriptors.row(rows[r]).copyTo(matrix.descriptors.row(static_cast<int>(r)));
-        }
-        e.keypointCounts[cu] = {static_cast<int>(k1.keypoints.size()), inRoi,
+        if (!rows.empty()) matrix.descriptors = descriptorRows(k1.descriptors, rows);
+        e.keypointCounts[cu] = {static_cast<int>(k1.keypoints.size()), static_cast<int>(salient[cu].size()),
                                 static_cast<int>(matrix.keypoints.size())};
     }
     timer.lap("scene_matrix");

@@ -12,6 +12,7 @@ enum class AhcLinkage { Single, Average, Ward };
 struct DepthParameters {
     double focalLengthPx = 700.0;   ///< f in eq 5.5 (cancels in the normalised depth when ω_y = 0)
     double omegaY = 0.0;            ///< ω_y in eq 5.5, radians per frame pair (App. B: 0)
+    int flowKeypointsPerChannel = 1500;  ///< encoder pass (a): strongest keypoints per channel for D̂_prox
     bool cameraMovesRight = true;   ///< frames[1] taken with the camera to the right of frames[0]
     double zMax = 100.0;            ///< Z_max: normalised depths lie in [1, Z_max]; farther dropped
     double maxFlowFraction = 0.25;  ///< flows longer than this x frame width are dropped (5.2.2)

@@ -4,12 +4,14 @@
 //
 // The circularity of the thesis (S_dm needs depth, depth needs the salient
 // keypoints found in the ROIs of S_dm; SPEC §2.5) is resolved in two passes:
-//  (a) SURF over the whole of f1 and f2 per channel, matched f1→f2 and
-//      epipolar-verified per channel; the pooled flows give d_prox, the AHC
-//      layers, D_prox and D̂_prox (eq 5.4-5.7), hence S_dm = D̂_prox × S_m;
-//  (b) the ROIs of S_dm (L_m) select, among the pass-(a) keypoints of f1 that
-//      are epipolar-verified and have a depth, the salient-SURF keypoints;
-//      each keeps the d_prox (after AHC) of its own flow.
+//  (a) SURF over the whole of f1 and f2 per channel; the strongest
+//      depth.flow_keypoints_per_channel of each are matched f1→f2 and
+//      epipolar-verified per channel; the pooled flows give D_prox and D̂_prox
+//      (eq 5.4-5.7), hence S_dm = D̂_prox × S_m;
+//  (b) the ROIs of S_dm (L_m) select the f1 keypoints inside them; these are
+//      matched against all of f2's keypoints and epipolar-verified, and
+//      their own flows give d_prox and the AHC layers (sec 5.2.3, N_clust a
+//      fraction of these verified matches): the salient-SURF keypoints.
 // A single frame: no depth; the ROIs of S_m select the keypoints, z is
 // marked unavailable. docs/encoding.md records every decision.
 #include <array>
@@ -68,12 +70,19 @@ struct ChannelFlow {
 /// Everything the encoder computed.
 struct SceneEncoding {
     SceneCell cell;                                ///< M_s: the result
-    ChannelKeypoints keypoints1;                   ///< pass (a): whole-frame SURF in f1
-    ChannelKeypoints keypoints2;                   ///< pass (a): whole-frame SURF in f2 (pairs)
-    std::array<ChannelFlow, 3> flows;              ///< pass (a) per channel (pairs)
-    std::vector<FlowCorrespondence> correspondences;  ///< pooled verified matches, all channels
+    ChannelKeypoints keypoints1;                   ///< whole-frame SURF in f1 (uncapped unless surf_max_keypoints)
+    ChannelKeypoints keypoints2;                   ///< whole-frame SURF in f2 (pairs)
+    // Pass (a): the strongest keypoints' flow gives D̂_prox for S_dm.
+    std::array<std::vector<int>, 3> proximityKeypoints1;  ///< indices into keypoints1 used in pass (a)
+    std::array<std::vector<int>, 3> proximityKeypoints2;  ///< indices into keypoints2 used in pass (a)
+    std::array<ChannelFlow, 3> proximityFlows;            ///< correspondenceOf over keypoints1 indices
+    std::vector<FlowCorrespondence> proximityCorrespondences;
+    std::optional<OrdinalDepthResult> proximityDepth;     ///< D_prox, D̂_prox (pairs)
+    // Pass (b): the keypoints of f1 inside L_m, their own flow and d_prox.
+    std::array<ChannelFlow, 3> flows;              ///< per channel; correspondenceOf over keypoints1 indices
+    std::vector<FlowCorrespondence> correspondences;  ///< pooled verified matches of the salient keypoints
     std::vector<Channel> correspondenceChannel;    ///< channel of each correspondence
-    std::optional<OrdinalDepthResult> depth;       ///< pairs only
+    std::optional<OrdinalDepthResult> depth;       ///< d_prox and AHC layers of the salient keypoints
     SaliencyResult saliency;                       ///< S_m, D̂_prox, S_dm and every map
     RoiResult rois;                                ///< L_m and every step
     /// Per channel: keypoints of f1 before the filters, after the ROI filter,

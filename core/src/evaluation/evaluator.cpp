@@ -1,0 +1,311 @@
+#include "srs/evaluation/evaluator.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "srs/decision/scene_decision.hpp"
+#include "srs/error.hpp"
+#include "srs/evaluation/bag_of_words.hpp"
+#include "srs/features/surf.hpp"
+#include "srs/scene/scene_encoder.hpp"
+#include "srs/scene/scene_query.hpp"
+
+namespace srs {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double median(std::vector<double> v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+    if (v.empty()) return kNaN;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct EncodedScene {
+    SceneCell cell;
+    cv::Mat bowDescriptors;  ///< whole-frame SURF descriptors of f1 (V channel)
+    double ms = 0;
+};
+
+/// Runs f(i) for i in [0, n) on `threads` workers; exceptions are rethrown in order.
+template <class F>
+void parallelFor(std::size_t n, int threads, F f) {
+    const int workers = std::max(1, std::min<int>(resolveThreadCount(threads), static_cast<int>(n)));
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> errors(n);
+    auto work = [&] {
+        for (std::size_t i = next++; i < n; i = next++) {
+            try {
+                f(i);
+            } catch (...) {
+                errors[i] = std::current_exception();
+            }
+        }
+    };
+    if (workers <= 1) {
+        work();
+    } else {
+        std::vector<std::jthread> pool;
+        for (int t = 0; t < workers; ++t) pool.emplace_back(work);
+    }
+    for (auto& e : errors)
+        if (e) std::rethrow_exception(e);
+}
+
+std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& scenes, const Parameters& parameters,
+                                    const EncodingOptions& options, int threads,
+                                    const std::function<void(std::size_t)>& done) {
+    std::vector<EncodedScene> out(scenes.size());
+    Parameters single = parameters;
+    single.features.threads = 1;  // parallel over scenes instead
+    std::atomic<std::size_t> finished{0};
+    parallelFor(scenes.size(), threads, [&](std::size_t i) {
+        const auto& s = *scenes[i];
+        const auto start = std::chrono::steady_clock::now();
+        SceneCapture capture;
+        try {
+            capture = loadSceneCapture(s.frames[0], s.frames.size() > 1 ? s.frames[1] : std::filesystem::path());
+        } catch (const Error& e) {
+            throwBadInput("scene \"" + s.id + "\": " + e.what());
+        }
+        auto e = encodeScene(capture, single, options);
+        out[i].cell = std::move(e.cell);
+        out[i].bowDescriptors = e.keypoints1.channels[static_cast<std::size_t>(Channel::V)].descriptors;
+        out[i].ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        ++finished;
+    });
+    if (done) done(finished);
+    return out;
+}
+
+}  // namespace
+
+EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const Parameters& base,
+                                     const EvaluationOptions& options) {
+    const Parameters parameters =
+        manifest.parametersJson.empty() ? base : parametersFromJson(manifest.parametersJson, manifest.file.string(), base);
+    EvaluationResult result;
+    result.dataset = manifest.name;
+    result.iterations = options.iterations;
+    result.parametersJson = toJson(parameters, -1);
+    if (manifest.tests.empty()) throwBadInput(manifest.file.string() + ": the manifest has no tests");
+    auto progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
+        if (options.progress) options.progress(stage, done, total);
+    };
+
+    std::vector<const ManifestScene*> scenes;
+    for (const auto& r : manifest.references) scenes.push_back(&r);
+    for (const auto& t : manifest.tests) scenes.push_back(&t);
+    const std::size_t nRef = manifest.references.size();
+
+    // One encoding per encoding setting, reused across iterations and variants.
+    std::map<std::string, std::vector<EncodedScene>> encodings;
+    std::vector<double> encodeMs;
+    for (const auto& v : options.variants) {
+        const std::string key = v.rule == DecisionRule::BagOfWords ? std::string("srs") : v.encodingKey();
+        if (encodings.count(key)) continue;
+        progress("encoding (" + key + ")", 0, scenes.size());
+        EncodingOptions eo;
+        eo.useRoi = key != "no_roi";
+        eo.useDepthWeight = key != "no_depth_weight";
+        encodings[key] = encodeAll(scenes, parameters, eo, options.threads,
+                                   [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); });
+        if (key == "srs" || encodeMs.empty())
+            for (const auto& e : encodings[key]) encodeMs.push_back(e.ms);
+    }
+    result.encodeMsMedian = median(encodeMs);
+
+    const int nIter = options.iterations;
+    for (const auto& variant : options.variants) {
+        VariantSummary summary;
+        summary.name = variant.name;
+        const auto& enc = encodings[variant.rule == DecisionRule::BagOfWords ? std::string("srs") : variant.encodingKey()];
+        std::vector<ReferenceScene> refs;
+        for (std::size_t r = 0; r < nRef; ++r)
+            refs.push_back({manifest.references[r].id, manifest.references[r].place, enc[r].cell});
+        const std::size_t nTests = manifest.tests.size();
+        struct Run {
+            bool accepted = false;
+            std::string matchId, candidatePlace;
+            double score = kNaN, dT = kNaN, msPerRef = kNaN;
+        };
+        std::vector<Run> runs(nTests * static_cast<std::size_t>(nIter));
+        if (variant.rule == DecisionRule::BagOfWords) {
+            std::vector<cv::Mat> refDescriptors;
+            for (std::size_t r = 0; r < nRef; ++r) refDescriptors.push_back(enc[r].bowDescriptors);
+            const BagOfWords bow(refDescriptors, parameters.evaluation.bowVocabularySize,
+                                 parameters.evaluation.bowKmeansIterations, 0);
+            for (std::size_t t = 0; t < nTests; ++t) {
+                const auto s = bow.scores(enc[nRef + t].bowDescriptors);
+                const auto best = static_cast<std::size_t>(std::max_element(s.begin(), s.end()) - s.begin());
+                Run run;
+                run.score = s[best];
+                run.candidatePlace = refs[best].place;
+                run.accepted = s[best] > parameters.evaluation.bowScoreThreshold;
+                if (run.accepted) run.matchId = refs[best].id;
+                for (int k = 0; k < nIter; ++k) runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)] = run;  // deterministic
+            }
+        } else {
+            std::atomic<std::size_t> done{0};
+            const std::size_t total = runs.size();
+            parallelFor(total, options.threads, [&](std::size_t i) {
+                const std::size_t t = i / static_cast<std::size_t>(nIter);
+                const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
+                const auto q = queryScene(enc[nRef + t].cell, refs, parameters, variant, k, 1);
+                Run run;
+                run.accepted = q.trace.accepted();
+                if (const auto* m = q.trace.match()) run.matchId = m->referenceId;
+                if (q.trace.candidate) {
+                    const auto& c = q.trace.pi[*q.trace.candidate];
+                    run.candidatePlace = c.place;
+                    run.score = variant.rule == DecisionRule::Simple ? c.nPercent : q.trace.gCand;
+                }
+                run.dT = q.trace.dT;
+                run.msPerRef = nRef ? q.milliseconds / static_cast<double>(nRef) : kNaN;
+                runs[i] = run;
+                ++done;
+            });
+            progress("deciding (" + variant.name + ")", done, total);
+        }
+        std::vector<Retrieval> retrievals;
+        std::vector<double> msPerRef, keypoints;
+        double correctPos = 0, correctNeg = 0;
+        for (std::size_t t = 0; t < nTests; ++t) {
+            const auto& test = manifest.tests[t];
+            const auto places = manifest.expectedPlaces(test);
+            SceneOutcome o;
+            o.id = test.id;
+            o.positive = !test.expect.empty();
+            o.expect = test.expect;
+            o.keypoints = enc[nRef + t].cell.keypointCount(variant.channels);
+            keypoints.push_back(static_cast<double>(o.keypoints));
+            std::vector<double> scores, dts;
+            for (int k = 0; k < nIter; ++k) {
+                const auto& run = runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)];
+                const bool placeOk = std::find(places.begin(), places.end(), run.candidatePlace) != places.end();
+                const bool correct = o.positive ? (run.accepted && placeOk) : !run.accepted;
+                o.accepted += run.accepted ? 1 : 0;
+                o.correct += correct ? 1 : 0;
+                if (run.accepted) ++o.matched[run.matchId];
+                scores.push_back(run.score);
+                dts.push_back(run.dT);
+                msPerRef.push_back(run.msPerRef);
+                retrievals.push_back({std::isnan(run.score) ? -1.0 : run.score, o.positive, o.positive && placeOk});
+            }
+            o.gCandMedian = median(scores);
+            o.dTMedian = median(dts);
+            (o.positive ? correctPos : correctNeg) += o.correct;
+            (o.positive ? summary.nPos : summary.nNeg) += 1;
+            summary.scenes.push_back(std::move(o));
+        }
+        // eq 7.1, 7.2
+        summary.pAcc = summary.nPos ? 100.0 * correctPos / (summary.nPos * nIter) : kNaN;
+        summary.pRej = summary.nNeg ? 100.0 * correctNeg / (summary.nNeg * nIter) : kNaN;
+        const double nTest = summary.nPos + summary.nNeg;
+        summary.pOverall = ((summary.nPos ? summary.pAcc * summary.nPos : 0.0) +
+                            (summary.nNeg ? summary.pRej * summary.nNeg : 0.0)) / nTest;
+        summary.pr = precisionRecall(std::move(retrievals));
+        summary.keypointsMedian = median(keypoints);
+        summary.queryMsPerReferenceMedian = median(msPerRef);
+        result.variants.push_back(std::move(summary));
+    }
+    for (const auto& v : result.variants)
+        if (v.name == "srs") result.queryMsPerReferenceMedian = v.queryMsPerReferenceMedian;
+    if (std::isnan(result.queryMsPerReferenceMedian) || result.queryMsPerReferenceMedian == 0)
+        result.queryMsPerReferenceMedian = result.variants.empty() ? kNaN : result.variants[0].queryMsPerReferenceMedian;
+    return result;
+}
+
+std::string evaluationToJson(const EvaluationResult& r) {
+    using nlohmann::ordered_json;
+    auto num = [](double x) { return std::isnan(x) ? ordered_json(nullptr) : ordered_json(x); };
+    ordered_json j;
+    j["dataset"] = r.dataset;
+    j["iterations"] = r.iterations;
+    ordered_json variants = ordered_json::object();
+    ordered_json scenes = ordered_json::array();
+    for (const auto& v : r.variants) {
+        ordered_json x;
+        x["P_acc"] = num(v.pAcc);
+        x["P_rej"] = num(v.pRej);
+        x["P_overall"] = num(v.pOverall);
+        x["N_pos"] = v.nPos;
+        x["N_neg"] = v.nNeg;
+        x["auc"] = v.pr.averagePrecision;
+        x["recall_at_100_precision"] = v.pr.recallAt100Precision;
+        x["keypoints_median"] = num(v.keypointsMedian);
+        x["query_ms_per_reference_median"] = num(v.queryMsPerReferenceMedian);
+        ordered_json pr = ordered_json::array();
+        for (const auto& p : v.pr.points) pr.push_back({p.threshold, p.precision, p.recall});
+        x["pr_curve"] = pr;
+        variants[v.name] = x;
+        for (const auto& s : v.scenes) {
+            ordered_json o;
+            o["variant"] = v.name;
+            o["id"] = s.id;
+            o["expect"] = s.expect;
+            o["positive"] = s.positive;
+            o["accepted"] = s.accepted;
+            o["correct"] = s.correct;
+            o["matched"] = s.matched;
+            o["G_cand_median"] = num(s.gCandMedian);
+            o["D_t_median"] = num(s.dTMedian);
+            o["keypoints"] = s.keypoints;
+            scenes.push_back(o);
+        }
+    }
+    j["variants"] = variants;
+    j["scenes"] = scenes;
+    j["timing"] = {{"encode_ms_median", num(r.encodeMsMedian)},
+                   {"query_ms_per_reference_median", num(r.queryMsPerReferenceMedian)}};
+    j["warnings"] = r.warnings;
+    j["parameters"] = ordered_json::parse(r.parametersJson);
+    return j.dump(2);
+}
+
+std::string evaluationToMarkdown(const EvaluationResult& r) {
+    std::ostringstream out;
+    auto f = [](double x, int d) {
+        if (std::isnan(x)) return std::string("n/a");
+        char b[32];
+        std::snprintf(b, sizeof b, "%.*f", d, x);
+        return std::string(b);
+    };
+    out << "### " << r.dataset << " (N_iter = " << r.iterations << ")\n\n";
+    out << "| variant | P_acc (%) | P_rej (%) | P_overall (%) | N_pos | N_neg | AUC (AP) | recall @ 100 % precision | keypoints (median) | query ms / reference |\n";
+    out << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& v : r.variants)
+        out << "| " << v.name << " | " << f(v.pAcc, 2) << " | " << f(v.pRej, 2) << " | " << f(v.pOverall, 2) << " | "
+            << v.nPos << " | " << v.nNeg << " | " << f(v.pr.averagePrecision, 3) << " | "
+            << f(v.pr.recallAt100Precision, 3) << " | " << f(v.keypointsMedian, 0) << " | "
+            << f(v.queryMsPerReferenceMedian, 3) << " |\n";
+    out << "\nEncoding: median " << f(r.encodeMsMedian, 0) << " ms per scene.\n\n";
+    for (const auto& v : r.variants) {
+        if (v.name != "srs") continue;
+        out << "Per-scene outcomes (srs): accepted runs / " << r.iterations << ", correct runs, matched reference, median G_cand, median D_t\n\n";
+        out << "| test | expect | accepted | correct | matched | G_cand | D_t |\n|---|---|---|---|---|---|---|\n";
+        for (const auto& s : v.scenes) {
+            std::string expect = s.expect.empty() ? "— (negative)" : "";
+            for (std::size_t i = 0; i < s.expect.size() && i < 3; ++i) expect += (i ? ", " : "") + s.expect[i];
+            if (s.expect.size() > 3) expect += ", …";
+            std::string matched;
+            for (const auto& [id, n] : s.matched) matched += (matched.empty() ? "" : ", ") + id + " ×" + std::to_string(n);
+            out << "| " << s.id << " | " << expect << " | " << s.accepted << " | " << s.correct << " | "
+                << (matched.empty() ? "—" : matched) << " | " << f(s.gCandMedian, 3) << " | " << f(s.dTMedian, 3) << " |\n";
+        }
+    }
+    return out.str();
+}
+
+}  // namespace srs

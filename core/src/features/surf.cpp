@@ -1,0 +1,115 @@
+// SURF detect-and-describe pipeline: integral image, Fast-Hessian, cap,
+// orientation and descriptor (Bay et al. 2008).
+#include "srs/features/surf.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <string>
+#include <thread>
+
+#include "fast_hessian.hpp"
+#include "parallel_for.hpp"
+#include "srs/error.hpp"
+
+namespace srs {
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+constexpr int kKeypointsPerTask = 64;
+
+IntegralImage& callerIntegralImage() {
+    thread_local IntegralImage integral;
+    return integral;
+}
+
+}  // namespace
+
+int resolveThreadCount(int requested) noexcept {
+    if (requested > 0) {
+        return requested;
+    }
+    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+SurfResult detectAndDescribe(const cv::Mat& image, const FeatureParameters& params,
+                             const cv::Mat& mask) {
+    if (!image.empty() && image.type() != CV_8UC1) {
+        throwBadInput("SURF: expected a one-channel 8-bit image, got " +
+                      std::to_string(image.channels()) + " channel(s) of depth " +
+                      std::to_string(image.depth()));
+    }
+    if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != image.size())) {
+        throwBadInput("SURF: the mask must be 8-bit, one channel and of the image size (" +
+                      std::to_string(image.cols) + "x" + std::to_string(image.rows) + "), got " +
+                      std::to_string(mask.cols) + "x" + std::to_string(mask.rows) + " of type " +
+                      std::to_string(mask.type()));
+    }
+    if (params.surfOctaves < 1 || params.surfLayers < 3 || params.surfInitialSampling < 1) {
+        throwBadInput(
+            "SURF: features.surf_octaves must be >= 1, surf_layers >= 3 and "
+            "surf_initial_sampling >= 1");
+    }
+    SurfResult result;
+    result.threadsUsed = resolveThreadCount(params.threads);
+    result.descriptors = cv::Mat(0, kSurfDescriptorSize, CV_32F);
+    if (image.empty()) {
+        return result;
+    }
+    const auto detectStart = std::chrono::steady_clock::now();
+    // Per calling thread and reused: fresh memory costs page faults every call.
+    // (A reference, so that the worker threads below use this thread's table.)
+    IntegralImage& integral = callerIntegralImage();
+    integral.assign(image);
+    detail::FastHessianDetections detections =
+        detail::detectFastHessian(integral, params, mask, result.threadsUsed);
+    result.candidates = detections.candidates;
+    result.rejectedByInterpolation = detections.rejectedByInterpolation;
+    result.rejectedByMask = detections.rejectedByMask;
+    std::vector<SurfKeypoint>& keypoints = detections.keypoints;
+
+    // Cap by response: the strongest survive (ties: earlier detection first),
+    // and keep their detection order.
+    if (params.surfMaxKeypoints > 0 &&
+        static_cast<int>(keypoints.size()) > params.surfMaxKeypoints) {
+        std::vector<int> order(keypoints.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+            return keypoints[a].response > keypoints[b].response;
+        });
+        order.resize(static_cast<std::size_t>(params.surfMaxKeypoints));
+        std::sort(order.begin(), order.end());
+        std::vector<SurfKeypoint> kept;
+        kept.reserve(order.size());
+        for (const int i : order) {
+            kept.push_back(keypoints[i]);
+        }
+        result.droppedByCap = static_cast<int>(keypoints.size() - kept.size());
+        keypoints = std::move(kept);
+    }
+    result.detectMilliseconds = millisecondsSince(detectStart);
+
+    const auto describeStart = std::chrono::steady_clock::now();
+    const int count = static_cast<int>(keypoints.size());
+    result.descriptors = cv::Mat(count, kSurfDescriptorSize, CV_32F);
+    const int tasks = (count + kKeypointsPerTask - 1) / kKeypointsPerTask;
+    detail::parallelFor(tasks, result.threadsUsed, [&](int t) {
+        const int end = std::min(count, (t + 1) * kKeypointsPerTask);
+        for (int i = t * kKeypointsPerTask; i < end; ++i) {
+            SurfKeypoint& kp = keypoints[i];
+            kp.orientation =
+                params.surfUpright ? 0.0F : surfOrientation(integral, kp.x, kp.y, kp.scale);
+            const auto d = surfDescriptor(integral, kp.x, kp.y, kp.scale, kp.orientation);
+            std::copy(d.begin(), d.end(), result.descriptors.ptr<float>(i));
+        }
+    });
+    result.keypoints = std::move(keypoints);
+    result.describeMilliseconds = millisecondsSince(describeStart);
+    return result;
+}
+
+}  // namespace srs

@@ -1,0 +1,389 @@
+// The encoder (thesis chapters 4-5) end to end: depth order of the Scene cell
+// against a known truth (a generated layered scene, Debian's aloe stereo pair
+// with its ground truth), the edge cases of issue 5 (identical frames, the
+// wrong direction, vertical motion, frames of different sizes, a flat image,
+// a greyscale image) and determinism over thread counts.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "srs/decision/rank_correlation.hpp"
+#include "srs/error.hpp"
+#include "srs/scene/scene_encoder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- a generated layered scene ------------------------------------------
+//
+// Textured planes seen by a camera that moves right between f1 and f2. Plane k
+// covers the f1 rectangle `area` and has the disparity d(x1) = a + b·x1 at f1
+// column x1: a point of f1 column x1 is seen in f2 at x2 = x1 − d(x1) (u =
+// x1 − x2 = d > 0, eq 5.4), nearer planes having the larger disparity. The
+// planes are slightly slanted (b ≠ 0) so that the truth is not tied inside a
+// plane: with fronto-parallel planes Spearman's ρ of even a perfect estimate
+// is capped at √(1 − Σp_k³) for planes holding fractions p_k of the keypoints
+// (docs/depth.md measured the same cap). Planes are drawn far to near, so a
+// nearer plane occludes a farther one in both frames.
+struct Plane {
+    cv::Rect area;  ///< in f1 (the background may extend beyond the frame)
+    double a = 0, b = 0;
+};
+
+struct LayeredScene {
+    cv::Mat f1, f2;
+    cv::Mat disparity;      ///< CV_64F, the true disparity of f1 (the visible plane's)
+    cv::Mat plane1, plane2;  ///< CV_8U, the plane visible at each pixel of f1 and f2
+};
+
+/// A random texture of coloured blobs of many sizes: every SURF scale and
+/// every HSV channel finds structure, and no two places look alike.
+cv::Mat randomTexture(cv::Size size, cv::RNG& rng) {
+    auto colour = [&] {
+        cv::Mat hsv(1, 1, CV_8UC3,
+                    cv::Scalar(rng.uniform(0, 180), rng.uniform(60, 256), rng.uniform(40, 256)));
+        cv::Mat bgr;
+        cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+        const auto v = bgr.at<cv::Vec3b>(0, 0);
+        return cv::Scalar(v[0], v[1], v[2]);
+    };
+    cv::Mat t(size, CV_8UC3, colour());
+    const int blobs = size.area() / 120;
+    for (int i = 0; i < blobs; ++i) {
+        const cv::Point centre(rng.uniform(0, size.width), rng.uniform(0, size.height));
+        const int r = static_cast<int>(std::exp(rng.uniform(std::log(2.0), std::log(14.0))));
+        if (rng.uniform(0, 3) == 0)
+            cv::rectangle(t, centre - cv::Point(r, r / 2), centre + cv::Point(r, r / 2), colour(),
+                          cv::FILLED, cv::LINE_AA);
+        else
+            cv::circle(t, centre, r, colour(), cv::FILLED, cv::LINE_AA);
+    }
+    cv::GaussianBlur(t, t, {0, 0}, 0.8);
+    return t;
+}
+
+/// Renders one frame: shift = false gives f1, true gives f2.
+void renderPlane(const Plane& p, int index, const cv::Mat& texture, bool f2, cv::Mat& frame,
+                 cv::Mat& planeOf, cv::Mat* disparity) {
+    const cv::Size size = frame.size();
+    cv::Mat mapX(size, CV_32F), mapY(size, CV_32F), inside(size, CV_8U);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            // f1 column of the plane point seen at column x: x1 = x in f1,
+            // x1 = (x + a) / (1 − b) in f2 (x = x1 − a − b·x1).
+            const double x1 = f2 ? (x + p.a) / (1.0 - p.b) : x;
+            const double tx = x1 - p.area.x, ty = y - p.area.y;
+            mapX.at<float>(y, x) = static_cast<float>(tx);
+            mapY.at<float>(y, x) = static_cast<float>(ty);
+            inside.at<std::uint8_t>(y, x) =
+                tx >= 0 && tx < p.area.width && ty >= 0 && ty < p.area.height ? 255 : 0;
+            if (disparity && inside.at<std::uint8_t>(y, x))
+                disparity->at<double>(y, x) = p.a + p.b * x1;
+        }
+    cv::Mat warped;
+    cv::remap(texture, warped, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    warped.copyTo(frame, inside);
+    planeOf.setTo(index, inside);
+}
+
+/// `planes` layers (3-5, the background included) at seed-dependent textures.
+LayeredScene layeredScene(int planes, std::uint64_t seed, cv::Size size = {512, 384}) {
+    const int w = size.width, h = size.height;
+    std::vector<Plane> layers = {
+        {{0, 0, w + 48, h}, 4.0, 2.0 / w},  // background: 4 → 6 px
+        {{w / 14, h / 12, w / 2, 3 * h / 5}, 11.0, 4.0 / w},
+        {{2 * w / 5, 2 * h / 5, w / 2, h / 2}, 19.0, 4.0 / w},
+        {{w / 6, 3 * h / 5, w / 3, h / 3}, 28.0, 5.0 / w},
+        {{2 * w / 3, h / 16, w / 4, h / 3}, 38.0, 5.0 / w},
+    };
+    layers.resize(static_cast<std::size_t>(std::clamp(planes, 3, 5)));
+    cv::RNG rng(seed);
+    LayeredScene s;
+    s.f1.create(size, CV_8UC3);
+    s.f2.create(size, CV_8UC3);
+    s.disparity = cv::Mat(size, CV_64F, cv::Scalar(0));
+    s.plane1 = cv::Mat(size, CV_8U, cv::Scalar(0));
+    s.plane2 = cv::Mat(size, CV_8U, cv::Scalar(0));
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+        const Plane& p = layers[k];
+        const cv::Mat texture = randomTexture(p.area.size(), rng);
+        renderPlane(p, static_cast<int>(k), texture, false, s.f1, s.plane1, &s.disparity);
+        renderPlane(p, static_cast<int>(k), texture, true, s.f2, s.plane2, nullptr);
+    }
+    return s;
+}
+
+srs::SceneCapture captureOf(const cv::Mat& f1, const cv::Mat& f2 = {}) {
+    srs::SceneCapture c;
+    c.f1 = f1;
+    c.f2 = f2;
+    c.f1Path = "f1";
+    c.f2Path = f2.empty() ? fs::path() : fs::path("f2");
+    return c;
+}
+
+struct DepthScore {
+    std::size_t keypoints = 0;  ///< Scene-cell keypoints with a valid truth
+    double rho = -2;            ///< Spearman ρ of the cell's d_prox against the truth
+};
+
+/// ρ between each Scene-cell keypoint's d_prox (after AHC) and the true
+/// disparity at its pixel (truth ≤ 0: unknown, skipped), all channels pooled.
+DepthScore scoreDepth(const srs::SceneCell& cell, const cv::Mat& truth) {
+    std::vector<double> prox, t;
+    for (const auto& m : cell.channels)
+        for (const auto& k : m.keypoints) {
+            const int x = std::clamp(static_cast<int>(std::lround(k.x)), 0, truth.cols - 1);
+            const int y = std::clamp(static_cast<int>(std::lround(k.y)), 0, truth.rows - 1);
+            const double d = truth.at<double>(y, x);
+            if (d <= 0) continue;
+            prox.push_back(k.dProx);
+            t.push_back(d);
+        }
+    DepthScore s;
+    s.keypoints = prox.size();
+    if (const auto r = srs::spearmanRho(prox, t)) s.rho = *r;
+    return s;
+}
+
+bool anyWarningContains(const std::vector<std::string>& warnings, const std::string& text) {
+    return std::any_of(warnings.begin(), warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
+
+std::string joined(const std::vector<std::string>& warnings) {
+    std::string all;
+    for (const auto& w : warnings) all += "\n  " + w;
+    return all;
+}
+
+srs::Parameters singleThreaded() {
+    srs::Parameters p;
+    p.features.threads = 1;
+    return p;
+}
+
+}  // namespace
+
+// ---- depth order against a known truth ------------------------------------
+
+TEST(SceneEncoder, GeneratedSceneRendersTheParallaxItClaims) {
+    // The generator itself, checked independently of the encoder: a texture
+    // pixel of plane k at f1 column x1 reappears in f2 at x1 − d(x1).
+    const LayeredScene s = layeredScene(5, 7);
+    int checked = 0;
+    for (int y = 60; y < 300; y += 37)
+        for (int x = 60; x < 450; x += 41) {
+            const double d = s.disparity.at<double>(y, x);
+            const int x2 = static_cast<int>(std::lround(x - d));
+            // only where the same plane is visible around both positions (not occluded in f2)
+            if (x2 < 2) continue;
+            const int k = s.plane1.at<std::uint8_t>(y, x);
+            bool same = true;
+            for (int dx = -2; dx <= 2 && same; ++dx)
+                same = s.plane1.at<std::uint8_t>(y, x + dx) == k && s.plane2.at<std::uint8_t>(y, x2 + dx) == k;
+            if (!same) continue;
+            const double offset = x - d - x2;  // sub-pixel remainder, |offset| ≤ 0.5
+            const cv::Vec3b a = s.f1.at<cv::Vec3b>(y, x);
+            cv::Mat patch;
+            cv::getRectSubPix(s.f2, {1, 1}, cv::Point2f(static_cast<float>(x2 + offset), static_cast<float>(y)),
+                              patch);
+            const cv::Vec3b b = patch.at<cv::Vec3b>(0, 0);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 40) << "at " << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 20);
+}
+
+TEST(SceneEncoder, LayeredSceneDepthOrder) {
+    // 3, 4 and 5 planes; ρ of the Scene cell's d_prox against the true disparity.
+    for (int planes = 3; planes <= 5; ++planes) {
+        const LayeredScene s = layeredScene(planes, 100 + static_cast<std::uint64_t>(planes));
+        const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f1, s.f2), singleThreaded());
+        ASSERT_TRUE(e.cell.hasDepth) << planes << " planes:" << joined(e.warnings);
+        const DepthScore score = scoreDepth(e.cell, s.disparity);
+        std::printf("layered scene, %d planes: %zu keypoints, Spearman rho %.4f\n", planes,
+                    score.keypoints, score.rho);
+        ASSERT_GE(score.keypoints, 30u) << planes << " planes";
+        EXPECT_GE(score.rho, 0.95) << planes << " planes";
+        RecordProperty("layered_rho_" + std::to_string(planes), std::to_string(score.rho));
+    }
+}
+
+TEST(SceneEncoder, DebianAloeDepthOrder) {
+    const fs::path dir = SRS_OPENCV_SAMPLES;
+    if (!fs::exists(dir / "aloeL.jpg") || !fs::exists(dir / "aloeR.jpg") ||
+        !fs::exists(dir / "aloeGT.png"))
+        GTEST_SKIP() << "aloeL/aloeR/aloeGT not installed (opencv-doc)";
+    const srs::SceneCapture full = srs::loadSceneCapture(dir / "aloeL.jpg", dir / "aloeR.jpg");
+    const cv::Mat gt = cv::imread((dir / "aloeGT.png").string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_EQ(gt.size(), full.f1.size());
+    // half size (641x555) to keep the test fast; the order of the disparities
+    // is unchanged by the scale, and nearest-neighbour keeps 0 = unknown.
+    const cv::Size half(full.f1.cols / 2, full.f1.rows / 2);
+    cv::Mat f1, f2, truth;
+    cv::resize(full.f1, f1, half, 0, 0, cv::INTER_AREA);
+    cv::resize(full.f2, f2, half, 0, 0, cv::INTER_AREA);
+    cv::resize(gt, truth, half, 0, 0, cv::INTER_NEAREST);
+    truth.convertTo(truth, CV_64F);
+    const srs::SceneEncoding e = srs::encodeScene(captureOf(f1, f2), singleThreaded());
+    ASSERT_TRUE(e.cell.hasDepth) << joined(e.warnings);
+    const DepthScore score = scoreDepth(e.cell, truth);
+    std::printf("aloe (half size): %zu keypoints, Spearman rho %.4f\n", score.keypoints, score.rho);
+    ASSERT_GE(score.keypoints, 20u);
+    EXPECT_GE(score.rho, 0.85);
+    RecordProperty("aloe_rho", std::to_string(score.rho));
+}
+
+// ---- edge cases: never a crash, a clear warning or error -----------------
+
+TEST(SceneEncoder, IdenticalFramesGiveNoDepthAndSaySo) {
+    const LayeredScene s = layeredScene(4, 11);
+    const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f1, s.f1.clone()), singleThreaded());
+    EXPECT_FALSE(e.cell.hasDepth);
+    EXPECT_TRUE(anyWarningContains(e.warnings, "identical")) << joined(e.warnings);
+    EXPECT_TRUE(anyWarningContains(e.warnings, "without depth")) << joined(e.warnings);
+    EXPECT_EQ(e.cell.warnings, e.warnings);
+    for (const auto& m : e.cell.channels)
+        for (const auto& k : m.keypoints) EXPECT_EQ(k.dProx, 0.0f);
+}
+
+TEST(SceneEncoder, PairMovedTheOtherWayWarns) {
+    const LayeredScene s = layeredScene(4, 12);
+    // f2 taken to the left of f1: every flow points the wrong way.
+    const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f2, s.f1), singleThreaded());
+    EXPECT_TRUE(anyWarningContains(e.warnings, "other way")) << joined(e.warnings);
+}
+
+TEST(SceneEncoder, VerticalMoveWarns) {
+    const LayeredScene s = layeredScene(4, 13);
+    // the camera moved up: the scene moves down by 12 px, no horizontal flow
+    cv::Mat f2;
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 0, 0, 1, 12);
+    cv::warpAffine(s.f1, f2, shift, s.f1.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f1, f2), singleThreaded());
+    EXPECT_TRUE(anyWarningContains(e.warnings, "vertical") ||
+                anyWarningContains(e.warnings, "no horizontal displacement"))
+        << joined(e.warnings);
+    EXPECT_FALSE(e.cell.hasDepth) << joined(e.warnings);
+}
+
+TEST(SceneEncoder, FramesOfDifferentSizesAreAnErrorNamingBothFiles) {
+    const fs::path dir = fs::temp_directory_path() / "srs_test_scene_encoder_sizes";
+    fs::create_directories(dir);
+    const fs::path a = dir / "first_frame.png", b = dir / "second_frame.png";
+    ASSERT_TRUE(cv::imwrite(a.string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30))));
+    ASSERT_TRUE(cv::imwrite(b.string(), cv::Mat(48, 80, CV_8UC3, cv::Scalar(10, 20, 30))));
+    try {
+        (void)srs::loadSceneCapture(a, b);
+        ADD_FAILURE() << "frames of different sizes were accepted";
+    } catch (const srs::Error& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("first_frame.png"), std::string::npos) << message;
+        EXPECT_NE(message.find("second_frame.png"), std::string::npos) << message;
+        EXPECT_NE(message.find("64x48"), std::string::npos) << message;
+        EXPECT_NE(message.find("80x48"), std::string::npos) << message;
+    }
+    // the same check when the capture is built in memory
+    EXPECT_THROW((void)srs::encodeScene(captureOf(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(0)),
+                                                  cv::Mat(48, 80, CV_8UC3, cv::Scalar::all(0))),
+                                        singleThreaded()),
+                 srs::Error);
+    // a missing file names itself
+    try {
+        (void)srs::loadSceneCapture(a, dir / "missing_frame.png");
+        ADD_FAILURE() << "a missing frame was accepted";
+    } catch (const srs::Error& error) {
+        EXPECT_NE(std::string(error.what()).find("missing_frame.png"), std::string::npos) << error.what();
+    }
+    fs::remove_all(dir);
+}
+
+TEST(SceneEncoder, FlatGreyImageHasNoKeypointsAndSaysSo) {
+    const cv::Mat grey(384, 512, CV_8UC3, cv::Scalar::all(128));
+    for (const bool pair : {false, true}) {
+        const srs::SceneEncoding e =
+            srs::encodeScene(captureOf(grey, pair ? grey.clone() : cv::Mat()), singleThreaded());
+        EXPECT_EQ(e.cell.keypointCount(), 0u) << (pair ? "pair" : "single");
+        EXPECT_TRUE(anyWarningContains(e.warnings, "no keypoints")) << joined(e.warnings);
+        EXPECT_FALSE(e.cell.hasDepth);
+    }
+}
+
+TEST(SceneEncoder, GreyscaleInputEncodesOnlyV) {
+    const LayeredScene s = layeredScene(4, 14);
+    const fs::path dir = fs::temp_directory_path() / "srs_test_scene_encoder_grey";
+    fs::create_directories(dir);
+    cv::Mat g1, g2;
+    cv::cvtColor(s.f1, g1, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(s.f2, g2, cv::COLOR_BGR2GRAY);
+    ASSERT_TRUE(cv::imwrite((dir / "g1.png").string(), g1));
+    ASSERT_TRUE(cv::imwrite((dir / "g2.png").string(), g2));
+    const srs::SceneCapture c = srs::loadSceneCapture(dir / "g1.png", dir / "g2.png");
+    fs::remove_all(dir);
+    EXPECT_TRUE(c.greyscale);
+    const srs::SceneEncoding e = srs::encodeScene(c, singleThreaded());
+    EXPECT_TRUE(e.cell.greyscale);
+    EXPECT_EQ(e.cell.channel(srs::Channel::H).size(), 0u);
+    EXPECT_EQ(e.cell.channel(srs::Channel::S).size(), 0u);
+    EXPECT_GT(e.cell.channel(srs::Channel::V).size(), 0u) << joined(e.warnings);
+    EXPECT_TRUE(e.cell.hasDepth) << joined(e.warnings);
+}
+
+TEST(SceneEncoder, SingleFrameHasNoDepth) {
+    const LayeredScene s = layeredScene(4, 15);
+    const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f1), singleThreaded());
+    EXPECT_FALSE(e.cell.hasDepth);
+    EXPECT_FALSE(e.depth.has_value());
+    EXPECT_GT(e.cell.keypointCount(), 0u) << joined(e.warnings);
+    for (const auto& m : e.cell.channels)
+        for (const auto& k : m.keypoints) EXPECT_EQ(k.dProx, 0.0f);
+}
+
+// ---- determinism -----------------------------------------------------------
+
+TEST(SceneEncoder, SameInputAndSeedGiveAnIdenticalCellWithOneOrTwoThreads) {
+    const LayeredScene s = layeredScene(5, 16);
+    const srs::SceneCapture c = captureOf(s.f1, s.f2);
+    srs::EncodingOptions options;
+    options.seed = 42;
+    srs::Parameters one = singleThreaded();
+    srs::Parameters two;
+    two.features.threads = 2;
+    const srs::SceneEncoding a = srs::encodeScene(c, one, options);
+    const srs::SceneEncoding b = srs::encodeScene(c, one, options);
+    const srs::SceneEncoding t = srs::encodeScene(c, two, options);
+    ASSERT_GT(a.cell.keypointCount(), 0u);
+    EXPECT_TRUE(srs::identical(a.cell, b.cell));
+    // the parameters (hence the hash) differ only in the thread count; the
+    // content must not: compare the Scene matrices
+    srs::SceneCell tc = t.cell;
+    tc.parametersHash = a.cell.parametersHash;
+    tc.parametersJson = a.cell.parametersJson;
+    EXPECT_TRUE(srs::identical(a.cell, tc));
+}
+
+TEST(SceneEncoder, DISABLED_Explore) {
+    for (int roiMax : {8, 16}) {
+        for (std::uint64_t seed : {101, 102, 103, 104, 105, 106}) {
+            for (int planes = 3; planes <= 5; ++planes) {
+                const LayeredScene s = layeredScene(planes, seed);
+                srs::Parameters p = singleThreaded();
+                p.saliency.roiMax = roiMax;
+                const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f1, s.f2), p);
+                const DepthScore score = scoreDepth(e.cell, s.disparity);
+                std::printf("roiMax %d seed %d planes %d: rois %zu, kp %zu, rho %.4f, flows a %zu\n", roiMax,
+                            (int)seed, planes, e.rois.rois.size(), score.keypoints, score.rho,
+                            e.proximityDepth ? e.proximityDepth->kept.size() : 0);
+            }
+        }
+    }
+}
