@@ -1,6 +1,9 @@
 // `srs`: the command line of the Scene Recognition Strategy workbench.
 #include <algorithm>
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "command_registry.hpp"
 #include "srs/error.hpp"
@@ -26,6 +29,13 @@ int& requestedExitCode() {
 }  // namespace srs::cli
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+    // Keep freed maps in the process: glibc returns every block over 128 kB to
+    // the system, and each new frame-size map then pays ~200 page faults
+    // (docs/saliency.md measured S_m 66 ms -> 13 ms with this).
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
     using namespace srs::cli;
     CLI::App app{"srs " + std::string(srs::kVersion) +
                  " - the Scene Recognition Strategy workbench (Teo, NUS): saliency, SURF in "

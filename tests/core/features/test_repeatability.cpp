@@ -117,11 +117,12 @@ TEST(Repeatability, SurfOnGraffitiOneToThree) {
     const SurfResult kb = detectAndDescribe(b, p);
     const MatchResult m = matchDescriptors(ka.descriptors, kb.descriptors, p.dRatio);
     std::vector<std::pair<int, int>> pairs;
-    for (const auto& d : m.matches) pairs.emplace_back(d.index1, d.index2);
+    for (const auto& d : m.matches)
+        pairs.emplace_back(d.index1, d.index2);
     const RepeatabilityScore s =
         scoreRepeatability(regionsOf(ka), regionsOf(kb), h, a.size(), b.size(), pairs);
-    const RepeatabilityScore sift = scoreRepeatability(siftRegions(a), siftRegions(b), h,
-                                                       a.size(), b.size(), {});
+    const RepeatabilityScore sift =
+        scoreRepeatability(siftRegions(a), siftRegions(b), h, a.size(), b.size(), {});
     const RepeatabilityScore chance = scoreRepeatability(
         regionsOf(ka), shuffled(regionsOf(kb), b.size()), h, a.size(), b.size(), pairs);
     RecordProperty("repeatability", std::to_string(s.repeatability));

@@ -211,6 +211,17 @@ TEST(Surf, FindsASingleBlobAtItsPositionWithCovariantScale) {
     EXPECT_NEAR(strongest(large).scale / strongest(small).scale, 2.0, 0.3);
 }
 
+TEST(Surf, CoarserInitialSamplingStillFindsTheBlob) {
+    FeatureParameters p;
+    p.surfHessianThreshold = 50;
+    p.surfInitialSampling = 2;  // every octave's grid twice as coarse
+    const SurfResult r = detectAndDescribe(blobImage(80.3, 70.7, 4.0), p);
+    ASSERT_FALSE(r.keypoints.empty());
+    const SurfKeypoint k = strongest(r);
+    EXPECT_NEAR(k.x, 80.3, 1.0);  // interpolation on a grid of step 2
+    EXPECT_NEAR(k.y, 70.7, 1.0);
+}
+
 TEST_F(SurfUnderHomography, MaskRestrictsKeypoints) {
     cv::Mat mask = cv::Mat::zeros(image.size(), CV_8U);
     mask(cv::Rect(0, 0, 240, 480)).setTo(255);

@@ -52,7 +52,7 @@ struct SaliencyParameters {
     double tEdgeInitial = 0.4;   ///< Canny high threshold / max gradient of S_dm (MATLAB-like)
     double tEdgeLowRatio = 0.4;  ///< Canny low threshold = ratio x t_edge (MATLAB's 0.4)
     int roiMaxIterations = 12;
-    int roiDiskRadius = 3;
+    int roiDiskRadius = 16;
     int roiCrossSize = 5;
     double roiMinArea = 0.002;  ///< ROIs smaller than this fraction of the frame are dropped
 };

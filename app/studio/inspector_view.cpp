@@ -1,0 +1,213 @@
+#include "inspector_view.hpp"
+
+#include <QElapsedTimer>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+#include "srs/error.hpp"
+#include "srs/widgets/image_view.hpp"
+
+namespace srs::studio {
+
+InspectorView::InspectorView(QWidget* parent)
+    : QWidget(parent), scenes_(new QListWidget(this)), stages_(new QListWidget(this)),
+      view_(new srs::widgets::ImageView(this)), caption_(new QLabel(this)), title_(new QLabel(this)),
+      progress_(new QProgressBar(this)), cancel_(new QPushButton(tr("Cancel"), this)) {
+    setObjectName(QStringLiteral("inspectorView"));
+    scenes_->setObjectName(QStringLiteral("sceneList"));
+    scenes_->setIconSize({96, 72});
+    scenes_->setMaximumWidth(240);
+    stages_->setObjectName(QStringLiteral("stageList"));
+    stages_->setViewMode(QListView::IconMode);
+    stages_->setIconSize({112, 84});
+    stages_->setGridSize({150, 118});
+    stages_->setResizeMode(QListView::Adjust);
+    stages_->setMovement(QListView::Static);
+    stages_->setWordWrap(true);
+    stages_->setMinimumWidth(320);
+    view_->setObjectName(QStringLiteral("inspectorImage"));
+    caption_->setObjectName(QStringLiteral("stageCaption"));
+    caption_->setWordWrap(true);
+    title_->setObjectName(QStringLiteral("inspectorTitle"));
+    QFont bold = title_->font();
+    bold.setBold(true);
+    title_->setFont(bold);
+    progress_->setObjectName(QStringLiteral("inspectorProgress"));
+    progress_->setRange(0, 0);
+    progress_->setMaximumWidth(200);
+    progress_->hide();
+    cancel_->setObjectName(QStringLiteral("inspectorCancel"));
+    cancel_->hide();
+
+    auto* left = new QWidget(this);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    leftLayout->addWidget(new QLabel(tr("Reference scenes"), left));
+    leftLayout->addWidget(scenes_, 1);
+    auto* right = new QWidget(this);
+    auto* rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    auto* head = new QHBoxLayout;
+    head->addWidget(title_, 1);
+    head->addWidget(progress_);
+    head->addWidget(cancel_);
+    rightLayout->addLayout(head);
+    rightLayout->addWidget(view_, 1);
+    rightLayout->addWidget(caption_);
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    splitter->addWidget(left);
+    splitter->addWidget(stages_);
+    splitter->addWidget(right);
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+    splitter->setStretchFactor(2, 2);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(splitter);
+
+    connect(scenes_, &QListWidget::currentRowChanged, this, [this](int row) {
+        if (row >= 0) inspect(row);
+    });
+    connect(stages_, &QListWidget::currentRowChanged, this, &InspectorView::showPicture);
+    connect(cancel_, &QPushButton::clicked, this, &InspectorView::cancel);
+    connect(&watcher_, &QFutureWatcher<std::shared_ptr<InspectionResult>>::finished, this,
+            &InspectorView::done);
+}
+
+void InspectorView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
+    database_ = std::move(database);
+    const QSignalBlocker block(scenes_);
+    scenes_->clear();
+    stages_->clear();
+    pictures_.clear();
+    view_->setImage({});
+    caption_->clear();
+    title_->setText(database_ ? tr("%1 — pick a scene").arg(database_->path) : QString());
+    if (!database_) return;
+    for (std::size_t i = 0; i < database_->scenes.size(); ++i) {
+        const auto& s = database_->scenes[i];
+        auto* item = new QListWidgetItem(
+            QIcon(QPixmap::fromImage(database_->thumbnails[i])),
+            tr("%1\n%2 keypoints%3")
+                .arg(QString::fromStdString(s.name))
+                .arg(s.keypoints)
+                .arg(s.hasDepth ? tr(", depth") : QString()));
+        scenes_->addItem(item);
+    }
+}
+
+bool InspectorView::inspect(const QString& name) {
+    if (!database_) return false;
+    const int index = database_->indexOf(name);
+    if (index < 0) return false;
+    const QSignalBlocker block(scenes_);
+    scenes_->setCurrentRow(index);
+    inspect(index);
+    return true;
+}
+
+void InspectorView::inspect(int index) {
+    if (!database_ || index < 0 || index >= int(database_->scenes.size())) return;
+    const auto& summary = database_->scenes[index];
+    const QString name = QString::fromStdString(summary.name);
+    std::vector<std::string> frames = summary.framePaths;
+    const Parameters parameters = database_->parameters(index);
+    const int generation = ++generation_;
+    busy_ = true;
+    lastError_.clear();
+    title_->setText(tr("%1 — encoding…").arg(name));
+    progress_->show();
+    cancel_->show();
+    emit started(tr("Encoding %1 from its frames").arg(name));
+    watcher_.setFuture(QtConcurrent::run([frames, parameters, name, generation] {
+        auto result = std::make_shared<InspectionResult>();
+        result->generation = generation;
+        result->scene = name;
+        QElapsedTimer clock;
+        clock.start();
+        try {
+            if (frames.empty()) throwBadInput(name.toStdString() + ": the scene stores no frame paths");
+            const SceneCapture capture =
+                loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::string());
+            const SceneEncoding encoding = encodeScene(capture, parameters);
+            result->pictures = stagePictures(capture, encoding);
+            result->warnings = encoding.warnings;
+        } catch (const std::exception& e) {
+            result->error = QString::fromStdString(e.what());
+        }
+        result->milliseconds = double(clock.elapsed());
+        return result;
+    }));
+}
+
+void InspectorView::cancel() {
+    if (!busy_) return;
+    ++generation_;  // the running encoding's result will be dropped
+    busy_ = false;
+    progress_->hide();
+    cancel_->hide();
+    title_->setText(tr("cancelled"));
+    emit finished(tr("Encoding cancelled"));
+}
+
+void InspectorView::done() {
+    const auto result = watcher_.result();
+    if (!result || result->generation != generation_) return;  // cancelled or superseded
+    busy_ = false;
+    progress_->hide();
+    cancel_->hide();
+    if (!result->error.isEmpty()) {
+        lastError_ = result->error;
+        title_->setText(tr("%1 — cannot encode").arg(result->scene));
+        caption_->setText(result->error);
+        emit failed(result->error);
+        return;
+    }
+    pictures_ = result->pictures;
+    stages_->clear();
+    for (const auto& p : pictures_) {
+        auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(p.image.scaled(
+                                             112, 84, Qt::KeepAspectRatio, Qt::SmoothTransformation))),
+                                         p.title);
+        item->setToolTip(p.group + QStringLiteral(": ") + p.caption);
+        stages_->addItem(item);
+    }
+    QString warnings;
+    for (const auto& w : result->warnings) warnings += QStringLiteral("<br>⚠ ") + QString::fromStdString(w).toHtmlEscaped();
+    title_->setText(tr("%1 — %2 stages, encoded in %3 ms")
+                        .arg(result->scene)
+                        .arg(pictures_.size())
+                        .arg(result->milliseconds, 0, 'f', 0));
+    if (!showStage(QStringLiteral("S_dm"))) stages_->setCurrentRow(0);
+    if (!warnings.isEmpty()) caption_->setText(caption_->text() + warnings);
+    emit finished(tr("Encoded %1 (%2 ms)").arg(result->scene).arg(result->milliseconds, 0, 'f', 0));
+}
+
+bool InspectorView::showStage(const QString& title) {
+    for (std::size_t i = 0; i < pictures_.size(); ++i) {
+        if (pictures_[i].title == title) {
+            stages_->setCurrentRow(int(i));
+            showPicture(int(i));
+            return true;
+        }
+    }
+    return false;
+}
+
+void InspectorView::showPicture(int row) {
+    if (row < 0 || row >= int(pictures_.size())) return;
+    const auto& p = pictures_[row];
+    view_->setImage(p.image, p.values, p.valueName);
+    if (p.colourMap >= 0)
+        view_->setLegend(p.colourMap, p.minimum, p.maximum, p.valueName.isEmpty() ? p.title : p.valueName);
+    else
+        view_->clearLegend();
+    caption_->setText(QStringLiteral("<b>%1</b> — %2: %3").arg(p.title.toHtmlEscaped(), p.group, p.caption.toHtmlEscaped()));
+}
+
+}  // namespace srs::studio

@@ -1,0 +1,78 @@
+#pragma once
+// The scene inspector: a database scene re-encoded from its stored frames in
+// a background thread, every stage as a picture in a gallery, the selected
+// one in the zoom-and-pan image view with its caption.
+#include <QFutureWatcher>
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "scene_stages.hpp"
+#include "studio_database.hpp"
+
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+
+namespace srs::widgets {
+class ImageView;
+}
+
+namespace srs::studio {
+
+struct InspectionResult {
+    int generation = 0;
+    QString scene;
+    QString error;
+    std::vector<StagePicture> pictures;
+    std::vector<std::string> warnings;
+    double milliseconds = 0;
+};
+
+class InspectorView : public QWidget {
+    Q_OBJECT
+public:
+    explicit InspectorView(QWidget* parent = nullptr);
+
+    void setDatabase(std::shared_ptr<const StudioDatabase> database);
+    /// Re-encodes scene `index` of the database in the background.
+    void inspect(int index);
+    bool inspect(const QString& name);
+    void cancel();
+
+    [[nodiscard]] bool busy() const { return busy_; }
+    [[nodiscard]] QListWidget* sceneList() const { return scenes_; }
+    [[nodiscard]] QListWidget* stageList() const { return stages_; }
+    [[nodiscard]] srs::widgets::ImageView* imageView() const { return view_; }
+    [[nodiscard]] QLabel* captionLabel() const { return caption_; }
+    [[nodiscard]] const std::vector<StagePicture>& pictures() const { return pictures_; }
+    [[nodiscard]] QString lastError() const { return lastError_; }
+    /// Shows stage `title` (first match), returns false when absent.
+    bool showStage(const QString& title);
+
+signals:
+    void started(const QString& what);
+    void finished(const QString& message);
+    void failed(const QString& message);
+
+private:
+    void showPicture(int row);
+    void done();
+
+    std::shared_ptr<const StudioDatabase> database_;
+    QListWidget* scenes_;
+    QListWidget* stages_;
+    srs::widgets::ImageView* view_;
+    QLabel* caption_;
+    QLabel* title_;
+    QProgressBar* progress_;
+    QPushButton* cancel_;
+    QFutureWatcher<std::shared_ptr<InspectionResult>> watcher_;
+    std::vector<StagePicture> pictures_;
+    int generation_ = 0;
+    bool busy_ = false;
+    QString lastError_;
+};
+
+}  // namespace srs::studio

@@ -1,0 +1,244 @@
+#include "query_view.hpp"
+
+#include <QCheckBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QSplitter>
+#include <QTableView>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+#include "srs/error.hpp"
+#include "srs/features/feature_drawing.hpp"
+#include "srs/image/image_io.hpp"
+#include "srs/scene/scene_encoder.hpp"
+#include "srs/widgets/decision_panel.hpp"
+#include "srs/widgets/image_view.hpp"
+#include "srs/widgets/mat_image.hpp"
+#include "srs/widgets/match_statistics_model.hpp"
+
+namespace srs::studio {
+
+QueryView::QueryView(QWidget* parent)
+    : QWidget(parent), f1_(new QLineEdit(this)), f2_(new QLineEdit(this)),
+      run_(new QPushButton(tr("&Query"), this)), progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)), pairCaption_(new QLabel(this)),
+      panel_(new srs::widgets::DecisionPanel(this)), pairView_(new srs::widgets::ImageView(this)) {
+    setObjectName(QStringLiteral("queryView"));
+    f1_->setObjectName(QStringLiteral("testFrame1"));
+    f1_->setPlaceholderText(tr("test frame f1"));
+    f2_->setObjectName(QStringLiteral("testFrame2"));
+    f2_->setPlaceholderText(tr("f2 (optional: camera moved sideways)"));
+    run_->setObjectName(QStringLiteral("queryButton"));
+    progress_->setObjectName(QStringLiteral("queryProgress"));
+    progress_->setRange(0, 0);
+    progress_->setMaximumWidth(160);
+    progress_->hide();
+    cancel_->setObjectName(QStringLiteral("queryCancel"));
+    cancel_->hide();
+    panel_->setObjectName(QStringLiteral("queryDecision"));
+    pairView_->setObjectName(QStringLiteral("correspondenceView"));
+    pairCaption_->setObjectName(QStringLiteral("correspondenceCaption"));
+    pairCaption_->setWordWrap(true);
+
+    auto* browse1 = new QPushButton(tr("…"), this);
+    auto* browse2 = new QPushButton(tr("…"), this);
+    auto* input = new QHBoxLayout;
+    input->addWidget(new QLabel(tr("Test scene:"), this));
+    input->addWidget(f1_, 2);
+    input->addWidget(browse1);
+    input->addWidget(f2_, 2);
+    input->addWidget(browse2);
+    input->addWidget(run_);
+    input->addWidget(progress_);
+    input->addWidget(cancel_);
+
+    auto* right = new QWidget(this);
+    auto* rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    auto* toggles = new QHBoxLayout;
+    toggles->addWidget(pairCaption_, 1);
+    const char* names[3] = {"H", "S", "V"};
+    for (int c = 0; c < 3; ++c) {
+        channels_[c] = new QCheckBox(QLatin1String(names[c]), right);
+        channels_[c]->setObjectName(QStringLiteral("channel%1").arg(QLatin1String(names[c])));
+        channels_[c]->setChecked(true);
+        toggles->addWidget(channels_[c]);
+        connect(channels_[c], &QCheckBox::toggled, this, &QueryView::redraw);
+    }
+    rightLayout->addLayout(toggles);
+    rightLayout->addWidget(pairView_, 1);
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    splitter->addWidget(panel_);
+    splitter->addWidget(right);
+    splitter->setStretchFactor(0, 2);
+    splitter->setStretchFactor(1, 3);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(input);
+    layout->addWidget(splitter, 1);
+
+    auto pick = [this](QLineEdit* edit) {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Test frame"), edit->text(),
+                                                          tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp);;All files (*)"));
+        if (!path.isEmpty()) edit->setText(path);
+    };
+    connect(browse1, &QPushButton::clicked, this, [=] { pick(f1_); });
+    connect(browse2, &QPushButton::clicked, this, [=] { pick(f2_); });
+    connect(run_, &QPushButton::clicked, this, [this] { query(f1_->text(), f2_->text()); });
+    connect(cancel_, &QPushButton::clicked, this, &QueryView::cancel);
+    connect(&watcher_, &QFutureWatcher<std::shared_ptr<QueryOutcome>>::finished, this, &QueryView::done);
+    connect(panel_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex& current) {
+                if (!current.isValid() || !outcome_ || !database_) return;
+                const auto* proxy = qobject_cast<const QSortFilterProxyModel*>(panel_->table()->model());
+                const int row = proxy ? proxy->mapToSource(current).row() : current.row();
+                const auto& pi = outcome_->result.trace.pi;
+                if (row < 0 || row >= int(pi.size())) return;
+                showReference(database_->indexOf(QString::fromStdString(pi[row].referenceId)));
+            });
+}
+
+void QueryView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
+    database_ = std::move(database);
+    referenceFrames_.clear();
+    outcome_.reset();
+    shownReference_ = -1;
+    pairView_->setImage({});
+    pairCaption_->setText(database_ ? tr("Query a test scene against %1 (%2 references)")
+                                          .arg(database_->path)
+                                          .arg(database_->scenes.size())
+                                    : QString());
+}
+
+void QueryView::query(const QString& f1, const QString& f2) {
+    if (!database_) {
+        lastError_ = tr("No database is open");
+        emit failed(lastError_);
+        return;
+    }
+    f1_->setText(f1);
+    f2_->setText(f2);
+    const auto database = database_;
+    const Parameters parameters = database_->parameters(0);
+    const int generation = ++generation_;
+    busy_ = true;
+    lastError_.clear();
+    progress_->show();
+    cancel_->show();
+    run_->setEnabled(false);
+    emit started(tr("Querying %1 against %2 references").arg(f1).arg(database_->scenes.size()));
+    const std::string p1 = f1.toStdString(), p2 = f2.toStdString();
+    watcher_.setFuture(QtConcurrent::run([database, parameters, p1, p2, generation] {
+        auto out = std::make_shared<QueryOutcome>();
+        out->generation = generation;
+        try {
+            if (p1.empty()) throwBadInput("no test frame given");
+            const SceneCapture capture = loadSceneCapture(p1, p2);
+            QElapsedTimer clock;
+            clock.start();
+            const SceneEncoding encoding = encodeScene(capture, parameters);
+            out->encodeMs = double(clock.elapsed());
+            out->testFrame = capture.f1;
+            out->result = queryScene(encoding.cell, database->references, parameters, Variant{}, 0);
+        } catch (const std::exception& e) {
+            out->error = QString::fromStdString(e.what());
+        }
+        return out;
+    }));
+}
+
+void QueryView::cancel() {
+    if (!busy_) return;
+    ++generation_;
+    busy_ = false;
+    progress_->hide();
+    cancel_->hide();
+    run_->setEnabled(true);
+    emit finished(tr("Query cancelled"));
+}
+
+void QueryView::done() {
+    const auto out = watcher_.result();
+    if (!out || out->generation != generation_) return;
+    busy_ = false;
+    progress_->hide();
+    cancel_->hide();
+    run_->setEnabled(true);
+    if (!out->error.isEmpty()) {
+        lastError_ = out->error;
+        pairCaption_->setText(out->error);
+        emit failed(out->error);
+        return;
+    }
+    outcome_ = out;
+    panel_->setTrace(out->result.trace);
+    const auto& trace = out->result.trace;
+    int shown = 0;
+    if (trace.candidate) shown = database_->indexOf(QString::fromStdString(trace.pi[*trace.candidate].referenceId));
+    showReference(shown);
+    emit finished(tr("%1 — encoded in %2 ms, queried in %3 ms")
+                      .arg(QString::fromLatin1(toString(trace.decision)))
+                      .arg(out->encodeMs, 0, 'f', 0)
+                      .arg(out->result.milliseconds, 0, 'f', 0));
+}
+
+const cv::Mat& QueryView::referenceFrame(int index) {
+    auto it = referenceFrames_.find(index);
+    if (it != referenceFrames_.end()) return it->second;
+    cv::Mat frame;
+    const auto& paths = database_->scenes[index].framePaths;
+    try {
+        if (!paths.empty()) frame = readImage(paths[0]).bgr;
+    } catch (const std::exception& e) {
+        lastError_ = QString::fromStdString(e.what());
+    }
+    return referenceFrames_[index] = frame;
+}
+
+void QueryView::showReference(int referenceIndex) {
+    if (!outcome_ || !database_ || referenceIndex < 0 ||
+        referenceIndex >= int(outcome_->result.comparisons.size()))
+        return;
+    shownReference_ = referenceIndex;
+    redraw();
+}
+
+void QueryView::redraw() {
+    if (!outcome_ || shownReference_ < 0) return;
+    const auto& comparison = outcome_->result.comparisons[shownReference_];
+    const cv::Mat& reference = referenceFrame(shownReference_);
+    const QString name = QString::fromStdString(database_->scenes[shownReference_].name);
+    std::vector<cv::Point2f> p1, p2;
+    std::array<int, 3> perChannel{};
+    for (const auto& m : comparison.matching.rows) {
+        const int c = static_cast<int>(m.channel);
+        ++perChannel[c];
+        if (!channels_[c]->isChecked()) continue;
+        p1.emplace_back(float(m.x1), float(m.y1));
+        p2.emplace_back(float(m.x2), float(m.y2));
+    }
+    shownLines_ = int(p1.size());
+    for (int c = 0; c < 3; ++c)
+        channels_[c]->setText(QStringLiteral("%1 (%2)").arg(QLatin1String(c == 0 ? "H" : c == 1 ? "S" : "V")).arg(perChannel[c]));
+    const auto& row = comparison.row;
+    if (reference.empty()) {
+        pairView_->setImage(widgets::matToImage(outcome_->testFrame));
+        pairCaption_->setText(tr("test | %1: reference frame unreadable (%2)").arg(name, lastError_));
+        return;
+    }
+    pairView_->setImage(widgets::matToImage(drawCorrespondences(outcome_->testFrame, reference, p1, p2)));
+    pairCaption_->setText(tr("test (left) | <b>%1</b> (right): %2 verified matches shown, N% = %3, G_c = %4")
+                              .arg(name.toHtmlEscaped())
+                              .arg(shownLines_)
+                              .arg(row.nPercent, 0, 'f', 1)
+                              .arg(row.gc, 0, 'f', 3));
+}
+
+}  // namespace srs::studio

@@ -1,0 +1,90 @@
+#pragma once
+// The query view: a test scene (one frame or a sideways pair) against the
+// open database in a background thread; Π_s and the decision in the
+// DecisionPanel; the test and a reference side by side with cyan lines for
+// their verified correspondences, per-channel toggles; clicking a Π_s row
+// shows that reference's correspondences.
+#include <QFutureWatcher>
+#include <QWidget>
+#include <array>
+#include <map>
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+#include "srs/scene/scene_query.hpp"
+#include "studio_database.hpp"
+
+class QCheckBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+
+namespace srs::widgets {
+class DecisionPanel;
+class ImageView;
+}  // namespace srs::widgets
+
+namespace srs::studio {
+
+struct QueryOutcome {
+    int generation = 0;
+    QString error;
+    cv::Mat testFrame;
+    QueryResult result;
+    double encodeMs = 0;
+};
+
+class QueryView : public QWidget {
+    Q_OBJECT
+public:
+    explicit QueryView(QWidget* parent = nullptr);
+
+    void setDatabase(std::shared_ptr<const StudioDatabase> database);
+    /// Encodes the test scene and queries the database in the background.
+    void query(const QString& f1, const QString& f2 = {});
+    void cancel();
+    /// Shows the correspondences with reference `referenceIndex` (database order).
+    void showReference(int referenceIndex);
+
+    [[nodiscard]] bool busy() const { return busy_; }
+    [[nodiscard]] srs::widgets::DecisionPanel* decisionPanel() const { return panel_; }
+    [[nodiscard]] srs::widgets::ImageView* correspondenceView() const { return pairView_; }
+    [[nodiscard]] QCheckBox* channelToggle(int channel) const { return channels_[channel]; }
+    [[nodiscard]] const QueryOutcome* outcome() const { return outcome_.get(); }
+    [[nodiscard]] int shownReference() const { return shownReference_; }
+    [[nodiscard]] int shownLines() const { return shownLines_; }
+    [[nodiscard]] QString lastError() const { return lastError_; }
+
+signals:
+    void started(const QString& what);
+    void finished(const QString& message);
+    void failed(const QString& message);
+
+private:
+    void done();
+    void redraw();
+    const cv::Mat& referenceFrame(int index);
+
+    std::shared_ptr<const StudioDatabase> database_;
+    QLineEdit* f1_;
+    QLineEdit* f2_;
+    QPushButton* run_;
+    QProgressBar* progress_;
+    QPushButton* cancel_;
+    std::array<QCheckBox*, 3> channels_{};
+    QLabel* pairCaption_;
+    srs::widgets::DecisionPanel* panel_;
+    srs::widgets::ImageView* pairView_;
+    QFutureWatcher<std::shared_ptr<QueryOutcome>> watcher_;
+    std::shared_ptr<QueryOutcome> outcome_;
+    std::map<int, cv::Mat> referenceFrames_;
+    int shownReference_ = -1;
+    int shownLines_ = 0;
+    int generation_ = 0;
+    bool busy_ = false;
+    QString lastError_;
+};
+
+}  // namespace srs::studio

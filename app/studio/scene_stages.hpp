@@ -1,0 +1,32 @@
+#pragma once
+// Every stage of a scene's encoding as pictures for the inspector: the
+// frames, composite features, pyramid levels, difference maps, conspicuity
+// maps with their entropy weights, S_m, D_prox, D̂_prox, S_dm, the ROI steps,
+// L_m in false colour, SURF and salient-SURF keypoints per channel, the f1→f2
+// flow arrows and the depth layers after AHC.
+#include <QImage>
+#include <QString>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "srs/scene/scene_encoder.hpp"
+
+namespace srs::studio {
+
+struct StagePicture {
+    QString group;    ///< "Frames", "Saliency", "ROIs", "Keypoints", "Depth", ...
+    QString title;    ///< e.g. "C^int conspicuity"
+    QString caption;  ///< e.g. "H(C^int) = 5.21 bits (weight in eq 4.4)"
+    QImage image;
+    cv::Mat values;       ///< what the cursor reads (one channel), or empty
+    QString valueName;
+    int colourMap = -1;   ///< legend: cv::COLORMAP_* (-1: no legend)
+    double minimum = 0, maximum = 1;
+};
+
+/// The pictures of one encoding (built off the GUI thread: plain data).
+[[nodiscard]] std::vector<StagePicture> stagePictures(const SceneCapture& capture,
+                                                      const SceneEncoding& encoding);
+
+}  // namespace srs::studio

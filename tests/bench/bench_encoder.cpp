@@ -1,0 +1,95 @@
+// The encoder (srs::encodeScene) on one sideways pair of 640x480 frames:
+// Debian's aloeL/aloeR (opencv-doc) resized to 640x480. Single-threaded
+// (features.threads = 1) and with all threads; each stage's mean time per
+// encoding and share of the total come from SceneEncoding::timingMs as
+// counters. A second family sweeps the whole-frame SURF settings
+// (features.surf_hessian_threshold, features.surf_max_keypoints),
+// single-threaded, to see where the time goes (docs/encoding.md).
+// Issue 5 targets: <= 300 ms single-threaded, <= 150 ms with all threads.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "srs/features/surf.hpp"
+#include "srs/scene/scene_encoder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// aloeL/aloeR at 640x480, or an empty capture when the samples are absent.
+const srs::SceneCapture& aloe640() {
+    static const srs::SceneCapture capture = [] {
+        srs::SceneCapture c;
+        const fs::path dir = SRS_OPENCV_SAMPLES;
+        const fs::path left = dir / "aloeL.jpg", right = dir / "aloeR.jpg";
+        if (!fs::exists(left) || !fs::exists(right)) return c;
+        const cv::Mat l = cv::imread(left.string(), cv::IMREAD_COLOR);
+        const cv::Mat r = cv::imread(right.string(), cv::IMREAD_COLOR);
+        if (l.empty() || r.empty()) return c;
+        cv::resize(l, c.f1, {640, 480}, 0, 0, cv::INTER_AREA);
+        cv::resize(r, c.f2, {640, 480}, 0, 0, cv::INTER_AREA);
+        c.f1Path = left;
+        c.f2Path = right;
+        return c;
+    }();
+    return capture;
+}
+
+void encode(benchmark::State& state, const srs::Parameters& parameters) {
+    const srs::SceneCapture& capture = aloe640();
+    if (capture.f1.empty()) {
+        state.SkipWithError("aloeL.jpg/aloeR.jpg not found (opencv-doc samples)");
+        return;
+    }
+    std::map<std::string, double> stageMs;
+    double totalMs = 0;
+    std::size_t keypoints1 = 0, salient = 0;
+    for (auto _ : state) {
+        const srs::SceneEncoding e = srs::encodeScene(capture, parameters);
+        for (const auto& [stage, ms] : e.timingMs) {
+            stageMs[stage] += ms;
+            totalMs += ms;
+        }
+        keypoints1 = static_cast<std::size_t>(e.keypoints1.totalKeypoints());
+        salient = e.cell.keypointCount();
+        benchmark::DoNotOptimize(e.cell.channels.data());
+    }
+    const auto n = static_cast<double>(state.iterations());
+    for (const auto& [stage, ms] : stageMs) {
+        state.counters[stage + "_ms"] = ms / n;
+        state.counters[stage + "_%"] = totalMs > 0 ? 100.0 * ms / totalMs : 0.0;
+    }
+    state.counters["total_ms"] = totalMs / n;
+    state.counters["keypoints_f1"] = static_cast<double>(keypoints1);
+    state.counters["salient_surf"] = static_cast<double>(salient);
+    state.counters["threads"] = srs::resolveThreadCount(parameters.features.threads);
+}
+
+void BM_EncodePair640x480(benchmark::State& state) {
+    srs::Parameters p;
+    p.features.threads = static_cast<int>(state.range(0));  // 0: all hardware threads
+    encode(state, p);
+}
+BENCHMARK(BM_EncodePair640x480)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_EncodeSurfSettings(benchmark::State& state) {
+    srs::Parameters p;
+    p.features.threads = 1;
+    p.features.surfHessianThreshold = static_cast<double>(state.range(0));
+    p.features.surfMaxKeypoints = static_cast<int>(state.range(1));
+    encode(state, p);
+}
+BENCHMARK(BM_EncodeSurfSettings)
+    ->ArgNames({"threshold", "max_keypoints"})
+    ->ArgsProduct({{10, 20, 40}, {0, 2000, 1000}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

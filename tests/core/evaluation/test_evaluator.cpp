@@ -1,0 +1,139 @@
+// The evaluation on a generated data set: sideways pairs cropped from
+// synthetic "worlds"; positives are further along the same rail, the
+// negative comes from another world. Checks eq 7.1/7.2 against the per-scene
+// outcomes, determinism, and bad input.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "srs/error.hpp"
+#include "srs/evaluation/evaluator.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+cv::Mat world(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    cv::Mat w(300, 900, CV_8UC3);
+    cv::randu(w, cv::Scalar(60, 60, 60), cv::Scalar(120, 120, 120));
+    cv::GaussianBlur(w, w, {0, 0}, 2.0);
+    std::uniform_int_distribution<int> x(0, 899), y(0, 299), r(8, 40), c(0, 255);
+    for (int i = 0; i < 90; ++i) {
+        const cv::Scalar colour(c(rng), c(rng), c(rng));
+        if (i % 2)
+            cv::circle(w, {x(rng), y(rng)}, r(rng), colour, cv::FILLED, cv::LINE_AA);
+        else
+            cv::rectangle(w, cv::Rect(x(rng), y(rng), r(rng) * 2, r(rng)), colour, cv::FILLED);
+    }
+    return w;
+}
+
+class Dataset {
+public:
+    Dataset() : dir_(fs::temp_directory_path() / ("srs-eval-" + std::to_string(::getpid()))) {
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        const cv::Mat a = world(1), b = world(2), c = world(3);
+        auto pair = [&](const cv::Mat& w, int x, const std::string& name) {
+            cv::imwrite((dir_ / (name + "_1.png")).string(), w(cv::Rect(x, 30, 320, 240)));
+            cv::imwrite((dir_ / (name + "_2.png")).string(), w(cv::Rect(x + 6, 30, 320, 240)));  // camera moved right
+        };
+        pair(a, 40, "refA");
+        pair(b, 40, "refB");
+        pair(a, 70, "posA");
+        pair(b, 60, "posB");
+        pair(c, 300, "neg");
+    }
+    ~Dataset() { fs::remove_all(dir_); }
+    fs::path manifest(const std::string& extra = "") const {
+        const auto p = dir_ / "manifest.json";
+        std::ofstream(p) << R"({"name": "generated", "kind": "recognition",
+          "references": [{"id": "A", "frames": ["refA_1.png", "refA_2.png"]}, {"id": "B", "frames": ["refB_1.png", "refB_2.png"]}],
+          "tests": [{"id": "pA", "frames": ["posA_1.png", "posA_2.png"], "expect": "A"},
+                    {"id": "pB", "frames": ["posB_1.png", "posB_2.png"], "expect": "B"},
+                    {"id": "n", "frames": ["neg_1.png", "neg_2.png"], "expect": null})" << extra << "]}";
+        return p;
+    }
+    fs::path file(const std::string& name) const { return dir_ / name; }
+
+private:
+    fs::path dir_;
+};
+
+}  // namespace
+
+TEST(Evaluator, RatesFollowEquations71And72FromTheOutcomes) {
+    Dataset data;
+    srs::EvaluationOptions options;
+    options.variants = srs::variantsFromList("srs,simp5,dis_z,bow");
+    options.iterations = 3;
+    const auto result = srs::evaluateRecognition(srs::readRecognitionManifest(data.manifest()), srs::Parameters{}, options);
+    ASSERT_EQ(result.variants.size(), 4u);
+    for (const auto& v : result.variants) {
+        EXPECT_EQ(v.nPos, 2);
+        EXPECT_EQ(v.nNeg, 1);
+        ASSERT_EQ(v.scenes.size(), 3u);
+        double pos = 0, neg = 0;
+        for (const auto& s : v.scenes) {
+            EXPECT_LE(s.correct, 3);
+            (s.positive ? pos : neg) += s.correct;
+            if (!s.positive) {
+                EXPECT_EQ(s.correct, 3 - s.accepted);  // a negative is right iff rejected
+            }
+        }
+        EXPECT_DOUBLE_EQ(v.pAcc, 100.0 * pos / (2 * 3));
+        EXPECT_DOUBLE_EQ(v.pRej, 100.0 * neg / (1 * 3));
+        EXPECT_DOUBLE_EQ(v.pOverall, (v.pAcc * 2 + v.pRej * 1) / 3);
+        EXPECT_GE(v.pr.averagePrecision, 0.0);
+        EXPECT_LE(v.pr.averagePrecision, 1.0);
+    }
+    EXPECT_GT(result.encodeMsMedian, 0.0);
+    // the JSON has the documented keys
+    const auto j = nlohmann::json::parse(srs::evaluationToJson(result));
+    for (const char* k : {"P_acc", "P_rej", "P_overall", "N_pos", "N_neg", "auc", "recall_at_100_precision"})
+        EXPECT_TRUE(j["variants"]["srs"].contains(k)) << k;
+    EXPECT_TRUE(j["timing"].contains("encode_ms_median"));
+    EXPECT_TRUE(j["timing"].contains("query_ms_per_reference_median"));
+    EXPECT_TRUE(j["parameters"].contains("decision"));
+    EXPECT_NE(srs::evaluationToMarkdown(result).find("| srs |"), std::string::npos);
+}
+
+TEST(Evaluator, SameSeedsSameOutcomesAnyThreadCount) {
+    Dataset data;
+    const auto manifest = srs::readRecognitionManifest(data.manifest());
+    srs::EvaluationOptions options;
+    options.iterations = 2;
+    options.threads = 1;
+    const auto a = srs::evaluateRecognition(manifest, srs::Parameters{}, options);
+    options.threads = 2;
+    const auto b = srs::evaluateRecognition(manifest, srs::Parameters{}, options);
+    ASSERT_EQ(a.variants[0].scenes.size(), b.variants[0].scenes.size());
+    for (std::size_t i = 0; i < a.variants[0].scenes.size(); ++i) {
+        EXPECT_EQ(a.variants[0].scenes[i].accepted, b.variants[0].scenes[i].accepted);
+        EXPECT_EQ(a.variants[0].scenes[i].matched, b.variants[0].scenes[i].matched);
+        EXPECT_EQ(a.variants[0].scenes[i].gCandMedian, b.variants[0].scenes[i].gCandMedian);
+    }
+}
+
+TEST(Evaluator, FramesOfDifferentSizesNameTheScene) {
+    Dataset data;
+    cv::imwrite(data.file("small.png").string(), cv::Mat(50, 50, CV_8UC3, cv::Scalar(1, 2, 3)));
+    const auto manifest = srs::readRecognitionManifest(
+        data.manifest(R"(, {"id": "odd", "frames": ["posA_1.png", "small.png"], "expect": null})"));
+    srs::EvaluationOptions options;
+    options.iterations = 1;
+    try {
+        (void)srs::evaluateRecognition(manifest, srs::Parameters{}, options);
+        FAIL() << "no error";
+    } catch (const srs::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("\"odd\""), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("different sizes"), std::string::npos) << e.what();
+    }
+}
