@@ -11,9 +11,9 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,8 +87,10 @@ cv::Mat sgbmDisparity(const cv::Mat& f1, const cv::Mat& f2, const SgbmSettings& 
 cv::Mat readTrueDisparity(const DepthPair& pair, cv::Size frameSize) {
     cv::Mat raw = cv::imread(pair.disparity.string(), cv::IMREAD_UNCHANGED);
     if (raw.empty())
-        throw Error(ErrorKind::Corrupt, pair.disparity.string() + ": not a readable disparity image");
-    if (raw.channels() > 1) cv::extractChannel(raw, raw, 0);
+        throw Error(ErrorKind::Corrupt,
+                    pair.disparity.string() + ": not a readable disparity image");
+    if (raw.channels() > 1)
+        cv::extractChannel(raw, raw, 0);
     if (raw.size() != frameSize)
         throwBadInput(pair.disparity.string() + ": disparity is " + std::to_string(raw.cols) + "x" +
                       std::to_string(raw.rows) + " but " + pair.frames[0].string() + " is " +
@@ -105,23 +107,29 @@ int f1KeypointOf(const SurfResult& k1, const SceneKeypoint& k, const ChannelFlow
     int found = -1;
     for (std::size_t i = 0; i < k1.keypoints.size(); ++i) {
         const auto& s = k1.keypoints[i];
-        if (s.x != k.x || s.y != k.y || s.scale != k.scale || s.response != k.strength) continue;
+        if (s.x != k.x || s.y != k.y || s.scale != k.scale || s.response != k.strength)
+            continue;
         found = static_cast<int>(i);
-        if (i < flow.correspondenceOf.size() && flow.correspondenceOf[i] >= 0) break;
+        if (i < flow.correspondenceOf.size() && flow.correspondenceOf[i] >= 0)
+            break;
     }
     return found;
 }
 
 std::optional<double> rhoIfEnough(const std::vector<double>& a, const std::vector<double>& b,
                                   int minimum) {
-    if (static_cast<int>(a.size()) < std::max(2, minimum)) return std::nullopt;
+    if (static_cast<int>(a.size()) < std::max(2, minimum))
+        return std::nullopt;
     return spearmanRho(a, b);
 }
 
-ordered_json jsonValue(const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(); }
+ordered_json jsonValue(const std::optional<double>& v) {
+    return v ? ordered_json(*v) : ordered_json();
+}
 
 std::string cell(const std::optional<double>& v) {
-    if (!v) return "     -";
+    if (!v)
+        return "     -";
     char b[16];
     std::snprintf(b, sizeof b, "%6.3f", *v);
     return b;
@@ -130,9 +138,9 @@ std::string cell(const std::optional<double>& v) {
 struct PairResult {
     std::string id;
     int sceneKeypoints = 0;
-    int scored = 0;       ///< scene keypoints with a valid truth and a d_prox before AHC
-    int sgbmScored = 0;   ///< of those, with a valid SGBM disparity
-    int flows = 0;        ///< kept pass-(a) flows with a valid truth
+    int scored = 0;      ///< scene keypoints with a valid truth and a d_prox before AHC
+    int sgbmScored = 0;  ///< of those, with a valid SGBM disparity
+    int flows = 0;       ///< kept pass-(a) flows with a valid truth
     /// Fraction of the scored keypoints (and of all kept flows) whose
     /// horizontal flow is more than 1 px from the true disparity: mismatches.
     std::optional<double> outliers, flowsOutliers;
@@ -144,7 +152,7 @@ struct PairResult {
 };
 
 PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const DepthOptions& o,
-                     const SgbmSettings& sgbm) {
+                     ordered_json& sgbmJson) {
     PairResult r;
     r.id = pair.id;
     const SceneCapture capture = loadSceneCapture(pair.frames[0], pair.frames[1]);
@@ -153,6 +161,9 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
     const SceneEncoding e = encodeScene(capture, parameters, options);
     r.warnings = e.warnings;
     const cv::Mat truth = readTrueDisparity(pair, capture.f1.size());
+    const SgbmSettings sgbm = sgbmSettings(capture.f1.cols, parameters.depth.maxFlowFraction);
+    if (sgbmJson.is_null())
+        sgbmJson = toJson(sgbm);  // the first pair's (the range follows the width)
     const cv::Mat sgbmMap = sgbmDisparity(capture.f1, capture.f2, sgbm);
     const cv::Size size = capture.f1.size();
     auto pixel = [&](float x, float y) {
@@ -161,28 +172,36 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
     };
     auto trueDisparity = [&](cv::Point p) -> std::optional<double> {
         const double raw = truth.at<double>(p);
-        if (raw == pair.invalidValue) return std::nullopt;
+        if (raw == pair.invalidValue)
+            return std::nullopt;
         return raw / pair.disparityScale;
     };
 
     // Salient-SURF keypoints of the Scene cell, all channels pooled.
     std::vector<double> before, after, truthAt, sgbmProx, sgbmTruth;
-    int wrong = 0;
+    int wrong = 0, unmapped = 0;
     for (int c = 0; c < 3; ++c) {
         const auto cu = static_cast<std::size_t>(c);
         const auto& k1 = e.keypoints1.channels[cu];
         const auto& flow = e.flows[cu];
         for (const SceneKeypoint& k : e.cell.channels[cu].keypoints) {
             ++r.sceneKeypoints;
-            if (!e.depth) continue;
+            if (!e.depth)
+                continue;
             const cv::Point p = pixel(k.x, k.y);
             const auto t = trueDisparity(p);
-            if (!t) continue;
+            if (!t)
+                continue;
             const int i = f1KeypointOf(k1, k, flow);
             const int j = i < 0 ? -1 : flow.correspondenceOf[static_cast<std::size_t>(i)];
-            if (j < 0 || e.depth->status[static_cast<std::size_t>(j)] != FlowStatus::Kept) continue;
+            if (j < 0 || e.depth->status[static_cast<std::size_t>(j)] != FlowStatus::Kept) {
+                if (e.cell.hasDepth)
+                    ++unmapped;  // every row of a cell with depth has a kept flow
+                continue;
+            }
             before.push_back(e.depth->proximity[static_cast<std::size_t>(j)]);
-            if (std::abs(e.depth->parallax[static_cast<std::size_t>(j)] - *t) > 1.0) ++wrong;
+            if (std::abs(e.depth->parallax[static_cast<std::size_t>(j)] - *t) > 1.0)
+                ++wrong;
             after.push_back(k.dProx);
             truthAt.push_back(*t);
             const float s = sgbmMap.at<float>(p);
@@ -202,17 +221,24 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
     {
         cv::Mat valid = truth != pair.invalidValue;
         double lo = 0, hi = 0;
-        if (cv::countNonZero(valid) > 0) cv::minMaxLoc(truth, &lo, &hi, nullptr, nullptr, valid);
+        if (cv::countNonZero(valid) > 0)
+            cv::minMaxLoc(truth, &lo, &hi, nullptr, nullptr, valid);
         r.frameTruthMin = lo / pair.disparityScale;
         r.frameTruthMax = hi / pair.disparityScale;
     }
     r.rho = rhoIfEnough(before, truthAt, o.minKeypoints);
     r.rhoAfterAhc = rhoIfEnough(after, truthAt, o.minKeypoints);
     r.sgbmRho = rhoIfEnough(sgbmProx, sgbmTruth, o.minKeypoints);
+    if (unmapped > 0)
+        r.warnings.push_back(
+            std::to_string(unmapped) +
+            " Scene-cell keypoints could not be traced back to a kept flow (not scored)");
     if (r.scored < o.minKeypoints)
-        r.warnings.push_back("only " + std::to_string(r.scored) +
-                             " salient-SURF keypoints with a depth and a valid true disparity: no ρ "
-                             "(--min-keypoints " + std::to_string(o.minKeypoints) + ")");
+        r.warnings.push_back(
+            "only " + std::to_string(r.scored) +
+            " salient-SURF keypoints with a depth and a valid true disparity: no ρ "
+            "(--min-keypoints " +
+            std::to_string(o.minKeypoints) + ")");
 
     // Diagnostic: every kept pass-(a) flow (the whole frame, the flows of D̂_prox).
     if (e.proximityDepth) {
@@ -222,13 +248,16 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
         for (std::size_t j : d.kept) {
             const auto& fc = e.proximityCorrespondences[j];
             const auto v = trueDisparity(pixel(fc.x1, fc.y1));
-            if (!v) continue;
+            if (!v)
+                continue;
             prox.push_back(d.proximity[j]);
             t.push_back(*v);
-            if (std::abs(d.parallax[j] - *v) > 1.0) ++flowsWrong;
+            if (std::abs(d.parallax[j] - *v) > 1.0)
+                ++flowsWrong;
         }
         r.flows = static_cast<int>(prox.size());
-        if (r.flows > 0) r.flowsOutliers = static_cast<double>(flowsWrong) / r.flows;
+        if (r.flows > 0)
+            r.flowsOutliers = static_cast<double>(flowsWrong) / r.flows;
         r.flowsRho = rhoIfEnough(prox, t, o.minKeypoints);
     }
     return r;
@@ -243,7 +272,8 @@ std::optional<double> meanOf(const std::vector<PairResult>& results,
             sum += *(r.*member);
             ++count;
         }
-    if (count == 0) return std::nullopt;
+    if (count == 0)
+        return std::nullopt;
     return sum / count;
 }
 
@@ -256,11 +286,7 @@ void runDepth(const DepthOptions& o) {
         ProgressLine progress("depth " + manifest.name, manifest.pairs.size());
         progress.update(0);
         for (const DepthPair& pair : manifest.pairs) {
-            const cv::Mat probe = cv::imread(pair.frames[0].string(), cv::IMREAD_UNCHANGED);
-            const int width = probe.empty() ? 0 : probe.cols;  // loadSceneCapture reports a bad file
-            const SgbmSettings sgbm = sgbmSettings(std::max(width, 1), parameters.depth.maxFlowFraction);
-            if (sgbmJson.is_null()) sgbmJson = toJson(sgbm);
-            results.push_back(scorePair(pair, parameters, o, sgbm));
+            results.push_back(scorePair(pair, parameters, o, sgbmJson));
             progress.update(results.size());
         }
     }
@@ -271,14 +297,17 @@ void runDepth(const DepthOptions& o) {
     const auto meanFlows = meanOf(results, &PairResult::flowsRho, nFlows);
 
     std::ostream& report = (o.jsonGiven && o.json.empty()) ? std::cerr : std::cout;
-    report << manifest.name << ": Spearman ρ against the true disparity at the salient-SURF keypoints\n"
-           << "  pair          kp  scored    ρ    ρ AHC  SGBM ρ (n)     all flows ρ (n)   >1px: kp  flows\n";
+    report << manifest.name
+           << ": Spearman ρ against the true disparity at the salient-SURF keypoints\n"
+           << "  pair          kp  scored    ρ    ρ AHC  SGBM ρ (n)     all flows ρ (n)   >1px: kp "
+              " flows\n";
     for (const auto& r : results) {
         char line[256];
-        std::snprintf(line, sizeof line, "  %-12s %4d %5d  %s  %s  %s (%4d)  %s (%4d)    %s %s", r.id.c_str(),
-                      r.sceneKeypoints, r.scored, cell(r.rho).c_str(), cell(r.rhoAfterAhc).c_str(),
-                      cell(r.sgbmRho).c_str(), r.sgbmScored, cell(r.flowsRho).c_str(), r.flows,
-                      cell(r.outliers).c_str(), cell(r.flowsOutliers).c_str());
+        std::snprintf(line, sizeof line, "  %-12s %4d %5d  %s  %s  %s (%4d)  %s (%4d)    %s %s",
+                      r.id.c_str(), r.sceneKeypoints, r.scored, cell(r.rho).c_str(),
+                      cell(r.rhoAfterAhc).c_str(), cell(r.sgbmRho).c_str(), r.sgbmScored,
+                      cell(r.flowsRho).c_str(), r.flows, cell(r.outliers).c_str(),
+                      cell(r.flowsOutliers).c_str());
         report << line << '\n';
     }
     char line[256];
@@ -289,9 +318,11 @@ void runDepth(const DepthOptions& o) {
     report << "  means over the pairs with a ρ: " << nBefore << " of " << results.size()
            << " (salient-SURF), " << nSgbm << " (SGBM), " << nFlows << " (all flows)\n";
     for (const auto& r : results)
-        for (const auto& w : r.warnings) report << "  " << r.id << ": warning: " << w << '\n';
+        for (const auto& w : r.warnings)
+            report << "  " << r.id << ": warning: " << w << '\n';
 
-    if (!o.jsonGiven) return;
+    if (!o.jsonGiven)
+        return;
     ordered_json pairs = ordered_json::array();
     for (const auto& r : results)
         pairs.push_back({{"id", r.id},
@@ -337,8 +368,8 @@ void setupDepth(CLI::App& app) {
         "salient-SURF keypoints' d_prox before and after AHC, and of cv::StereoSGBM at the same "
         "keypoints (docs/encoding.md).");
     sub->add_option("manifest", o->manifest, "depth manifest.json")->required();
-    auto* json =
-        sub->add_option("--json", o->json, "write JSON to this file (no file: to stdout)")->expected(0, 1);
+    auto* json = sub->add_option("--json", o->json, "write JSON to this file (no file: to stdout)")
+                     ->expected(0, 1);
     sub->add_option("--params", o->params, "parameters JSON (see `srs params`)");
     sub->add_option("--seed", o->seed, "seed of the f1→f2 RANSAC (default 0)");
     sub->add_option("--min-keypoints", o->minKeypoints,

@@ -24,15 +24,13 @@ struct DemoScene {
     const char* f1;
     const char* f2;  ///< nullptr: a single frame
 };
-// aloeL/aloeR (Middlebury, via opencv-doc) and right/left: sideways pairs;
+// aloeL/aloeR (Middlebury, via opencv-doc) and right.jpg/left.jpg: sideways pairs;
 // the rest single frames. right.jpg -> left.jpg is the order in which the
 // encoder finds the flow of a camera moving right (the other order is
 // reported as "frames swapped").
 const DemoScene kReferences[] = {
-    {"aloe", "aloeL.jpg", "aloeR.jpg"},
-    {"chessboard_pair", "right.jpg", "left.jpg"},
-    {"graffiti", "graf1.png", nullptr},
-    {"box", "box.png", nullptr},
+    {"aloe", "aloeL.jpg", "aloeR.jpg"}, {"stereo_pair", "right.jpg", "left.jpg"},
+    {"graffiti", "graf1.png", nullptr}, {"box", "box.png", nullptr},
     {"leuven", "leuvenA.jpg", nullptr},
 };
 struct DemoTest {
@@ -60,11 +58,14 @@ QString defaultDemoDatabasePath() {
 
 QString demoManifestPath(const QString& databasePath) {
     QString p = databasePath;
-    if (p.endsWith(QStringLiteral(".srsdb"))) p.chop(6);
+    if (p.endsWith(QStringLiteral(".srsdb")))
+        p.chop(6);
     return p + QStringLiteral(".tests.json");
 }
 
-int demoSceneCount() { return int(std::size(kReferences)); }
+int demoSceneCount() {
+    return int(std::size(kReferences));
+}
 
 bool buildDemoDatabase(const QString& databasePath,
                        const std::function<void(int, int, const QString&)>& progress,
@@ -80,13 +81,16 @@ bool buildDemoDatabase(const QString& databasePath,
     };
     for (const auto& s : kReferences) {
         (void)sample(s.f1);
-        if (s.f2 != nullptr) (void)sample(s.f2);
+        if (s.f2 != nullptr)
+            (void)sample(s.f2);
     }
     const QFileInfo target(databasePath);
     if (!QDir().mkpath(target.absolutePath()))
-        throw Error(ErrorKind::Io, target.absolutePath().toStdString() + ": cannot create the folder");
+        throw Error(ErrorKind::Io,
+                    target.absolutePath().toStdString() + ": cannot create the folder");
     const QString part = databasePath + QStringLiteral(".part");
-    for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(part + QLatin1String(suffix));
+    for (const char* suffix : {"", "-wal", "-shm"})
+        QFile::remove(part + QLatin1String(suffix));
 
     const Parameters parameters;
     const int total = int(std::size(kReferences));
@@ -94,11 +98,15 @@ bool buildDemoDatabase(const QString& databasePath,
         auto db = ReferenceDatabase::create(part.toStdString());
         int done = 0;
         for (const auto& s : kReferences) {
-            if (cancelled && cancelled()) break;
-            if (progress) progress(done, total, QString::fromLatin1(s.name));
+            if (cancelled && cancelled())
+                break;
+            if (progress)
+                progress(done, total, QString::fromLatin1(s.name));
             std::vector<std::string> frames{sample(s.f1)};
-            if (s.f2 != nullptr) frames.push_back(sample(s.f2));
-            const SceneCapture capture = loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::string());
+            if (s.f2 != nullptr)
+                frames.push_back(sample(s.f2));
+            const SceneCapture capture =
+                loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::string());
             NewScene scene;
             scene.name = s.name;
             scene.place = s.name;
@@ -113,10 +121,12 @@ bool buildDemoDatabase(const QString& databasePath,
         }
     }
     if (cancelled && cancelled()) {
-        for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(part + QLatin1String(suffix));
+        for (const char* suffix : {"", "-wal", "-shm"})
+            QFile::remove(part + QLatin1String(suffix));
         return false;
     }
-    if (progress) progress(total, total, QString());
+    if (progress)
+        progress(total, total, QString());
     QFile::remove(databasePath);
     if (!QFile::rename(part, databasePath))
         throw Error(ErrorKind::Io, databasePath.toStdString() + ": cannot write the demo database");
@@ -124,27 +134,31 @@ bool buildDemoDatabase(const QString& databasePath,
     QJsonArray references;
     for (const auto& s : kReferences) {
         QJsonArray frames{QString::fromStdString(sample(s.f1))};
-        if (s.f2 != nullptr) frames.append(QString::fromStdString(sample(s.f2)));
+        if (s.f2 != nullptr)
+            frames.append(QString::fromStdString(sample(s.f2)));
         references.append(QJsonObject{{QStringLiteral("id"), QString::fromLatin1(s.name)},
                                       {QStringLiteral("frames"), frames}});
     }
     QJsonArray tests;
     for (const auto& t : kTests) {
-        QJsonObject o{{QStringLiteral("id"), QString::fromLatin1(t.id)},
-                      {QStringLiteral("frames"), QJsonArray{QString::fromStdString(sample(t.frame))}}};
+        QJsonObject o{
+            {QStringLiteral("id"), QString::fromLatin1(t.id)},
+            {QStringLiteral("frames"), QJsonArray{QString::fromStdString(sample(t.frame))}}};
         o.insert(QStringLiteral("expect"),
                  t.expect != nullptr ? QJsonValue(QString::fromLatin1(t.expect)) : QJsonValue());
         tests.append(o);
     }
-    const QJsonObject manifest{{QStringLiteral("name"), QStringLiteral("srs-studio demo")},
-                               {QStringLiteral("kind"), QStringLiteral("recognition")},
-                               {QStringLiteral("description"),
-                                QStringLiteral("Tests over the opencv-doc photos against the demo database.")},
-                               {QStringLiteral("references"), references},
-                               {QStringLiteral("tests"), tests}};
+    const QJsonObject manifest{
+        {QStringLiteral("name"), QStringLiteral("srs-studio demo")},
+        {QStringLiteral("kind"), QStringLiteral("recognition")},
+        {QStringLiteral("description"),
+         QStringLiteral("Tests over the opencv-doc photos against the demo database.")},
+        {QStringLiteral("references"), references},
+        {QStringLiteral("tests"), tests}};
     QFile out(demoManifestPath(databasePath));
     if (!out.open(QIODevice::WriteOnly))
-        throw Error(ErrorKind::Io, out.fileName().toStdString() + ": cannot write the demo manifest");
+        throw Error(ErrorKind::Io,
+                    out.fileName().toStdString() + ": cannot write the demo manifest");
     out.write(QJsonDocument(manifest).toJson());
     return true;
 }

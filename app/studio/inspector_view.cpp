@@ -1,5 +1,6 @@
 #include "inspector_view.hpp"
 
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -16,9 +17,16 @@
 namespace srs::studio {
 
 InspectorView::InspectorView(QWidget* parent)
-    : QWidget(parent), scenes_(new QListWidget(this)), stages_(new QListWidget(this)),
-      view_(new srs::widgets::ImageView(this)), caption_(new QLabel(this)), title_(new QLabel(this)),
-      progress_(new QProgressBar(this)), cancel_(new QPushButton(tr("Cancel"), this)) {
+    : QWidget(parent),
+      scenes_(new QListWidget(this)),
+      stages_(new QListWidget(this)),
+      view_(new srs::widgets::ImageView(this)),
+      compare_(new srs::widgets::ImageView(this)),
+      compareToggle_(new QCheckBox(tr("beside f1"), this)),
+      caption_(new QLabel(this)),
+      title_(new QLabel(this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)) {
     setObjectName(QStringLiteral("inspectorView"));
     scenes_->setObjectName(QStringLiteral("sceneList"));
     scenes_->setIconSize({96, 72});
@@ -53,12 +61,20 @@ InspectorView::InspectorView(QWidget* parent)
     auto* right = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
+    compare_->setObjectName(QStringLiteral("compareImage"));
+    compare_->hide();
+    compareToggle_->setObjectName(QStringLiteral("compareToggle"));
+    compareToggle_->setToolTip(tr("Show f1 beside the stage, zoom and pan synchronised"));
     auto* head = new QHBoxLayout;
     head->addWidget(title_, 1);
+    head->addWidget(compareToggle_);
     head->addWidget(progress_);
     head->addWidget(cancel_);
     rightLayout->addLayout(head);
-    rightLayout->addWidget(view_, 1);
+    auto* views = new QSplitter(Qt::Horizontal, right);
+    views->addWidget(view_);
+    views->addWidget(compare_);
+    rightLayout->addWidget(views, 1);
     rightLayout->addWidget(caption_);
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->addWidget(left);
@@ -71,10 +87,16 @@ InspectorView::InspectorView(QWidget* parent)
     layout->addWidget(splitter);
 
     connect(scenes_, &QListWidget::currentRowChanged, this, [this](int row) {
-        if (row >= 0) inspect(row);
+        if (row >= 0)
+            inspect(row);
     });
     connect(stages_, &QListWidget::currentRowChanged, this, &InspectorView::showPicture);
     connect(cancel_, &QPushButton::clicked, this, &InspectorView::cancel);
+    connect(compareToggle_, &QCheckBox::toggled, this, &InspectorView::setCompareVisible);
+    connect(view_, &srs::widgets::ImageView::viewChanged, this,
+            [this] { synchronise(view_, compare_); });
+    connect(compare_, &srs::widgets::ImageView::viewChanged, this,
+            [this] { synchronise(compare_, view_); });
     connect(&watcher_, &QFutureWatcher<std::shared_ptr<InspectionResult>>::finished, this,
             &InspectorView::done);
 }
@@ -88,23 +110,25 @@ void InspectorView::setDatabase(std::shared_ptr<const StudioDatabase> database) 
     view_->setImage({});
     caption_->clear();
     title_->setText(database_ ? tr("%1 — pick a scene").arg(database_->path) : QString());
-    if (!database_) return;
+    if (!database_)
+        return;
     for (std::size_t i = 0; i < database_->scenes.size(); ++i) {
         const auto& s = database_->scenes[i];
-        auto* item = new QListWidgetItem(
-            QIcon(QPixmap::fromImage(database_->thumbnails[i])),
-            tr("%1\n%2 keypoints%3")
-                .arg(QString::fromStdString(s.name))
-                .arg(s.keypoints)
-                .arg(s.hasDepth ? tr(", depth") : QString()));
+        auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(database_->thumbnails[i])),
+                                         tr("%1\n%2 keypoints%3")
+                                             .arg(QString::fromStdString(s.name))
+                                             .arg(s.keypoints)
+                                             .arg(s.hasDepth ? tr(", depth") : QString()));
         scenes_->addItem(item);
     }
 }
 
 bool InspectorView::inspect(const QString& name) {
-    if (!database_) return false;
+    if (!database_)
+        return false;
     const int index = database_->indexOf(name);
-    if (index < 0) return false;
+    if (index < 0)
+        return false;
     const QSignalBlocker block(scenes_);
     scenes_->setCurrentRow(index);
     inspect(index);
@@ -112,7 +136,8 @@ bool InspectorView::inspect(const QString& name) {
 }
 
 void InspectorView::inspect(int index) {
-    if (!database_ || index < 0 || index >= int(database_->scenes.size())) return;
+    if (!database_ || index < 0 || index >= int(database_->scenes.size()))
+        return;
     const auto& summary = database_->scenes[index];
     const QString name = QString::fromStdString(summary.name);
     std::vector<std::string> frames = summary.framePaths;
@@ -131,7 +156,8 @@ void InspectorView::inspect(int index) {
         QElapsedTimer clock;
         clock.start();
         try {
-            if (frames.empty()) throwBadInput(name.toStdString() + ": the scene stores no frame paths");
+            if (frames.empty())
+                throwBadInput(name.toStdString() + ": the scene stores no frame paths");
             const SceneCapture capture =
                 loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::string());
             const SceneEncoding encoding = encodeScene(capture, parameters);
@@ -146,7 +172,8 @@ void InspectorView::inspect(int index) {
 }
 
 void InspectorView::cancel() {
-    if (!busy_) return;
+    if (!busy_)
+        return;
     ++generation_;  // the running encoding's result will be dropped
     busy_ = false;
     progress_->hide();
@@ -157,7 +184,8 @@ void InspectorView::cancel() {
 
 void InspectorView::done() {
     const auto result = watcher_.result();
-    if (!result || result->generation != generation_) return;  // cancelled or superseded
+    if (!result || result->generation != generation_)
+        return;  // cancelled or superseded
     busy_ = false;
     progress_->hide();
     cancel_->hide();
@@ -171,21 +199,50 @@ void InspectorView::done() {
     pictures_ = result->pictures;
     stages_->clear();
     for (const auto& p : pictures_) {
-        auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(p.image.scaled(
-                                             112, 84, Qt::KeepAspectRatio, Qt::SmoothTransformation))),
-                                         p.title);
+        auto* item =
+            new QListWidgetItem(QIcon(QPixmap::fromImage(p.image.scaled(
+                                    112, 84, Qt::KeepAspectRatio, Qt::SmoothTransformation))),
+                                p.title);
         item->setToolTip(p.group + QStringLiteral(": ") + p.caption);
         stages_->addItem(item);
     }
     QString warnings;
-    for (const auto& w : result->warnings) warnings += QStringLiteral("<br>⚠ ") + QString::fromStdString(w).toHtmlEscaped();
+    for (const auto& w : result->warnings)
+        warnings += QStringLiteral("<br>⚠ ") + QString::fromStdString(w).toHtmlEscaped();
     title_->setText(tr("%1 — %2 stages, encoded in %3 ms")
                         .arg(result->scene)
                         .arg(pictures_.size())
                         .arg(result->milliseconds, 0, 'f', 0));
-    if (!showStage(QStringLiteral("S_dm"))) stages_->setCurrentRow(0);
-    if (!warnings.isEmpty()) caption_->setText(caption_->text() + warnings);
+    if (!showStage(QStringLiteral("S_dm")))
+        stages_->setCurrentRow(0);
+    if (!warnings.isEmpty())
+        caption_->setText(caption_->text() + warnings);
     emit finished(tr("Encoded %1 (%2 ms)").arg(result->scene).arg(result->milliseconds, 0, 'f', 0));
+}
+
+void InspectorView::setCompareVisible(bool on) {
+    if (compareToggle_->isChecked() != on) {
+        const QSignalBlocker block(compareToggle_);
+        compareToggle_->setChecked(on);
+    }
+    compare_->setVisible(on);
+    if (!on)
+        return;
+    compare_->setImage(pictures_.empty() ? QImage() : pictures_.front().image);
+    QCoreApplication::processEvents();  // lay the two views out before matching them
+    view_->fitToWindow();
+    synchronise(view_, compare_);
+}
+
+void InspectorView::synchronise(srs::widgets::ImageView* from, srs::widgets::ImageView* to) {
+    // Same canvas position <-> same place of the scene: image sizes may differ
+    // (maps at the working size), so the zoom is scaled by the width ratio.
+    if (syncing_ || compare_->isHidden() || from->image().isNull() || to->image().isNull())
+        return;
+    syncing_ = true;
+    const double ratio = double(from->image().width()) / to->image().width();
+    to->setView(from->zoom() * ratio, from->offset());
+    syncing_ = false;
 }
 
 bool InspectorView::showStage(const QString& title) {
@@ -200,14 +257,18 @@ bool InspectorView::showStage(const QString& title) {
 }
 
 void InspectorView::showPicture(int row) {
-    if (row < 0 || row >= int(pictures_.size())) return;
+    if (row < 0 || row >= int(pictures_.size()))
+        return;
     const auto& p = pictures_[row];
     view_->setImage(p.image, p.values, p.valueName);
+    synchronise(view_, compare_);
     if (p.colourMap >= 0)
-        view_->setLegend(p.colourMap, p.minimum, p.maximum, p.valueName.isEmpty() ? p.title : p.valueName);
+        view_->setLegend(p.colourMap, p.minimum, p.maximum,
+                         p.valueName.isEmpty() ? p.title : p.valueName);
     else
         view_->clearLegend();
-    caption_->setText(QStringLiteral("<b>%1</b> — %2: %3").arg(p.title.toHtmlEscaped(), p.group, p.caption.toHtmlEscaped()));
+    caption_->setText(QStringLiteral("<b>%1</b> — %2: %3")
+                          .arg(p.title.toHtmlEscaped(), p.group, p.caption.toHtmlEscaped()));
 }
 
 }  // namespace srs::studio

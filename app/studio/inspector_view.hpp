@@ -10,6 +10,7 @@
 #include "scene_stages.hpp"
 #include "studio_database.hpp"
 
+class QCheckBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -32,7 +33,7 @@ struct InspectionResult {
 
 class InspectorView : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit InspectorView(QWidget* parent = nullptr);
 
     void setDatabase(std::shared_ptr<const StudioDatabase> database);
@@ -46,24 +47,31 @@ public:
     [[nodiscard]] QListWidget* stageList() const { return stages_; }
     [[nodiscard]] srs::widgets::ImageView* imageView() const { return view_; }
     [[nodiscard]] QLabel* captionLabel() const { return caption_; }
+    /// The second view, beside the first: f1, zoom and pan synchronised.
+    [[nodiscard]] srs::widgets::ImageView* compareView() const { return compare_; }
+    void setCompareVisible(bool on);
     [[nodiscard]] const std::vector<StagePicture>& pictures() const { return pictures_; }
     [[nodiscard]] QString lastError() const { return lastError_; }
     /// Shows stage `title` (first match), returns false when absent.
     bool showStage(const QString& title);
 
-signals:
+  signals:
     void started(const QString& what);
     void finished(const QString& message);
     void failed(const QString& message);
 
-private:
+  private:
     void showPicture(int row);
     void done();
+    void synchronise(srs::widgets::ImageView* from, srs::widgets::ImageView* to);
 
     std::shared_ptr<const StudioDatabase> database_;
     QListWidget* scenes_;
     QListWidget* stages_;
     srs::widgets::ImageView* view_;
+    srs::widgets::ImageView* compare_;
+    QCheckBox* compareToggle_;
+    bool syncing_ = false;
     QLabel* caption_;
     QLabel* title_;
     QProgressBar* progress_;

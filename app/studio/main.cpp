@@ -1,6 +1,7 @@
 // srs-studio: the desktop workbench of the Scene Recognition Strategy.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QImage>
 #include <QTimer>
 #include <cstdio>
 
@@ -11,7 +12,9 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("srs-studio"));
     QApplication::setOrganizationName(QStringLiteral("srs"));
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("The Scene Recognition Strategy workbench"));
+    parser.setApplicationDescription(QStringLiteral(
+        "The Scene Recognition Strategy workbench. Without arguments it opens the demo "
+        "database (built at first start from the opencv-doc photos)."));
     parser.addHelpOption();
     const QCommandLineOption demo(QStringLiteral("demo"),
                                   QStringLiteral("Show a built-in decision: c1, c2, c31, c32."),
@@ -19,36 +22,85 @@ int main(int argc, char** argv) {
     const QCommandLineOption table(QStringLiteral("table"),
                                    QStringLiteral("Decide a Π_s table (CSV)."),
                                    QStringLiteral("file"));
+    const QCommandLineOption db(QStringLiteral("db"),
+                                QStringLiteral("Open a reference database (.srsdb)."),
+                                QStringLiteral("file"));
+    const QCommandLineOption demoDb(
+        QStringLiteral("demo-db"),
+        QStringLiteral("Open (building it first if absent) the demo database at PATH."),
+        QStringLiteral("path"));
+    const QCommandLineOption tests(
+        QStringLiteral("tests"),
+        QStringLiteral("A test manifest for the stepper (and the query's --scene)."),
+        QStringLiteral("manifest.json"));
+    const QCommandLineOption scene(
+        QStringLiteral("scene"),
+        QStringLiteral("A reference of the database (inspector) or a test of the "
+                       "manifest (query, stepper)."),
+        QStringLiteral("id"));
+    const QCommandLineOption view(QStringLiteral("view"),
+                                  QStringLiteral("decision, inspector, query or stepper."),
+                                  QStringLiteral("name"));
     const QCommandLineOption screenshot(
         QStringLiteral("screenshot"),
         QStringLiteral("Render the window to a PNG and exit (works headless)."),
         QStringLiteral("file"));
-    parser.addOption(demo);
-    parser.addOption(table);
-    parser.addOption(screenshot);
+    const QCommandLineOption screenshotWidth(
+        QStringLiteral("screenshot-width"),
+        QStringLiteral("Scale the screenshot to this width in pixels (default: the window's)."),
+        QStringLiteral("px"));
+    for (const auto* o :
+         {&demo, &table, &db, &demoDb, &tests, &scene, &view, &screenshot, &screenshotWidth})
+        parser.addOption(*o);
     parser.process(app);
 
     srs::studio::MainWindow window;
-    if (parser.isSet(demo) && !window.showDemo(parser.value(demo))) {
-        std::fprintf(stderr, "srs-studio: unknown demo \"%s\" (c1, c2, c31, c32)\n",
-                     qPrintable(parser.value(demo)));
+    auto fail = [&](const QString& message) {
+        std::fprintf(stderr, "srs-studio: %s\n", qPrintable(message));
         return 2;
-    }
+    };
+    if (parser.isSet(demo) && !window.showDemo(parser.value(demo)))
+        return fail(
+            QStringLiteral("unknown demo \"%1\" (c1, c2, c31, c32)").arg(parser.value(demo)));
     const bool headless = parser.isSet(screenshot);
     if (parser.isSet(table) && !window.openTable(parser.value(table), !headless)) {
         std::fprintf(stderr, "srs-studio: %s\n", qPrintable(window.lastError()));
-        if (headless) return 2;
+        if (headless)
+            return 2;
     }
+    window.setHeadless(headless);
+    if (headless)
+        window.resize(1280, 820);
+    window.show();
+    if (parser.isSet(db)) {
+        if (!window.openDatabase(parser.value(db), !headless) && headless)
+            return fail(window.lastError());
+    } else if (parser.isSet(demoDb)) {
+        window.openDemoDatabase(parser.value(demoDb));
+    } else if (!headless) {
+        window.openDemoDatabase();
+    }
+    if (parser.isSet(demo) || parser.isSet(table))
+        window.showView(QStringLiteral("decision"));
     if (headless) {
-        window.show();
+        if (parser.isSet(view) &&
+            !window.prepareView(parser.value(view), parser.value(scene), parser.value(tests)))
+            return fail(window.lastError());
+        if (!parser.isSet(view) && !window.waitUntilIdle())
+            return fail(QStringLiteral("timed out"));
         QApplication::processEvents();
         const QString path = parser.value(screenshot);
-        if (!window.grab().save(path)) {
-            std::fprintf(stderr, "srs-studio: cannot write %s\n", qPrintable(path));
-            return 2;
-        }
+        QImage shot = window.grab().toImage();
+        const int width = parser.value(screenshotWidth).toInt();
+        if (width > 0 && width < shot.width())
+            shot = shot.scaledToWidth(width, Qt::SmoothTransformation);
+        if (!shot.save(path))
+            return fail(QStringLiteral("cannot write %1").arg(path));
         return 0;
     }
-    window.show();
+    if (parser.isSet(view) && !window.showView(parser.value(view)))
+        return fail(window.lastError());
+    if (parser.isSet(tests))
+        window.openTestSet(parser.value(tests));
     return app.exec();
 }

@@ -3,24 +3,39 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
+#include <QtConcurrent>
 
+#include "demo_database.hpp"
+#include "inspector_view.hpp"
+#include "query_view.hpp"
 #include "srs/decision/match_statistics_csv.hpp"
 #include "srs/decision/scene_decision.hpp"
 #include "srs/error.hpp"
+#include "srs/evaluation/manifest.hpp"
 #include "srs/version.hpp"
 #include "srs/widgets/decision_panel.hpp"
+#include "stepper_view.hpp"
 
 // Resources compiled into a static library must be registered explicitly.
-static void initialiseStudioResources() { Q_INIT_RESOURCE(srs); }
+static void initialiseStudioResources() {
+    Q_INIT_RESOURCE(srs);
+}
 
 namespace srs::studio {
 
@@ -42,7 +57,8 @@ const DemoCase kDemos[] = {
 
 QByteArray readResource(const QString& path) {
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
     return f.readAll();
 }
 }  // namespace
@@ -52,7 +68,12 @@ MainWindow::MainWindow(QWidget* parent)
       tabs_(new QTabWidget(this)),
       demoChooser_(new QComboBox(this)),
       panel_(new srs::widgets::DecisionPanel(this)),
-      status_(new QLabel(this)) {
+      inspector_(new InspectorView(this)),
+      query_(new QueryView(this)),
+      stepper_(new StepperView(this)),
+      status_(new QLabel(this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)) {
     initialiseStudioResources();
     setWindowTitle(tr("srs-studio — Scene Recognition Strategy workbench"));
     setWindowIcon(QIcon(QStringLiteral(":/srs/icons/srs.svg")));
@@ -61,19 +82,34 @@ MainWindow::MainWindow(QWidget* parent)
     auto* layout = new QVBoxLayout(decisionPage);
     auto* chooserRow = new QHBoxLayout;
     chooserRow->addWidget(new QLabel(tr("Demo decision:"), decisionPage));
-    for (const auto& d : kDemos) demoChooser_->addItem(tr(d.title), QString::fromLatin1(d.key));
+    for (const auto& d : kDemos)
+        demoChooser_->addItem(tr(d.title), QString::fromLatin1(d.key));
     demoChooser_->setObjectName(QStringLiteral("demoChooser"));
     chooserRow->addWidget(demoChooser_, 1);
     layout->addLayout(chooserRow);
     layout->addWidget(panel_, 1);
     tabs_->addTab(decisionPage, tr("Decision"));
+    tabs_->addTab(inspector_, tr("Inspector"));
+    tabs_->addTab(query_, tr("Query"));
+    tabs_->addTab(stepper_, tr("Stepper"));
     tabs_->setObjectName(QStringLiteral("mainTabs"));
     setCentralWidget(tabs_);
-    statusBar()->addPermanentWidget(status_);
+    status_->setObjectName(QStringLiteral("statusLabel"));
+    progress_->setObjectName(QStringLiteral("mainProgress"));
+    progress_->setMaximumWidth(220);
+    progress_->hide();
+    cancel_->setObjectName(QStringLiteral("mainCancel"));
+    cancel_->hide();
+    connect(cancel_, &QPushButton::clicked, this, &MainWindow::cancelDemoBuild);
+    statusBar()->addWidget(status_, 1);
+    statusBar()->addPermanentWidget(progress_);
+    statusBar()->addPermanentWidget(cancel_);
+    for (QObject* view : {static_cast<QObject*>(inspector_), static_cast<QObject*>(query_),
+                          static_cast<QObject*>(stepper_)})
+        connectView(view);
     buildMenus();
-    connect(demoChooser_, &QComboBox::currentIndexChanged, this, [this](int i) {
-        (void)showDemo(demoChooser_->itemData(i).toString());
-    });
+    connect(demoChooser_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { (void)showDemo(demoChooser_->itemData(i).toString()); });
     (void)showDemo(QStringLiteral("c1"));
 }
 
@@ -84,7 +120,35 @@ void MainWindow::buildMenus() {
     connect(open, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open Π_s table"), {},
                                                           tr("CSV tables (*.csv);;All files (*)"));
-        if (!path.isEmpty()) openTable(path);
+        if (!path.isEmpty())
+            openTable(path);
+    });
+    auto* openDb = file->addAction(tr("Open &database…"));
+    openDb->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    connect(openDb, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open reference database"),
+            QSettings().value(QStringLiteral("recent/database")).toString(),
+            tr("Reference databases (*.srsdb);;All files (*)"));
+        if (!path.isEmpty())
+            openDatabase(path);
+    });
+    auto* demoDb = file->addAction(tr("Open d&emo database"));
+    connect(demoDb, &QAction::triggered, this, [this] { openDemoDatabase(); });
+    auto* tests = file->addAction(tr("Open &test set…"));
+    tests->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+    connect(tests, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open test set (recognition manifest)"),
+            QSettings().value(QStringLiteral("recent/tests")).toString(),
+            tr("Manifests (*.json);;All files (*)"));
+        if (!path.isEmpty())
+            openTestSet(path);
+    });
+    auto* demoTests = file->addAction(tr("Open demo test &set"));
+    connect(demoTests, &QAction::triggered, this, [this] {
+        if (database_)
+            openTestSet(demoManifestPath(database_->path));
     });
     file->addSeparator();
     auto* quit = file->addAction(tr("&Quit"));
@@ -93,7 +157,16 @@ void MainWindow::buildMenus() {
 
     auto* view = menuBar()->addMenu(tr("&View"));
     auto* decision = view->addAction(tr("&Decision"));
-    connect(decision, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(0); });
+    connect(decision, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(DecisionTab); });
+    auto* inspector = view->addAction(tr("&Inspector"));
+    inspector->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
+    connect(inspector, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(InspectorTab); });
+    auto* query = view->addAction(tr("&Query"));
+    query->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_2));
+    connect(query, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(QueryTab); });
+    auto* stepper = view->addAction(tr("&Stepper"));
+    stepper->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_3));
+    connect(stepper, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(StepperTab); });
 
     auto* help = menuBar()->addMenu(tr("&Help"));
     auto* about = help->addAction(tr("&About srs-studio"));
@@ -114,7 +187,8 @@ void MainWindow::showAbout() {
 
 bool MainWindow::showDemo(const QString& name) {
     for (const auto& d : kDemos) {
-        if (name != QLatin1String(d.key)) continue;
+        if (name != QLatin1String(d.key))
+            continue;
         Parameters parameters;
         if (d.params != nullptr) {
             const QByteArray json = readResource(QString::fromLatin1(d.params));
@@ -160,9 +234,238 @@ bool MainWindow::decideRows(const QString& source, const QByteArray& csv,
 
 void MainWindow::reportError(const QString& message, bool interactive) {
     lastError_ = message;
+    setStatus(message);
+    if (!headless_)
+        qWarning("srs-studio: %s", qPrintable(message));
+    if (interactive)
+        QMessageBox::warning(this, tr("srs-studio"), message);
+}
+
+MainWindow::~MainWindow() {
+    if (demoWatcher_) {
+        demoWatcher_->cancel();
+        demoWatcher_->waitForFinished();
+    }
+}
+
+void MainWindow::setStatus(const QString& message) {
     status_->setText(message);
-    qWarning("srs-studio: %s", qPrintable(message));
-    if (interactive) QMessageBox::warning(this, tr("srs-studio"), message);
+}
+
+void MainWindow::connectView(QObject* view) {
+    connect(view, SIGNAL(started(QString)), status_, SLOT(setText(QString)));
+    connect(view, SIGNAL(finished(QString)), status_, SLOT(setText(QString)));
+    connect(view, SIGNAL(failed(QString)), this, SLOT(viewFailed(QString)));
+}
+
+void MainWindow::viewFailed(const QString& message) {
+    reportError(message, isVisible() && !headless_);
+}
+
+void MainWindow::rememberRecent(const QString& key, const QString& path) {
+    QSettings settings;
+    settings.setValue(QStringLiteral("recent/") + key, path);
+}
+
+bool MainWindow::openDatabase(const QString& path, bool interactive) {
+    try {
+        database_ = loadStudioDatabase(path);
+    } catch (const std::exception& e) {
+        QString message = QString::fromStdString(e.what());
+        if (!message.contains(path))
+            message = path + QStringLiteral(": ") + message;
+        reportError(message, interactive);
+        return false;
+    }
+    lastError_.clear();
+    inspector_->setDatabase(database_);
+    query_->setDatabase(database_);
+    stepper_->setDatabase(database_);
+    rememberRecent(QStringLiteral("database"), path);
+    setWindowTitle(tr("srs-studio — %1").arg(QFileInfo(path).fileName()));
+    setStatus(tr("Opened %1: %2 reference scenes").arg(path).arg(database_->scenes.size()));
+    return true;
+}
+
+bool MainWindow::openDemoDatabase(const QString& path) {
+    const QString target = path.isEmpty() ? defaultDemoDatabasePath() : path;
+    if (QFileInfo::exists(target)) {
+        const bool ok = openDatabase(target, isVisible() && !headless_);
+        if (ok && !viewChosen_)
+            tabs_->setCurrentIndex(InspectorTab);
+        return ok;
+    }
+    if (demoWatcher_)
+        return true;  // already building
+    demoPath_ = target;
+    demoWatcher_ = std::make_unique<QFutureWatcher<QString>>();
+    progress_->setRange(0, demoSceneCount());
+    progress_->setValue(0);
+    progress_->show();
+    cancel_->show();
+    setStatus(tr("Building the demo database %1 from the opencv-doc photos…").arg(target));
+    connect(demoWatcher_.get(), &QFutureWatcher<QString>::progressValueChanged, progress_,
+            &QProgressBar::setValue);
+    connect(demoWatcher_.get(), &QFutureWatcher<QString>::progressTextChanged, this,
+            [this](const QString& text) {
+                setStatus(tr("Building the demo database: encoding %1…").arg(text));
+            });
+    connect(demoWatcher_.get(), &QFutureWatcher<QString>::finished, this, [this] {
+        const bool cancelled = demoWatcher_->isCanceled();
+        const QString error = !cancelled && demoWatcher_->future().resultCount() > 0
+                                  ? demoWatcher_->result()
+                                  : QString();
+        demoWatcher_.release()->deleteLater();
+        progress_->hide();
+        cancel_->hide();
+        if (cancelled) {
+            setStatus(tr("Demo database cancelled; nothing was written to %1").arg(demoPath_));
+            return;
+        }
+        if (!error.isEmpty()) {
+            reportError(error, isVisible() && !headless_);
+            return;
+        }
+        if (openDatabase(demoPath_, isVisible() && !headless_) && !viewChosen_)
+            tabs_->setCurrentIndex(InspectorTab);
+    });
+    demoWatcher_->setFuture(QtConcurrent::run([target](QPromise<QString>& promise) {
+        try {
+            promise.setProgressRange(0, demoSceneCount());
+            const bool done = buildDemoDatabase(
+                target,
+                [&promise](int i, int, const QString& name) {
+                    promise.setProgressValueAndText(i, name);
+                },
+                [&promise] { return promise.isCanceled(); });
+            promise.addResult(done ? QString() : QStringLiteral("cancelled"));
+        } catch (const std::exception& e) {
+            promise.addResult(QString::fromStdString(e.what()));
+        }
+    }));
+    return true;
+}
+
+void MainWindow::cancelDemoBuild() {
+    if (demoWatcher_)
+        demoWatcher_->cancel();
+}
+
+bool MainWindow::openTestSet(const QString& path, bool interactive) {
+    const bool wasHeadless = headless_;
+    headless_ = headless_ || !interactive;
+    const bool ok = stepper_->openManifest(path);
+    headless_ = wasHeadless;
+    if (!ok)
+        return false;
+    rememberRecent(QStringLiteral("tests"), path);
+    tabs_->setCurrentIndex(StepperTab);
+    return true;
+}
+
+bool MainWindow::showView(const QString& name) {
+    static const QStringList names{QStringLiteral("decision"), QStringLiteral("inspector"),
+                                   QStringLiteral("query"), QStringLiteral("stepper")};
+    const int index = int(names.indexOf(name.toLower()));
+    if (index < 0) {
+        lastError_ = tr("unknown view \"%1\" (decision, inspector, query, stepper)").arg(name);
+        return false;
+    }
+    tabs_->setCurrentIndex(index);
+    viewChosen_ = true;
+    return true;
+}
+
+bool MainWindow::busy() const {
+    return demoWatcher_ != nullptr || inspector_->busy() || query_->busy() || stepper_->busy();
+}
+
+bool MainWindow::waitUntilIdle(int timeoutMs) {
+    QElapsedTimer clock;
+    clock.start();
+    while (busy()) {
+        if (clock.elapsed() > timeoutMs)
+            return false;
+        QEventLoop loop;
+        QTimer::singleShot(20, &loop, &QEventLoop::quit);
+        loop.exec();
+    }
+    QCoreApplication::processEvents();
+    return true;
+}
+
+bool MainWindow::prepareView(const QString& view, const QString& scene, const QString& testsPath,
+                             int timeoutMs) {
+    headless_ = true;
+    auto fail = [this](const QString& message) {
+        lastError_ = message;
+        setStatus(message);
+        return false;
+    };
+    lastError_.clear();
+    if (!waitUntilIdle(timeoutMs))
+        return fail(tr("timed out building the database"));
+    if (!lastError_.isEmpty() && !database_)
+        return false;  // the demo build failed
+    if (!showView(view))
+        return false;
+    const QString v = view.toLower();
+    if (v == QLatin1String("decision"))
+        return true;
+    if (!database_)
+        return fail(tr("no reference database is open (--db FILE)"));
+    lastError_.clear();
+    if (v == QLatin1String("inspector")) {
+        const QString name =
+            scene.isEmpty()
+                ? QString::fromStdString(database_->scenes.empty() ? std::string()
+                                                                   : database_->scenes.front().name)
+                : scene;
+        if (!inspector_->inspect(name))
+            return fail(tr("%1: no scene \"%2\" in the database").arg(database_->path, name));
+        if (!waitUntilIdle(timeoutMs))
+            return fail(tr("timed out encoding %1").arg(name));
+        return inspector_->lastError().isEmpty() || fail(inspector_->lastError());
+    }
+    if (v == QLatin1String("query")) {
+        QStringList frames;
+        if (!testsPath.isEmpty()) {
+            try {
+                const auto manifest = readRecognitionManifest(testsPath.toStdString());
+                for (const auto& t : manifest.tests)
+                    if (scene.isEmpty() || QString::fromStdString(t.id) == scene) {
+                        for (const auto& f : t.frames)
+                            frames << QString::fromStdString(f.string());
+                        break;
+                    }
+            } catch (const std::exception& e) {
+                return fail(QString::fromStdString(e.what()));
+            }
+        }
+        if (frames.isEmpty() && !scene.isEmpty()) {
+            const int index = database_->indexOf(scene);
+            if (index >= 0)
+                for (const auto& f : database_->scenes[index].framePaths)
+                    frames << QString::fromStdString(f);
+        }
+        if (frames.isEmpty())
+            return fail(tr("no test scene \"%1\" (--scene names a test of --tests, or a reference)")
+                            .arg(scene));
+        query_->query(frames[0], frames.size() > 1 ? frames[1] : QString());
+        if (!waitUntilIdle(timeoutMs))
+            return fail(tr("timed out querying %1").arg(frames[0]));
+        return query_->lastError().isEmpty() || fail(query_->lastError());
+    }
+    // stepper
+    const QString manifest = testsPath.isEmpty() ? demoManifestPath(database_->path) : testsPath;
+    if (!stepper_->openManifest(manifest))
+        return fail(stepper_->lastError());
+    tabs_->setCurrentIndex(StepperTab);
+    if (!waitUntilIdle(timeoutMs))
+        return fail(tr("timed out deciding %1").arg(manifest));
+    if (!scene.isEmpty() && !stepper_->setCurrent(scene))
+        return fail(tr("%1: no test \"%2\"").arg(manifest, scene));
+    return true;
 }
 
 }  // namespace srs::studio

@@ -1,13 +1,20 @@
 #pragma once
-// The srs-studio main window: menus, the project's frame, and (for now) the
-// decision view over a Π_s table or the built-in Appendix C demo decisions.
+// The srs-studio main window: menus, the status bar with what runs, and the
+// views as tabs — the decision on a Π_s table or the Appendix C demo
+// decisions, the scene inspector, the query view and the decision stepper
+// over the open reference database.
+#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QString>
+#include <memory>
 
 #include "srs/parameters.hpp"
+#include "studio_database.hpp"
 
 class QComboBox;
 class QLabel;
+class QProgressBar;
+class QPushButton;
 class QTabWidget;
 
 namespace srs::widgets {
@@ -16,10 +23,17 @@ class DecisionPanel;
 
 namespace srs::studio {
 
+class InspectorView;
+class QueryView;
+class StepperView;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
+    enum Tab { DecisionTab = 0, InspectorTab = 1, QueryTab = 2, StepperTab = 3 };
+
     explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
 
     /// Built-in demo decisions: "c1", "c2", "c31", "c32" (thesis Appendix C).
     [[nodiscard]] bool showDemo(const QString& name);
@@ -29,15 +43,62 @@ public:
     [[nodiscard]] QString lastError() const { return lastError_; }
     void showAbout();
 
-private:
+    /// Opens a reference database (.srsdb); a missing, damaged or foreign file
+    /// gives a message naming it and leaves the previous database open.
+    bool openDatabase(const QString& path, bool interactive = true);
+    /// Opens the demo database at `path` (default: AppDataLocation/demo.srsdb),
+    /// building it first in the background when it does not exist.
+    bool openDemoDatabase(const QString& path = {});
+    void cancelDemoBuild();
+    /// Opens a test manifest in the stepper (encoded in the background).
+    bool openTestSet(const QString& path, bool interactive = true);
+    /// "decision", "inspector", "query" or "stepper".
+    bool showView(const QString& name);
+    /// For headless use: shows `view` with `scene` (a database reference for
+    /// the inspector; a test of `testsPath`, or a reference, for the query and
+    /// the stepper) and waits until it is computed. False: lastError says why.
+    bool prepareView(const QString& view, const QString& scene, const QString& testsPath,
+                     int timeoutMs = 300000);
+    /// Runs the event loop until no background work is left (or the timeout).
+    bool waitUntilIdle(int timeoutMs = 300000);
+    [[nodiscard]] bool busy() const;
+    /// Headless: errors go to lastError() and the status bar, never to a message box.
+    void setHeadless(bool on) { headless_ = on; }
+
+    [[nodiscard]] std::shared_ptr<const StudioDatabase> database() const { return database_; }
+    [[nodiscard]] InspectorView* inspector() const { return inspector_; }
+    [[nodiscard]] QueryView* queryView() const { return query_; }
+    [[nodiscard]] StepperView* stepper() const { return stepper_; }
+    [[nodiscard]] QTabWidget* tabs() const { return tabs_; }
+    [[nodiscard]] QProgressBar* progressBar() const { return progress_; }
+    [[nodiscard]] QLabel* statusLabel() const { return status_; }
+    [[nodiscard]] bool buildingDemo() const { return demoWatcher_ != nullptr; }
+
+  private slots:
+    void viewFailed(const QString& message);
+
+  private:
     void buildMenus();
     bool decideRows(const QString& source, const QByteArray& csv, const Parameters& parameters);
     void reportError(const QString& message, bool interactive);
+    void setStatus(const QString& message);
+    void connectView(QObject* view);
+    void rememberRecent(const QString& key, const QString& path);
 
     QTabWidget* tabs_;
     QComboBox* demoChooser_;
     srs::widgets::DecisionPanel* panel_;
+    InspectorView* inspector_;
+    QueryView* query_;
+    StepperView* stepper_;
     QLabel* status_;
+    QProgressBar* progress_;
+    QPushButton* cancel_;
+    std::shared_ptr<const StudioDatabase> database_;
+    std::unique_ptr<QFutureWatcher<QString>> demoWatcher_;
+    QString demoPath_;
+    bool headless_ = false;
+    bool viewChosen_ = false;  ///< a view was asked for: opening the demo does not switch tabs
     QString lastError_;
 };
 

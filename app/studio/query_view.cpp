@@ -27,10 +27,15 @@
 namespace srs::studio {
 
 QueryView::QueryView(QWidget* parent)
-    : QWidget(parent), f1_(new QLineEdit(this)), f2_(new QLineEdit(this)),
-      run_(new QPushButton(tr("&Query"), this)), progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)), pairCaption_(new QLabel(this)),
-      panel_(new srs::widgets::DecisionPanel(this)), pairView_(new srs::widgets::ImageView(this)) {
+    : QWidget(parent),
+      f1_(new QLineEdit(this)),
+      f2_(new QLineEdit(this)),
+      run_(new QPushButton(tr("&Query"), this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)),
+      pairCaption_(new QLabel(this)),
+      panel_(new srs::widgets::DecisionPanel(this)),
+      pairView_(new srs::widgets::ImageView(this)) {
     setObjectName(QStringLiteral("queryView"));
     f1_->setObjectName(QStringLiteral("testFrame1"));
     f1_->setPlaceholderText(tr("test frame f1"));
@@ -85,22 +90,28 @@ QueryView::QueryView(QWidget* parent)
     layout->addWidget(splitter, 1);
 
     auto pick = [this](QLineEdit* edit) {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Test frame"), edit->text(),
-                                                          tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp);;All files (*)"));
-        if (!path.isEmpty()) edit->setText(path);
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Test frame"), edit->text(),
+            tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp);;All files (*)"));
+        if (!path.isEmpty())
+            edit->setText(path);
     };
-    connect(browse1, &QPushButton::clicked, this, [=] { pick(f1_); });
-    connect(browse2, &QPushButton::clicked, this, [=] { pick(f2_); });
+    connect(browse1, &QPushButton::clicked, this, [this, pick] { pick(f1_); });
+    connect(browse2, &QPushButton::clicked, this, [this, pick] { pick(f2_); });
     connect(run_, &QPushButton::clicked, this, [this] { query(f1_->text(), f2_->text()); });
     connect(cancel_, &QPushButton::clicked, this, &QueryView::cancel);
-    connect(&watcher_, &QFutureWatcher<std::shared_ptr<QueryOutcome>>::finished, this, &QueryView::done);
+    connect(&watcher_, &QFutureWatcher<std::shared_ptr<QueryOutcome>>::finished, this,
+            &QueryView::done);
     connect(panel_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex& current) {
-                if (!current.isValid() || !outcome_ || !database_) return;
-                const auto* proxy = qobject_cast<const QSortFilterProxyModel*>(panel_->table()->model());
+                if (!current.isValid() || !outcome_ || !database_)
+                    return;
+                const auto* proxy =
+                    qobject_cast<const QSortFilterProxyModel*>(panel_->table()->model());
                 const int row = proxy ? proxy->mapToSource(current).row() : current.row();
                 const auto& pi = outcome_->result.trace.pi;
-                if (row < 0 || row >= int(pi.size())) return;
+                if (row < 0 || row >= int(pi.size()))
+                    return;
                 showReference(database_->indexOf(QString::fromStdString(pi[row].referenceId)));
             });
 }
@@ -139,7 +150,8 @@ void QueryView::query(const QString& f1, const QString& f2) {
         auto out = std::make_shared<QueryOutcome>();
         out->generation = generation;
         try {
-            if (p1.empty()) throwBadInput("no test frame given");
+            if (p1.empty())
+                throwBadInput("no test frame given");
             const SceneCapture capture = loadSceneCapture(p1, p2);
             QElapsedTimer clock;
             clock.start();
@@ -155,7 +167,8 @@ void QueryView::query(const QString& f1, const QString& f2) {
 }
 
 void QueryView::cancel() {
-    if (!busy_) return;
+    if (!busy_)
+        return;
     ++generation_;
     busy_ = false;
     progress_->hide();
@@ -166,7 +179,8 @@ void QueryView::cancel() {
 
 void QueryView::done() {
     const auto out = watcher_.result();
-    if (!out || out->generation != generation_) return;
+    if (!out || out->generation != generation_)
+        return;
     busy_ = false;
     progress_->hide();
     cancel_->hide();
@@ -181,7 +195,8 @@ void QueryView::done() {
     panel_->setTrace(out->result.trace);
     const auto& trace = out->result.trace;
     int shown = 0;
-    if (trace.candidate) shown = database_->indexOf(QString::fromStdString(trace.pi[*trace.candidate].referenceId));
+    if (trace.candidate)
+        shown = database_->indexOf(QString::fromStdString(trace.pi[*trace.candidate].referenceId));
     showReference(shown);
     emit finished(tr("%1 — encoded in %2 ms, queried in %3 ms")
                       .arg(QString::fromLatin1(toString(trace.decision)))
@@ -191,11 +206,13 @@ void QueryView::done() {
 
 const cv::Mat& QueryView::referenceFrame(int index) {
     auto it = referenceFrames_.find(index);
-    if (it != referenceFrames_.end()) return it->second;
+    if (it != referenceFrames_.end())
+        return it->second;
     cv::Mat frame;
     const auto& paths = database_->scenes[index].framePaths;
     try {
-        if (!paths.empty()) frame = readImage(paths[0]).bgr;
+        if (!paths.empty())
+            frame = readImage(paths[0]).bgr;
     } catch (const std::exception& e) {
         lastError_ = QString::fromStdString(e.what());
     }
@@ -211,7 +228,8 @@ void QueryView::showReference(int referenceIndex) {
 }
 
 void QueryView::redraw() {
-    if (!outcome_ || shownReference_ < 0) return;
+    if (!outcome_ || shownReference_ < 0)
+        return;
     const auto& comparison = outcome_->result.comparisons[shownReference_];
     const cv::Mat& reference = referenceFrame(shownReference_);
     const QString name = QString::fromStdString(database_->scenes[shownReference_].name);
@@ -220,25 +238,33 @@ void QueryView::redraw() {
     for (const auto& m : comparison.matching.rows) {
         const int c = static_cast<int>(m.channel);
         ++perChannel[c];
-        if (!channels_[c]->isChecked()) continue;
+        if (!channels_[c]->isChecked())
+            continue;
         p1.emplace_back(float(m.x1), float(m.y1));
         p2.emplace_back(float(m.x2), float(m.y2));
     }
     shownLines_ = int(p1.size());
     for (int c = 0; c < 3; ++c)
-        channels_[c]->setText(QStringLiteral("%1 (%2)").arg(QLatin1String(c == 0 ? "H" : c == 1 ? "S" : "V")).arg(perChannel[c]));
+        channels_[c]->setText(QStringLiteral("%1 (%2)")
+                                  .arg(QLatin1String(c == 0   ? "H"
+                                                     : c == 1 ? "S"
+                                                              : "V"))
+                                  .arg(perChannel[c]));
     const auto& row = comparison.row;
     if (reference.empty()) {
         pairView_->setImage(widgets::matToImage(outcome_->testFrame));
-        pairCaption_->setText(tr("test | %1: reference frame unreadable (%2)").arg(name, lastError_));
+        pairCaption_->setText(
+            tr("test | %1: reference frame unreadable (%2)").arg(name, lastError_));
         return;
     }
-    pairView_->setImage(widgets::matToImage(drawCorrespondences(outcome_->testFrame, reference, p1, p2)));
-    pairCaption_->setText(tr("test (left) | <b>%1</b> (right): %2 verified matches shown, N% = %3, G_c = %4")
-                              .arg(name.toHtmlEscaped())
-                              .arg(shownLines_)
-                              .arg(row.nPercent, 0, 'f', 1)
-                              .arg(row.gc, 0, 'f', 3));
+    pairView_->setImage(
+        widgets::matToImage(drawCorrespondences(outcome_->testFrame, reference, p1, p2)));
+    pairCaption_->setText(
+        tr("test (left) | <b>%1</b> (right): %2 verified matches shown, N% = %3, G_c = %4")
+            .arg(name.toHtmlEscaped())
+            .arg(shownLines_)
+            .arg(row.nPercent, 0, 'f', 1)
+            .arg(row.gc, 0, 'f', 3));
 }
 
 }  // namespace srs::studio

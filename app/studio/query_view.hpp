@@ -38,7 +38,7 @@ struct QueryOutcome {
 
 class QueryView : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit QueryView(QWidget* parent = nullptr);
 
     void setDatabase(std::shared_ptr<const StudioDatabase> database);
@@ -57,12 +57,12 @@ public:
     [[nodiscard]] int shownLines() const { return shownLines_; }
     [[nodiscard]] QString lastError() const { return lastError_; }
 
-signals:
+  signals:
     void started(const QString& what);
     void finished(const QString& message);
     void failed(const QString& message);
 
-private:
+  private:
     void done();
     void redraw();
     const cv::Mat& referenceFrame(int index);

@@ -1,5 +1,6 @@
 #include "scene_stages.hpp"
 
+#include <QObject>
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
@@ -14,13 +15,17 @@ using widgets::matToImage;
 
 const char* const kChannelNames[3] = {"H", "S", "V"};
 
-QString qs(const std::string& s) { return QString::fromStdString(s); }
+QString qs(const std::string& s) {
+    return QString::fromStdString(s);
+}
 
 /// A map shown in a colour map, the cursor reading its values.
 StagePicture mapPicture(const QString& group, const QString& title, const QString& caption,
-                        const cv::Mat& map, const QString& valueName, int colourMap = cv::COLORMAP_JET) {
+                        const cv::Mat& map, const QString& valueName,
+                        int colourMap = cv::COLORMAP_JET) {
     StagePicture p{group, title, caption, {}, {}, valueName, colourMap, 0, 1};
-    if (map.empty()) return p;
+    if (map.empty())
+        return p;
     cv::Mat values;
     map.convertTo(values, CV_32F);
     double lo = 0, hi = 0;
@@ -35,7 +40,8 @@ StagePicture mapPicture(const QString& group, const QString& title, const QStrin
 StagePicture maskPicture(const QString& group, const QString& title, const QString& caption,
                          const cv::Mat& mask) {
     StagePicture p{group, title, caption, matToImage(mask), {}, {}, -1, 0, 0};
-    if (!mask.empty()) mask.convertTo(p.values, CV_32F);
+    if (!mask.empty())
+        mask.convertTo(p.values, CV_32F);
     p.valueName = QStringLiteral("mask");
     return p;
 }
@@ -93,9 +99,11 @@ cv::Mat depthLayers(const cv::Mat& f1, const std::vector<FlowCorrespondence>& fl
     const int n = std::max(1, depth.clusterCount - 1);
     for (std::size_t i = 0; i < flows.size() && i < depth.clusterLabels.size(); ++i) {
         const int label = depth.clusterLabels[i];
-        if (label < 0) continue;
+        if (label < 0)
+            continue;
         const cv::Scalar colour = rampColour(depth.clusterCount > 1 ? double(label) / n : 1.0);
-        cv::circle(out, {int(flows[i].x1), int(flows[i].y1)}, radius, colour, cv::FILLED, cv::LINE_AA);
+        cv::circle(out, {int(flows[i].x1), int(flows[i].y1)}, radius, colour, cv::FILLED,
+                   cv::LINE_AA);
         cv::circle(out, {int(flows[i].x1), int(flows[i].y1)}, radius, {0, 0, 0}, 1, cv::LINE_AA);
     }
     return out;
@@ -105,11 +113,25 @@ cv::Mat depthLayers(const cv::Mat& f1, const std::vector<FlowCorrespondence>& fl
 std::vector<StagePicture> stagePictures(const SceneCapture& capture, const SceneEncoding& e) {
     std::vector<StagePicture> out;
     const QString frames = QObject::tr("Frames");
-    out.push_back({frames, QStringLiteral("f1"), qs(capture.f1Path.filename().string()),
-                   matToImage(capture.f1), {}, {}, -1, 0, 0});
+    out.push_back({frames,
+                   QStringLiteral("f1"),
+                   qs(capture.f1Path.filename().string()),
+                   matToImage(capture.f1),
+                   {},
+                   {},
+                   -1,
+                   0,
+                   0});
     if (capture.isPair())
-        out.push_back({frames, QStringLiteral("f2"), qs(capture.f2Path.filename().string()),
-                       matToImage(capture.f2), {}, {}, -1, 0, 0});
+        out.push_back({frames,
+                       QStringLiteral("f2"),
+                       qs(capture.f2Path.filename().string()),
+                       matToImage(capture.f2),
+                       {},
+                       {},
+                       -1,
+                       0,
+                       0});
 
     const auto& s = e.saliency;
     const QString features = QObject::tr("Composite features");
@@ -121,27 +143,28 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
     }
     const QString pyramids = QObject::tr("Pyramid levels");
     for (const auto& f : s.features) {
-        if (f.channels.empty()) continue;
+        if (f.channels.empty())
+            continue;
         const auto& ch = f.channels.front();
         for (std::size_t k = 0; k < ch.pyramid.size(); ++k)
-            out.push_back(mapPicture(pyramids, QStringLiteral("P_%1(%2)").arg(qs(ch.name)).arg(k + 1),
-                                     QObject::tr("%1, level %2 of %3")
-                                         .arg(qs(f.key))
-                                         .arg(k + 1)
-                                         .arg(ch.pyramid.size()),
-                                     ch.pyramid[k], QStringLiteral("P")));
+            out.push_back(mapPicture(
+                pyramids, QStringLiteral("P_%1(%2)").arg(qs(ch.name)).arg(k + 1),
+                QObject::tr("%1, level %2 of %3").arg(qs(f.key)).arg(k + 1).arg(ch.pyramid.size()),
+                ch.pyramid[k], QStringLiteral("P")));
     }
     const QString differences = QObject::tr("Difference maps");
     for (const auto& f : s.features)
         for (const auto& d : f.differences)
-            out.push_back(mapPicture(differences,
-                                     QStringLiteral("P_diff^%1 (%2,%3)").arg(qs(f.key)).arg(d.centre).arg(d.surround),
-                                     QObject::tr("c = %1, s = %2 (eq 4.2)").arg(d.centre).arg(d.surround),
-                                     d.map, QStringLiteral("P_diff")));
+            out.push_back(mapPicture(
+                differences,
+                QStringLiteral("P_diff^%1 (%2,%3)").arg(qs(f.key)).arg(d.centre).arg(d.surround),
+                QObject::tr("c = %1, s = %2 (eq 4.2)").arg(d.centre).arg(d.surround), d.map,
+                QStringLiteral("P_diff")));
     const QString conspicuity = QObject::tr("Conspicuity maps");
     for (const auto& f : s.features) {
         const QString key = qs(f.key);
-        out.push_back(mapPicture(conspicuity, QStringLiteral("C^%1").arg(key),
+        out.push_back(mapPicture(conspicuity,
+                                 QStringLiteral("C^%1 · H %2").arg(key).arg(f.entropy, 0, 'f', 2),
                                  QObject::tr("H(C^%1) = %2 bits: its weight in eq 4.4")
                                      .arg(key)
                                      .arg(f.entropy, 0, 'f', 3),
@@ -151,25 +174,29 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
     out.push_back(mapPicture(saliency, QStringLiteral("S_m"), QObject::tr("saliency map (eq 4.4)"),
                              s.saliencyFrame, QStringLiteral("S_m")));
     if (e.proximityDepth) {
-        out.push_back(mapPicture(saliency, QStringLiteral("D_prox"),
-                                 QObject::tr("sparse ordinal proximity at the flows of pass (a) (eq 5.7)"),
-                                 e.proximityDepth->sparseProximity, QStringLiteral("D_prox")));
+        out.push_back(
+            mapPicture(saliency, QStringLiteral("D_prox"),
+                       QObject::tr("sparse ordinal proximity at the flows of pass (a) (eq 5.7)"),
+                       e.proximityDepth->sparseProximity, QStringLiteral("D_prox")));
         out.push_back(mapPicture(saliency, QStringLiteral("D̂_prox"),
                                  QObject::tr("dense ordinal proximity, nearer = larger (eq 5.7)"),
                                  e.proximityDepth->denseProximity, QStringLiteral("D̂_prox")));
     } else if (!s.proximity.empty()) {
-        out.push_back(mapPicture(saliency, QStringLiteral("D̂_prox"), QObject::tr("dense ordinal proximity"),
-                                 s.proximity, QStringLiteral("D̂_prox")));
+        out.push_back(mapPicture(saliency, QStringLiteral("D̂_prox"),
+                                 QObject::tr("dense ordinal proximity"), s.proximity,
+                                 QStringLiteral("D̂_prox")));
     }
     out.push_back(mapPicture(saliency, QStringLiteral("S_dm"),
-                             capture.isPair() ? QObject::tr("depth-weighted saliency D̂_prox × S_m (eq 4.5)")
-                                              : QObject::tr("single frame: S_dm = S_m"),
+                             capture.isPair()
+                                 ? QObject::tr("depth-weighted saliency D̂_prox × S_m (eq 4.5)")
+                                 : QObject::tr("single frame: S_dm = S_m"),
                              s.depthWeightedFrame, QStringLiteral("S_dm")));
 
     const QString rois = QObject::tr("ROI extraction");
     const auto& r = e.rois;
-    out.push_back(mapPicture(rois, QObject::tr("S_dm (8 bit)"), QObject::tr("input of the ROI steps"),
-                             r.input, QStringLiteral("S_dm"), -1));
+    out.push_back(mapPicture(rois, QObject::tr("S_dm (8 bit)"),
+                             QObject::tr("input of the ROI steps"), r.input, QStringLiteral("S_dm"),
+                             -1));
     for (std::size_t i = 0; i < r.iterations.size(); ++i) {
         const auto& it = r.iterations[i];
         const QString pass = QObject::tr("pass %1, t_edge = %2, %3 ROIs%4")
@@ -181,53 +208,95 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
         out.push_back(maskPicture(rois, QObject::tr("2 dilated #%1").arg(i + 1), pass, it.dilated));
         out.push_back(maskPicture(rois, QObject::tr("3 filled #%1").arg(i + 1), pass, it.filled));
     }
-    out.push_back(maskPicture(rois, QObject::tr("4 selected"), QObject::tr("the kept mask after dropping small ROIs"),
+    out.push_back(maskPicture(rois, QObject::tr("4 selected"),
+                              QObject::tr("the kept mask after dropping small ROIs"),
                               r.filledFrame));
     {
-        StagePicture lm{rois, QStringLiteral("L_m"),
-                        QObject::tr("%1 ROIs in false colour%2")
-                            .arg(r.rois.size())
-                            .arg(r.converged ? QString() : QObject::tr(" (t_edge did not converge)")),
-                        matToImage(labelsToFalseColour(r.labels)), {}, QStringLiteral("label"), -1, 0, 0};
-        if (!r.labels.empty()) r.labels.convertTo(lm.values, CV_32F);
+        StagePicture lm{
+            rois,
+            QStringLiteral("L_m"),
+            QObject::tr("%1 ROIs in false colour%2")
+                .arg(r.rois.size())
+                .arg(r.converged ? QString() : QObject::tr(" (t_edge did not converge)")),
+            matToImage(labelsToFalseColour(r.labels)),
+            {},
+            QStringLiteral("label"),
+            -1,
+            0,
+            0};
+        if (!r.labels.empty())
+            r.labels.convertTo(lm.values, CV_32F);
         out.push_back(lm);
     }
 
     const QString keypoints = QObject::tr("Keypoints");
     for (int c = 0; c < 3; ++c) {
-        if (!e.keypoints1.computed[c]) continue;
+        if (!e.keypoints1.computed[c])
+            continue;
         const auto one = oneChannel(e.keypoints1, c);
-        out.push_back({keypoints, QObject::tr("SURF %1 (all)").arg(QLatin1String(kChannelNames[c])),
+        out.push_back({keypoints,
+                       QObject::tr("SURF %1 (all)").arg(QLatin1String(kChannelNames[c])),
                        QObject::tr("%1 keypoints over f1").arg(one.channels[c].keypoints.size()),
-                       matToImage(drawChannelKeypoints(capture.f1, one)), {}, {}, -1, 0, 0});
+                       matToImage(drawChannelKeypoints(capture.f1, one)),
+                       {},
+                       {},
+                       -1,
+                       0,
+                       0});
     }
     for (int c = 0; c < 3; ++c) {
-        if (!e.keypoints1.computed[c]) continue;
+        if (!e.keypoints1.computed[c])
+            continue;
         const auto salient = salientKeypoints(e.cell, c);
-        out.push_back({keypoints, QObject::tr("salient SURF %1").arg(QLatin1String(kChannelNames[c])),
+        out.push_back({keypoints,
+                       QObject::tr("salient SURF %1").arg(QLatin1String(kChannelNames[c])),
                        QObject::tr("%1 rows of m_s^%2 (in L_m%3)")
                            .arg(salient.channels[c].keypoints.size())
                            .arg(QLatin1String(kChannelNames[c]))
                            .arg(e.cell.hasDepth ? QObject::tr(", with depth") : QString()),
-                       matToImage(drawChannelKeypoints(capture.f1, salient)), {}, {}, -1, 0, 0});
+                       matToImage(drawChannelKeypoints(capture.f1, salient)),
+                       {},
+                       {},
+                       -1,
+                       0,
+                       0});
     }
 
     if (capture.isPair()) {
         const QString depth = QObject::tr("Depth");
-        out.push_back({depth, QObject::tr("flow f1→f2 (pass a)"),
+        out.push_back({depth,
+                       QObject::tr("flow f1→f2 (pass a)"),
                        QObject::tr("%1 verified flows of the strongest keypoints")
                            .arg(e.proximityCorrespondences.size()),
-                       matToImage(flowArrows(capture.f1, e.proximityCorrespondences, {})), {}, {}, -1, 0, 0});
-        out.push_back({depth, QObject::tr("flow f1→f2 (salient)"),
-                       QObject::tr("%1 verified flows of the salient keypoints (H magenta, S yellow, V green)")
-                           .arg(e.correspondences.size()),
-                       matToImage(flowArrows(capture.f1, e.correspondences, e.correspondenceChannel)), {},
-                       {}, -1, 0, 0});
+                       matToImage(flowArrows(capture.f1, e.proximityCorrespondences, {})),
+                       {},
+                       {},
+                       -1,
+                       0,
+                       0});
+        out.push_back(
+            {depth,
+             QObject::tr("flow f1→f2 (salient)"),
+             QObject::tr(
+                 "%1 verified flows of the salient keypoints (H magenta, S yellow, V green)")
+                 .arg(e.correspondences.size()),
+             matToImage(flowArrows(capture.f1, e.correspondences, e.correspondenceChannel)),
+             {},
+             {},
+             -1,
+             0,
+             0});
         if (e.depth && e.depth->hasDepth()) {
-            StagePicture layers{depth, QObject::tr("depth layers (AHC)"),
-                                QObject::tr("%1 layers, blue far … red near").arg(e.depth->clusterCount),
-                                matToImage(depthLayers(capture.f1, e.correspondences, *e.depth)),
-                                {}, {}, cv::COLORMAP_JET, 0, double(std::max(0, e.depth->clusterCount - 1))};
+            StagePicture layers{
+                depth,
+                QObject::tr("depth layers (AHC)"),
+                QObject::tr("%1 layers, blue far … red near").arg(e.depth->clusterCount),
+                matToImage(depthLayers(capture.f1, e.correspondences, *e.depth)),
+                {},
+                {},
+                cv::COLORMAP_JET,
+                0,
+                double(std::max(0, e.depth->clusterCount - 1))};
             out.push_back(layers);
         }
     }

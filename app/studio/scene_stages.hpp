@@ -19,9 +19,9 @@ struct StagePicture {
     QString title;    ///< e.g. "C^int conspicuity"
     QString caption;  ///< e.g. "H(C^int) = 5.21 bits (weight in eq 4.4)"
     QImage image;
-    cv::Mat values;       ///< what the cursor reads (one channel), or empty
+    cv::Mat values;  ///< what the cursor reads (one channel), or empty
     QString valueName;
-    int colourMap = -1;   ///< legend: cv::COLORMAP_* (-1: no legend)
+    int colourMap = -1;  ///< legend: cv::COLORMAP_* (-1: no legend)
     double minimum = 0, maximum = 1;
 };
 

@@ -1,6 +1,7 @@
 #include "stepper_view.hpp"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -27,22 +28,29 @@ enum Column { TestId, Expect, Decision, Matched, GCand, DT, Verdict, ColumnCount
 
 QString joined(const std::vector<std::string>& v) {
     QStringList out;
-    for (const auto& s : v) out << QString::fromStdString(s);
+    for (const auto& s : v)
+        out << QString::fromStdString(s);
     return out.isEmpty() ? QStringLiteral("— (negative)") : out.join(QStringLiteral(", "));
 }
 
-QString percent(double x) { return std::isnan(x) ? QStringLiteral("n/a") : QString::number(x, 'f', 1) + QLatin1Char('%'); }
+QString percent(double x) {
+    return std::isnan(x) ? QStringLiteral("n/a") : QString::number(x, 'f', 1) + QLatin1Char('%');
+}
 }  // namespace
 
 bool decisionIsCorrect(const SteppedTest& test) {
-    if (!test.error.isEmpty()) return false;
+    if (!test.error.isEmpty())
+        return false;
     const bool positive = !test.expect.empty();
-    if (!positive) return !test.trace.accepted();
+    if (!positive)
+        return !test.trace.accepted();
     const auto* match = test.trace.match();
-    if (match == nullptr) return false;
+    if (match == nullptr)
+        return false;
     return std::find(test.expectedPlaces.begin(), test.expectedPlaces.end(), match->place) !=
                test.expectedPlaces.end() ||
-           std::find(test.expect.begin(), test.expect.end(), match->referenceId) != test.expect.end();
+           std::find(test.expect.begin(), test.expect.end(), match->referenceId) !=
+               test.expect.end();
 }
 
 StepperSummary summarise(const std::vector<SteppedTest>& tests) {
@@ -50,8 +58,10 @@ StepperSummary summarise(const std::vector<SteppedTest>& tests) {
     for (const auto& t : tests) {
         const bool positive = !t.expect.empty();
         (positive ? s.positives : s.negatives) += 1;
-        if (t.correct) (positive ? s.correctPositives : s.correctNegatives) += 1;
-        if (t.error.isEmpty()) ++s.decided;
+        if (t.correct)
+            (positive ? s.correctPositives : s.correctNegatives) += 1;
+        if (t.error.isEmpty())
+            ++s.decided;
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     s.pAcc = s.positives ? 100.0 * s.correctPositives / s.positives : nan;
@@ -62,12 +72,20 @@ StepperSummary summarise(const std::vector<SteppedTest>& tests) {
 }
 
 StepperView::StepperView(QWidget* parent)
-    : QWidget(parent), title_(new QLabel(this)), progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)), tPercent_(new QDoubleSpinBox(this)),
-      nTop_(new QSpinBox(this)), dMin_(new QDoubleSpinBox(this)), dMinAmbiguous_(new QDoubleSpinBox(this)),
+    : QWidget(parent),
+      title_(new QLabel(this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)),
+      tPercent_(new QDoubleSpinBox(this)),
+      nTop_(new QSpinBox(this)),
+      dMin_(new QDoubleSpinBox(this)),
+      dMinAmbiguous_(new QDoubleSpinBox(this)),
+      variant_(new QComboBox(this)),
       onlyWrong_(new QCheckBox(tr("only wrong decisions"), this)),
-      previous_(new QPushButton(tr("◀ Previous"), this)), next_(new QPushButton(tr("Next ▶"), this)),
-      summaryLabel_(new QLabel(this)), table_(new QTableWidget(this)),
+      previous_(new QPushButton(tr("◀ Previous"), this)),
+      next_(new QPushButton(tr("Next ▶"), this)),
+      summaryLabel_(new QLabel(this)),
+      table_(new QTableWidget(this)),
       panel_(new srs::widgets::DecisionPanel(this)) {
     setObjectName(QStringLiteral("stepperView"));
     title_->setObjectName(QStringLiteral("stepperTitle"));
@@ -96,6 +114,15 @@ StepperView::StepperView(QWidget* parent)
     dMinAmbiguous_->setSingleStep(0.005);
     dMinAmbiguous_->setValue(defaults.dMinAmbiguous);
     onlyWrong_->setObjectName(QStringLiteral("onlyWrong"));
+    variant_->setObjectName(QStringLiteral("variant"));
+    variant_->setToolTip(
+        tr("Variants that change only the decision (sec 7.3); the channel and "
+           "ablation variants need another encoding"));
+    for (const auto& name : allVariantNames()) {
+        const Variant v = variantFromName(name);
+        if (!v.changesEncoding() && v.rule != DecisionRule::BagOfWords)
+            variant_->addItem(QString::fromStdString(name));
+    }
     previous_->setObjectName(QStringLiteral("previousTest"));
     previous_->setShortcut(QKeySequence(Qt::Key_PageUp));
     next_->setObjectName(QStringLiteral("nextTest"));
@@ -125,6 +152,8 @@ StepperView::StepperView(QWidget* parent)
     controls->addWidget(dMin_);
     controls->addWidget(new QLabel(tr("D*_min"), this));
     controls->addWidget(dMinAmbiguous_);
+    controls->addWidget(new QLabel(tr("variant"), this));
+    controls->addWidget(variant_);
     controls->addSpacing(12);
     controls->addWidget(onlyWrong_);
     controls->addStretch(1);
@@ -140,6 +169,7 @@ StepperView::StepperView(QWidget* parent)
     splitter->addWidget(panel_);
     splitter->setStretchFactor(0, 2);
     splitter->setStretchFactor(1, 3);
+    splitter->setSizes({540, 740});
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(head);
     layout->addLayout(controls);
@@ -148,6 +178,7 @@ StepperView::StepperView(QWidget* parent)
     for (auto* box : {tPercent_, dMin_, dMinAmbiguous_})
         connect(box, &QDoubleSpinBox::valueChanged, this, &StepperView::redecide);
     connect(nTop_, &QSpinBox::valueChanged, this, &StepperView::redecide);
+    connect(variant_, &QComboBox::currentIndexChanged, this, &StepperView::redecide);
     connect(onlyWrong_, &QCheckBox::toggled, this, &StepperView::setOnlyWrong);
     connect(previous_, &QPushButton::clicked, this, &StepperView::previous);
     connect(next_, &QPushButton::clicked, this, &StepperView::next);
@@ -182,11 +213,13 @@ bool StepperView::openManifest(const QString& path) {
         manifest = readRecognitionManifest(path.toStdString());
     } catch (const std::exception& e) {
         lastError_ = QString::fromStdString(e.what());
-        if (!lastError_.contains(path)) lastError_ = path + QStringLiteral(": ") + lastError_;
+        if (!lastError_.contains(path))
+            lastError_ = path + QStringLiteral(": ") + lastError_;
         emit failed(lastError_);
         return false;
     }
-    if (busy_) cancel();
+    if (busy_)
+        cancel();
     manifestPath_ = path;
     lastError_.clear();
     busy_ = true;
@@ -201,12 +234,13 @@ bool StepperView::openManifest(const QString& path) {
     const auto database = database_;
     const Parameters parameters = database_->parameters(0);
     using Result = std::shared_ptr<std::vector<SteppedTest>>;
-    watcher_.setFuture(QtConcurrent::run(
-        [database, parameters, manifest](QPromise<Result>& promise) {
+    watcher_.setFuture(
+        QtConcurrent::run([database, parameters, manifest](QPromise<Result>& promise) {
             auto tests = std::make_shared<std::vector<SteppedTest>>();
             promise.setProgressRange(0, int(manifest.tests.size()));
             for (std::size_t i = 0; i < manifest.tests.size(); ++i) {
-                if (promise.isCanceled()) return;
+                if (promise.isCanceled())
+                    return;
                 const auto& t = manifest.tests[i];
                 promise.setProgressValueAndText(int(i), QString::fromStdString(t.id));
                 SteppedTest s;
@@ -214,10 +248,11 @@ bool StepperView::openManifest(const QString& path) {
                 s.expect = t.expect;
                 s.expectedPlaces = manifest.expectedPlaces(t);
                 try {
-                    const SceneCapture capture =
-                        loadSceneCapture(t.frames[0], t.frames.size() > 1 ? t.frames[1] : std::filesystem::path());
+                    const SceneCapture capture = loadSceneCapture(
+                        t.frames[0], t.frames.size() > 1 ? t.frames[1] : std::filesystem::path());
                     const SceneEncoding encoding = encodeScene(capture, parameters);
-                    s.pi = queryScene(encoding.cell, database->references, parameters, Variant{}, 0).trace.pi;
+                    s.pi = queryScene(encoding.cell, database->references, parameters, Variant{}, 0)
+                               .trace.pi;
                 } catch (const std::exception& e) {
                     s.error = QString::fromStdString(e.what());
                 }
@@ -230,7 +265,8 @@ bool StepperView::openManifest(const QString& path) {
 }
 
 void StepperView::cancel() {
-    if (!busy_) return;
+    if (!busy_)
+        return;
     watcher_.cancel();
     busy_ = false;
     progress_->hide();
@@ -240,7 +276,8 @@ void StepperView::cancel() {
 }
 
 void StepperView::done() {
-    if (watcher_.isCanceled() || watcher_.future().resultCount() == 0) return;
+    if (watcher_.isCanceled() || watcher_.future().resultCount() == 0)
+        return;
     busy_ = false;
     progress_->hide();
     cancel_->hide();
@@ -248,7 +285,8 @@ void StepperView::done() {
     title_->setText(tr("%1 — %2 tests").arg(manifestPath_).arg(tests_.size()));
     current_ = tests_.empty() ? -1 : 0;
     redecide();
-    emit finished(tr("Decided %1 tests: P_overall %2").arg(tests_.size()).arg(percent(summary_.pOverall)));
+    emit finished(
+        tr("Decided %1 tests: P_overall %2").arg(tests_.size()).arg(percent(summary_.pOverall)));
 }
 
 DecisionParameters StepperView::decisionParameters() const {
@@ -271,21 +309,37 @@ void StepperView::setDecisionParameters(const DecisionParameters& p) {
     redecide();
 }
 
+bool StepperView::setVariant(const QString& name) {
+    const int index = variant_->findText(name);
+    if (index < 0)
+        return false;
+    variant_->setCurrentIndex(index);
+    redecide();
+    return true;
+}
+
+Variant StepperView::variant() const {
+    return variantFromName(variant_->currentText().toStdString());
+}
+
 void StepperView::redecide() {
     const DecisionParameters parameters = decisionParameters();
+    const Variant v = variant();
     for (auto& t : tests_) {
-        if (t.error.isEmpty()) t.trace = decideScene(t.pi, parameters);
+        if (t.error.isEmpty())
+            t.trace = decideScene(t.pi, parameters, v);
         t.correct = decisionIsCorrect(t);
     }
     summary_ = summarise(tests_);
-    summaryLabel_->setText(tr("<b>P_acc</b> %1 (%2/%3) &nbsp; <b>P_rej</b> %4 (%5/%6) &nbsp; <b>P_overall</b> %7")
-                               .arg(percent(summary_.pAcc))
-                               .arg(summary_.correctPositives)
-                               .arg(summary_.positives)
-                               .arg(percent(summary_.pRej))
-                               .arg(summary_.correctNegatives)
-                               .arg(summary_.negatives)
-                               .arg(percent(summary_.pOverall)));
+    summaryLabel_->setText(
+        tr("<b>P_acc</b> %1 (%2/%3) &nbsp; <b>P_rej</b> %4 (%5/%6) &nbsp; <b>P_overall</b> %7")
+            .arg(percent(summary_.pAcc))
+            .arg(summary_.correctPositives)
+            .arg(summary_.positives)
+            .arg(percent(summary_.pRej))
+            .arg(summary_.correctNegatives)
+            .arg(summary_.negatives)
+            .arg(percent(summary_.pOverall)));
     refreshTable();
     showCurrent();
 }
@@ -298,39 +352,48 @@ void StepperView::refreshTable() {
         const auto* match = t.trace.match();
         const QString decision =
             t.error.isEmpty() ? QString::fromLatin1(toString(t.trace.decision)) : tr("error");
-        const QStringList cells{QString::fromStdString(t.id), joined(t.expect), decision,
-                                match ? QString::fromStdString(match->referenceId) : QString(),
-                                t.error.isEmpty() ? QString::number(t.trace.gCand, 'f', 3) : QString(),
-                                t.error.isEmpty() ? QString::number(t.trace.dT, 'f', 3) : QString(),
-                                t.correct ? tr("right") : tr("wrong")};
+        const QStringList cells{
+            QString::fromStdString(t.id),
+            joined(t.expect),
+            decision,
+            match ? QString::fromStdString(match->referenceId) : QString(),
+            t.error.isEmpty() ? QString::number(t.trace.gCand, 'f', 3) : QString(),
+            t.error.isEmpty() ? QString::number(t.trace.dT, 'f', 3) : QString(),
+            t.correct ? tr("right") : tr("wrong")};
         for (int c = 0; c < ColumnCount; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
-            if (!t.error.isEmpty()) item->setToolTip(t.error);
+            if (!t.error.isEmpty())
+                item->setToolTip(t.error);
             if (c == Verdict)
                 item->setBackground(t.correct ? QColor(200, 240, 200) : QColor(250, 200, 200));
             table_->setItem(r, c, item);
         }
         table_->setRowHidden(r, onlyWrong_->isChecked() && t.correct);
     }
-    if (current_ >= 0 && current_ < table_->rowCount()) table_->selectRow(current_);
+    if (current_ >= 0 && current_ < table_->rowCount())
+        table_->selectRow(current_);
 }
 
 void StepperView::showCurrent() {
-    if (current_ < 0 || current_ >= int(tests_.size())) return;
+    if (current_ < 0 || current_ >= int(tests_.size()))
+        return;
     const auto& t = tests_[current_];
-    if (t.error.isEmpty()) panel_->setTrace(t.trace);
+    if (t.error.isEmpty())
+        panel_->setTrace(t.trace);
     const QSignalBlocker block(table_);
     table_->selectRow(current_);
-    title_->setText(tr("%1 — test %2 of %3: <b>%4</b>%5")
-                        .arg(manifestPath_)
-                        .arg(current_ + 1)
-                        .arg(tests_.size())
-                        .arg(QString::fromStdString(t.id).toHtmlEscaped())
-                        .arg(t.error.isEmpty() ? QString() : QStringLiteral(" — ") + t.error.toHtmlEscaped()));
+    title_->setText(
+        tr("%1 — test %2 of %3: <b>%4</b>%5")
+            .arg(manifestPath_)
+            .arg(current_ + 1)
+            .arg(tests_.size())
+            .arg(QString::fromStdString(t.id).toHtmlEscaped())
+            .arg(t.error.isEmpty() ? QString() : QStringLiteral(" — ") + t.error.toHtmlEscaped()));
 }
 
 void StepperView::setCurrent(int test) {
-    if (test < 0 || test >= int(tests_.size())) return;
+    if (test < 0 || test >= int(tests_.size()))
+        return;
     current_ = test;
     showCurrent();
 }
@@ -346,12 +409,14 @@ bool StepperView::setCurrent(const QString& testId) {
 
 void StepperView::next() {
     for (int i = current_ + 1; i < int(tests_.size()); ++i)
-        if (!table_->isRowHidden(i)) return setCurrent(i);
+        if (!table_->isRowHidden(i))
+            return setCurrent(i);
 }
 
 void StepperView::previous() {
     for (int i = current_ - 1; i >= 0; --i)
-        if (!table_->isRowHidden(i)) return setCurrent(i);
+        if (!table_->isRowHidden(i))
+            return setCurrent(i);
 }
 
 void StepperView::setOnlyWrong(bool on) {
@@ -362,13 +427,15 @@ void StepperView::setOnlyWrong(bool on) {
     refreshTable();
     if (on && current_ >= 0 && current_ < int(tests_.size()) && tests_[current_].correct) {
         for (int i = 0; i < int(tests_.size()); ++i)
-            if (!tests_[i].correct) return setCurrent(i);
+            if (!tests_[i].correct)
+                return setCurrent(i);
     }
 }
 
 int StepperView::visibleRows() const {
     int n = 0;
-    for (int r = 0; r < table_->rowCount(); ++r) n += table_->isRowHidden(r) ? 0 : 1;
+    for (int r = 0; r < table_->rowCount(); ++r)
+        n += table_->isRowHidden(r) ? 0 : 1;
     return n;
 }
 

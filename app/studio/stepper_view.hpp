@@ -15,6 +15,7 @@
 #include "studio_database.hpp"
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
@@ -30,11 +31,11 @@ namespace srs::studio {
 
 struct SteppedTest {
     std::string id;
-    std::vector<std::string> expect;          ///< acceptable references; empty: a negative
+    std::vector<std::string> expect;  ///< acceptable references; empty: a negative
     std::vector<std::string> expectedPlaces;
-    std::vector<MatchStatisticRow> pi;        ///< cached Π_s
-    QString error;                            ///< the test could not be encoded
-    DecisionTrace trace;                      ///< the decision under the current parameters
+    std::vector<MatchStatisticRow> pi;  ///< cached Π_s
+    QString error;                      ///< the test could not be encoded
+    DecisionTrace trace;                ///< the decision under the current parameters
     bool correct = false;
 };
 
@@ -45,7 +46,7 @@ struct StepperSummary {
 
 class StepperView : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit StepperView(QWidget* parent = nullptr);
 
     void setDatabase(std::shared_ptr<const StudioDatabase> database);
@@ -57,6 +58,9 @@ public:
     void redecide();
     void setDecisionParameters(const DecisionParameters& p);
     [[nodiscard]] DecisionParameters decisionParameters() const;
+    /// Decision-only variants (srs, simp10, simp5, dis_*, en_*): no re-encoding needed.
+    bool setVariant(const QString& name);
+    [[nodiscard]] Variant variant() const;
     void setCurrent(int test);
     bool setCurrent(const QString& testId);
     void next();
@@ -75,12 +79,12 @@ public:
     /// Visible (not filtered out) table rows.
     [[nodiscard]] int visibleRows() const;
 
-signals:
+  signals:
     void started(const QString& what);
     void finished(const QString& message);
     void failed(const QString& message);
 
-private:
+  private:
     void done();
     void refreshTable();
     void showCurrent();
@@ -94,6 +98,7 @@ private:
     QSpinBox* nTop_;
     QDoubleSpinBox* dMin_;
     QDoubleSpinBox* dMinAmbiguous_;
+    QComboBox* variant_;
     QCheckBox* onlyWrong_;
     QPushButton* previous_;
     QPushButton* next_;

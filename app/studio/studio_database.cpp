@@ -14,7 +14,8 @@ int StudioDatabase::indexOf(const QString& name) const {
 }
 
 Parameters StudioDatabase::parameters(int index) const {
-    if (index < 0 || index >= int(parametersJson.size()) || parametersJson[index].empty()) return {};
+    if (index < 0 || index >= int(parametersJson.size()) || parametersJson[index].empty())
+        return {};
     try {
         return parametersFromJson(parametersJson[index], path.toStdString());
     } catch (const Error&) {
@@ -23,7 +24,8 @@ Parameters StudioDatabase::parameters(int index) const {
 }
 
 std::shared_ptr<const StudioDatabase> loadStudioDatabase(const QString& path) {
-    if (!QFileInfo::exists(path)) throw Error(ErrorKind::Io, path.toStdString() + ": no such database file");
+    if (!QFileInfo::exists(path))
+        throw Error(ErrorKind::Io, path.toStdString() + ": no such database file");
     auto out = std::make_shared<StudioDatabase>();
     out->path = path;
     const auto db = ReferenceDatabase::open(path.toStdString());
@@ -32,7 +34,8 @@ std::shared_ptr<const StudioDatabase> loadStudioDatabase(const QString& path) {
         auto record = db.scene(summary.id);
         QImage thumbnail;
         if (!record.thumbnailPng.empty())
-            (void)thumbnail.loadFromData(record.thumbnailPng.data(), int(record.thumbnailPng.size()), "PNG");
+            (void)thumbnail.loadFromData(record.thumbnailPng.data(),
+                                         int(record.thumbnailPng.size()), "PNG");
         out->thumbnails.push_back(thumbnail);
         out->parametersJson.push_back(record.parametersJson);
         out->references.push_back({summary.name, summary.place, std::move(record.cell)});

@@ -16,9 +16,9 @@ namespace srs::studio {
 struct StudioDatabase {
     QString path;
     std::vector<SceneSummary> scenes;
-    std::vector<QImage> thumbnails;                 ///< per scene
-    std::vector<std::string> parametersJson;        ///< per scene, the encoding's parameters
-    std::vector<ReferenceScene> references;         ///< per scene, for queries
+    std::vector<QImage> thumbnails;           ///< per scene
+    std::vector<std::string> parametersJson;  ///< per scene, the encoding's parameters
+    std::vector<ReferenceScene> references;   ///< per scene, for queries
 
     [[nodiscard]] int indexOf(const QString& name) const;
     /// The parameters of scene `index`'s encoding (the defaults when unreadable).

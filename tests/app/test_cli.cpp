@@ -7,20 +7,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_runner.hpp"
+
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-};
-
-Run srs(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(SRS_CLI_PATH), args);
-    if (!p.waitForFinished(60000)) return {};
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+using Run = CliRun;
+Run srs(const QStringList& args) { return runSrs(args); }
 
 QString demo(const char* name) {
     return QStringLiteral(SRS_SOURCE_DIR "/resources/demo/") + QLatin1String(name);

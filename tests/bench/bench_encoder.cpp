@@ -27,10 +27,12 @@ const srs::SceneCapture& aloe640() {
         srs::SceneCapture c;
         const fs::path dir = SRS_OPENCV_SAMPLES;
         const fs::path left = dir / "aloeL.jpg", right = dir / "aloeR.jpg";
-        if (!fs::exists(left) || !fs::exists(right)) return c;
+        if (!fs::exists(left) || !fs::exists(right))
+            return c;
         const cv::Mat l = cv::imread(left.string(), cv::IMREAD_COLOR);
         const cv::Mat r = cv::imread(right.string(), cv::IMREAD_COLOR);
-        if (l.empty() || r.empty()) return c;
+        if (l.empty() || r.empty())
+            return c;
         cv::resize(l, c.f1, {640, 480}, 0, 0, cv::INTER_AREA);
         cv::resize(r, c.f2, {640, 480}, 0, 0, cv::INTER_AREA);
         c.f1Path = left;
@@ -75,7 +77,12 @@ void BM_EncodePair640x480(benchmark::State& state) {
     p.features.threads = static_cast<int>(state.range(0));  // 0: all hardware threads
     encode(state, p);
 }
-BENCHMARK(BM_EncodePair640x480)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EncodePair640x480)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_EncodeSurfSettings(benchmark::State& state) {
     srs::Parameters p;

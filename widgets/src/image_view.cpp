@@ -16,7 +16,7 @@ namespace srs::widgets {
 
 /// The drawing surface of ImageView.
 class ImageCanvas : public QWidget {
-public:
+  public:
     explicit ImageCanvas(ImageView* view) : QWidget(view), view_(view) {
         setMouseTracking(true);
         setMinimumSize(160, 120);
@@ -24,7 +24,7 @@ public:
         setObjectName(QStringLiteral("imageCanvas"));
     }
 
-protected:
+  protected:
     void paintEvent(QPaintEvent*) override {
         QPainter p(this);
         p.fillRect(rect(), QColor(40, 40, 40));
@@ -39,7 +39,8 @@ protected:
         p.drawImage(QPointF(0, 0), view_->image_);
     }
     void resizeEvent(QResizeEvent*) override {
-        if (view_->fitted_) view_->fitToWindow();
+        if (view_->fitted_)
+            view_->fitToWindow();
     }
     void wheelEvent(QWheelEvent* e) override {
         const double steps = e->angleDelta().y() / 120.0;
@@ -67,14 +68,16 @@ protected:
     }
     void mouseDoubleClickEvent(QMouseEvent*) override { view_->fitToWindow(); }
 
-private:
+  private:
     ImageView* view_;
     bool dragging_ = false;
     QPointF last_;
 };
 
 ImageView::ImageView(QWidget* parent)
-    : QWidget(parent), canvas_(new ImageCanvas(this)), valueLabel_(new QLabel(this)),
+    : QWidget(parent),
+      canvas_(new ImageCanvas(this)),
+      valueLabel_(new QLabel(this)),
       legend_(new ColourLegend(this)) {
     valueLabel_->setObjectName(QStringLiteral("valueLabel"));
     valueLabel_->setMinimumWidth(220);
@@ -96,10 +99,11 @@ void ImageView::setImage(const QImage& image, const cv::Mat& values, const QStri
     image_ = image;
     values_ = values;
     valueName_ = valueName;
-    valueLabel_->setText(image.isNull() ? QString()
-                                        : tr("%1 × %2 px — wheel: zoom, drag: pan, double-click: fit")
-                                              .arg(image.width())
-                                              .arg(image.height()));
+    valueLabel_->setText(image.isNull()
+                             ? QString()
+                             : tr("%1 × %2 px — wheel: zoom, drag: pan, double-click: fit")
+                                   .arg(image.width())
+                                   .arg(image.height()));
     fitToWindow();
 }
 
@@ -108,13 +112,18 @@ void ImageView::setLegend(int colourMap, double minimum, double maximum, const Q
     legend_->show();
 }
 
-void ImageView::clearLegend() { legend_->hide(); }
+void ImageView::clearLegend() {
+    legend_->hide();
+}
 
-bool ImageView::legendVisible() const { return !legend_->isHidden(); }
+bool ImageView::legendVisible() const {
+    return !legend_->isHidden();
+}
 
 void ImageView::setView(double zoom, QPointF offset) {
     zoom = std::clamp(zoom, 0.02, 64.0);
-    if (zoom == zoom_ && offset == offset_) return;
+    if (zoom == zoom_ && offset == offset_)
+        return;
     zoom_ = zoom;
     offset_ = offset;
     canvas_->update();
@@ -149,7 +158,8 @@ QPointF ImageView::toImage(QPointF canvasPoint) const {
 
 QString ImageView::describePoint(QPointF p) const {
     const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
-    if (image_.isNull() || x < 0 || y < 0 || x >= image_.width() || y >= image_.height()) return {};
+    if (image_.isNull() || x < 0 || y < 0 || x >= image_.width() || y >= image_.height())
+        return {};
     QString text = QStringLiteral("x %1, y %2").arg(x).arg(y);
     if (!values_.empty() && values_.channels() == 1) {
         const int vx = std::min(values_.cols - 1, int(x * double(values_.cols) / image_.width()));
@@ -165,14 +175,18 @@ QString ImageView::describePoint(QPointF p) const {
 
 void ImageView::hover(QPointF canvasPoint) {
     const QString text = describePoint(toImage(canvasPoint));
-    if (!text.isEmpty()) valueLabel_->setText(text);
+    if (!text.isEmpty())
+        valueLabel_->setText(text);
 }
 
-ColourLegend::ColourLegend(QWidget* parent) : QWidget(parent) { setMinimumSize(200, 34); }
+ColourLegend::ColourLegend(QWidget* parent) : QWidget(parent) {
+    setMinimumSize(200, 34);
+}
 
 void ColourLegend::setRange(int colourMap, double minimum, double maximum, const QString& title) {
     cv::Mat ramp(1, 256, CV_8UC1);
-    for (int i = 0; i < 256; ++i) ramp.at<unsigned char>(0, i) = static_cast<unsigned char>(i);
+    for (int i = 0; i < 256; ++i)
+        ramp.at<unsigned char>(0, i) = static_cast<unsigned char>(i);
     cv::Mat coloured;
     if (colourMap >= 0)
         cv::applyColorMap(ramp, coloured, colourMap);
@@ -188,7 +202,8 @@ void ColourLegend::setRange(int colourMap, double minimum, double maximum, const
 void ColourLegend::paintEvent(QPaintEvent*) {
     QPainter p(this);
     const QRect barRect(4, 2, width() - 8, 14);
-    if (!bar_.isNull()) p.drawImage(barRect, bar_);
+    if (!bar_.isNull())
+        p.drawImage(barRect, bar_);
     p.setPen(palette().color(QPalette::WindowText));
     p.drawRect(barRect.adjusted(0, 0, -1, -1));
     const QRect textRect(4, 18, width() - 8, height() - 18);

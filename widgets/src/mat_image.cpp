@@ -5,10 +5,13 @@
 namespace srs::widgets {
 
 QImage matToImage(const cv::Mat& mat) {
-    if (mat.empty()) return {};
+    if (mat.empty())
+        return {};
     cv::Mat m = mat;
-    if (m.channels() == 1 && m.depth() != CV_8U) m = mapToPicture(m);
-    if (!m.isContinuous()) m = m.clone();
+    if (m.channels() == 1 && m.depth() != CV_8U)
+        m = mapToPicture(m);
+    if (!m.isContinuous())
+        m = m.clone();
     switch (m.type()) {
         case CV_8UC1:
             return QImage(m.data, m.cols, m.rows, int(m.step), QImage::Format_Grayscale8).copy();
@@ -22,13 +25,15 @@ QImage matToImage(const cv::Mat& mat) {
 }
 
 bool hasContent(const QImage& image) {
-    if (image.isNull()) return false;
+    if (image.isNull())
+        return false;
     const QRgb first = image.pixel(0, 0);
     const int stepX = std::max(1, image.width() / 64);
     const int stepY = std::max(1, image.height() / 64);
     for (int y = 0; y < image.height(); y += stepY)
         for (int x = 0; x < image.width(); x += stepX)
-            if (image.pixel(x, y) != first) return true;
+            if (image.pixel(x, y) != first)
+                return true;
     return false;
 }
 

@@ -169,7 +169,7 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
     if (valid > 0 && 2 * still > valid)
         r.warnings.push_back("no horizontal displacement for " + count(still, valid) +
                              " correspondences: identical frames, or no sideways camera motion?");
-    if (wrong > 0 && wrong > forward)
+    if (wrong > 0 && wrong > forward && 2 * wrong > valid - still)
         r.warnings.push_back("most flows point the other way (" + count(wrong, valid) +
                              "): frames swapped, or depth.camera_moves_right wrong?");
     if (valid > 0) {

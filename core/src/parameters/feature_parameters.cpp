@@ -8,7 +8,7 @@ void describe(FeatureParameters& p, FieldVisitor& v) {
     v.field("surf_initial_sampling", p.surfInitialSampling, 1, 8,
             "SURF sampling step of the first octave (pixels)");
     v.field("surf_hessian_threshold", p.surfHessianThreshold, 0.0, 1e12,
-            "SURF threshold on det(H), image in [0,255] (Fig 3.9: 10 inside ROIs)");
+            "SURF threshold on det(H), image in [0,255] (thesis Fig 3.9: 10 on its own scale)");
     v.field("surf_upright", p.surfUpright, "U-SURF: no orientation");
     v.field("surf_max_keypoints", p.surfMaxKeypoints, 0, 10000000,
             "keep at most this many keypoints by response (0: all)");

@@ -6,24 +6,11 @@
 #include "srs/error.hpp"
 #include "srs/saliency/entropy.hpp"
 #include "srs/saliency/pyramid.hpp"
+#include "srs/stage_timer.hpp"
 
 namespace srs {
 
 namespace {
-
-class StageTimer {
-  public:
-    explicit StageTimer(std::map<std::string, double>& out) : out_(out) {}
-    void lap(const std::string& stage) {
-        const auto now = std::chrono::steady_clock::now();
-        out_[stage] += std::chrono::duration<double, std::milli>(now - start_).count();
-        start_ = now;
-    }
-
-  private:
-    std::map<std::string, double>& out_;
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 void validate(const SaliencyParameters& p) {
     if (p.centreMin < 1 || p.centreMin > p.centreMax || p.deltaMin < 1 || p.deltaMin > p.deltaMax ||

@@ -6,24 +6,11 @@
 
 #include "srs/error.hpp"
 #include "srs/image/image_io.hpp"
+#include "srs/stage_timer.hpp"
 
 namespace srs {
 
 namespace {
-
-class StageTimer {
-public:
-    explicit StageTimer(std::map<std::string, double>& out) : out_(out) {}
-    void lap(const std::string& stage) {
-        const auto now = std::chrono::steady_clock::now();
-        out_[stage] += std::chrono::duration<double, std::milli>(now - last_).count();
-        last_ = now;
-    }
-
-private:
-    std::map<std::string, double>& out_;
-    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
 
 std::uint64_t channelSeed(std::uint64_t seed, int channel) {
     return seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(channel) + 1;
@@ -118,6 +105,91 @@ void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<in
                            flow.epipolar.skippedReason);
 }
 
+/// Mean distance of points from their centroid (the scale of Hartley's normalisation).
+double meanDistanceFromCentroid(const std::vector<FlowCorrespondence>& c, bool second) {
+    if (c.empty()) return 0.0;
+    double cx = 0, cy = 0;
+    for (const auto& f : c) {
+        cx += second ? f.x2 : f.x1;
+        cy += second ? f.y2 : f.y1;
+    }
+    cx /= static_cast<double>(c.size());
+    cy /= static_cast<double>(c.size());
+    double d = 0;
+    for (const auto& f : c) d += std::hypot((second ? f.x2 : f.x1) - cx, (second ? f.y2 : f.y1) - cy);
+    return d / static_cast<double>(c.size());
+}
+
+/// Pass (b) for one channel: the salient f1 keypoints `rows1` against all of f2
+/// (mutual-ratio matching), each pair kept only if its f2 keypoint's best f1
+/// keypoint among ALL of f1 is the same (a one-to-one check as strong as
+/// whole-frame matching), then verified against pass (a)'s fundamental matrix
+/// of the channel with the RANSAC tolerance (the squared Sampson distance in
+/// Hartley-normalised units, here converted with pass (a)'s point scale). When
+/// pass (a) found no F, RANSAC runs on these matches.
+void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1, Channel channel,
+                       const FeatureParameters& fp, std::uint64_t seed, const ChannelFlow& passA,
+                       const std::vector<FlowCorrespondence>& passACorrespondences, ChannelFlow& flow,
+                       std::vector<FlowCorrespondence>& correspondences, std::vector<Channel>& channels,
+                       std::vector<std::string>& warnings) {
+    flow.correspondenceOf.assign(k1.keypoints.size(), -1);
+    if (rows1.empty() || k2.keypoints.empty()) return;
+    std::vector<int> all2(k2.keypoints.size());
+    for (std::size_t i = 0; i < all2.size(); ++i) all2[i] = static_cast<int>(i);
+    const MatchResult forward = matchDescriptors(descriptorRows(k1.descriptors, rows1), k2.descriptors, fp.dRatio);
+    // reverse check against every f1 keypoint
+    std::vector<DescriptorMatch> kept;
+    if (!forward.matches.empty()) {
+        std::vector<int> partners;
+        for (const auto& m : forward.matches) partners.push_back(m.index2);
+        const cv::Mat dots = k1.descriptors * descriptorRows(k2.descriptors, partners).t();  // N1 x m
+        for (std::size_t q = 0; q < forward.matches.size(); ++q) {
+            cv::Point best;
+            cv::minMaxLoc(dots.col(static_cast<int>(q)), nullptr, nullptr, nullptr, &best);
+            auto m = forward.matches[q];
+            m.index1 = rows1[static_cast<std::size_t>(m.index1)];
+            if (best.y == m.index1) kept.push_back(m);
+        }
+    }
+    flow.matches = forward;
+    flow.matches.matches = kept;
+    std::vector<cv::Point2f> p1, p2;
+    for (const auto& m : kept) {
+        const auto& a = k1.keypoints[static_cast<std::size_t>(m.index1)];
+        const auto& b = k2.keypoints[static_cast<std::size_t>(m.index2)];
+        p1.emplace_back(a.x, a.y);
+        p2.emplace_back(b.x, b.y);
+    }
+    if (passA.epipolar.ransacRan) {
+        const double d1 = meanDistanceFromCentroid(passACorrespondences, false);
+        const double d2 = meanDistanceFromCentroid(passACorrespondences, true);
+        const double scale = d1 > 0 && d2 > 0 ? 2.0 / (d1 * d2) : 0.0;  // (√2/d1)(√2/d2)
+        flow.epipolar = EpipolarResult{};
+        flow.epipolar.ransacRan = true;
+        flow.epipolar.fundamental = passA.epipolar.fundamental;
+        flow.epipolar.seed = seed;
+        flow.epipolar.inliers.assign(kept.size(), 0);
+        for (std::size_t i = 0; i < kept.size(); ++i) {
+            const double d2px = sampsonDistanceSquared(passA.epipolar.fundamental, p1[i], p2[i]);
+            if (d2px * scale < fp.ransacTolerance) {
+                flow.epipolar.inliers[i] = 1;
+                ++flow.epipolar.inlierCount;
+            }
+        }
+    } else {
+        flow.epipolar = verifyEpipolar(p1, p2, fp, seed);
+        if (!flow.epipolar.ransacRan && !kept.empty())
+            warnings.push_back(std::string("channel ") + kChannelNames[static_cast<int>(channel)] + ": " +
+                               flow.epipolar.skippedReason);
+    }
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+        if (!flow.epipolar.inliers[i]) continue;
+        flow.correspondenceOf[static_cast<std::size_t>(kept[i].index1)] = static_cast<int>(correspondences.size());
+        correspondences.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, kept[i].index1});
+        channels.push_back(channel);
+    }
+}
+
 }  // namespace
 
 SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& parameters,
@@ -150,7 +222,7 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
             e.proximityKeypoints1[cu] = strongest(k1, parameters.depth.flowKeypointsPerChannel);
             e.proximityKeypoints2[cu] = strongest(k2, parameters.depth.flowKeypointsPerChannel);
             matchFlows(k1, k2, e.proximityKeypoints1[cu], e.proximityKeypoints2[cu], static_cast<Channel>(c), fp,
-                       channelSeed(options.seed, c), e.proximityFlows[cu], e.proximityCorrespondences, nullptr,
+                       channelSeed(options.seed, c), e.proximityFlows[cu], e.proximityCorrespondences, &e.proximityChannel,
                        passWarnings);
         }
         timer.lap("match_pass_a");
@@ -192,12 +264,12 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
         for (int c = 0; c < 3; ++c) {
             const auto cu = static_cast<std::size_t>(c);
             if (!e.keypoints1.computed[cu]) continue;
-            const auto& k2 = e.keypoints2.channels[cu];
-            std::vector<int> all2(k2.keypoints.size());
-            for (std::size_t i = 0; i < all2.size(); ++i) all2[i] = static_cast<int>(i);
-            matchFlows(e.keypoints1.channels[cu], k2, salient[cu], all2, static_cast<Channel>(c), fp,
-                       channelSeed(options.seed, c + 3), e.flows[cu], e.correspondences, &e.correspondenceChannel,
-                       e.warnings);
+            std::vector<FlowCorrespondence> passA;  // this channel's pass-(a) flows
+            for (std::size_t i = 0; i < e.proximityCorrespondences.size(); ++i)
+                if (e.proximityChannel[i] == static_cast<Channel>(c)) passA.push_back(e.proximityCorrespondences[i]);
+            matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu], static_cast<Channel>(c),
+                              fp, channelSeed(options.seed, c + 3), e.proximityFlows[cu], passA, e.flows[cu],
+                              e.correspondences, e.correspondenceChannel, e.warnings);
         }
         timer.lap("match_pass_b");
         e.depth = estimateOrdinalDepth(e.correspondences, frameSize, parameters.depth);
@@ -228,6 +300,7 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
                 dProx = static_cast<float>(e.depth->proximityAfterAhc[static_cast<std::size_t>(j)]);
             }
             rows.push_back(i);
+            e.sceneKeypointIndex[cu].push_back(i);
             matrix.keypoints.push_back({k.x, k.y, dProx, k.scale, k.response, k.orientation,
                                         static_cast<std::int8_t>(k.laplacian >= 0 ? 1 : -1)});
         }

@@ -8,7 +8,7 @@ struct EvaluationParameters {
     int iterations = 20;             ///< N_iter (sec 7.2); run k uses seed k
     int bowVocabularySize = 200;     ///< k-means words
     int bowKmeansIterations = 20;
-    double bowScoreThreshold = 0.1;  ///< accept the best tf-idf cosine above this
+    double bowScoreThreshold = 0.8;  ///< accept the best tf-idf cosine above this (docs/results.md)
 };
 
 void describe(EvaluationParameters& p, FieldVisitor& v);

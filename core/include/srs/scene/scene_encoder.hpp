@@ -9,7 +9,8 @@
 //      epipolar-verified per channel; the pooled flows give D_prox and D̂_prox
 //      (eq 5.4-5.7), hence S_dm = D̂_prox × S_m;
 //  (b) the ROIs of S_dm (L_m) select the f1 keypoints inside them; these are
-//      matched against all of f2's keypoints and epipolar-verified, and
+//      matched against all of f2's keypoints (one-to-one against all of f1
+//      too) and verified against pass (a)'s fundamental matrix, and
 //      their own flows give d_prox and the AHC layers (sec 5.2.3, N_clust a
 //      fraction of these verified matches): the salient-SURF keypoints.
 // A single frame: no depth; the ROIs of S_m select the keypoints, z is
@@ -77,12 +78,15 @@ struct SceneEncoding {
     std::array<std::vector<int>, 3> proximityKeypoints2;  ///< indices into keypoints2 used in pass (a)
     std::array<ChannelFlow, 3> proximityFlows;            ///< correspondenceOf over keypoints1 indices
     std::vector<FlowCorrespondence> proximityCorrespondences;
+    std::vector<Channel> proximityChannel;               ///< channel of each pass-(a) correspondence
     std::optional<OrdinalDepthResult> proximityDepth;     ///< D_prox, D̂_prox (pairs)
     // Pass (b): the keypoints of f1 inside L_m, their own flow and d_prox.
     std::array<ChannelFlow, 3> flows;              ///< per channel; correspondenceOf over keypoints1 indices
     std::vector<FlowCorrespondence> correspondences;  ///< pooled verified matches of the salient keypoints
     std::vector<Channel> correspondenceChannel;    ///< channel of each correspondence
     std::optional<OrdinalDepthResult> depth;       ///< d_prox and AHC layers of the salient keypoints
+    /// Per channel, the keypoints1 index of each Scene-matrix row.
+    std::array<std::vector<int>, 3> sceneKeypointIndex;
     SaliencyResult saliency;                       ///< S_m, D̂_prox, S_dm and every map
     RoiResult rois;                                ///< L_m and every step
     /// Per channel: keypoints of f1 before the filters, after the ROI filter,

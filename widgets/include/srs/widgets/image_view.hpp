@@ -18,7 +18,7 @@ class ColourLegend;
 
 class ImageView : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit ImageView(QWidget* parent = nullptr);
     ~ImageView() override;
 
@@ -40,15 +40,15 @@ public:
     /// Widget (canvas) position -> image pixel position.
     [[nodiscard]] QPointF toImage(QPointF canvasPoint) const;
 
-public slots:
+  public slots:
     void setView(double zoom, QPointF offset);
     void fitToWindow();
     void zoomBy(double factor, QPointF canvasAnchor);
 
-signals:
+  signals:
     void viewChanged(double zoom, QPointF offset);
 
-private:
+  private:
     friend class ImageCanvas;
     void hover(QPointF canvasPoint);
 
@@ -66,17 +66,17 @@ private:
 /// A horizontal colour bar with its range.
 class ColourLegend : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit ColourLegend(QWidget* parent = nullptr);
     void setRange(int colourMap, double minimum, double maximum, const QString& title);
     [[nodiscard]] QSize sizeHint() const override { return {260, 34}; }
     [[nodiscard]] double minimum() const { return minimum_; }
     [[nodiscard]] double maximum() const { return maximum_; }
 
-protected:
+  protected:
     void paintEvent(QPaintEvent* event) override;
 
-private:
+  private:
     QImage bar_;
     double minimum_ = 0, maximum_ = 1;
     QString title_;

@@ -1,0 +1,172 @@
+// The encoding/database/query/evaluation commands of `srs`, run as a user
+// runs them, on Debian's opencv-doc photos (skipped when absent) and on bad input.
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using Run = CliRun;
+Run srs(const QStringList& args) { return runSrs(args); }
+
+QString sample(const char* name) { return QStringLiteral(SRS_OPENCV_SAMPLES "/") + QLatin1String(name); }
+
+bool haveSamples() { return QFile::exists(sample("aloeL.jpg")) && QFile::exists(sample("left.jpg")); }
+
+}  // namespace
+
+class CliPipelineTest : public QObject {
+    Q_OBJECT
+private slots:
+    void encodeWritesSceneCellAndDump() {
+        if (!haveSamples()) QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QString cell = dir.filePath(QStringLiteral("aloe.srsc"));
+        const QString dump = dir.filePath(QStringLiteral("dump"));
+        const auto r = srs({QStringLiteral("encode"), sample("aloeL.jpg"), sample("aloeR.jpg"), QStringLiteral("-o"), cell,
+                            QStringLiteral("--dump"), dump, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(QFile::exists(cell));
+        const auto j = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(j.value(QStringLiteral("has_depth")).toBool());
+        QVERIFY(j.value(QStringLiteral("keypoints")).toInt() > 20);
+        QVERIFY(j.value(QStringLiteral("parameters")).toObject().contains(QStringLiteral("depth")));
+        QFile indexFile(dump + QStringLiteral("/index.json"));
+        QVERIFY(indexFile.open(QIODevice::ReadOnly));
+        const auto index = QJsonDocument::fromJson(indexFile.readAll()).object();
+        const auto maps = index.value(QStringLiteral("maps")).toObject();
+        for (const char* key : {"S_m", "S_dm", "L_m", "D_prox", "D_hat_prox", "flow", "depth_layers", "keypoints_V"}) {
+            QVERIFY2(maps.contains(QLatin1String(key)), key);
+            QVERIFY(QFile::exists(dump + QLatin1Char('/') + maps.value(QLatin1String(key)).toString()));
+        }
+        // a single frame: no depth, said so
+        const auto single = srs({QStringLiteral("encode"), sample("left.jpg"), QStringLiteral("--json")});
+        QCOMPARE(single.exitCode, 0);
+        QCOMPARE(QJsonDocument::fromJson(single.out).object().value(QStringLiteral("has_depth")).toBool(), false);
+    }
+
+    void databaseCurationAndQuery() {
+        if (!haveSamples()) QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("refs.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 2);  // never overwrites
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("aloeL.jpg"), sample("aloeR.jpg"),
+                      QStringLiteral("--name"), QStringLiteral("aloe"), QStringLiteral("--tag"), QStringLiteral("plant")})
+                     .exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("left.jpg"), sample("right.jpg"),
+                      QStringLiteral("--name"), QStringLiteral("chessboard")}).exitCode, 0);
+        auto list = srs({QStringLiteral("db"), QStringLiteral("list"), db, QStringLiteral("--json")});
+        QCOMPARE(list.exitCode, 0);
+        QJsonArray scenes = QJsonDocument::fromJson(list.out).array();
+        QCOMPARE(scenes.size(), 2);
+        QCOMPARE(scenes[0].toObject().value(QStringLiteral("tags")).toArray().first().toString(), QStringLiteral("plant"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("rename"), db, QStringLiteral("chessboard"), QStringLiteral("board")})
+                     .exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("tag"), db, QStringLiteral("board"), QStringLiteral("indoor")})
+                     .exitCode, 0);
+        const auto show = srs({QStringLiteral("db"), QStringLiteral("show"), db, QStringLiteral("board")});
+        QCOMPARE(show.exitCode, 0);
+        QCOMPARE(QJsonDocument::fromJson(show.out).object().value(QStringLiteral("tags")).toArray().first().toString(),
+                 QStringLiteral("indoor"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("show"), db, QStringLiteral("nothing")}).exitCode, 2);
+
+        // the reference itself as a test is accepted and matched to it
+        const QString draw = dir.filePath(QStringLiteral("match.png"));
+        const auto q = srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"), QStringLiteral("--seed"),
+                            QStringLiteral("3"), QStringLiteral("--json"), QStringLiteral("--draw"), draw});
+        QCOMPARE(q.exitCode, 0);
+        const auto j = QJsonDocument::fromJson(q.out).object();
+        QCOMPARE(j.value(QStringLiteral("decision")).toString(), QStringLiteral("ACCEPT"));
+        QCOMPARE(j.value(QStringLiteral("match")).toString(), QStringLiteral("aloe"));
+        QCOMPARE(j.value(QStringLiteral("pi")).toArray().size(), 2);
+        QCOMPARE(j.value(QStringLiteral("seed")).toInt(), 3);
+        QVERIFY(QFile::exists(draw));
+        // the same seed gives the same decision, bit for bit
+        const auto again = srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"), QStringLiteral("--seed"),
+                                QStringLiteral("3"), QStringLiteral("--json")});
+        auto a = QJsonDocument::fromJson(again.out).object();
+        auto b = j;
+        a.remove(QStringLiteral("query_ms"));
+        b.remove(QStringLiteral("query_ms"));
+        QCOMPARE(a.value(QStringLiteral("pi")), b.value(QStringLiteral("pi")));
+        QCOMPARE(a.value(QStringLiteral("D_t")), b.value(QStringLiteral("D_t")));
+        // the human report follows Appendix D
+        const auto report = srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg")});
+        QVERIFY(report.out.contains("Percentage of matches found"));
+        QVERIFY(report.out.contains("Match is found with: aloe"));
+
+        const QString out = dir.filePath(QStringLiteral("export"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("export"), db, out}).exitCode, 0);
+        QVERIFY(QFile::exists(out + QStringLiteral("/scenes.json")));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("remove"), db, QStringLiteral("board")}).exitCode, 0);
+        list = srs({QStringLiteral("db"), QStringLiteral("list"), db, QStringLiteral("--json")});
+        QCOMPARE(QJsonDocument::fromJson(list.out).array().size(), 1);
+    }
+
+    void badInputExitsTwoAndWritesNothing() {
+        QTemporaryDir dir;
+        // a damaged database is refused and left as it was
+        const QString damaged = dir.filePath(QStringLiteral("damaged.srsdb"));
+        {
+            QFile f(damaged);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("SQLite format 3\0garbage garbage garbage", 40);
+        }
+        const auto r = srs({QStringLiteral("db"), QStringLiteral("list"), damaged});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains("damaged.srsdb"));
+        QFile f(damaged);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll().size(), 40);
+        // a missing or corrupt image
+        const auto missing = srs({QStringLiteral("encode"), dir.filePath(QStringLiteral("nope.png"))});
+        QCOMPARE(missing.exitCode, 2);
+        QVERIFY(missing.err.contains("nope.png"));
+        const QString corrupt = dir.filePath(QStringLiteral("corrupt.png"));
+        {
+            QFile c(corrupt);
+            QVERIFY(c.open(QIODevice::WriteOnly));
+            c.write("\x89PNG\r\n\x1a\nthis is not really a png");
+        }
+        const auto bad = srs({QStringLiteral("encode"), corrupt});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY(bad.err.contains("corrupt.png"));
+        // a manifest naming an absent reference: exit 2, no output files
+        const QString img = dir.filePath(QStringLiteral("x.png"));
+        {
+            QFile pgm(img);  // the manifest is checked before any image is read
+            QVERIFY(pgm.open(QIODevice::WriteOnly));
+            pgm.write("P5 4 4 255\n0123456789abcdef");
+        }
+        const QString manifest = dir.filePath(QStringLiteral("m.json"));
+        {
+            QFile m(manifest);
+            QVERIFY(m.open(QIODevice::WriteOnly));
+            m.write(R"({"kind": "recognition", "references": [{"id": "A", "frames": ["x.png"]}],
+                        "tests": [{"id": "t", "frames": ["x.png"], "expect": "B"}]})");
+        }
+        const QString json = dir.filePath(QStringLiteral("out.json"));
+        const auto e = srs({QStringLiteral("evaluate"), manifest, QStringLiteral("--json"), json});
+        QCOMPARE(e.exitCode, 2);
+        QVERIFY(e.err.contains("tests[0] (t)"));
+        QVERIFY(e.err.contains("\"B\""));
+        QVERIFY(!QFile::exists(json));
+        // frames of different sizes
+        if (haveSamples()) {
+            const auto sizes = srs({QStringLiteral("encode"), sample("aloeL.jpg"), sample("left.jpg")});
+            QCOMPARE(sizes.exitCode, 2);
+            QVERIFY(sizes.err.contains("different sizes"));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(CliPipelineTest)
+#include "test_cli_pipeline.moc"

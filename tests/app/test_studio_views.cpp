@@ -1,0 +1,465 @@
+// srs-studio's views headless on the demo database (built here from the
+// opencv-doc photos): the main window, the inspector on a demo scene, the
+// query view with a decision equal to the core's, the decision stepper and
+// its re-decisions, bad input reported by name, the GUI thread responsive
+// while encodings run, and the --view/--screenshot command line.
+#include <QCheckBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QListWidget>
+#include <QProcess>
+#include <QProgressBar>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+#include <algorithm>
+
+#include "demo_database.hpp"
+#include "inspector_view.hpp"
+#include "main_window.hpp"
+#include "query_view.hpp"
+#include "srs/decision/scene_decision.hpp"
+#include "srs/evaluation/manifest.hpp"
+#include "srs/scene/scene_encoder.hpp"
+#include "srs/widgets/decision_panel.hpp"
+#include "srs/widgets/image_view.hpp"
+#include "srs/widgets/mat_image.hpp"
+#include "stepper_view.hpp"
+
+using srs::studio::MainWindow;
+
+namespace {
+/// Counts timer ticks while the event loop turns and records the longest gap.
+struct Heartbeat {
+    QTimer timer;
+    QElapsedTimer clock;
+    qint64 last = 0, maxGap = 0;
+    int ticks = 0;
+    Heartbeat() {
+        clock.start();
+        timer.setInterval(10);
+        QObject::connect(&timer, &QTimer::timeout, [this] {
+            const qint64 now = clock.elapsed();
+            maxGap = std::max(maxGap, now - last);
+            last = now;
+            ++ticks;
+        });
+        timer.start();
+    }
+};
+
+QString output(const QString& name) {
+    return qEnvironmentVariable("SRS_TEST_OUTPUT", QDir::tempPath()) + QLatin1Char('/') + name;
+}
+
+void saveShot(QWidget& w, const QString& name) {
+    const QImage shot = w.grab().toImage();
+    QVERIFY(shot.save(output(name)));
+    QVERIFY(srs::widgets::hasContent(shot));
+}
+}  // namespace
+
+class StudioViewsTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString db_;
+    QString manifest_;
+
+  private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        if (!QFileInfo::exists(srs::studio::opencvSamplesDirectory() +
+                               QStringLiteral("/graf1.png")))
+            QSKIP("opencv-doc samples absent");
+        QVERIFY(dir_.isValid());
+        db_ = dir_.filePath(QStringLiteral("demo.srsdb"));
+        manifest_ = srs::studio::demoManifestPath(db_);
+        // Build the demo database through the window, in the background: the
+        // event loop must keep turning (a 10 ms timer keeps firing).
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        Heartbeat beat;
+        QVERIFY(window.openDemoDatabase(db_));
+        QVERIFY(window.buildingDemo());
+        QVERIFY(window.progressBar()->isVisible());
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(window.waitUntilIdle(120000));
+        const qint64 elapsed = clock.elapsed();
+        qInfo("demo database: %lld ms, %d heartbeats, longest gap %lld ms", elapsed, beat.ticks,
+              beat.maxGap);
+        QVERIFY2(window.lastError().isEmpty(), qPrintable(window.lastError()));
+        QVERIFY(QFileInfo::exists(db_));
+        QVERIFY(QFileInfo::exists(manifest_));
+        QVERIFY(!QFileInfo::exists(db_ + QStringLiteral(".part")));
+        QVERIFY(elapsed > 200);  // real encoding work happened
+        QVERIFY2(beat.maxGap < 1000, "the GUI thread froze while the demo database was built");
+        QVERIFY(beat.ticks > elapsed / 100);
+        QVERIFY(window.database());
+        QCOMPARE(int(window.database()->scenes.size()), srs::studio::demoSceneCount());
+    }
+
+    void cancellingTheDemoBuildLeavesNothing() {
+        MainWindow window;
+        window.setHeadless(true);
+        const QString other = dir_.filePath(QStringLiteral("cancelled.srsdb"));
+        QVERIFY(window.openDemoDatabase(other));
+        QVERIFY(window.buildingDemo());
+        window.cancelDemoBuild();
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY(!window.buildingDemo());
+        QVERIFY(!QFileInfo::exists(other));
+        QVERIFY(!QFileInfo::exists(other + QStringLiteral(".part")));
+        QVERIFY(window.statusLabel()->text().contains(QStringLiteral("cancelled")));
+        QVERIFY(!window.database());
+    }
+
+    void mainWindowOnTheDemoDatabase() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openDemoDatabase(db_));  // exists: opened at once
+        QVERIFY(!window.buildingDemo());
+        QCOMPARE(window.tabs()->currentIndex(), int(MainWindow::InspectorTab));
+        auto* list = window.inspector()->sceneList();
+        QVERIFY(list->isVisible());
+        QCOMPARE(list->count(), srs::studio::demoSceneCount());
+        QVERIFY(!list->item(0)->icon().isNull());  // thumbnails
+        QVERIFY(window.statusLabel()->text().contains(db_));
+        saveShot(window, QStringLiteral("studio_main.png"));
+    }
+
+    void inspectorShowsEveryStage() {
+        MainWindow window;
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY(window.showView(QStringLiteral("inspector")));
+        Heartbeat beat;
+        QVERIFY(window.inspector()->inspect(QStringLiteral("stereo_pair")));
+        QVERIFY(window.inspector()->busy());
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY2(beat.maxGap < 1000, "the GUI thread froze during the encoding");
+        QVERIFY2(window.inspector()->lastError().isEmpty(),
+                 qPrintable(window.inspector()->lastError()));
+        const auto& pictures = window.inspector()->pictures();
+        QStringList titles;
+        for (const auto& p : pictures)
+            titles << p.title;
+        for (const char* t :
+             {"f1", "f2", "C_f^int", "S_m", "D_prox", "D̂_prox", "S_dm", "L_m", "SURF V (all)",
+              "salient SURF V", "flow f1→f2 (salient)", "depth layers (AHC)"})
+            QVERIFY2(titles.contains(QString::fromUtf8(t)), t);
+        int conspicuity = 0;
+        for (const auto& p : pictures) {
+            if (p.title.startsWith(QStringLiteral("C^"))) {
+                ++conspicuity;
+                QVERIFY(p.caption.contains(QStringLiteral("bits")));
+            }
+            QVERIFY2(!p.image.isNull(), qPrintable(p.title));
+        }
+        QCOMPARE(conspicuity, 5);  // int, ort, col, edge, sky
+        QCOMPARE(window.inspector()->stageList()->count(), int(pictures.size()));
+        // frames, S_m, S_dm, L_m and the keypoints are real pictures
+        for (const char* t : {"f1", "S_m", "S_dm", "L_m", "salient SURF V", "depth layers (AHC)"}) {
+            QVERIFY(window.inspector()->showStage(QString::fromUtf8(t)));
+            QVERIFY2(srs::widgets::hasContent(window.inspector()->imageView()->image()), t);
+        }
+        QVERIFY(window.inspector()->showStage(QStringLiteral("S_dm")));
+        auto* view = window.inspector()->imageView();
+        QVERIFY(view->legendVisible());
+        QVERIFY(view->describePoint(QPointF(10, 10)).contains(QStringLiteral("S_dm = ")));
+        QVERIFY(window.inspector()->captionLabel()->text().contains(QStringLiteral("S_dm")));
+        saveShot(window, QStringLiteral("studio_inspector.png"));
+        // f1 beside the stage, zoom and pan synchronised (S_dm is at f1's resolution)
+        window.inspector()->setCompareVisible(true);
+        auto* compare = window.inspector()->compareView();
+        QVERIFY(compare->isVisible());
+        QCOMPARE(compare->image().size(), pictures.front().image.size());
+        view->setView(2.0, QPointF(-40, 12));
+        QCOMPARE(compare->zoom(), 2.0 * view->image().width() / compare->image().width());
+        QCOMPARE(compare->offset(), QPointF(-40, 12));
+        compare->setView(1.5, QPointF(3, 4));  // and back
+        QCOMPARE(view->offset(), QPointF(3, 4));
+        QVERIFY(qAbs(view->zoom() - 1.5 * compare->image().width() / view->image().width()) <
+                1e-12);
+        window.inspector()->setCompareVisible(false);
+        QVERIFY(!compare->isVisible());
+    }
+
+    void queryDecisionEqualsTheCore() {
+        MainWindow window;
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY2(window.prepareView(QStringLiteral("query"), QStringLiteral("graffiti_view3"),
+                                    manifest_),
+                 qPrintable(window.lastError()));
+        auto* query = window.queryView();
+        auto* panel = query->decisionPanel();
+        const int nRef = int(window.database()->scenes.size());
+        QCOMPARE(panel->table()->model()->rowCount(), nRef);
+        // the core, on the same input
+        const auto manifest = srs::readRecognitionManifest(manifest_.toStdString());
+        const auto* test = &manifest.tests.front();
+        QCOMPARE(QString::fromStdString(test->id), QStringLiteral("graffiti_view3"));
+        const srs::Parameters parameters;
+        const auto capture = srs::loadSceneCapture(test->frames[0]);
+        const auto cell = srs::encodeScene(capture, parameters).cell;
+        const auto core =
+            srs::queryScene(cell, window.database()->references, parameters, srs::Variant{}, 0);
+        QCOMPARE(query->outcome()->result.trace.decision, core.trace.decision);
+        QVERIFY(panel->decisionLabel()->text().startsWith(
+            QString::fromLatin1(srs::toString(core.trace.decision))));
+        for (std::size_t i = 0; i < core.trace.pi.size(); ++i)
+            QCOMPARE(query->outcome()->result.trace.pi[i].gc, core.trace.pi[i].gc);
+        // the candidate's correspondences are drawn, cyan lines on a real picture
+        QVERIFY(core.trace.candidate.has_value());
+        const int candidate = window.database()->indexOf(
+            QString::fromStdString(core.trace.pi[*core.trace.candidate].referenceId));
+        QCOMPARE(query->shownReference(), candidate);
+        const auto& rows = core.comparisons[candidate].matching.rows;
+        QCOMPARE(query->shownLines(), int(rows.size()));
+        QVERIFY(!rows.empty());
+        const QImage pair = query->correspondenceView()->image();
+        QVERIFY(srs::widgets::hasContent(pair));
+        int cyan = 0;
+        for (int y = 0; y < pair.height(); ++y)
+            for (int x = 0; x < pair.width(); ++x)
+                if (pair.pixelColor(x, y) == QColor(0, 255, 255))
+                    ++cyan;
+        QVERIFY2(cyan > 50, "no cyan correspondence lines");
+        saveShot(window, QStringLiteral("studio_query.png"));
+        // per-channel toggles: V off leaves the H and S lines
+        const int nonV = int(std::count_if(
+            rows.begin(), rows.end(), [](const auto& r) { return r.channel != srs::Channel::V; }));
+        query->channelToggle(2)->setChecked(false);
+        QCOMPARE(query->shownLines(), nonV);
+        query->channelToggle(2)->setChecked(true);
+        // clicking a Π_s row shows that reference
+        auto* table = panel->table();
+        for (int r = 0; r < table->model()->rowCount(); ++r) {
+            const QString id = table->model()->index(r, 0).data().toString();
+            table->setCurrentIndex(table->model()->index(r, 0));
+            QCOMPARE(query->shownReference(), window.database()->indexOf(id));
+        }
+        // a missing test image: a message naming it, the window keeps working
+        query->query(QStringLiteral("/nonexistent/test.png"));
+        QVERIFY(window.waitUntilIdle(30000));
+        QVERIFY(query->lastError().contains(QStringLiteral("/nonexistent/test.png")));
+        QVERIFY(window.lastError().contains(QStringLiteral("/nonexistent/test.png")));
+        QCOMPARE(panel->table()->model()->rowCount(), nRef);  // the previous decision stays
+    }
+
+    void stepperRedecidesFromTheCachedRows() {
+        MainWindow window;
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY2(window.prepareView(QStringLiteral("stepper"), QString(), manifest_),
+                 qPrintable(window.lastError()));
+        auto* stepper = window.stepper();
+        const auto manifest = srs::readRecognitionManifest(manifest_.toStdString());
+        QCOMPARE(int(stepper->tests().size()), int(manifest.tests.size()));
+        QCOMPARE(stepper->table()->rowCount(), int(manifest.tests.size()));
+        saveShot(window, QStringLiteral("studio_stepper.png"));
+
+        srs::Variant variant;
+        auto check = [&](const srs::DecisionParameters& p, int& wrongOut) {
+            wrongOut = -1;
+            int pos = 0, neg = 0, okPos = 0, okNeg = 0;
+            for (std::size_t i = 0; i < stepper->tests().size(); ++i) {
+                const auto& t = stepper->tests()[i];
+                QCOMPARE(QString::fromStdString(t.id),
+                         QString::fromStdString(manifest.tests[i].id));
+                QVERIFY2(t.error.isEmpty(), qPrintable(t.error));
+                QCOMPARE(int(t.pi.size()), int(window.database()->scenes.size()));
+                const auto core = srs::decideScene(t.pi, p, variant);
+                QCOMPARE(t.trace.decision, core.decision);
+                // right/wrong from expect: a positive needs an accepted expected reference
+                const auto* m = core.match();
+                const bool positive = !manifest.tests[i].expect.empty();
+                const bool right =
+                    positive ? (m != nullptr && m->referenceId == manifest.tests[i].expect[0])
+                             : !core.accepted();
+                QCOMPARE(t.correct, right);
+                QCOMPARE(stepper->table()->item(int(i), 6)->text(),
+                         right ? QStringLiteral("right") : QStringLiteral("wrong"));
+                (positive ? pos : neg) += 1;
+                if (right)
+                    (positive ? okPos : okNeg) += 1;
+            }
+            QCOMPARE(stepper->summary().pAcc, 100.0 * okPos / pos);
+            QCOMPARE(stepper->summary().pRej, 100.0 * okNeg / neg);
+            QCOMPARE(stepper->summary().pOverall, 100.0 * (okPos + okNeg) / (pos + neg));
+            QVERIFY(stepper->summaryLabel()->text().contains(QStringLiteral("P_overall")));
+            wrongOut = pos + neg - okPos - okNeg;
+        };
+        srs::DecisionParameters p = stepper->decisionParameters();
+        QCOMPARE(p.dMinAmbiguous, srs::DecisionParameters{}.dMinAmbiguous);
+        int wrong = -1, wrongAfter = -1, scratch = -1;
+        check(p, wrong);
+        if (QTest::currentTestFailed())
+            return;
+        // D*_min = 0 and D_min = 0: every ambiguous candidate is accepted, at once
+        p.dMinAmbiguous = 0.0;
+        p.dMin = 0.0;
+        QElapsedTimer clock;
+        clock.start();
+        stepper->setDecisionParameters(p);
+        QVERIFY(clock.elapsed() < 1000);  // no re-encoding, no re-matching
+        QVERIFY(!stepper->busy());
+        check(p, wrongAfter);
+        if (QTest::currentTestFailed())
+            return;
+        // N_top / t_% changes decide again too
+        p.tPercent = 50.0;
+        stepper->setDecisionParameters(p);
+        check(p, scratch);
+        if (QTest::currentTestFailed())
+            return;
+        p = srs::DecisionParameters{};
+        stepper->setDecisionParameters(p);
+        check(p, scratch);
+        if (QTest::currentTestFailed())
+            return;
+        QCOMPARE(scratch, wrong);
+        // a decision-only variant: SimpSRS@10 (accept iff N%cand > 10)
+        QVERIFY(
+            !stepper->setVariant(QStringLiteral("no_roi")));  // needs another encoding: not offered
+        QVERIFY(stepper->setVariant(QStringLiteral("simp10")));
+        variant = srs::variantFromName("simp10");
+        check(p, scratch);
+        if (QTest::currentTestFailed())
+            return;
+        for (const auto& t : stepper->tests()) {
+            const auto* m = t.trace.match();
+            double best = 0;
+            for (const auto& r : t.pi)
+                best = std::max(best, r.nPercent);
+            QCOMPARE(t.trace.accepted(), best > 10.0);  // by hand: the rule of sec 7.3
+            if (m)
+                QCOMPARE(m->nPercent, best);
+        }
+        QVERIFY(stepper->setVariant(QStringLiteral("srs")));
+        variant = srs::Variant{};
+        // the filter to the wrong decisions, and stepping through them
+        stepper->setOnlyWrong(true);
+        QCOMPARE(stepper->visibleRows(), wrong);
+        stepper->setOnlyWrong(false);
+        QCOMPARE(stepper->visibleRows(), int(manifest.tests.size()));
+        stepper->setCurrent(0);
+        stepper->next();
+        QCOMPARE(stepper->current(), 1);
+        stepper->previous();
+        QCOMPARE(stepper->current(), 0);
+        qInfo("wrong decisions: %d with the defaults, %d with D_min = D*_min = 0", wrong,
+              wrongAfter);
+    }
+
+    void badInputIsReportedAndTheAppKeepsRunning() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.openDatabase(db_, false));
+        // a missing database
+        QVERIFY(!window.openDatabase(QStringLiteral("/nonexistent/x.srsdb"), false));
+        QVERIFY(window.lastError().contains(QStringLiteral("/nonexistent/x.srsdb")));
+        // a damaged database: garbage bytes
+        const QString damaged = dir_.filePath(QStringLiteral("damaged.srsdb"));
+        {
+            QFile f(damaged);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QByteArray(4096, '\x5a'));
+        }
+        QVERIFY(!window.openDatabase(damaged, false));
+        QVERIFY(window.lastError().contains(damaged));
+        QCOMPARE(window.database()->path, db_);     // the previous one stays open
+        QCOMPARE(QFileInfo(damaged).size(), 4096);  // and the damaged file is untouched
+        // a manifest that is not JSON, and one naming a missing frame
+        const QString bad = dir_.filePath(QStringLiteral("bad.json"));
+        {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("{ \"kind\": \"recognition\", ");
+        }
+        QVERIFY(!window.openTestSet(bad, false));
+        QVERIFY(window.lastError().contains(bad));
+        const QString missing = dir_.filePath(QStringLiteral("missing.json"));
+        {
+            QFile f(missing);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(
+                QStringLiteral(
+                    R"({"kind": "recognition", "references": [{"id": "box", "frames": ["%1/box.png"]}],
+                 "tests": [{"id": "t", "frames": ["/nonexistent/f.png"], "expect": null}]})")
+                    .arg(srs::studio::opencvSamplesDirectory())
+                    .toUtf8());
+        }
+        QVERIFY(!window.openTestSet(missing, false));
+        QVERIFY(window.lastError().contains(QStringLiteral("missing.json")));
+        QVERIFY(window.lastError().contains(QStringLiteral("/nonexistent/f.png")));
+        QVERIFY(!window.stepper()->busy());
+        // the inspector on a scene whose frames vanished: an encoding error, named
+        QVERIFY(!window.prepareView(QStringLiteral("inspector"), QStringLiteral("no such scene"),
+                                    QString()));
+        QVERIFY(window.lastError().contains(QStringLiteral("no such scene")));
+        QVERIFY(!window.showView(QStringLiteral("gallery")));
+        // still alive: a query works
+        QVERIFY2(window.prepareView(QStringLiteral("query"), QStringLiteral("baboon"), manifest_),
+                 qPrintable(window.lastError()));
+        QCOMPARE(window.queryView()->decisionPanel()->table()->model()->rowCount(),
+                 int(window.database()->scenes.size()));
+    }
+
+    void commandLineScreenshots() {
+        const QString out = output(QStringLiteral("studio_cli_inspector.png"));
+        QFile::remove(out);
+        QProcess p;
+        p.start(QStringLiteral(SRS_STUDIO_PATH),
+                {QStringLiteral("--db"), db_, QStringLiteral("--view"), QStringLiteral("inspector"),
+                 QStringLiteral("--scene"), QStringLiteral("box"), QStringLiteral("--screenshot"),
+                 out});
+        QVERIFY(p.waitForFinished(60000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        const QImage shot(out);
+        QVERIFY(!shot.isNull());
+        QVERIFY(srs::widgets::hasContent(shot));
+        // a damaged database: exit 2 and a message naming it
+        const QString damaged = dir_.filePath(QStringLiteral("damaged2.srsdb"));
+        {
+            QFile f(damaged);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("SQLite format 3\0garbage garbage garbage");
+        }
+        QProcess q;
+        q.start(QStringLiteral(SRS_STUDIO_PATH),
+                {QStringLiteral("--db"), damaged, QStringLiteral("--view"), QStringLiteral("query"),
+                 QStringLiteral("--screenshot"), out});
+        QVERIFY(q.waitForFinished(60000));
+        QCOMPARE(q.exitCode(), 2);
+        QVERIFY(q.readAllStandardError().contains(damaged.toUtf8()));
+        // an unknown test id: exit 2 and a message
+        QProcess r;
+        r.start(QStringLiteral(SRS_STUDIO_PATH),
+                {QStringLiteral("--db"), db_, QStringLiteral("--tests"), manifest_,
+                 QStringLiteral("--scene"), QStringLiteral("nope"), QStringLiteral("--view"),
+                 QStringLiteral("query"), QStringLiteral("--screenshot"), out});
+        QVERIFY(r.waitForFinished(60000));
+        QCOMPARE(r.exitCode(), 2);
+        QVERIFY(r.readAllStandardError().contains("nope"));
+    }
+};
+
+QTEST_MAIN(StudioViewsTest)
+#include "test_studio_views.moc"
