@@ -4,10 +4,18 @@
 #include <QImage>
 #include <QTimer>
 #include <cstdio>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "main_window.hpp"
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+    // Keep freed maps in the process (see app/cli/main.cpp and docs/saliency.md).
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("srs-studio"));
     QApplication::setOrganizationName(QStringLiteral("srs"));

@@ -282,6 +282,8 @@ bool MainWindow::openDatabase(const QString& path, bool interactive) {
     query_->setDatabase(database_);
     stepper_->setDatabase(database_);
     rememberRecent(QStringLiteral("database"), path);
+    if (!viewChosen_)
+        tabs_->setCurrentIndex(InspectorTab);
     setWindowTitle(tr("srs-studio — %1").arg(QFileInfo(path).fileName()));
     setStatus(tr("Opened %1: %2 reference scenes").arg(path).arg(database_->scenes.size()));
     return true;

@@ -22,6 +22,7 @@
 #include "inspector_view.hpp"
 #include "main_window.hpp"
 #include "query_view.hpp"
+#include "srs/database/reference_database.hpp"
 #include "srs/decision/scene_decision.hpp"
 #include "srs/evaluation/manifest.hpp"
 #include "srs/scene/scene_encoder.hpp"
@@ -415,6 +416,24 @@ class StudioViewsTest : public QObject {
                                     QString()));
         QVERIFY(window.lastError().contains(QStringLiteral("no such scene")));
         QVERIFY(!window.showView(QStringLiteral("gallery")));
+        // a database scene whose frame file has vanished: the inspector names it
+        const QString frame = dir_.filePath(QStringLiteral("vanished.png"));
+        QVERIFY(
+            QFile::copy(srs::studio::opencvSamplesDirectory() + QStringLiteral("/box.png"), frame));
+        const QString lonely = dir_.filePath(QStringLiteral("lonely.srsdb"));
+        {
+            auto db = srs::ReferenceDatabase::create(lonely.toStdString());
+            srs::NewScene scene;
+            scene.name = "vanished";
+            scene.framePaths = {frame.toStdString()};
+            (void)db.addScene(scene);
+        }
+        QVERIFY(QFile::remove(frame));
+        QVERIFY(window.openDatabase(lonely, false));
+        QVERIFY(!window.prepareView(QStringLiteral("inspector"), QStringLiteral("vanished"),
+                                    QString()));
+        QVERIFY2(window.lastError().contains(frame), qPrintable(window.lastError()));
+        QVERIFY(window.openDatabase(db_, false));
         // still alive: a query works
         QVERIFY2(window.prepareView(QStringLiteral("query"), QStringLiteral("baboon"), manifest_),
                  qPrintable(window.lastError()));

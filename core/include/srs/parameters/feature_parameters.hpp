@@ -9,10 +9,9 @@ struct FeatureParameters {
     int surfOctaves = 4;               ///< octaves of the Fast-Hessian pyramid
     int surfLayers = 4;                ///< filter sizes per octave (9, 15, 21, 27 in octave 1)
     int surfInitialSampling = 1;       ///< sampling step of the first octave, in pixels
-    /// On det(H) of the image scaled to [0, 255]. The thesis's 10 (Fig 3.9) is on
-    /// its MATLAB SURF's own scale; 20 here: 27 % less encoding time and a better
-    /// depth order on Middlebury (docs/encoding.md, docs/parameters.md).
-    double surfHessianThreshold = 20;
+    /// On det(H) of the image scaled to [0, 255]; the thesis's 10 (Fig 3.9). 20 is
+    /// 27 % faster but loses recognition (docs/parameters.md).
+    double surfHessianThreshold = 10;
     bool surfUpright = false;          ///< U-SURF: no orientation assignment
     int surfMaxKeypoints = 0;          ///< 0: no cap; else keep the strongest by response
     int threads = 0;                   ///< 0: all hardware threads
