@@ -26,6 +26,15 @@ void writeTextFile(const std::filesystem::path& file, const std::string& text) {
     if (!out) throw Error(ErrorKind::Io, file.string() + ": write failed");
 }
 
+void emitJson(const std::string& json, const std::string& file, std::ostream& report) {
+    if (file.empty()) {
+        std::cout << json << '\n';
+        return;
+    }
+    writeTextFile(file, json + "\n");
+    report << "json: " << file << '\n';
+}
+
 ProgressLine::ProgressLine(std::string label, std::size_t total)
     : label_(std::move(label)), total_(total) {}
 

@@ -2,6 +2,7 @@
 // Helpers shared by the subcommands of `srs`.
 #include <cstdint>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "srs/parameters.hpp"
@@ -13,6 +14,10 @@ namespace srs::cli {
 
 /// 16 hex digits.
 [[nodiscard]] std::string hexOf(std::uint64_t value);
+
+/// --json handling shared by the subcommands: the JSON text on stdout when
+/// `file` is empty, else into `file` with a "json: FILE" line on `report`.
+void emitJson(const std::string& json, const std::string& file, std::ostream& report);
 
 /// Writes text to a file; throws Error(Io) naming the file.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);

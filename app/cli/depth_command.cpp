@@ -351,12 +351,7 @@ void runDepth(const DepthOptions& o) {
     j["min_keypoints"] = o.minKeypoints;
     j["sgbm"] = sgbmJson;
     j["parameters"] = ordered_json::parse(srs::toJson(parameters));
-    if (o.json.empty()) {
-        std::cout << j.dump(2) << '\n';
-    } else {
-        writeTextFile(o.json, j.dump(2) + "\n");
-        report << "json: " << o.json << '\n';
-    }
+    emitJson(j.dump(2), o.json, report);
 }
 
 void setupDepth(CLI::App& app) {

@@ -107,12 +107,7 @@ void runFeatures(const FeaturesOptions& o) {
         j["mask"] = o.mask;
         j["channels"] = channelsJson;
         j["parameters"] = ordered_json::parse(toJson(parameters));
-        if (o.json.empty()) {
-            std::cout << j.dump(2) << '\n';
-        } else {
-            writeTextFile(o.json, j.dump(2) + "\n");
-            report << "json: " << o.json << '\n';
-        }
+        emitJson(j.dump(2), o.json, report);
     }
 }
 

@@ -128,12 +128,7 @@ void runMatch(const MatchOptions& o) {
         j["channels"] = channelsJson;
         j["total_verified"] = totalVerified;
         j["parameters"] = ordered_json::parse(toJson(parameters));
-        if (o.json.empty()) {
-            std::cout << j.dump(2) << '\n';
-        } else {
-            writeTextFile(o.json, j.dump(2) + "\n");
-            report << "json: " << o.json << '\n';
-        }
+        emitJson(j.dump(2), o.json, report);
     }
 }
 

@@ -271,12 +271,7 @@ void runRepeatability(const RepeatabilityOptions& o) {
         j["detectors"] = results;
         j["timing_ms"] = timing;
         j["parameters"] = ordered_json::parse(toJson(parameters));
-        if (o.json.empty()) {
-            std::cout << j.dump(2) << '\n';
-        } else {
-            writeTextFile(o.json, j.dump(2) + "\n");
-            report << "json: " << o.json << '\n';
-        }
+        emitJson(j.dump(2), o.json, report);
     }
 }
 
