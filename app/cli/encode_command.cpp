@@ -109,21 +109,9 @@ void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture, cons
         save("depth_layers", layers);
     }
     // the final salient-SURF keypoints per channel (cross and scale circle, Fig 5.6)
-    for (int c = 0; c < 3; ++c) {
-        const auto& m = e.cell.channels[static_cast<std::size_t>(c)];
-        ChannelKeypoints only;
-        only.computed[static_cast<std::size_t>(c)] = true;
-        for (const auto& k : m.keypoints) {
-            SurfKeypoint s;
-            s.x = k.x;
-            s.y = k.y;
-            s.scale = k.scale;
-            s.orientation = k.orientation;
-            s.laplacian = k.laplacian;
-            only.channels[static_cast<std::size_t>(c)].keypoints.push_back(s);
-        }
-        save(std::string("keypoints_") + kChannels[c], drawChannelKeypoints(capture.f1, only));
-    }
+    for (int c = 0; c < 3; ++c)
+        save(std::string("keypoints_") + kChannels[c],
+             drawChannelKeypoints(capture.f1, channelKeypointsOf(e.cell, static_cast<Channel>(c))));
     index["maps"] = maps;
     index["t_edge"] = e.rois.tEdgeSequence();
     nlohmann::ordered_json rois = nlohmann::ordered_json::array();

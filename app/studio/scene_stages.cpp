@@ -62,20 +62,7 @@ ChannelKeypoints oneChannel(const ChannelKeypoints& all, int c) {
 }
 
 ChannelKeypoints salientKeypoints(const SceneCell& cell, int c) {
-    ChannelKeypoints one;
-    one.greyscale = cell.greyscale;
-    one.computed[c] = true;
-    for (const auto& k : cell.channels[c].keypoints) {
-        SurfKeypoint s;
-        s.x = k.x;
-        s.y = k.y;
-        s.scale = k.scale;
-        s.response = k.strength;
-        s.orientation = k.orientation;
-        s.laplacian = k.laplacian;
-        one.channels[c].keypoints.push_back(s);
-    }
-    return one;
+    return channelKeypointsOf(cell, static_cast<Channel>(c));
 }
 
 cv::Mat flowArrows(const cv::Mat& f1, const std::vector<FlowCorrespondence>& flows,

@@ -7,26 +7,13 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "../support/synthetic_world.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/scene/scene_query.hpp"
 
 namespace {
 
-cv::Mat world(std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    cv::Mat w(520, 1400, CV_8UC3);
-    cv::randu(w, cv::Scalar(60, 60, 60), cv::Scalar(120, 120, 120));
-    cv::GaussianBlur(w, w, {0, 0}, 2.0);
-    std::uniform_int_distribution<int> x(0, 1399), y(0, 519), r(8, 40), c(0, 255);
-    for (int i = 0; i < 200; ++i) {
-        const cv::Scalar colour(c(rng), c(rng), c(rng));
-        if (i % 2)
-            cv::circle(w, {x(rng), y(rng)}, r(rng), colour, cv::FILLED, cv::LINE_AA);
-        else
-            cv::rectangle(w, cv::Rect(x(rng), y(rng), r(rng) * 2, r(rng)), colour, cv::FILLED);
-    }
-    return w;
-}
+cv::Mat world(std::uint64_t seed) { return srs::testing::syntheticWorld(seed, 1400, 520, 200); }
 
 srs::SceneCell encode(const cv::Mat& w, int x) {
     srs::SceneCapture capture;

@@ -322,12 +322,7 @@ void ReferenceDatabase::renameScene(std::int64_t id, const std::string& name) {
     if (name.empty()) throw Error(ErrorKind::BadInput, path_.string() + ": a scene needs a name");
     if (const auto other = findScene(name); other && *other != id)
         throw Error(ErrorKind::BadInput, path_.string() + ": a scene named \"" + name + "\" exists already");
-    Transaction t(db_.get(), path_);
-    Statement s(db_.get(), path_, "UPDATE scenes SET name = ? WHERE id = ?");
-    s.bind(1, name).bind(2, id);
-    s.step();
-    requireChanged(db_.get(), path_, id);
-    t.commit();
+    updateText(id, "UPDATE scenes SET name = ? WHERE id = ?", name);
 }
 
 void ReferenceDatabase::setTags(std::int64_t id, const std::vector<std::string>& tags) {
@@ -342,18 +337,17 @@ void ReferenceDatabase::setTags(std::int64_t id, const std::vector<std::string>&
 }
 
 void ReferenceDatabase::setNotes(std::int64_t id, const std::string& notes) {
-    Transaction t(db_.get(), path_);
-    Statement s(db_.get(), path_, "UPDATE scenes SET notes = ? WHERE id = ?");
-    s.bind(1, notes).bind(2, id);
-    s.step();
-    requireChanged(db_.get(), path_, id);
-    t.commit();
+    updateText(id, "UPDATE scenes SET notes = ? WHERE id = ?", notes);
 }
 
 void ReferenceDatabase::setPlace(std::int64_t id, const std::string& place) {
+    updateText(id, "UPDATE scenes SET place = ? WHERE id = ?", place);
+}
+
+void ReferenceDatabase::updateText(std::int64_t id, const char* sql, const std::string& value) {
     Transaction t(db_.get(), path_);
-    Statement s(db_.get(), path_, "UPDATE scenes SET place = ? WHERE id = ?");
-    s.bind(1, place).bind(2, id);
+    Statement s(db_.get(), path_, sql);
+    s.bind(1, value).bind(2, id);
     s.step();
     requireChanged(db_.get(), path_, id);
     t.commit();

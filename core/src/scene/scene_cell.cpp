@@ -28,6 +28,24 @@ std::size_t SceneCell::keypointCount(const ChannelMask& mask) const {
     return n;
 }
 
+ChannelKeypoints channelKeypointsOf(const SceneCell& cell, Channel channel) {
+    const auto c = static_cast<std::size_t>(channel);
+    ChannelKeypoints out;
+    out.greyscale = cell.greyscale;
+    out.computed[c] = true;
+    for (const auto& k : cell.channels[c].keypoints) {
+        SurfKeypoint s;
+        s.x = k.x;
+        s.y = k.y;
+        s.scale = k.scale;
+        s.response = k.strength;
+        s.orientation = k.orientation;
+        s.laplacian = k.laplacian;
+        out.channels[c].keypoints.push_back(s);
+    }
+    return out;
+}
+
 bool identical(const SceneCell& a, const SceneCell& b) {
     if (a.hasDepth != b.hasDepth || a.greyscale != b.greyscale || a.frameSize != b.frameSize ||
         a.parametersHash != b.parametersHash || a.parametersJson != b.parametersJson ||

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "../../support/synthetic_world.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/evaluator.hpp"
 
@@ -19,21 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-cv::Mat world(std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    cv::Mat w(300, 900, CV_8UC3);
-    cv::randu(w, cv::Scalar(60, 60, 60), cv::Scalar(120, 120, 120));
-    cv::GaussianBlur(w, w, {0, 0}, 2.0);
-    std::uniform_int_distribution<int> x(0, 899), y(0, 299), r(8, 40), c(0, 255);
-    for (int i = 0; i < 90; ++i) {
-        const cv::Scalar colour(c(rng), c(rng), c(rng));
-        if (i % 2)
-            cv::circle(w, {x(rng), y(rng)}, r(rng), colour, cv::FILLED, cv::LINE_AA);
-        else
-            cv::rectangle(w, cv::Rect(x(rng), y(rng), r(rng) * 2, r(rng)), colour, cv::FILLED);
-    }
-    return w;
-}
+cv::Mat world(std::uint64_t seed) { return srs::testing::syntheticWorld(seed, 900, 300, 90); }
 
 class Dataset {
 public:

@@ -92,6 +92,8 @@ public:
 
 private:
     ReferenceDatabase(std::filesystem::path path, sqlite3* db);
+    /// One transaction: `sql` (UPDATE ... SET column = ? WHERE id = ?) with `value`; the scene must exist.
+    void updateText(std::int64_t id, const char* sql, const std::string& value);
     struct Closer {
         void operator()(sqlite3* db) const;
     };

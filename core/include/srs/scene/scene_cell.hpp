@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "srs/features/channel_keypoints.hpp"
 #include "srs/variant.hpp"
 
 namespace srs {
@@ -50,6 +51,10 @@ struct SceneCell {
     /// N_1d: salient-SURF keypoints over the channels of the mask (eq 6.4).
     [[nodiscard]] std::size_t keypointCount(const ChannelMask& mask = {true, true, true}) const;
 };
+
+/// One channel of a Scene cell as SURF keypoints (x, y, scale, strength,
+/// orientation, Laplacian; no descriptors), e.g. for drawChannelKeypoints.
+[[nodiscard]] ChannelKeypoints channelKeypointsOf(const SceneCell& cell, Channel channel);
 
 /// Exact equality, descriptors compared bit for bit.
 [[nodiscard]] bool identical(const SceneCell& a, const SceneCell& b);
