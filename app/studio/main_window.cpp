@@ -1,6 +1,7 @@
 #include "main_window.hpp"
 
 #include <QAction>
+#include <QCloseEvent>
 #include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -108,6 +109,11 @@ MainWindow::MainWindow(QWidget* parent)
                           static_cast<QObject*>(stepper_)})
         connectView(view);
     buildMenus();
+    {
+        const QSettings settings;
+        restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+        restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    }
     connect(demoChooser_, &QComboBox::currentIndexChanged, this,
             [this](int i) { (void)showDemo(demoChooser_->itemData(i).toString()); });
     (void)showDemo(QStringLiteral("c1"));
@@ -150,6 +156,9 @@ void MainWindow::buildMenus() {
         if (database_)
             openTestSet(demoManifestPath(database_->path));
     });
+    recentMenu_ = file->addMenu(tr("&Recent"));
+    recentMenu_->setObjectName(QStringLiteral("recentMenu"));
+    rebuildRecentMenu();
     file->addSeparator();
     auto* quit = file->addAction(tr("&Quit"));
     quit->setShortcut(QKeySequence::Quit);
@@ -264,7 +273,66 @@ void MainWindow::viewFailed(const QString& message) {
 
 void MainWindow::rememberRecent(const QString& key, const QString& path) {
     QSettings settings;
-    settings.setValue(QStringLiteral("recent/") + key, path);
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    settings.setValue(QStringLiteral("recent/") + key, absolute);
+    QStringList entries = settings.value(QStringLiteral("recent/files")).toStringList();
+    const QString entry = key + QLatin1Char(':') + absolute;
+    entries.removeAll(entry);
+    entries.prepend(entry);
+    while (entries.size() > kMaxRecent)
+        entries.removeLast();
+    settings.setValue(QStringLiteral("recent/files"), entries);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    if (!recentMenu_)
+        return;
+    recentMenu_->clear();
+    const QStringList entries = QSettings().value(QStringLiteral("recent/files")).toStringList();
+    int n = 0;
+    for (const QString& entry : entries) {
+        const int colon = int(entry.indexOf(QLatin1Char(':')));
+        if (colon < 0)
+            continue;
+        const QString kind = entry.left(colon);
+        const QString path = entry.mid(colon + 1);
+        const QString label = kind == QLatin1String("tests") ? tr("&%1 %2 (test set)")
+                                                             : tr("&%1 %2 (database)");
+        auto* action = recentMenu_->addAction(label.arg(++n).arg(QFileInfo(path).fileName()));
+        action->setToolTip(path);
+        action->setData(entry);
+        connect(action, &QAction::triggered, this, [this, entry] { openRecent(entry); });
+    }
+    if (n == 0)
+        recentMenu_->addAction(tr("(none)"))->setEnabled(false);
+    else {
+        recentMenu_->addSeparator();
+        connect(recentMenu_->addAction(tr("&Clear the list")), &QAction::triggered, this, [this] {
+            QSettings().remove(QStringLiteral("recent/files"));
+            rebuildRecentMenu();
+        });
+    }
+}
+
+bool MainWindow::openRecent(const QString& entry) {
+    const int colon = int(entry.indexOf(QLatin1Char(':')));
+    const QString kind = entry.left(colon);
+    const QString path = entry.mid(colon + 1);
+    const bool interactive = isVisible() && !headless_;
+    if (kind == QLatin1String("database"))
+        return openDatabase(path, interactive);
+    if (kind == QLatin1String("tests"))
+        return openTestSet(path, interactive);
+    return false;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/tab"), tabs_->currentIndex());
+    QMainWindow::closeEvent(event);
 }
 
 bool MainWindow::openDatabase(const QString& path, bool interactive) {

@@ -13,6 +13,7 @@
 
 class QComboBox;
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QPushButton;
 class QTabWidget;
@@ -73,6 +74,11 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] QProgressBar* progressBar() const { return progress_; }
     [[nodiscard]] QLabel* statusLabel() const { return status_; }
     [[nodiscard]] bool buildingDemo() const { return demoWatcher_ != nullptr; }
+    /// File ▸ Recent: databases and test sets, newest first (QSettings "recent/files").
+    [[nodiscard]] QMenu* recentMenu() const { return recentMenu_; }
+    /// Opens a recent entry: "database:PATH" or "tests:PATH".
+    bool openRecent(const QString& entry);
+    static constexpr int kMaxRecent = 8;
 
   private slots:
     void viewFailed(const QString& message);
@@ -84,6 +90,8 @@ class MainWindow : public QMainWindow {
     void setStatus(const QString& message);
     void connectView(QObject* view);
     void rememberRecent(const QString& key, const QString& path);
+    void rebuildRecentMenu();
+    void closeEvent(QCloseEvent* event) override;
 
     QTabWidget* tabs_;
     QComboBox* demoChooser_;
@@ -94,6 +102,7 @@ class MainWindow : public QMainWindow {
     QLabel* status_;
     QProgressBar* progress_;
     QPushButton* cancel_;
+    QMenu* recentMenu_ = nullptr;
     std::shared_ptr<const StudioDatabase> database_;
     std::unique_ptr<QFutureWatcher<QString>> demoWatcher_;
     QString demoPath_;

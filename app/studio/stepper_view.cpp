@@ -15,9 +15,11 @@
 #include <QtConcurrent>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "srs/decision/scene_decision.hpp"
+#include "srs/error.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/widgets/decision_panel.hpp"
 
@@ -55,21 +57,35 @@ bool decisionIsCorrect(const SteppedTest& test) {
 
 StepperSummary summarise(const std::vector<SteppedTest>& tests) {
     StepperSummary s;
+    s.runs = 0;
     for (const auto& t : tests) {
         const bool positive = !t.expect.empty();
         (positive ? s.positives : s.negatives) += 1;
-        if (t.correct)
-            (positive ? s.correctPositives : s.correctNegatives) += 1;
-        if (t.error.isEmpty())
+        (positive ? s.correctPositives : s.correctNegatives) += t.correctRuns;
+        if (t.error.isEmpty()) {
             ++s.decided;
+            s.runs = std::max(s.runs, int(t.runs.size()));
+        }
     }
+    s.runs = std::max(s.runs, 1);
+    // eq 7.1, 7.2 over every (test, run): a test that could not be encoded is
+    // wrong in every run.
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    s.pAcc = s.positives ? 100.0 * s.correctPositives / s.positives : nan;
-    s.pRej = s.negatives ? 100.0 * s.correctNegatives / s.negatives : nan;
+    const double runs = s.runs;
+    s.pAcc = s.positives ? 100.0 * s.correctPositives / (s.positives * runs) : nan;
+    s.pRej = s.negatives ? 100.0 * s.correctNegatives / (s.negatives * runs) : nan;
     const int n = s.positives + s.negatives;
-    s.pOverall = n ? 100.0 * (s.correctPositives + s.correctNegatives) / n : nan;
+    s.pOverall = n ? 100.0 * (s.correctPositives + s.correctNegatives) / (n * runs) : nan;
     return s;
 }
+
+struct StepperView::JobResult {
+    int generation = 0;
+    std::shared_ptr<const StepperEncodings> encodings;
+    bool encoded = false;  ///< this job made the encodings
+    std::string matchingKey;
+    std::vector<SteppedTest> tests;
+};
 
 StepperView::StepperView(QWidget* parent)
     : QWidget(parent),
@@ -81,6 +97,9 @@ StepperView::StepperView(QWidget* parent)
       dMin_(new QDoubleSpinBox(this)),
       dMinAmbiguous_(new QDoubleSpinBox(this)),
       variant_(new QComboBox(this)),
+      dRatio_(new QDoubleSpinBox(this)),
+      iterations_(new QSpinBox(this)),
+      shownRun_(new QSpinBox(this)),
       onlyWrong_(new QCheckBox(tr("only wrong decisions"), this)),
       previous_(new QPushButton(tr("◀ Previous"), this)),
       next_(new QPushButton(tr("Next ▶"), this)),
@@ -116,13 +135,27 @@ StepperView::StepperView(QWidget* parent)
     onlyWrong_->setObjectName(QStringLiteral("onlyWrong"));
     variant_->setObjectName(QStringLiteral("variant"));
     variant_->setToolTip(
-        tr("Variants that change only the decision (sec 7.3); the channel and "
-           "ablation variants need another encoding"));
+        tr("The variants of sec 7.3 and the ablations: decision-only ones decide again at "
+           "once, channel variants re-match, no_roi and no_depth_weight re-encode"));
     for (const auto& name : allVariantNames()) {
         const Variant v = variantFromName(name);
-        if (!v.changesEncoding() && v.rule != DecisionRule::BagOfWords)
+        if (v.rule != DecisionRule::BagOfWords)
             variant_->addItem(QString::fromStdString(name));
     }
+    const FeatureParameters featureDefaults;
+    dRatio_->setObjectName(QStringLiteral("dRatio"));
+    dRatio_->setRange(0.05, 1.0);
+    dRatio_->setDecimals(2);
+    dRatio_->setSingleStep(0.01);
+    dRatio_->setValue(featureDefaults.dRatio);
+    dRatio_->setToolTip(tr("d_ratio of the test-reference matching: re-matches every test"));
+    iterations_->setObjectName(QStringLiteral("iterations"));
+    iterations_->setRange(1, 100);
+    iterations_->setValue(1);
+    iterations_->setToolTip(tr("N_iter: runs of every test, run k seeds RANSAC with k (sec 7.2)"));
+    shownRun_->setObjectName(QStringLiteral("shownRun"));
+    shownRun_->setRange(1, 1);
+    shownRun_->setToolTip(tr("The run whose Π_s and decision are shown"));
     previous_->setObjectName(QStringLiteral("previousTest"));
     previous_->setShortcut(QKeySequence(Qt::Key_PageUp));
     next_->setObjectName(QStringLiteral("nextTest"));
@@ -154,6 +187,12 @@ StepperView::StepperView(QWidget* parent)
     controls->addWidget(dMinAmbiguous_);
     controls->addWidget(new QLabel(tr("variant"), this));
     controls->addWidget(variant_);
+    controls->addWidget(new QLabel(tr("d_ratio"), this));
+    controls->addWidget(dRatio_);
+    controls->addWidget(new QLabel(tr("N_iter"), this));
+    controls->addWidget(iterations_);
+    controls->addWidget(new QLabel(tr("run"), this));
+    controls->addWidget(shownRun_);
     controls->addSpacing(12);
     controls->addWidget(onlyWrong_);
     controls->addStretch(1);
@@ -179,6 +218,9 @@ StepperView::StepperView(QWidget* parent)
         connect(box, &QDoubleSpinBox::valueChanged, this, &StepperView::redecide);
     connect(nTop_, &QSpinBox::valueChanged, this, &StepperView::redecide);
     connect(variant_, &QComboBox::currentIndexChanged, this, &StepperView::redecide);
+    connect(dRatio_, &QDoubleSpinBox::valueChanged, this, &StepperView::redecide);
+    connect(iterations_, &QSpinBox::valueChanged, this, &StepperView::redecide);
+    connect(shownRun_, &QSpinBox::valueChanged, this, [this] { decideAll(); });
     connect(onlyWrong_, &QCheckBox::toggled, this, &StepperView::setOnlyWrong);
     connect(previous_, &QPushButton::clicked, this, &StepperView::previous);
     connect(next_, &QPushButton::clicked, this, &StepperView::next);
@@ -189,7 +231,7 @@ StepperView::StepperView(QWidget* parent)
             showCurrent();
         }
     });
-    using Watcher = QFutureWatcher<std::shared_ptr<std::vector<SteppedTest>>>;
+    using Watcher = QFutureWatcher<std::shared_ptr<JobResult>>;
     connect(&watcher_, &Watcher::finished, this, &StepperView::done);
     connect(&watcher_, &Watcher::progressValueChanged, progress_, &QProgressBar::setValue);
     connect(&watcher_, &Watcher::progressRangeChanged, progress_, &QProgressBar::setRange);
@@ -199,7 +241,11 @@ StepperView::StepperView(QWidget* parent)
 }
 
 void StepperView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
+    if (busy_)
+        cancel();
     database_ = std::move(database);
+    encodings_.clear();  // the references changed
+    computedMatchingKey_.clear();
 }
 
 bool StepperView::openManifest(const QString& path) {
@@ -221,53 +267,177 @@ bool StepperView::openManifest(const QString& path) {
     if (busy_)
         cancel();
     manifestPath_ = path;
+    manifest_ = std::move(manifest);
+    encodings_.clear();
+    computedMatchingKey_.clear();
     lastError_.clear();
-    busy_ = true;
     tests_.clear();
+    current_ = -1;
     refreshTable();
-    progress_->setRange(0, int(manifest.tests.size()));
+    startJob();
+    return true;
+}
+
+std::string StepperView::matchingKey() const {
+    const Variant v = variant();
+    std::string key = v.encodingKey() + "|" + std::to_string(dRatio_->value()) + "|" +
+                      std::to_string(iterations_->value()) + "|";
+    for (const bool c : v.channels)
+        key += c ? '1' : '0';
+    return key;
+}
+
+std::vector<std::string> StepperView::cachedEncodings() const {
+    std::vector<std::string> keys;
+    for (const auto& [key, e] : encodings_)
+        keys.push_back(key);
+    return keys;
+}
+
+namespace {
+/// Encodes the manifest's tests (and for an ablation the database's
+/// references, from their frames) as `variant` asks; nullptr when cancelled.
+std::shared_ptr<StepperEncodings> encodeForVariant(const StudioDatabase& database,
+                                                   const RecognitionManifest& manifest,
+                                                   const Parameters& parameters,
+                                                   const Variant& variant,
+                                                   const std::function<bool(int, QString)>& step) {
+    auto out = std::make_shared<StepperEncodings>();
+    out->key = variant.encodingKey();
+    const EncodingOptions options = EncodingOptions::fromVariant(variant);
+    int n = 0;
+    if (out->key != "srs") {
+        for (std::size_t i = 0; i < database.scenes.size(); ++i) {
+            const auto& scene = database.scenes[i];
+            if (!step(n++, QString::fromStdString(scene.name)))
+                return nullptr;
+            if (scene.framePaths.empty())
+                throwBadInput(database.path.toStdString() + ": scene \"" + scene.name +
+                              "\" has no frames to re-encode");
+            const SceneCapture capture = loadSceneCapture(
+                scene.framePaths[0],
+                scene.framePaths.size() > 1 ? scene.framePaths[1] : std::string());
+            out->references.push_back({scene.name, database.references[i].place,
+                                       encodeScene(capture, parameters, options).cell});
+        }
+    }
+    for (const auto& t : manifest.tests) {
+        if (!step(n++, QString::fromStdString(t.id)))
+            return nullptr;
+        try {
+            const SceneCapture capture = loadSceneCapture(
+                t.frames[0], t.frames.size() > 1 ? t.frames[1] : std::filesystem::path());
+            out->tests.emplace_back(encodeScene(capture, parameters, options).cell);
+            out->errors.emplace_back();
+        } catch (const std::exception& e) {
+            out->tests.emplace_back(std::nullopt);
+            out->errors.push_back(QString::fromStdString(e.what()));
+        }
+    }
+    return out;
+}
+}  // namespace
+
+void StepperView::startJob() {
+    if (!database_ || manifest_.tests.empty())
+        return;
+    if (busy_)
+        cancel();
+    const Variant v = variant();
+    const std::string key = v.encodingKey();
+    const auto cached = encodings_.count(key) ? encodings_.at(key) : nullptr;
+    const int runs = iterations_->value();
+    const int nTests = int(manifest_.tests.size());
+    const int nRefs = int(database_->scenes.size());
+    const int encodeSteps = cached ? 0 : nTests + (key == "srs" ? 0 : nRefs);
+    const int total = encodeSteps + nTests * runs;
+    busy_ = true;
+    ++generation_;
+    progress_->setRange(0, total);
     progress_->setValue(0);
     progress_->show();
     cancel_->show();
-    title_->setText(tr("%1 — encoding %2 tests…").arg(path).arg(manifest.tests.size()));
-    emit started(tr("Encoding and querying %1 tests of %2").arg(manifest.tests.size()).arg(path));
+    const QString what =
+        cached ? tr("matching %1 tests × %2 runs against %3 references (d_ratio %4, %5)…")
+                     .arg(nTests)
+                     .arg(runs)
+                     .arg(nRefs)
+                     .arg(dRatio_->value())
+                     .arg(QString::fromStdString(v.name))
+               : tr("encoding (%1) and matching %2 tests × %3 runs…")
+                     .arg(QString::fromStdString(key))
+                     .arg(nTests)
+                     .arg(runs);
+    title_->setText(tr("%1 — %2").arg(manifestPath_, what));
+    emit started(tr("%1: %2").arg(manifestPath_, what));
     const auto database = database_;
-    const Parameters parameters = database_->parameters(0);
-    using Result = std::shared_ptr<std::vector<SteppedTest>>;
-    watcher_.setFuture(
-        QtConcurrent::run([database, parameters, manifest](QPromise<Result>& promise) {
-            auto tests = std::make_shared<std::vector<SteppedTest>>();
-            promise.setProgressRange(0, int(manifest.tests.size()));
-            for (std::size_t i = 0; i < manifest.tests.size(); ++i) {
-                if (promise.isCanceled())
-                    return;
-                const auto& t = manifest.tests[i];
-                promise.setProgressValueAndText(int(i), QString::fromStdString(t.id));
-                SteppedTest s;
-                s.id = t.id;
-                s.expect = t.expect;
-                s.expectedPlaces = manifest.expectedPlaces(t);
-                try {
-                    const SceneCapture capture = loadSceneCapture(
-                        t.frames[0], t.frames.size() > 1 ? t.frames[1] : std::filesystem::path());
-                    const SceneEncoding encoding = encodeScene(capture, parameters);
-                    s.pi = queryScene(encoding.cell, database->references, parameters, Variant{}, 0)
-                               .trace.pi;
-                } catch (const std::exception& e) {
-                    s.error = QString::fromStdString(e.what());
+    const RecognitionManifest manifest = manifest_;
+    Parameters parameters = database_->parameters(0);
+    parameters.features.dRatio = dRatio_->value();
+    const Parameters encodingParameters = database_->parameters(0);
+    const int generation = generation_;
+    const std::string mKey = matchingKey();
+    using Result = std::shared_ptr<JobResult>;
+    watcher_.setFuture(QtConcurrent::run([=](QPromise<Result>& promise) {
+        auto result = std::make_shared<JobResult>();
+        result->generation = generation;
+        result->matchingKey = mKey;
+        promise.setProgressRange(0, total);
+        auto step = [&promise](int done, const QString& text) {
+            promise.setProgressValueAndText(done, text);
+            return !promise.isCanceled();
+        };
+        std::shared_ptr<const StepperEncodings> encodings = cached;
+        if (!encodings) {
+            try {
+                encodings = encodeForVariant(*database, manifest, encodingParameters, v,
+                                             [&](int done, const QString& name) {
+                                                 return step(done, tr("encoding %1").arg(name));
+                                             });
+            } catch (const std::exception& e) {
+                auto failed = std::make_shared<StepperEncodings>();
+                failed->key = key;
+                for (std::size_t i = 0; i < manifest.tests.size(); ++i) {
+                    failed->tests.emplace_back(std::nullopt);
+                    failed->errors.push_back(QString::fromStdString(e.what()));
                 }
-                tests->push_back(std::move(s));
+                encodings = failed;
             }
-            promise.setProgressValue(int(manifest.tests.size()));
-            promise.addResult(tests);
-        }));
-    return true;
+            if (!encodings)
+                return;  // cancelled
+            result->encoded = true;
+        }
+        result->encodings = encodings;
+        const auto& references =
+            encodings->references.empty() ? database->references : encodings->references;
+        for (int i = 0; i < int(manifest.tests.size()); ++i) {
+            const auto& t = manifest.tests[std::size_t(i)];
+            SteppedTest s;
+            s.id = t.id;
+            s.expect = t.expect;
+            s.expectedPlaces = manifest.expectedPlaces(t);
+            s.error = encodings->errors[std::size_t(i)];
+            if (const auto& cell = encodings->tests[std::size_t(i)]) {
+                for (int k = 0; k < runs; ++k) {
+                    if (!step(encodeSteps + i * runs + k,
+                              tr("matching %1 (run %2 of %3)").arg(QString::fromStdString(t.id)).arg(k + 1).arg(runs)))
+                        return;
+                    s.runs.push_back(
+                        queryScene(*cell, references, parameters, v, std::uint64_t(k)).trace.pi);
+                }
+            }
+            result->tests.push_back(std::move(s));
+        }
+        promise.setProgressValue(total);
+        promise.addResult(result);
+    }));
 }
 
 void StepperView::cancel() {
     if (!busy_)
         return;
     watcher_.cancel();
+    ++generation_;  // a result still on its way is dropped
     busy_ = false;
     progress_->hide();
     cancel_->hide();
@@ -278,15 +448,31 @@ void StepperView::cancel() {
 void StepperView::done() {
     if (watcher_.isCanceled() || watcher_.future().resultCount() == 0)
         return;
+    const auto result = watcher_.result();
+    if (!result || result->generation != generation_)
+        return;
     busy_ = false;
     progress_->hide();
     cancel_->hide();
-    tests_ = *watcher_.result();
-    title_->setText(tr("%1 — %2 tests").arg(manifestPath_).arg(tests_.size()));
-    current_ = tests_.empty() ? -1 : 0;
-    redecide();
-    emit finished(
-        tr("Decided %1 tests: P_overall %2").arg(tests_.size()).arg(percent(summary_.pOverall)));
+    encodings_[result->encodings->key] = result->encodings;
+    (result->encoded ? encodingJobs_ : matchingJobs_) += 1;
+    computedMatchingKey_ = result->matchingKey;
+    tests_ = result->tests;
+    if (current_ < 0 || current_ >= int(tests_.size()))
+        current_ = tests_.empty() ? -1 : 0;
+    {
+        const QSignalBlocker block(shownRun_);
+        shownRun_->setRange(1, iterations_->value());
+    }
+    if (computedMatchingKey_ != matchingKey()) {  // the controls changed meanwhile
+        startJob();
+        return;
+    }
+    decideAll();
+    emit finished(tr("Decided %1 tests × %2 runs: P_overall %3")
+                      .arg(tests_.size())
+                      .arg(summary_.runs)
+                      .arg(percent(summary_.pOverall)));
 }
 
 DecisionParameters StepperView::decisionParameters() const {
@@ -323,25 +509,73 @@ Variant StepperView::variant() const {
 }
 
 void StepperView::redecide() {
+    if (manifest_.tests.empty())
+        return;
+    if (matchingKey() != computedMatchingKey_) {
+        startJob();  // d_ratio, N_iter or the channels changed: re-match (re-encode)
+        return;
+    }
+    decideAll();
+}
+
+void StepperView::decideAll() {
     const DecisionParameters parameters = decisionParameters();
     const Variant v = variant();
+    const int shown = shownRun();
     for (auto& t : tests_) {
-        if (t.error.isEmpty())
-            t.trace = decideScene(t.pi, parameters, v);
-        t.correct = decisionIsCorrect(t);
+        t.traces.clear();
+        t.correctRuns = 0;
+        for (const auto& pi : t.runs) {
+            t.trace = decideScene(pi, parameters, v);
+            t.pi = pi;
+            t.correctRuns += decisionIsCorrect(t) ? 1 : 0;
+            t.traces.push_back(t.trace);
+        }
+        if (!t.runs.empty()) {
+            const auto r = std::size_t(std::min(shown, int(t.runs.size()) - 1));
+            t.pi = t.runs[r];
+            t.trace = t.traces[r];
+        }
+        t.correct = t.error.isEmpty() && t.correctRuns == int(t.runs.size());
     }
     summary_ = summarise(tests_);
     summaryLabel_->setText(
-        tr("<b>P_acc</b> %1 (%2/%3) &nbsp; <b>P_rej</b> %4 (%5/%6) &nbsp; <b>P_overall</b> %7")
+        tr("<b>P_acc</b> %1 (%2/%3) &nbsp; <b>P_rej</b> %4 (%5/%6) &nbsp; <b>P_overall</b> %7 "
+           "&nbsp; over %8 run(s)")
             .arg(percent(summary_.pAcc))
             .arg(summary_.correctPositives)
-            .arg(summary_.positives)
+            .arg(summary_.positives * summary_.runs)
             .arg(percent(summary_.pRej))
             .arg(summary_.correctNegatives)
-            .arg(summary_.negatives)
-            .arg(percent(summary_.pOverall)));
+            .arg(summary_.negatives * summary_.runs)
+            .arg(percent(summary_.pOverall))
+            .arg(summary_.runs));
     refreshTable();
     showCurrent();
+}
+
+void StepperView::setDRatio(double dRatio) {
+    dRatio_->setValue(dRatio);  // valueChanged → redecide
+}
+
+double StepperView::dRatio() const {
+    return dRatio_->value();
+}
+
+void StepperView::setIterations(int iterations) {
+    iterations_->setValue(iterations);
+}
+
+int StepperView::iterations() const {
+    return iterations_->value();
+}
+
+void StepperView::setShownRun(int run) {
+    shownRun_->setValue(run + 1);
+}
+
+int StepperView::shownRun() const {
+    return shownRun_->value() - 1;
 }
 
 void StepperView::refreshTable() {
@@ -359,7 +593,11 @@ void StepperView::refreshTable() {
             match ? QString::fromStdString(match->referenceId) : QString(),
             t.error.isEmpty() ? QString::number(t.trace.gCand, 'f', 3) : QString(),
             t.error.isEmpty() ? QString::number(t.trace.dT, 'f', 3) : QString(),
-            t.correct ? tr("right") : tr("wrong")};
+            t.runs.size() > 1 ? tr("%1 (%2/%3 runs)")
+                                    .arg(t.correct ? tr("right") : tr("wrong"))
+                                    .arg(t.correctRuns)
+                                    .arg(t.runs.size())
+                              : (t.correct ? tr("right") : tr("wrong"))};
         for (int c = 0; c < ColumnCount; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             if (!t.error.isEmpty())

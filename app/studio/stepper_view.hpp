@@ -1,17 +1,26 @@
 #pragma once
-// The decision stepper over a test manifest: every test is encoded and
-// queried once in the background (progress, cancel) and its Π_s cached; the
-// decision parameters (t_%, N_top, D_min, D*_min) can then change and every
-// decision is taken again at once from the cached Π_s (srs::decideScene,
-// no re-matching). Next/previous, right or wrong against `expect`, the running
-// P_acc / P_rej / P_overall (eq 7.1, 7.2), a filter to the wrong decisions.
+// The decision stepper over a test manifest. Three caches, three costs:
+//  - the Scene cells of the tests (and, for the no_roi / no_depth_weight
+//    ablations, of the references re-encoded from their frames), per encoding
+//    key: built in the background only when the variant needs an encoding not
+//    yet made;
+//  - Π_s of every test for each of the N_iter runs (run k seeds RANSAC with
+//    k, sec 7.2): re-matched in the background when d_ratio, N_iter or the
+//    variant's channel mask change;
+//  - the decisions: taken again at once from the cached Π_s when t_%, N_top,
+//    D_min, D*_min or a decision-only variant change (srs::decideScene).
+// Next/previous, right or wrong against `expect`, the running P_acc / P_rej /
+// P_overall over all runs (eq 7.1, 7.2), a filter to the wrong decisions.
 #include <QFutureWatcher>
 #include <QWidget>
+#include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "srs/decision/decision_trace.hpp"
 #include "srs/evaluation/manifest.hpp"
+#include "srs/scene/scene_query.hpp"
 #include "studio_database.hpp"
 
 class QCheckBox;
@@ -33,14 +42,29 @@ struct SteppedTest {
     std::string id;
     std::vector<std::string> expect;  ///< acceptable references; empty: a negative
     std::vector<std::string> expectedPlaces;
-    std::vector<MatchStatisticRow> pi;  ///< cached Π_s
-    QString error;                      ///< the test could not be encoded
-    DecisionTrace trace;                ///< the decision under the current parameters
-    bool correct = false;
+    std::vector<std::vector<MatchStatisticRow>> runs;  ///< cached Π_s of each run
+    std::vector<DecisionTrace> traces;                 ///< each run's decision
+    int correctRuns = 0;                               ///< runs decided correctly
+    QString error;                                     ///< the test could not be encoded
+    // The run shown (StepperView::shownRun):
+    std::vector<MatchStatisticRow> pi;  ///< its Π_s
+    DecisionTrace trace;                ///< its decision under the current parameters
+    bool correct = false;               ///< every run decided correctly
+};
+
+/// The encodings the stepper matches: the tests' Scene cells and, for an
+/// ablation encoding, the references re-encoded the same way.
+struct StepperEncodings {
+    std::string key;                              ///< Variant::encodingKey()
+    std::vector<ReferenceScene> references;       ///< empty: the database's own
+    std::vector<std::optional<SceneCell>> tests;  ///< per manifest test; none: error
+    std::vector<QString> errors;                  ///< per manifest test
 };
 
 struct StepperSummary {
-    int positives = 0, negatives = 0, correctPositives = 0, correctNegatives = 0, decided = 0;
+    int positives = 0, negatives = 0, decided = 0;
+    int runs = 1;                                ///< N_iter
+    int correctPositives = 0, correctNegatives = 0;  ///< correct (test, run) decisions
     double pAcc = 0, pRej = 0, pOverall = 0;  ///< percent; NaN without positives / negatives
 };
 
@@ -54,13 +78,30 @@ class StepperView : public QWidget {
     /// starts encoding and querying its tests in the background.
     bool openManifest(const QString& path);
     void cancel();
-    /// Decides every cached test again under the parameters of the controls.
+    /// Decides every cached test again under the parameters of the controls;
+    /// re-matches (and re-encodes) in the background first when d_ratio,
+    /// N_iter or the variant ask for Π_s not in the cache.
     void redecide();
     void setDecisionParameters(const DecisionParameters& p);
     [[nodiscard]] DecisionParameters decisionParameters() const;
-    /// Decision-only variants (srs, simp10, simp5, dis_*, en_*): no re-encoding needed.
+    /// Any variant but bow: decision-only ones decide again at once, the
+    /// channel variants re-match, no_roi / no_depth_weight re-encode.
     bool setVariant(const QString& name);
     [[nodiscard]] Variant variant() const;
+    /// d_ratio of the test-reference matching (features.d_ratio; the
+    /// encodings keep the d_ratio they were made with).
+    void setDRatio(double dRatio);
+    [[nodiscard]] double dRatio() const;
+    /// N_iter: runs of every test, run k seeded with k.
+    void setIterations(int iterations);
+    [[nodiscard]] int iterations() const;
+    /// The run whose Π_s and decision are shown (0-based).
+    void setShownRun(int run);
+    [[nodiscard]] int shownRun() const;
+    /// Encodings made so far (keys), and how many background jobs encoded or matched.
+    [[nodiscard]] std::vector<std::string> cachedEncodings() const;
+    [[nodiscard]] int encodingJobs() const { return encodingJobs_; }
+    [[nodiscard]] int matchingJobs() const { return matchingJobs_; }
     void setCurrent(int test);
     bool setCurrent(const QString& testId);
     void next();
@@ -85,7 +126,12 @@ class StepperView : public QWidget {
     void failed(const QString& message);
 
   private:
+    struct JobResult;
+    /// What Π_s depends on beyond the encodings: d_ratio, N_iter, channels.
+    [[nodiscard]] std::string matchingKey() const;
+    void startJob();
     void done();
+    void decideAll();
     void refreshTable();
     void showCurrent();
 
@@ -99,14 +145,23 @@ class StepperView : public QWidget {
     QDoubleSpinBox* dMin_;
     QDoubleSpinBox* dMinAmbiguous_;
     QComboBox* variant_;
+    QDoubleSpinBox* dRatio_;
+    QSpinBox* iterations_;
+    QSpinBox* shownRun_;
     QCheckBox* onlyWrong_;
     QPushButton* previous_;
     QPushButton* next_;
     QLabel* summaryLabel_;
     QTableWidget* table_;
     srs::widgets::DecisionPanel* panel_;
-    QFutureWatcher<std::shared_ptr<std::vector<SteppedTest>>> watcher_;
+    QFutureWatcher<std::shared_ptr<JobResult>> watcher_;
+    RecognitionManifest manifest_;
+    std::map<std::string, std::shared_ptr<const StepperEncodings>> encodings_;
+    std::string computedMatchingKey_;  ///< of the Π_s in tests_
     std::vector<SteppedTest> tests_;
+    int generation_ = 0;
+    int encodingJobs_ = 0;
+    int matchingJobs_ = 0;
     StepperSummary summary_;
     int current_ = -1;
     bool busy_ = false;

@@ -7,6 +7,8 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
+#include <QSettings>
 #include <QProcess>
 #include <QProgressBar>
 #include <QStandardPaths>
@@ -67,12 +69,15 @@ void saveShot(QWidget& w, const QString& name) {
 class StudioViewsTest : public QObject {
     Q_OBJECT
     QTemporaryDir dir_;
+    QTemporaryDir settingsDir_;
     QString db_;
     QString manifest_;
 
   private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(settingsDir_.isValid());  // QSettings of this test only
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
         if (!QFileInfo::exists(srs::studio::opencvSamplesDirectory() +
                                QStringLiteral("/graf1.png")))
             QSKIP("opencv-doc samples absent");
@@ -336,9 +341,9 @@ class StudioViewsTest : public QObject {
             return;
         QCOMPARE(scratch, wrong);
         // a decision-only variant: SimpSRS@10 (accept iff N%cand > 10)
-        QVERIFY(
-            !stepper->setVariant(QStringLiteral("no_roi")));  // needs another encoding: not offered
+        QVERIFY(!stepper->setVariant(QStringLiteral("bow")));  // not an SRS decision: not offered
         QVERIFY(stepper->setVariant(QStringLiteral("simp10")));
+        QVERIFY(!stepper->busy());  // decision-only: decided again at once
         variant = srs::variantFromName("simp10");
         check(p, scratch);
         if (QTest::currentTestFailed())
@@ -366,6 +371,159 @@ class StudioViewsTest : public QObject {
         QCOMPARE(stepper->current(), 0);
         qInfo("wrong decisions: %d with the defaults, %d with D_min = D*_min = 0", wrong,
               wrongAfter);
+    }
+
+    /// d_ratio, N_iter and the channel variants re-match from the cached
+    /// encodings; no_roi re-encodes tests and references; every Π_s equals the
+    /// core's on the same input, and P over the runs is counted by hand.
+    void stepperRematchesAndReencodes() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY2(window.prepareView(QStringLiteral("stepper"), QString(), manifest_),
+                 qPrintable(window.lastError()));
+        auto* stepper = window.stepper();
+        QCOMPARE(stepper->encodingJobs(), 1);
+        QCOMPARE(stepper->matchingJobs(), 0);
+        const auto manifest = srs::readRecognitionManifest(manifest_.toStdString());
+        const srs::Parameters encoding = window.database()->parameters(0);
+        // The core on the same input: encode the test, query every reference.
+        auto corePi = [&](std::size_t test, const std::vector<srs::ReferenceScene>& refs,
+                          const srs::Variant& v, double dRatio, std::uint64_t seed) {
+            const auto& t = manifest.tests[test];
+            const auto capture = srs::loadSceneCapture(
+                t.frames[0], t.frames.size() > 1 ? t.frames[1] : std::filesystem::path());
+            const auto cell =
+                srs::encodeScene(capture, encoding, srs::EncodingOptions::fromVariant(v)).cell;
+            srs::Parameters p = encoding;
+            p.features.dRatio = dRatio;
+            return srs::queryScene(cell, refs, p, v, seed).trace.pi;
+        };
+        auto samePi = [](const std::vector<srs::MatchStatisticRow>& a,
+                         const std::vector<srs::MatchStatisticRow>& b) {
+            if (a.size() != b.size())
+                return false;
+            for (std::size_t i = 0; i < a.size(); ++i)
+                if (a[i].referenceId != b[i].referenceId || a[i].matches != b[i].matches ||
+                    a[i].nPercent != b[i].nPercent || a[i].gc != b[i].gc)
+                    return false;
+            return true;
+        };
+        // d_ratio: re-matched in the background, not re-encoded
+        stepper->setDRatio(0.6);
+        QVERIFY(stepper->busy());
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(stepper->encodingJobs(), 1);
+        QCOMPARE(stepper->matchingJobs(), 1);
+        const auto& refs = window.database()->references;
+        for (std::size_t i = 0; i < manifest.tests.size(); ++i)
+            QVERIFY2(samePi(stepper->tests()[i].pi, corePi(i, refs, srs::Variant{}, 0.6, 0)),
+                     manifest.tests[i].id.c_str());
+        // N_iter = 3: three runs per test, run k seeded with k; P over all runs
+        stepper->setIterations(3);
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(stepper->matchingJobs(), 2);
+        QCOMPARE(stepper->summary().runs, 3);
+        int okPos = 0, okNeg = 0, pos = 0, neg = 0;
+        const srs::DecisionParameters dp = stepper->decisionParameters();
+        for (std::size_t i = 0; i < manifest.tests.size(); ++i) {
+            const auto& t = stepper->tests()[i];
+            QCOMPARE(int(t.runs.size()), 3);
+            QVERIFY(samePi(t.runs[2], corePi(i, refs, srs::Variant{}, 0.6, 2)));
+            const bool positive = !manifest.tests[i].expect.empty();
+            (positive ? pos : neg) += 3;
+            for (const auto& pi : t.runs) {
+                const auto d = srs::decideScene(pi, dp);
+                const auto* m = d.match();
+                const bool right =
+                    positive ? (m != nullptr && m->referenceId == manifest.tests[i].expect[0])
+                             : !d.accepted();
+                (positive ? okPos : okNeg) += right ? 1 : 0;
+            }
+        }
+        QCOMPARE(stepper->summary().pAcc, 100.0 * okPos / pos);
+        QCOMPARE(stepper->summary().pRej, 100.0 * okNeg / neg);
+        QVERIFY(stepper->summaryLabel()->text().contains(QStringLiteral("3 run")));
+        stepper->setShownRun(2);
+        QVERIFY(samePi(stepper->tests()[0].pi, stepper->tests()[0].runs[2]));
+        stepper->setIterations(1);
+        QVERIFY(window.waitUntilIdle(120000));
+        // a channel variant: hue only, re-matched from the same encodings
+        QVERIFY(stepper->setVariant(QStringLiteral("en_hue")));
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(stepper->encodingJobs(), 1);
+        const auto enHue = srs::variantFromName("en_hue");
+        for (std::size_t i = 0; i < manifest.tests.size(); ++i)
+            QVERIFY(samePi(stepper->tests()[i].pi, corePi(i, refs, enHue, 0.6, 0)));
+        // no_roi: tests and references re-encoded over the whole frame
+        QVERIFY(stepper->setVariant(QStringLiteral("no_roi")));
+        QVERIFY(stepper->busy());
+        QVERIFY(window.waitUntilIdle(300000));
+        QCOMPARE(stepper->encodingJobs(), 2);
+        const auto cached = stepper->cachedEncodings();
+        QCOMPARE(int(cached.size()), 2);
+        const auto noRoi = srs::variantFromName("no_roi");
+        std::vector<srs::ReferenceScene> noRoiRefs;
+        for (const auto& scene : window.database()->scenes) {
+            const auto capture = srs::loadSceneCapture(
+                scene.framePaths[0], scene.framePaths.size() > 1 ? scene.framePaths[1] : "");
+            noRoiRefs.push_back(
+                {scene.name, window.database()->references[std::size_t(window.database()->indexOf(
+                                 QString::fromStdString(scene.name)))]
+                                 .place,
+                 srs::encodeScene(capture, encoding, srs::EncodingOptions::fromVariant(noRoi))
+                     .cell});
+        }
+        for (std::size_t i = 0; i < manifest.tests.size(); ++i)
+            QVERIFY(samePi(stepper->tests()[i].pi, corePi(i, noRoiRefs, noRoi, 0.6, 0)));
+        // back to srs: the cached encoding is reused, only re-matched
+        QVERIFY(stepper->setVariant(QStringLiteral("srs")));
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(stepper->encodingJobs(), 2);
+        // cancel a re-match: the previous decisions stay, nothing is half-updated
+        const auto before = stepper->tests();
+        stepper->setDRatio(0.83);
+        QVERIFY(stepper->busy());
+        stepper->cancel();
+        QVERIFY(!stepper->busy());
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(stepper->tests().size(), before.size());
+        for (std::size_t i = 0; i < before.size(); ++i)
+            QVERIFY(samePi(stepper->tests()[i].pi, before[i].pi));
+    }
+
+    /// File ▸ Recent lists what was opened, newest first, and reopens it.
+    void recentFilesAreRememberedAndReopened() {
+        {
+            MainWindow window;
+            window.setHeadless(true);
+            QVERIFY(window.openDatabase(db_, false));
+            QVERIFY(window.openTestSet(manifest_, false));
+            QVERIFY(window.waitUntilIdle(120000));
+            const auto actions = window.recentMenu()->actions();
+            QVERIFY(actions.size() >= 2);
+            QVERIFY(actions[0]->text().contains(QFileInfo(manifest_).fileName()));
+            QVERIFY(actions[1]->text().contains(QFileInfo(db_).fileName()));
+            QCOMPARE(actions[0]->data().toString(), QStringLiteral("tests:") + manifest_);
+        }
+        MainWindow window;  // a new window reads them back from the settings
+        window.setHeadless(true);
+        const auto actions = window.recentMenu()->actions();
+        QVERIFY(actions.size() >= 2);
+        QCOMPARE(actions[1]->data().toString(), QStringLiteral("database:") + db_);
+        QVERIFY(!window.database());
+        actions[1]->trigger();
+        QVERIFY(window.database());
+        QCOMPARE(window.database()->path, db_);
+        // opening it again does not duplicate it: it moves to the top
+        QVERIFY(window.openDatabase(db_, false));
+        const auto again = window.recentMenu()->actions();
+        QCOMPARE(again[0]->data().toString(), QStringLiteral("database:") + db_);
+        int copies = 0;
+        for (auto* a : again)
+            copies += a->data().toString() == QStringLiteral("database:") + db_ ? 1 : 0;
+        QCOMPARE(copies, 1);
     }
 
     void badInputIsReportedAndTheAppKeepsRunning() {
