@@ -37,7 +37,7 @@ if(SRS_BUILD_STUDIO)
   if(SRS_WITH_VTK)
     # Explicit components; never VTK::GUISupportQt (Qt 5 in Debian).
     find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor FiltersSources
-                 RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
+                 RenderingCore RenderingOpenGL2 RenderingUI InteractionStyle RenderingFreeType)
   endif()
   add_subdirectory(widgets)
 endif()

@@ -34,6 +34,7 @@ srs_core_stage(decision
           src/decision/scene_decision.cpp
           src/decision/decision_trace.cpp
           src/decision/match_statistics_csv.cpp
+          src/decision/decision_tables.cpp
   PUBLIC_DEPS srs_base PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 file(GLOB SRS_FEATURE_SOURCES CONFIGURE_DEPENDS src/features/*.cpp src/image/*.cpp)
@@ -60,6 +61,7 @@ srs_core_stage(scene SOURCES ${SRS_SCENE_SOURCES}
   PUBLIC_DEPS srs_base srs_decision srs_features srs_saliency srs_depth opencv_core)
 
 srs_core_stage(database SOURCES src/database/reference_database.cpp
+          src/database/scene_import.cpp src/database/frame_pattern.cpp
   PUBLIC_DEPS srs_scene PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 
 file(GLOB SRS_EVALUATION_SOURCES CONFIGURE_DEPENDS src/evaluation/*.cpp)

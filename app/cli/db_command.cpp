@@ -5,7 +5,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
-#include "scene_import.hpp"
+#include "srs/database/scene_import.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"

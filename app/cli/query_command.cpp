@@ -1,5 +1,5 @@
-// srs query <db> <f1> [<f2>] [--seed N] [--json] [--draw out.png]: a test
-// scene against every reference, reported like thesis Appendix D.
+// srs query <db> <f1> [<f2>] [--seed N] [--json] [--draw out.png] [--tables DIR]:
+// a test scene against every reference, reported like thesis Appendix D.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -9,7 +9,8 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
-#include "scene_import.hpp"
+#include "srs/database/scene_import.hpp"
+#include "srs/decision/decision_tables.hpp"
 #include "srs/error.hpp"
 #include "srs/features/feature_drawing.hpp"
 #include "srs/image/image_io.hpp"
@@ -19,7 +20,7 @@ namespace srs::cli {
 namespace {
 
 struct QueryOptions {
-    std::string db, f1, f2, params, draw, variant = "srs";
+    std::string db, f1, f2, params, draw, tables, variant = "srs";
     std::uint64_t seed = 0;
     int threads = 0;
     bool json = false;
@@ -108,6 +109,14 @@ void runQuery(const QueryOptions& o) {
         }
         writeImage(o.draw, drawCorrespondences(refImage, capture.f1, p1, p2));
     }
+    if (!o.tables.empty()) {
+        nlohmann::ordered_json context;
+        context["test"] = {o.f1};
+        if (!o.f2.empty()) context["test"].push_back(o.f2);
+        context["database"] = o.db;
+        context["seed"] = o.seed;
+        (void)writeDecisionTables(q.trace, o.tables, toJson(parameters), context.dump());
+    }
     if (o.json) {
         auto j = nlohmann::ordered_json::parse(q.trace.toJson());
         j["test"] = {o.f1};
@@ -140,6 +149,8 @@ void setupQuery(CLI::App& app) {
     sub->add_option("--threads", o->threads, "worker threads over the references (0: all)");
     sub->add_option("--params", o->params, "parameters JSON");
     sub->add_option("--draw", o->draw, "PNG: the candidate reference beside the test, cyan correspondences");
+    sub->add_option("--tables", o->tables,
+                    "directory: Π_s, Δ_s, Ξ_s as pi.csv, delta.csv, xi.csv and decision.json");
     sub->add_flag("--json", o->json, "the decision trace as JSON");
     sub->callback([o] { runQuery(*o); });
 }

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "srs/database/reference_database.hpp"
+#include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
-#include "srs/image/pictures.hpp"
 #include "srs/parameters.hpp"
 #include "srs/scene/scene_encoder.hpp"
 
@@ -102,20 +102,11 @@ bool buildDemoDatabase(const QString& databasePath,
                 break;
             if (progress)
                 progress(done, total, QString::fromLatin1(s.name));
-            std::vector<std::string> frames{sample(s.f1)};
+            std::vector<std::filesystem::path> frames{sample(s.f1)};
             if (s.f2 != nullptr)
-                frames.push_back(sample(s.f2));
-            const SceneCapture capture =
-                loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::string());
-            NewScene scene;
-            scene.name = s.name;
-            scene.place = s.name;
-            scene.framePaths = frames;
-            scene.tags = {"demo", "opencv-doc"};
+                frames.emplace_back(sample(s.f2));
+            NewScene scene = encodeNewScene(s.name, s.name, frames, {"demo", "opencv-doc"}, parameters);
             scene.notes = "Demo scene from the opencv-doc samples.";
-            scene.parametersJson = toJson(parameters, -1);
-            scene.cell = encodeScene(capture, parameters).cell;
-            scene.thumbnailPng = thumbnailPng(capture.f1);
             (void)db.addScene(scene);
             ++done;
         }

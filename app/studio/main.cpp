@@ -1,6 +1,7 @@
 // srs-studio: the desktop workbench of the Scene Recognition Strategy.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QImage>
 #include <QTimer>
 #include <cstdio>
@@ -8,7 +9,9 @@
 #include <malloc.h>
 #endif
 
+#include "curation_view.hpp"
 #include "main_window.hpp"
+#include "srs/widgets/scene_cloud_view.hpp"
 
 int main(int argc, char** argv) {
 #if defined(__GLIBC__)
@@ -16,6 +19,7 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
+    srs::widgets::setDefaultVtkSurfaceFormat();  // before the QApplication (docs/scene3d.md)
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("srs-studio"));
     QApplication::setOrganizationName(QStringLiteral("srs"));
@@ -47,8 +51,29 @@ int main(int argc, char** argv) {
                        "manifest (query, stepper)."),
         QStringLiteral("id"));
     const QCommandLineOption view(QStringLiteral("view"),
-                                  QStringLiteral("decision, inspector, query or stepper."),
+                                  QStringLiteral("decision, inspector, query, stepper, curation or scene3d."),
                                   QStringLiteral("name"));
+    const QCommandLineOption newDb(
+        QStringLiteral("new-db"),
+        QStringLiteral("Create a new, empty reference database at FILE (never overwrites) and open it."),
+        QStringLiteral("file"));
+    const QCommandLineOption import(
+        QStringLiteral("import"),
+        QStringLiteral("Import into the open database, through the curation view: a folder "
+                       "(with --pattern), a manifest's references (.json), or one or two images "
+                       "(repeat the option). Every scene is added, one transaction each; a line "
+                       "on stderr says each commit."),
+        QStringLiteral("source"));
+    const QCommandLineOption pattern(
+        QStringLiteral("pattern"),
+        QStringLiteral("The folder import's naming pattern, \"f1;f2\" (default \"*_left.*;*_right.*\"; "
+                       "\"*.png\" alone: single frames)."),
+        QStringLiteral("globs"), QStringLiteral("*_left.*;*_right.*"));
+    const QCommandLineOption candidate(
+        QStringLiteral("candidate"),
+        QStringLiteral("With --view scene3d: a second database scene beside --scene, with the "
+                       "correspondences as 3-D lines."),
+        QStringLiteral("name"));
     const QCommandLineOption screenshot(
         QStringLiteral("screenshot"),
         QStringLiteral("Render the window to a PNG and exit (works headless)."),
@@ -58,7 +83,8 @@ int main(int argc, char** argv) {
         QStringLiteral("Scale the screenshot to this width in pixels (default: the window's)."),
         QStringLiteral("px"));
     for (const auto* o :
-         {&demo, &table, &db, &demoDb, &tests, &scene, &view, &screenshot, &screenshotWidth})
+         {&demo, &table, &db, &demoDb, &newDb, &import, &pattern, &tests, &scene, &candidate, &view, &screenshot,
+          &screenshotWidth})
         parser.addOption(*o);
     parser.process(app);
 
@@ -80,7 +106,10 @@ int main(int argc, char** argv) {
     if (headless)
         window.resize(1280, 820);
     window.show();
-    if (parser.isSet(db)) {
+    if (parser.isSet(newDb)) {
+        if (!window.createDatabase(parser.value(newDb), !headless) && headless)
+            return fail(window.lastError());
+    } else if (parser.isSet(db)) {
         if (!window.openDatabase(parser.value(db), !headless) && headless)
             return fail(window.lastError());
     } else if (parser.isSet(demoDb)) {
@@ -90,9 +119,44 @@ int main(int argc, char** argv) {
     }
     if (parser.isSet(demo) || parser.isSet(table))
         window.showView(QStringLiteral("decision"));
+    if (parser.isSet(import)) {
+        auto* curation = window.curation();
+        curation->setImportPolicy(srs::studio::CurationView::ImportPolicy::AddAll);
+        QObject::connect(curation, &srs::studio::CurationView::sceneCommitted,
+                         [](int done, int total, const QString& name) {
+                             std::fprintf(stderr, "srs-studio: import %d/%d committed %s\n", done,
+                                          total, qPrintable(name));
+                             std::fflush(stderr);
+                         });
+        const QStringList sources = parser.values(import);
+        const QString first = sources.front();
+        bool ok = false;
+        if (QFileInfo(first).isDir()) {
+            const QStringList globs = parser.value(pattern).split(QLatin1Char(';'));
+            ok = curation->importFolder(
+                first, {globs.value(0).toStdString(), globs.value(1).toStdString()});
+        } else if (first.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
+            ok = curation->importManifest(first);
+        } else {
+            ok = curation->importFiles(sources);
+        }
+        if (!ok)
+            return fail(curation->lastError());
+        window.showView(QStringLiteral("curation"));
+        if (!window.waitUntilIdle())
+            return fail(QStringLiteral("timed out importing"));
+        if (!curation->lastError().isEmpty() && curation->lastCommitted().isEmpty())
+            return fail(curation->lastError());
+        std::fprintf(stderr, "srs-studio: imported %lld scene(s) into %s\n",
+                     static_cast<long long>(curation->lastCommitted().size()),
+                     qPrintable(window.database() ? window.database()->path : QString()));
+        if (!headless && !parser.isSet(view))
+            return 0;  // a batch import: done
+    }
     if (headless) {
         if (parser.isSet(view) &&
-            !window.prepareView(parser.value(view), parser.value(scene), parser.value(tests)))
+            !window.prepareView(parser.value(view), parser.value(scene), parser.value(tests),
+                                parser.value(candidate)))
             return fail(window.lastError());
         if (!parser.isSet(view) && !window.waitUntilIdle())
             return fail(QStringLiteral("timed out"));

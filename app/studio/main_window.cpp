@@ -11,7 +11,9 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
+#include <QUndoStack>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -22,6 +24,8 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "curation_session.hpp"
+#include "curation_view.hpp"
 #include "demo_database.hpp"
 #include "inspector_view.hpp"
 #include "query_view.hpp"
@@ -31,6 +35,7 @@
 #include "srs/evaluation/manifest.hpp"
 #include "srs/version.hpp"
 #include "srs/widgets/decision_panel.hpp"
+#include "scene3d_view.hpp"
 #include "stepper_view.hpp"
 
 // Resources compiled into a static library must be registered explicitly.
@@ -72,6 +77,8 @@ MainWindow::MainWindow(QWidget* parent)
       inspector_(new InspectorView(this)),
       query_(new QueryView(this)),
       stepper_(new StepperView(this)),
+      curation_(new CurationView(this)),
+      scene3d_(new Scene3dView(this)),
       status_(new QLabel(this)),
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(tr("Cancel"), this)) {
@@ -93,6 +100,8 @@ MainWindow::MainWindow(QWidget* parent)
     tabs_->addTab(inspector_, tr("Inspector"));
     tabs_->addTab(query_, tr("Query"));
     tabs_->addTab(stepper_, tr("Stepper"));
+    tabs_->addTab(curation_, tr("Database"));
+    tabs_->addTab(scene3d_, tr("3-D"));
     tabs_->setObjectName(QStringLiteral("mainTabs"));
     setCentralWidget(tabs_);
     status_->setObjectName(QStringLiteral("statusLabel"));
@@ -106,8 +115,10 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancel_);
     for (QObject* view : {static_cast<QObject*>(inspector_), static_cast<QObject*>(query_),
-                          static_cast<QObject*>(stepper_)})
+                          static_cast<QObject*>(stepper_), static_cast<QObject*>(curation_),
+                          static_cast<QObject*>(scene3d_)})
         connectView(view);
+    connect(curation_, &CurationView::databaseChanged, this, [this] { (void)reloadDatabase(); });
     buildMenus();
     {
         const QSettings settings;
@@ -128,6 +139,15 @@ void MainWindow::buildMenus() {
                                                           tr("CSV tables (*.csv);;All files (*)"));
         if (!path.isEmpty())
             openTable(path);
+    });
+    auto* newDb = file->addAction(tr("&New database…"));
+    newDb->setShortcut(QKeySequence::New);
+    connect(newDb, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("New reference database"), {}, tr("Reference databases (*.srsdb)"));
+        if (!path.isEmpty())
+            createDatabase(path.endsWith(QLatin1String(".srsdb")) ? path
+                                                                  : path + QStringLiteral(".srsdb"));
     });
     auto* openDb = file->addAction(tr("Open &database…"));
     openDb->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
@@ -164,6 +184,29 @@ void MainWindow::buildMenus() {
     quit->setShortcut(QKeySequence::Quit);
     connect(quit, &QAction::triggered, qApp, &QApplication::quit);
 
+    auto* edit = menuBar()->addMenu(tr("&Edit"));
+    auto* undo = edit->addAction(tr("&Undo"));
+    undo->setObjectName(QStringLiteral("undoAction"));
+    undo->setShortcut(QKeySequence::Undo);
+    connect(undo, &QAction::triggered, this, [this] {
+        if (auto* stack = curation_->undoStack())
+            stack->undo();
+    });
+    auto* redo = edit->addAction(tr("&Redo"));
+    redo->setObjectName(QStringLiteral("redoAction"));
+    redo->setShortcut(QKeySequence::Redo);
+    connect(redo, &QAction::triggered, this, [this] {
+        if (auto* stack = curation_->undoStack())
+            stack->redo();
+    });
+    connect(edit, &QMenu::aboutToShow, this, [this, undo, redo] {
+        auto* stack = curation_->undoStack();
+        undo->setEnabled(stack && stack->canUndo());
+        redo->setEnabled(stack && stack->canRedo());
+        undo->setText(stack && stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
+        redo->setText(stack && stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
+    });
+
     auto* view = menuBar()->addMenu(tr("&View"));
     auto* decision = view->addAction(tr("&Decision"));
     connect(decision, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(DecisionTab); });
@@ -176,6 +219,12 @@ void MainWindow::buildMenus() {
     auto* stepper = view->addAction(tr("&Stepper"));
     stepper->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_3));
     connect(stepper, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(StepperTab); });
+    auto* curation = view->addAction(tr("Data&base"));
+    curation->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_4));
+    connect(curation, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(CurationTab); });
+    auto* cloud = view->addAction(tr("&3-D Scene matrices"));
+    cloud->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_5));
+    connect(cloud, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(Scene3dTab); });
 
     auto* help = menuBar()->addMenu(tr("&Help"));
     auto* about = help->addAction(tr("&About srs-studio"));
@@ -346,14 +395,50 @@ bool MainWindow::openDatabase(const QString& path, bool interactive) {
         return false;
     }
     lastError_.clear();
-    inspector_->setDatabase(database_);
-    query_->setDatabase(database_);
-    stepper_->setDatabase(database_);
+    setViewsDatabase();
     rememberRecent(QStringLiteral("database"), path);
     if (!viewChosen_)
         tabs_->setCurrentIndex(InspectorTab);
     setWindowTitle(tr("srs-studio — %1").arg(QFileInfo(path).fileName()));
     setStatus(tr("Opened %1: %2 reference scenes").arg(path).arg(database_->scenes.size()));
+    return true;
+}
+
+void MainWindow::setViewsDatabase() {
+    inspector_->setDatabase(database_);
+    query_->setDatabase(database_);
+    stepper_->setDatabase(database_);
+    curation_->setDatabase(database_);
+    scene3d_->setDatabase(database_);
+}
+
+bool MainWindow::createDatabase(const QString& path, bool interactive) {
+    try {
+        if (QFileInfo::exists(path))
+            throw Error(ErrorKind::Io, path.toStdString() + ": the file exists; a new database never overwrites it");
+        (void)CurationSession::create(path);
+    } catch (const std::exception& e) {
+        reportError(QString::fromStdString(e.what()), interactive);
+        return false;
+    }
+    if (!openDatabase(path, interactive))
+        return false;
+    tabs_->setCurrentIndex(CurationTab);
+    setStatus(tr("Created %1: import scenes with the Database tab").arg(path));
+    return true;
+}
+
+bool MainWindow::reloadDatabase() {
+    if (!database_)
+        return false;
+    try {
+        database_ = loadStudioDatabase(database_->path);
+    } catch (const std::exception& e) {
+        reportError(QString::fromStdString(e.what()), isVisible() && !headless_);
+        return false;
+    }
+    setViewsDatabase();
+    setStatus(tr("%1: %2 reference scenes").arg(database_->path).arg(database_->scenes.size()));
     return true;
 }
 
@@ -435,10 +520,11 @@ bool MainWindow::openTestSet(const QString& path, bool interactive) {
 
 bool MainWindow::showView(const QString& name) {
     static const QStringList names{QStringLiteral("decision"), QStringLiteral("inspector"),
-                                   QStringLiteral("query"), QStringLiteral("stepper")};
+                                   QStringLiteral("query"), QStringLiteral("stepper"),
+                                   QStringLiteral("curation"), QStringLiteral("scene3d")};
     const int index = int(names.indexOf(name.toLower()));
     if (index < 0) {
-        lastError_ = tr("unknown view \"%1\" (decision, inspector, query, stepper)").arg(name);
+        lastError_ = tr("unknown view \"%1\" (decision, inspector, query, stepper, curation, scene3d)").arg(name);
         return false;
     }
     tabs_->setCurrentIndex(index);
@@ -447,7 +533,8 @@ bool MainWindow::showView(const QString& name) {
 }
 
 bool MainWindow::busy() const {
-    return demoWatcher_ != nullptr || inspector_->busy() || query_->busy() || stepper_->busy();
+    return demoWatcher_ != nullptr || inspector_->busy() || query_->busy() || stepper_->busy() ||
+           curation_->busy() || scene3d_->busy();
 }
 
 bool MainWindow::waitUntilIdle(int timeoutMs) {
@@ -465,7 +552,7 @@ bool MainWindow::waitUntilIdle(int timeoutMs) {
 }
 
 bool MainWindow::prepareView(const QString& view, const QString& scene, const QString& testsPath,
-                             int timeoutMs) {
+                             const QString& candidate, int timeoutMs) {
     headless_ = true;
     auto fail = [this](const QString& message) {
         lastError_ = message;
@@ -482,6 +569,30 @@ bool MainWindow::prepareView(const QString& view, const QString& scene, const QS
     const QString v = view.toLower();
     if (v == QLatin1String("decision"))
         return true;
+    if (v == QLatin1String("scene3d")) {
+        if (!database_)
+            return fail(tr("no reference database is open (--db FILE)"));
+        const QString name =
+            scene.isEmpty() && !database_->scenes.empty()
+                ? QString::fromStdString(database_->scenes.front().name)
+                : scene;
+        if (!scene3d_->showScene(name, candidate))
+            return fail(scene3d_->lastError());
+        if (!waitUntilIdle(timeoutMs))
+            return fail(tr("timed out comparing %1 with %2").arg(name, candidate));
+        return scene3d_->lastError().isEmpty() || fail(scene3d_->lastError());
+    }
+    if (v == QLatin1String("curation")) {
+        if (!database_)
+            return fail(tr("no reference database is open (--db FILE)"));
+        if (!scene.isEmpty()) {
+            const int index = database_->indexOf(scene);
+            if (index < 0)
+                return fail(tr("%1: no scene \"%2\" in the database").arg(database_->path, scene));
+            curation_->select({database_->scenes[std::size_t(index)].id});
+        }
+        return true;
+    }
     if (!database_)
         return fail(tr("no reference database is open (--db FILE)"));
     lastError_.clear();

@@ -24,6 +24,8 @@ class DecisionPanel;
 
 namespace srs::studio {
 
+class CurationView;
+class Scene3dView;
 class InspectorView;
 class QueryView;
 class StepperView;
@@ -31,7 +33,7 @@ class StepperView;
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    enum Tab { DecisionTab = 0, InspectorTab = 1, QueryTab = 2, StepperTab = 3 };
+    enum Tab { DecisionTab = 0, InspectorTab = 1, QueryTab = 2, StepperTab = 3, CurationTab = 4, Scene3dTab = 5 };
 
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -47,19 +49,25 @@ class MainWindow : public QMainWindow {
     /// Opens a reference database (.srsdb); a missing, damaged or foreign file
     /// gives a message naming it and leaves the previous database open.
     bool openDatabase(const QString& path, bool interactive = true);
+    /// Creates a new, empty database at `path` (a file there is never
+    /// overwritten) and opens it in the curation view.
+    bool createDatabase(const QString& path, bool interactive = true);
+    /// Reads the open database again after an edit and hands it to every view.
+    bool reloadDatabase();
     /// Opens the demo database at `path` (default: AppDataLocation/demo.srsdb),
     /// building it first in the background when it does not exist.
     bool openDemoDatabase(const QString& path = {});
     void cancelDemoBuild();
     /// Opens a test manifest in the stepper (encoded in the background).
     bool openTestSet(const QString& path, bool interactive = true);
-    /// "decision", "inspector", "query" or "stepper".
+    /// "decision", "inspector", "query", "stepper", "curation" or "scene3d".
     bool showView(const QString& name);
     /// For headless use: shows `view` with `scene` (a database reference for
     /// the inspector; a test of `testsPath`, or a reference, for the query and
     /// the stepper) and waits until it is computed. False: lastError says why.
+    /// scene3d: `scene` shown with `candidate` (a database scene, optional) beside it.
     bool prepareView(const QString& view, const QString& scene, const QString& testsPath,
-                     int timeoutMs = 300000);
+                     const QString& candidate = {}, int timeoutMs = 300000);
     /// Runs the event loop until no background work is left (or the timeout).
     bool waitUntilIdle(int timeoutMs = 300000);
     [[nodiscard]] bool busy() const;
@@ -70,6 +78,8 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] InspectorView* inspector() const { return inspector_; }
     [[nodiscard]] QueryView* queryView() const { return query_; }
     [[nodiscard]] StepperView* stepper() const { return stepper_; }
+    [[nodiscard]] CurationView* curation() const { return curation_; }
+    [[nodiscard]] Scene3dView* scene3d() const { return scene3d_; }
     [[nodiscard]] QTabWidget* tabs() const { return tabs_; }
     [[nodiscard]] QProgressBar* progressBar() const { return progress_; }
     [[nodiscard]] QLabel* statusLabel() const { return status_; }
@@ -89,6 +99,7 @@ class MainWindow : public QMainWindow {
     void reportError(const QString& message, bool interactive);
     void setStatus(const QString& message);
     void connectView(QObject* view);
+    void setViewsDatabase();
     void rememberRecent(const QString& key, const QString& path);
     void rebuildRecentMenu();
     void closeEvent(QCloseEvent* event) override;
@@ -99,6 +110,8 @@ class MainWindow : public QMainWindow {
     InspectorView* inspector_;
     QueryView* query_;
     StepperView* stepper_;
+    CurationView* curation_;
+    Scene3dView* scene3d_;
     QLabel* status_;
     QProgressBar* progress_;
     QPushButton* cancel_;

@@ -3,10 +3,12 @@
 #include <QCheckBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
@@ -18,8 +20,10 @@
 #include "srs/error.hpp"
 #include "srs/features/feature_drawing.hpp"
 #include "srs/image/image_io.hpp"
+#include "srs/parameters.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/widgets/decision_panel.hpp"
+#include "srs/widgets/decision_report.hpp"
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
 #include "srs/widgets/match_statistics_model.hpp"
@@ -34,6 +38,7 @@ QueryView::QueryView(QWidget* parent)
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(tr("Cancel"), this)),
       pairCaption_(new QLabel(this)),
+      exportReport_(new QPushButton(tr("Export report…"), this)),
       panel_(new srs::widgets::DecisionPanel(this)),
       pairView_(new srs::widgets::ImageView(this)) {
     setObjectName(QStringLiteral("queryView"));
@@ -52,6 +57,11 @@ QueryView::QueryView(QWidget* parent)
     pairView_->setObjectName(QStringLiteral("correspondenceView"));
     pairCaption_->setObjectName(QStringLiteral("correspondenceCaption"));
     pairCaption_->setWordWrap(true);
+    exportReport_->setObjectName(QStringLiteral("exportReport"));
+    exportReport_->setToolTip(
+        tr("A one-page report of this decision: the test frames, the correspondences shown, "
+           "Π_s, Δ_s, Ξ_s, the explanation and the parameters (HTML or PDF)"));
+    exportReport_->setEnabled(false);
 
     auto* browse1 = new QPushButton(tr("…"), this);
     auto* browse2 = new QPushButton(tr("…"), this);
@@ -78,6 +88,7 @@ QueryView::QueryView(QWidget* parent)
         toggles->addWidget(channels_[c]);
         connect(channels_[c], &QCheckBox::toggled, this, &QueryView::redraw);
     }
+    toggles->addWidget(exportReport_);
     rightLayout->addLayout(toggles);
     rightLayout->addWidget(pairView_, 1);
     auto* splitter = new QSplitter(Qt::Horizontal, this);
@@ -100,6 +111,7 @@ QueryView::QueryView(QWidget* parent)
     connect(browse2, &QPushButton::clicked, this, [this, pick] { pick(f2_); });
     connect(run_, &QPushButton::clicked, this, [this] { query(f1_->text(), f2_->text()); });
     connect(cancel_, &QPushButton::clicked, this, &QueryView::cancel);
+    connect(exportReport_, &QPushButton::clicked, this, &QueryView::exportReportInteractively);
     connect(&watcher_, &QFutureWatcher<std::shared_ptr<QueryOutcome>>::finished, this,
             &QueryView::done);
     connect(panel_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
@@ -120,6 +132,7 @@ void QueryView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
     database_ = std::move(database);
     referenceFrames_.clear();
     outcome_.reset();
+    exportReport_->setEnabled(false);
     shownReference_ = -1;
     pairView_->setImage({});
     pairCaption_->setText(database_ ? tr("Query a test scene against %1 (%2 references)")
@@ -146,9 +159,11 @@ void QueryView::query(const QString& f1, const QString& f2) {
     run_->setEnabled(false);
     emit started(tr("Querying %1 against %2 references").arg(f1).arg(database_->scenes.size()));
     const std::string p1 = f1.toStdString(), p2 = f2.toStdString();
-    watcher_.setFuture(QtConcurrent::run([database, parameters, p1, p2, generation] {
+    watcher_.setFuture(QtConcurrent::run([database, parameters, f1, f2, p1, p2, generation] {
         auto out = std::make_shared<QueryOutcome>();
         out->generation = generation;
+        out->f1 = f1;
+        out->f2 = f2;
         try {
             if (p1.empty())
                 throwBadInput("no test frame given");
@@ -158,6 +173,8 @@ void QueryView::query(const QString& f1, const QString& f2) {
             const SceneEncoding encoding = encodeScene(capture, parameters);
             out->encodeMs = double(clock.elapsed());
             out->testFrame = capture.f1;
+            out->testFrame2 = capture.f2;
+            out->parametersJson = toJson(parameters);
             out->result = queryScene(encoding.cell, database->references, parameters, Variant{}, 0);
         } catch (const std::exception& e) {
             out->error = QString::fromStdString(e.what());
@@ -192,7 +209,8 @@ void QueryView::done() {
         return;
     }
     outcome_ = out;
-    panel_->setTrace(out->result.trace);
+    panel_->setTrace(out->result.trace, QString::fromStdString(out->parametersJson));
+    exportReport_->setEnabled(true);
     const auto& trace = out->result.trace;
     int shown = 0;
     if (trace.candidate)
@@ -265,6 +283,86 @@ void QueryView::redraw() {
             .arg(shownLines_)
             .arg(row.nPercent, 0, 'f', 1)
             .arg(row.gc, 0, 'f', 3));
+}
+
+}  // namespace srs::studio
+
+namespace srs::studio {
+
+bool QueryView::exportReport(const QString& path) {
+    lastError_.clear();
+    if (!outcome_ || !database_) {
+        lastError_ = tr("No query result to report");
+        return false;
+    }
+    const auto& out = *outcome_;
+    widgets::DecisionReport report;
+    QString name = QFileInfo(out.f1).fileName();
+    if (!out.f2.isEmpty())
+        name += QStringLiteral(" → ") + QFileInfo(out.f2).fileName();
+    report.setTestName(name);
+    report.setFrames(widgets::matToImage(out.testFrame), widgets::matToImage(out.testFrame2));
+    if (shownReference_ >= 0 && !pairView_->image().isNull()) {
+        const auto& row = out.result.comparisons[shownReference_].row;
+        QStringList channels;
+        for (const auto* toggle : channels_)
+            if (toggle->isChecked())
+                channels << toggle->text().section(QLatin1Char(' '), 0, 0);
+        report.setCorrespondences(
+            pairView_->image(),
+            tr("test (left) | %1 (right): %2 verified matches shown (channels %3), N% = %4, "
+               "G_c = %5")
+                .arg(QString::fromStdString(database_->scenes[shownReference_].name))
+                .arg(shownLines_)
+                .arg(channels.isEmpty() ? tr("none") : channels.join(QLatin1Char(' ')))
+                .arg(row.nPercent, 0, 'f', 1)
+                .arg(row.gc, 0, 'f', 3));
+    }
+    report.setTrace(out.result.trace);
+    report.setParametersJson(QString::fromStdString(out.parametersJson));
+    report.addDetail(tr("test frames"),
+                     out.f2.isEmpty() ? out.f1 : out.f1 + QStringLiteral(", ") + out.f2);
+    report.addDetail(tr("database"),
+                     tr("%1 (%2 references)").arg(database_->path).arg(database_->scenes.size()));
+    report.addDetail(tr("RANSAC seed"), QStringLiteral("0"));
+    report.addDetail(tr("timings"), tr("encoded in %1 ms, queried in %2 ms")
+                                        .arg(out.encodeMs, 0, 'f', 0)
+                                        .arg(out.result.milliseconds, 0, 'f', 0));
+    const bool pdf = path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive);
+    if (!(pdf ? report.writePdf(path) : report.writeHtml(path))) {
+        lastError_ = report.lastError();
+        return false;
+    }
+    return true;
+}
+
+bool QueryView::exportTables(const QString& directory) {
+    lastError_.clear();
+    if (!outcome_) {
+        lastError_ = tr("No query result to export");
+        return false;
+    }
+    if (!panel_->exportTables(directory)) {
+        lastError_ = panel_->lastError();
+        return false;
+    }
+    return true;
+}
+
+void QueryView::exportReportInteractively() {
+    QString selected;
+    QString path = QFileDialog::getSaveFileName(this, tr("Export decision report"), QString(),
+                                                tr("HTML (*.html);;PDF (*.pdf)"), &selected);
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += selected.contains(QLatin1String("pdf")) ? QStringLiteral(".pdf")
+                                                        : QStringLiteral(".html");
+    if (!exportReport(path)) {
+        QMessageBox::warning(this, tr("Export report"), lastError_);
+        return;
+    }
+    emit finished(tr("Report written to %1").arg(path));
 }
 
 }  // namespace srs::studio

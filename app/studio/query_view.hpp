@@ -3,7 +3,9 @@
 // open database in a background thread; Π_s and the decision in the
 // DecisionPanel; the test and a reference side by side with cyan lines for
 // their verified correspondences, per-channel toggles; clicking a Π_s row
-// shows that reference's correspondences.
+// shows that reference's correspondences. "Export report…" writes the
+// one-page decision report (HTML or PDF), "Export tables…" (in the
+// DecisionPanel) Π_s, Δ_s, Ξ_s as CSV and decision.json.
 #include <QFutureWatcher>
 #include <QWidget>
 #include <array>
@@ -31,7 +33,10 @@ namespace srs::studio {
 struct QueryOutcome {
     int generation = 0;
     QString error;
+    QString f1, f2;  ///< the test frames' paths
     cv::Mat testFrame;
+    cv::Mat testFrame2;  ///< empty for a single-frame test
+    std::string parametersJson;  ///< the Parameters of the encoding and the query
     QueryResult result;
     double encodeMs = 0;
 };
@@ -47,6 +52,13 @@ class QueryView : public QWidget {
     void cancel();
     /// Shows the correspondences with reference `referenceIndex` (database order).
     void showReference(int referenceIndex);
+    /// The one-page report of the shown decision: PDF when `path` ends in
+    /// ".pdf", else self-contained HTML. The correspondences are those shown
+    /// (reference and channel toggles). False with lastError() naming the file.
+    bool exportReport(const QString& path);
+    /// pi.csv, delta.csv, xi.csv, decision.json of the shown decision into
+    /// `directory` (DecisionPanel::exportTables). False with lastError().
+    bool exportTables(const QString& directory);
 
     [[nodiscard]] bool busy() const { return busy_; }
     [[nodiscard]] srs::widgets::DecisionPanel* decisionPanel() const { return panel_; }
@@ -56,6 +68,7 @@ class QueryView : public QWidget {
     [[nodiscard]] int shownReference() const { return shownReference_; }
     [[nodiscard]] int shownLines() const { return shownLines_; }
     [[nodiscard]] QString lastError() const { return lastError_; }
+    [[nodiscard]] QPushButton* exportReportButton() const { return exportReport_; }
 
   signals:
     void started(const QString& what);
@@ -65,6 +78,7 @@ class QueryView : public QWidget {
   private:
     void done();
     void redraw();
+    void exportReportInteractively();
     const cv::Mat& referenceFrame(int index);
 
     std::shared_ptr<const StudioDatabase> database_;
@@ -75,6 +89,7 @@ class QueryView : public QWidget {
     QPushButton* cancel_;
     std::array<QCheckBox*, 3> channels_{};
     QLabel* pairCaption_;
+    QPushButton* exportReport_;
     srs::widgets::DecisionPanel* panel_;
     srs::widgets::ImageView* pairView_;
     QFutureWatcher<std::shared_ptr<QueryOutcome>> watcher_;

@@ -24,7 +24,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QStringList menus;
         for (QAction* a : window.menuBar()->actions()) menus << a->text().remove(QLatin1Char('&'));
-        QCOMPARE(menus, (QStringList{QStringLiteral("File"), QStringLiteral("View"), QStringLiteral("Help")}));
+        QCOMPARE(menus, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"), QStringLiteral("View"), QStringLiteral("Help")}));
         QVERIFY(window.windowTitle().contains(QStringLiteral("srs-studio")));
     }
 

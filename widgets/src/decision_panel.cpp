@@ -1,14 +1,20 @@
 #include "srs/widgets/decision_panel.hpp"
 
+#include <QFileDialog>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "srs/decision/decision_tables.hpp"
+#include "srs/error.hpp"
 #include "srs/widgets/match_statistics_model.hpp"
 
 namespace srs::widgets {
@@ -26,7 +32,14 @@ DecisionPanel::DecisionPanel(QWidget* parent)
       table_(new QTableView(this)),
       decision_(new QLabel(this)),
       thresholds_(new QLabel(this)),
-      explanation_(new QPlainTextEdit(this)) {
+      explanation_(new QPlainTextEdit(this)),
+      export_(new QPushButton(tr("Export tables…"), this)) {
+    export_->setObjectName(QStringLiteral("exportTables"));
+    export_->setToolTip(
+        tr("Write Π_s, Δ_s and Ξ_s as pi.csv, delta.csv, xi.csv and all of "
+           "them with the decision and the parameters as decision.json"));
+    export_->setEnabled(false);
+    connect(export_, &QPushButton::clicked, this, &DecisionPanel::exportTablesInteractively);
     proxy_->setSourceModel(model_);
     proxy_->setSortRole(MatchStatisticsModel::SortRole);
     table_->setModel(proxy_);
@@ -51,7 +64,11 @@ DecisionPanel::DecisionPanel(QWidget* parent)
     auto* top = new QWidget(this);
     auto* topLayout = new QVBoxLayout(top);
     topLayout->setContentsMargins(0, 0, 0, 0);
-    topLayout->addWidget(new QLabel(tr("Match statistic matrix Π_s (candidate in yellow, Δ_s in blue)"), top));
+    auto* heading = new QHBoxLayout;
+    heading->addWidget(
+        new QLabel(tr("Match statistic matrix Π_s (candidate in yellow, Δ_s in blue)"), top), 1);
+    heading->addWidget(export_);
+    topLayout->addLayout(heading);
     topLayout->addWidget(table_, 1);
     topLayout->addWidget(thresholds_);
     topLayout->addWidget(decision_);
@@ -64,7 +81,11 @@ DecisionPanel::DecisionPanel(QWidget* parent)
     layout->addWidget(splitter);
 }
 
-void DecisionPanel::setTrace(const DecisionTrace& trace) {
+void DecisionPanel::setTrace(const DecisionTrace& trace, const QString& parametersJson) {
+    trace_ = trace;
+    parametersJson_ = parametersJson;
+    hasTrace_ = true;
+    export_->setEnabled(true);
     model_->setTrace(trace);
     table_->sortByColumn(MatchStatisticsModel::Gc, Qt::DescendingOrder);
     const auto& xi = trace.xi;
@@ -87,6 +108,30 @@ void DecisionPanel::setTrace(const DecisionTrace& trace) {
     palette.setColor(QPalette::WindowText, Qt::white);
     decision_->setPalette(palette);
     explanation_->setPlainText(QString::fromStdString(trace.explanation()));
+}
+
+bool DecisionPanel::exportTables(const QString& directory) {
+    error_.clear();
+    if (!hasTrace_) {
+        error_ = tr("No decision to export");
+        return false;
+    }
+    try {
+        (void)writeDecisionTables(trace_, directory.toStdString(), parametersJson_.toStdString());
+    } catch (const std::exception& e) {
+        error_ = QString::fromStdString(e.what());
+        return false;
+    }
+    return true;
+}
+
+void DecisionPanel::exportTablesInteractively() {
+    const QString directory =
+        QFileDialog::getExistingDirectory(this, tr("Export Π_s, Δ_s and Ξ_s into"));
+    if (directory.isEmpty())
+        return;
+    if (!exportTables(directory))
+        QMessageBox::warning(this, tr("Export tables"), error_);
 }
 
 }  // namespace srs::widgets

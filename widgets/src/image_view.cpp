@@ -1,7 +1,13 @@
 #include "srs/widgets/image_view.hpp"
 
+#include <QAction>
+#include <QContextMenuEvent>
+#include <QFileDialog>
 #include <QHBoxLayout>
+#include <QImageWriter>
 #include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QVBoxLayout>
@@ -67,6 +73,11 @@ class ImageCanvas : public QWidget {
         unsetCursor();
     }
     void mouseDoubleClickEvent(QMouseEvent*) override { view_->fitToWindow(); }
+    void contextMenuEvent(QContextMenuEvent* e) override {
+        QMenu menu(this);
+        menu.addAction(view_->saveAction_);
+        menu.exec(e->globalPos());
+    }
 
   private:
     ImageView* view_;
@@ -78,7 +89,11 @@ ImageView::ImageView(QWidget* parent)
     : QWidget(parent),
       canvas_(new ImageCanvas(this)),
       valueLabel_(new QLabel(this)),
-      legend_(new ColourLegend(this)) {
+      legend_(new ColourLegend(this)),
+      saveAction_(new QAction(tr("Save image as PNG…"), this)) {
+    saveAction_->setObjectName(QStringLiteral("saveImageAction"));
+    saveAction_->setEnabled(false);
+    connect(saveAction_, &QAction::triggered, this, &ImageView::saveImageAs);
     valueLabel_->setObjectName(QStringLiteral("valueLabel"));
     valueLabel_->setMinimumWidth(220);
     valueLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -99,6 +114,7 @@ void ImageView::setImage(const QImage& image, const cv::Mat& values, const QStri
     image_ = image;
     values_ = values;
     valueName_ = valueName;
+    saveAction_->setEnabled(!image.isNull());
     valueLabel_->setText(image.isNull()
                              ? QString()
                              : tr("%1 × %2 px — wheel: zoom, drag: pan, double-click: fit")
@@ -154,6 +170,26 @@ void ImageView::zoomBy(double factor, QPointF canvasAnchor) {
 
 QPointF ImageView::toImage(QPointF canvasPoint) const {
     return (canvasPoint - offset_) / (zoom_ > 0 ? zoom_ : 1.0);
+}
+
+bool ImageView::saveImage(const QString& path) const {
+    if (image_.isNull() || path.isEmpty())
+        return false;
+    QImageWriter writer(path, "png");
+    return writer.write(image_);
+}
+
+void ImageView::saveImageAs() {
+    if (image_.isNull())
+        return;
+    QString path = QFileDialog::getSaveFileName(this, tr("Save image as PNG"), QString(),
+                                                tr("PNG images (*.png)"));
+    if (path.isEmpty())
+        return;
+    if (!path.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
+        path += QLatin1String(".png");
+    if (!saveImage(path))
+        QMessageBox::warning(this, tr("Save image"), tr("%1: cannot write the image").arg(path));
 }
 
 QString ImageView::describePoint(QPointF p) const {

@@ -3,12 +3,14 @@
 // double-click fits; the value under the cursor is shown in a label (the
 // map's own value when one is given, else the pixel's RGB); an optional
 // colour-map legend. Views can be synchronised through viewChanged/setView.
+// The context menu saves the image (full resolution) as PNG.
 #include <QImage>
 #include <QPointF>
 #include <QString>
 #include <QWidget>
 #include <opencv2/core.hpp>
 
+class QAction;
 class QLabel;
 
 namespace srs::widgets {
@@ -39,11 +41,18 @@ class ImageView : public QWidget {
     [[nodiscard]] QString describePoint(QPointF imagePoint) const;
     /// Widget (canvas) position -> image pixel position.
     [[nodiscard]] QPointF toImage(QPointF canvasPoint) const;
+    /// Writes the shown image at its own resolution (not the zoomed viewport)
+    /// as PNG. False for no image or an unwritable path.
+    bool saveImage(const QString& path) const;
+    /// The action of the context menu ("Save image as PNG…").
+    [[nodiscard]] QAction* saveAction() const { return saveAction_; }
 
   public slots:
     void setView(double zoom, QPointF offset);
     void fitToWindow();
     void zoomBy(double factor, QPointF canvasAnchor);
+    /// Asks for a file name and saves the image there (a message names a failure).
+    void saveImageAs();
 
   signals:
     void viewChanged(double zoom, QPointF offset);
@@ -61,6 +70,7 @@ class ImageView : public QWidget {
     ImageCanvas* canvas_;
     QLabel* valueLabel_;
     ColourLegend* legend_;
+    QAction* saveAction_;
 };
 
 /// A horizontal colour bar with its range.

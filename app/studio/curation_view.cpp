@@ -1,0 +1,1065 @@
+#include "curation_view.hpp"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListView>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QStackedWidget>
+#include <QTableView>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+#include <optional>
+
+#include "curation_commands.hpp"
+#include "srs/error.hpp"
+#include "srs/features/feature_drawing.hpp"
+#include "srs/image/image_io.hpp"
+#include "srs/scene/scene_encoder.hpp"
+#include "srs/widgets/image_view.hpp"
+#include "srs/widgets/mat_image.hpp"
+#include "srs/widgets/scene_library_model.hpp"
+
+namespace srs::studio {
+
+struct CurationView::Job {
+    enum class Kind { Examine, Commit, Reencode } kind = Kind::Examine;
+    int generation = 0;
+    QString error;
+    std::vector<ImportCandidate> candidates;  // examine
+    std::vector<std::int64_t> ids;            // commit: added; reencode: scenes
+    std::vector<SceneCell> cells;             // reencode: the new encodings
+    std::string parametersJson;               // reencode
+    bool stopped = false;                     // cancelled part-way
+};
+
+namespace {
+enum ReviewColumn { Add, Name, Frames, Keypoints, Verdict, ReviewColumnCount };
+
+QString framesText(const std::vector<std::filesystem::path>& frames) {
+    QStringList out;
+    for (const auto& f : frames)
+        out << QString::fromStdString(f.filename().string());
+    return out.join(QStringLiteral(" + "));
+}
+}  // namespace
+
+CurationView::CurationView(QWidget* parent)
+    : QWidget(parent),
+      model_(new srs::widgets::SceneLibraryModel(this)),
+      proxy_(new srs::widgets::SceneFilterProxy(this)),
+      pages_(new QStackedWidget(this)),
+      layouts_(new QStackedWidget(this)),
+      grid_(new QListView(this)),
+      list_(new QTableView(this)),
+      search_(new QLineEdit(this)),
+      tagFilter_(new QComboBox(this)),
+      layoutToggle_(new QToolButton(this)),
+      title_(new QLabel(this)),
+      detailsTitle_(new QLabel(this)),
+      placeEdit_(new QLineEdit(this)),
+      tagsEdit_(new QLineEdit(this)),
+      notesEdit_(new QPlainTextEdit(this)),
+      applyDetails_(new QPushButton(tr("Apply"), this)),
+      reviewTitle_(new QLabel(this)),
+      reviewTable_(new QTableWidget(this)),
+      reviewMatch_(new srs::widgets::ImageView(this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)) {
+    setObjectName(QStringLiteral("curationView"));
+    proxy_->setSourceModel(model_);
+    proxy_->setDynamicSortFilter(true);
+
+    grid_->setObjectName(QStringLiteral("curationGrid"));
+    grid_->setModel(proxy_);
+    grid_->setViewMode(QListView::IconMode);
+    grid_->setIconSize(QSize(160, 120));
+    grid_->setGridSize(QSize(184, 160));
+    grid_->setResizeMode(QListView::Adjust);
+    grid_->setMovement(QListView::Static);
+    grid_->setWordWrap(true);
+    grid_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    grid_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    list_->setObjectName(QStringLiteral("curationList"));
+    list_->setModel(proxy_);
+    list_->setSelectionModel(grid_->selectionModel());  // one selection, two layouts
+    list_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    list_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    list_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    list_->setSortingEnabled(true);
+    list_->sortByColumn(srs::widgets::SceneLibraryModel::Name, Qt::AscendingOrder);
+    list_->setIconSize(QSize(48, 36));
+    list_->verticalHeader()->setDefaultSectionSize(40);
+    list_->verticalHeader()->hide();
+    list_->horizontalHeader()->setStretchLastSection(true);
+    layouts_->addWidget(grid_);
+    layouts_->addWidget(list_);
+
+    search_->setObjectName(QStringLiteral("curationSearch"));
+    search_->setPlaceholderText(tr("Search name, place, tag, notes"));
+    search_->setClearButtonEnabled(true);
+    tagFilter_->setObjectName(QStringLiteral("curationTagFilter"));
+    layoutToggle_->setObjectName(QStringLiteral("curationLayout"));
+    layoutToggle_->setText(tr("List"));
+    layoutToggle_->setToolTip(tr("Thumbnails in a grid, or a list with every column"));
+    title_->setObjectName(QStringLiteral("curationTitle"));
+    title_->setText(tr("File ▸ New database… or Open database… to curate one"));
+    progress_->setObjectName(QStringLiteral("curationProgress"));
+    progress_->setMaximumWidth(220);
+    progress_->hide();
+    cancel_->setObjectName(QStringLiteral("curationCancel"));
+    cancel_->hide();
+
+    // the details of the current scene
+    auto* details = new QWidget(this);
+    auto* form = new QFormLayout(details);
+    detailsTitle_->setObjectName(QStringLiteral("curationDetailsTitle"));
+    detailsTitle_->setWordWrap(true);
+    placeEdit_->setObjectName(QStringLiteral("curationPlace"));
+    tagsEdit_->setObjectName(QStringLiteral("curationTags"));
+    tagsEdit_->setPlaceholderText(tr("comma-separated"));
+    notesEdit_->setObjectName(QStringLiteral("curationNotes"));
+    applyDetails_->setObjectName(QStringLiteral("curationApply"));
+    form->addRow(detailsTitle_);
+    form->addRow(tr("Place"), placeEdit_);
+    form->addRow(tr("Tags"), tagsEdit_);
+    form->addRow(tr("Notes"), notesEdit_);
+    form->addRow(applyDetails_);
+    details->setMinimumWidth(260);
+
+    auto* libraryPage = new QSplitter(Qt::Horizontal, this);
+    libraryPage->addWidget(layouts_);
+    libraryPage->addWidget(details);
+    libraryPage->setStretchFactor(0, 3);
+    libraryPage->setStretchFactor(1, 1);
+
+    // the import review
+    auto* reviewPage = new QWidget(this);
+    auto* reviewLayout = new QVBoxLayout(reviewPage);
+    reviewTitle_->setObjectName(QStringLiteral("curationReviewTitle"));
+    reviewTitle_->setWordWrap(true);
+    reviewTable_->setObjectName(QStringLiteral("curationReviewTable"));
+    reviewTable_->setColumnCount(ReviewColumnCount);
+    reviewTable_->setHorizontalHeaderLabels(
+        {tr("add"), tr("name"), tr("frames"), tr("N_d"), tr("is this a new place?")});
+    reviewTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    reviewTable_->setSelectionMode(QAbstractItemView::SingleSelection);
+    reviewTable_->horizontalHeader()->setStretchLastSection(true);
+    reviewTable_->verticalHeader()->hide();
+    reviewMatch_->setObjectName(QStringLiteral("curationReviewMatch"));
+    auto* reviewSplit = new QSplitter(Qt::Vertical, reviewPage);
+    reviewSplit->addWidget(reviewTable_);
+    reviewSplit->addWidget(reviewMatch_);
+    auto* reviewButtons = new QHBoxLayout;
+    auto* addChecked = new QPushButton(tr("Add the checked scenes"), reviewPage);
+    addChecked->setObjectName(QStringLiteral("curationCommit"));
+    auto* discard = new QPushButton(tr("Discard"), reviewPage);
+    discard->setObjectName(QStringLiteral("curationDiscard"));
+    reviewButtons->addStretch(1);
+    reviewButtons->addWidget(discard);
+    reviewButtons->addWidget(addChecked);
+    reviewLayout->addWidget(reviewTitle_);
+    reviewLayout->addWidget(reviewSplit, 1);
+    reviewLayout->addLayout(reviewButtons);
+
+    pages_->addWidget(libraryPage);
+    pages_->addWidget(reviewPage);
+
+    auto* layout = new QVBoxLayout(this);
+    auto* head = new QHBoxLayout;
+    head->addWidget(title_, 1);
+    head->addWidget(progress_);
+    head->addWidget(cancel_);
+    layout->addLayout(head);
+    buildToolbar();
+    auto* filters = new QHBoxLayout;
+    filters->addWidget(search_, 2);
+    filters->addWidget(new QLabel(tr("tag"), this));
+    filters->addWidget(tagFilter_, 1);
+    filters->addWidget(layoutToggle_);
+    layout->addLayout(filters);
+    layout->addWidget(pages_, 1);
+
+    connect(search_, &QLineEdit::textChanged, this, &CurationView::setSearchText);
+    connect(tagFilter_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { proxy_->setRequiredTag(tagFilter_->itemData(i).toString()); });
+    connect(layoutToggle_, &QToolButton::clicked, this,
+            [this] { setLibraryLayout(layout_ == Layout::Grid ? Layout::List : Layout::Grid); });
+    connect(grid_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &CurationView::showDetails);
+    connect(applyDetails_, &QPushButton::clicked, this, &CurationView::applyDetails);
+    connect(cancel_, &QPushButton::clicked, this, &CurationView::cancel);
+    connect(addChecked, &QPushButton::clicked, this, &CurationView::commitReview);
+    connect(discard, &QPushButton::clicked, this, &CurationView::discardReview);
+    connect(reviewTable_, &QTableWidget::currentCellChanged, this,
+            [this](int row, int, int, int) { showReviewMatch(row); });
+    connect(reviewTable_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (item->column() == Add && item->row() < int(candidates_.size()))
+            candidates_[std::size_t(item->row())].add = item->checkState() == Qt::Checked;
+    });
+    using Watcher = QFutureWatcher<std::shared_ptr<Job>>;
+    connect(&watcher_, &Watcher::progressValueChanged, progress_, &QProgressBar::setValue);
+    connect(&watcher_, &Watcher::progressRangeChanged, progress_, &QProgressBar::setRange);
+    connect(&watcher_, &Watcher::progressTextChanged, this,
+            [this](const QString& text) { title_->setText(text); });
+    connect(&watcher_, &Watcher::finished, this, [this] {
+        if (watcher_.future().resultCount() == 0) {
+            stopBusy();
+            return;
+        }
+        const auto job = watcher_.result();
+        if (!job || job->generation != generation_)
+            return;
+        switch (job->kind) {
+            case Job::Kind::Examine:
+                candidates_ = job->candidates;
+                if (!job->error.isEmpty())
+                    return stopBusy(), fail(job->error);
+                if (job->stopped)
+                    return stopBusy(),
+                           void(title_->setText(tr("Import cancelled; nothing was added")));
+                examined();
+                break;
+            case Job::Kind::Commit: {
+                stopBusy();
+                if (!job->candidates.empty()) {  // an import without review
+                    candidates_ = job->candidates;
+                    reportStreamedImport();
+                }
+                std::vector<CurationSession::Handle> handles;
+                for (const auto id : job->ids)
+                    handles.push_back(session_->handle(id));
+                if (!handles.empty())
+                    session_->undoStack()->push(new SceneSetCommand(
+                        *session_, SceneSetCommand::Kind::Add, handles, true,
+                        tr("Import %n scene(s)", nullptr, int(handles.size()))));
+                candidates_.clear();
+                pages_->setCurrentIndex(0);
+                emit databaseChanged(session_->path());
+                const QString message =
+                    job->stopped ? tr("Import cancelled after %n scene(s); those are kept", nullptr,
+                                      int(job->ids.size()))
+                                 : tr("Imported %n scene(s)", nullptr, int(job->ids.size()));
+                title_->setText(message);
+                if (!job->error.isEmpty())
+                    fail(job->error);
+                else
+                    emit finished(message);
+                break;
+            }
+            case Job::Kind::Reencode: {
+                stopBusy();
+                if (!job->error.isEmpty())
+                    return fail(job->error);
+                if (job->stopped)
+                    return void(title_->setText(tr("Re-encoding cancelled; nothing was changed")));
+                std::vector<EncodingChange> changes;
+                for (std::size_t i = 0; i < job->ids.size(); ++i) {
+                    const int index = database_->indexOf(QString::number(job->ids[i]));
+                    if (index < 0)
+                        continue;
+                    changes.push_back({session_->handle(job->ids[i]),
+                                       database_->references[std::size_t(index)].cell,
+                                       job->cells[i], database_->parametersJson[std::size_t(index)],
+                                       job->parametersJson});
+                }
+                session_->undoStack()->push(new ReencodeCommand(*session_, std::move(changes)));
+                const QString message = tr("Re-encoded %n scene(s)", nullptr, int(job->ids.size()));
+                title_->setText(message);
+                emit finished(message);
+                break;
+            }
+        }
+    });
+}
+
+CurationView::~CurationView() {
+    watcher_.cancel();
+    watcher_.waitForFinished();
+}
+
+void CurationView::buildToolbar() {
+    auto* bar = new QHBoxLayout;
+    auto button = [&](const QString& text, const QString& name, const QString& tip,
+                      void (CurationView::*slot)()) {
+        auto* b = new QPushButton(text, this);
+        b->setObjectName(name);
+        b->setToolTip(tip);
+        connect(b, &QPushButton::clicked, this, slot);
+        bar->addWidget(b);
+        return b;
+    };
+    button(tr("Import images…"), QStringLiteral("importImages"),
+           tr("One image (a single frame) or two (a sideways pair: f1 then f2)"),
+           &CurationView::chooseAndImportFiles);
+    button(tr("Import folder…"), QStringLiteral("importFolder"),
+           tr("A folder of scenes named by a pattern, e.g. *_left.* / *_right.* or */view1.* / "
+              "*/view5.*"),
+           &CurationView::chooseAndImportFolder);
+    button(tr("Import manifest…"), QStringLiteral("importManifest"),
+           tr("The references of a recognition manifest"), &CurationView::chooseAndImportManifest);
+    auto* review = new QCheckBox(tr("review"), this);
+    review->setObjectName(QStringLiteral("curationReviewImports"));
+    review->setChecked(true);
+    review->setToolTip(
+        tr("Checked: examine the imports first and choose what to add (scenes matching an "
+           "existing reference are unchecked). Unchecked: add each new place as soon as it is "
+           "encoded, skip those matching a reference."));
+    connect(review, &QCheckBox::toggled, this,
+            [this](bool on) { policy_ = on ? ImportPolicy::Review : ImportPolicy::AddNewPlaces; });
+    bar->addWidget(review);
+    bar->addSpacing(12);
+    button(tr("Rename…"), QStringLiteral("renameScene"), tr("Rename the current scene (F2)"),
+           &CurationView::renameSelected)
+        ->setShortcut(QKeySequence(Qt::Key_F2));
+    button(tr("Tag…"), QStringLiteral("tagScenes"), tr("Add tags to the selected scenes"),
+           &CurationView::tagSelected);
+    button(tr("Delete"), QStringLiteral("deleteScenes"), tr("Delete the selected scenes (Del)"),
+           &CurationView::removeSelected)
+        ->setShortcut(QKeySequence::Delete);
+    button(tr("Re-encode…"), QStringLiteral("reencodeScenes"),
+           tr("Re-encode the selected scenes from their frames with other parameters"),
+           &CurationView::chooseAndReencode);
+    bar->addSpacing(12);
+    auto* undo = new QPushButton(tr("Undo"), this);
+    undo->setObjectName(QStringLiteral("curationUndo"));
+    auto* redo = new QPushButton(tr("Redo"), this);
+    redo->setObjectName(QStringLiteral("curationRedo"));
+    connect(undo, &QPushButton::clicked, this, [this] {
+        if (session_)
+            session_->undoStack()->undo();
+    });
+    connect(redo, &QPushButton::clicked, this, [this] {
+        if (session_)
+            session_->undoStack()->redo();
+    });
+    bar->addWidget(undo);
+    bar->addWidget(redo);
+    bar->addStretch(1);
+    qobject_cast<QVBoxLayout*>(layout())->addLayout(bar);
+}
+
+QUndoStack* CurationView::undoStack() const {
+    return session_ ? session_->undoStack() : nullptr;
+}
+
+void CurationView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
+    database_ = std::move(database);
+    if (database_ && (!session_ || session_->path() != database_->path)) {
+        if (busy_)
+            cancel();
+        try {
+            session_ = std::make_unique<CurationSession>(database_->path);
+            connect(session_.get(), &CurationSession::changed, this,
+                    [this] { emit databaseChanged(session_->path()); });
+            connect(session_.get(), &CurationSession::failed, this, &CurationView::fail);
+        } catch (const std::exception& e) {
+            session_.reset();
+            fail(QString::fromStdString(e.what()));
+        }
+        candidates_.clear();
+        pages_->setCurrentIndex(0);
+    }
+    if (!database_)
+        session_.reset();
+    refreshModel();
+}
+
+void CurationView::refreshModel() {
+    const auto selected = selectedIds();
+    std::vector<srs::widgets::SceneLibraryEntry> entries;
+    if (database_) {
+        for (std::size_t i = 0; i < database_->scenes.size(); ++i) {
+            const auto& s = database_->scenes[i];
+            srs::widgets::SceneLibraryEntry e;
+            e.id = s.id;
+            e.name = QString::fromStdString(s.name);
+            e.place = QString::fromStdString(s.place);
+            for (const auto& t : s.tags)
+                e.tags << QString::fromStdString(t);
+            e.notes = QString::fromStdString(s.notes);
+            for (const auto& f : s.framePaths)
+                e.frames << QString::fromStdString(f);
+            e.created = QString::fromStdString(s.created);
+            e.keypoints = int(s.keypoints);
+            e.hasDepth = s.hasDepth;
+            e.thumbnail = database_->thumbnails[i];
+            entries.push_back(std::move(e));
+        }
+    }
+    model_->setEntries(std::move(entries));
+    {
+        const QSignalBlocker block(tagFilter_);
+        const QString current = tagFilter_->currentData().toString();
+        tagFilter_->clear();
+        tagFilter_->addItem(tr("(any)"), QString());
+        for (const QString& t : model_->allTags())
+            tagFilter_->addItem(t, t);
+        const int index = tagFilter_->findData(current);
+        tagFilter_->setCurrentIndex(index < 0 ? 0 : index);
+        proxy_->setRequiredTag(tagFilter_->currentData().toString());
+    }
+    if (!busy_ && database_)
+        title_->setText(
+            tr("%1 — %n scene(s)", nullptr, int(database_->scenes.size())).arg(database_->path));
+    select(selected);
+    showDetails();
+}
+
+std::vector<std::int64_t> CurationView::selectedIds() const {
+    std::vector<std::int64_t> ids;
+    for (const QModelIndex& index : grid_->selectionModel()->selectedIndexes())
+        if (index.column() == srs::widgets::SceneLibraryModel::Name)
+            ids.push_back(index.data(srs::widgets::SceneLibraryModel::IdRole).toLongLong());
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+}
+
+void CurationView::select(const std::vector<std::int64_t>& ids) {
+    QItemSelection selection;
+    for (const auto id : ids) {
+        const int row = model_->rowOf(id);
+        if (row < 0)
+            continue;
+        const QModelIndex index = proxy_->mapFromSource(model_->index(row, 0));
+        if (index.isValid())
+            selection.select(
+                index, index.siblingAtColumn(srs::widgets::SceneLibraryModel::ColumnCount - 1));
+    }
+    grid_->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect);
+}
+
+void CurationView::setLibraryLayout(Layout layout) {
+    layout_ = layout;
+    layouts_->setCurrentIndex(layout == Layout::Grid ? 0 : 1);
+    layoutToggle_->setText(layout == Layout::Grid ? tr("List") : tr("Grid"));
+    if (layout == Layout::List)
+        list_->resizeColumnsToContents();
+}
+
+void CurationView::setSearchText(const QString& text) {
+    if (search_->text() != text) {
+        const QSignalBlocker block(search_);
+        search_->setText(text);
+    }
+    proxy_->setSearchText(text);
+}
+
+void CurationView::setTagFilter(const QString& tag) {
+    const int index = tagFilter_->findData(tag);
+    tagFilter_->setCurrentIndex(index < 0 ? 0 : index);
+    proxy_->setRequiredTag(index < 0 ? QString() : tag);
+}
+
+int CurationView::visibleCount() const {
+    return proxy_->rowCount();
+}
+
+void CurationView::showDetails() {
+    const auto ids = selectedIds();
+    const int row = ids.empty() ? -1 : model_->rowOf(ids.front());
+    const bool one = row >= 0;
+    for (QWidget* w : {static_cast<QWidget*>(placeEdit_), static_cast<QWidget*>(tagsEdit_),
+                       static_cast<QWidget*>(notesEdit_), static_cast<QWidget*>(applyDetails_)})
+        w->setEnabled(one && session_ != nullptr);
+    if (!one) {
+        detailsTitle_->setText(ids.empty() ? tr("No scene selected") : QString());
+        placeEdit_->clear();
+        tagsEdit_->clear();
+        notesEdit_->clear();
+        return;
+    }
+    const auto& e = model_->entries()[std::size_t(row)];
+    detailsTitle_->setText(
+        tr("<b>%1</b> — %2, N_d = %3%4")
+            .arg(e.name.toHtmlEscaped(), e.hasDepth ? tr("pair") : tr("single frame"))
+            .arg(e.keypoints)
+            .arg(ids.size() > 1 ? tr(" (%1 selected)").arg(ids.size()) : QString()));
+    placeEdit_->setText(e.place);
+    tagsEdit_->setText(e.tags.join(QStringLiteral(", ")));
+    notesEdit_->setPlainText(e.notes);
+}
+
+void CurationView::applyDetails() {
+    const auto ids = selectedIds();
+    if (ids.empty() || !session_)
+        return;
+    const int row = model_->rowOf(ids.front());
+    if (row < 0)
+        return;
+    const auto e = model_->entries()[std::size_t(row)];
+    session_->undoStack()->beginMacro(tr("Edit “%1”").arg(e.name));
+    if (placeEdit_->text() != e.place)
+        setScenePlace(e.id, placeEdit_->text());
+    if (joinTags(splitTags(tagsEdit_->text())) != e.tags.join(QStringLiteral(", ")))
+        setSceneTags(e.id, tagsEdit_->text());
+    if (notesEdit_->toPlainText() != e.notes)
+        setSceneNotes(e.id, notesEdit_->toPlainText());
+    session_->undoStack()->endMacro();
+}
+
+bool CurationView::editField(std::int64_t id, SceneField field, const std::string& value) {
+    if (!session_) {
+        lastError_ = tr("no reference database is open");
+        emit failed(lastError_);
+        return false;
+    }
+    if (busy_) {
+        lastError_ = tr("wait until the running import or re-encoding ends");
+        emit failed(lastError_);
+        return false;
+    }
+    const auto handle = session_->handle(id);
+    std::string before;
+    try {
+        before = session_->field(handle, field);
+        if (field == SceneField::Name) {
+            if (value.empty())
+                throwBadInput(session_->path().toStdString() + ": a scene needs a name");
+            if (value != before && session_->database().findScene(value))
+                throwBadInput(session_->path().toStdString() + ": a scene \"" + value +
+                              "\" exists already");
+        }
+    } catch (const std::exception& e) {
+        lastError_ = QString::fromStdString(e.what());
+        emit failed(lastError_);
+        return false;
+    }
+    if (before == value)
+        return true;
+    lastError_.clear();
+    session_->undoStack()->push(new EditSceneCommand(*session_, handle, field, before, value));
+    if (!session_->lastError().isEmpty() && lastError_.isEmpty())
+        lastError_ = session_->lastError();
+    return session_->field(handle, field) == value;
+}
+
+bool CurationView::renameScene(std::int64_t id, const QString& name) {
+    return editField(id, SceneField::Name, name.trimmed().toStdString());
+}
+
+bool CurationView::setSceneTags(std::int64_t id, const QString& tags) {
+    return editField(id, SceneField::Tags, joinTags(splitTags(tags)).toStdString());
+}
+
+bool CurationView::setSceneNotes(std::int64_t id, const QString& notes) {
+    return editField(id, SceneField::Notes, notes.toStdString());
+}
+
+bool CurationView::setScenePlace(std::int64_t id, const QString& place) {
+    return editField(id, SceneField::Place, place.trimmed().toStdString());
+}
+
+bool CurationView::removeScenes(const std::vector<std::int64_t>& ids) {
+    if (!session_ || busy_ || ids.empty())
+        return false;
+    std::vector<CurationSession::Handle> handles;
+    for (const auto id : ids)
+        handles.push_back(session_->handle(id));
+    const int before = int(session_->database().sceneCount());
+    session_->undoStack()->push(
+        new SceneSetCommand(*session_, SceneSetCommand::Kind::Remove, handles, false,
+                            tr("Delete %n scene(s)", nullptr, int(ids.size()))));
+    return int(session_->database().sceneCount()) == before - int(ids.size());
+}
+
+void CurationView::fail(const QString& message) {
+    lastError_ = message;
+    title_->setText(message);
+    emit failed(message);
+}
+
+void CurationView::startBusy(const QString& what, int total) {
+    busy_ = true;
+    ++generation_;
+    progress_->setRange(0, total);
+    progress_->setValue(0);
+    progress_->show();
+    cancel_->show();
+    title_->setText(what);
+    emit started(what);
+}
+
+void CurationView::stopBusy() {
+    busy_ = false;
+    progress_->hide();
+    cancel_->hide();
+}
+
+void CurationView::cancel() {
+    if (!busy_)
+        return;
+    watcher_.cancel();  // the job stops at its next step; a commit keeps what it committed
+}
+
+bool CurationView::importFiles(const QStringList& files) {
+    try {
+        startExamine(importItemsFromFiles(files));
+        return true;
+    } catch (const std::exception& e) {
+        fail(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool CurationView::importFolder(const QString& folder, const FramePattern& pattern) {
+    try {
+        startExamine(importItemsFromFolder(folder, pattern));
+        return true;
+    } catch (const std::exception& e) {
+        fail(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool CurationView::importManifest(const QString& manifest) {
+    try {
+        startExamine(importItemsFromManifest(manifest));
+        return true;
+    } catch (const std::exception& e) {
+        QString message = QString::fromStdString(e.what());
+        if (!message.contains(manifest))
+            message = manifest + QStringLiteral(": ") + message;
+        fail(message);
+        return false;
+    }
+}
+
+void CurationView::startExamine(ImportItems items) {
+    if (!session_ || !database_)
+        throwBadInput("import: open or create a reference database first");
+    if (busy_)
+        throwBadInput("import: wait until the running import or re-encoding ends");
+    skipped_ = items.skipped;
+    committed_.clear();
+    const int total = int(items.items.size());
+    startBusy(tr("Examining %n scene(s): encoding, and asking the database whether each is a new "
+                 "place…",
+                 nullptr, total),
+              total);
+    const auto database = database_;
+    // Imports are encoded like the database's scenes (an empty database: the defaults).
+    const Parameters parameters =
+        database_->scenes.empty() ? Parameters{} : database_->parameters(0);
+    const int generation = generation_;
+    const ImportPolicy policy = policy_;
+    const QString path = session_->path();
+    watcher_.setFuture(
+        QtConcurrent::run([this, items = std::move(items.items), database, parameters, generation,
+                           policy, path, total](QPromise<std::shared_ptr<Job>>& promise) {
+            auto job = std::make_shared<Job>();
+            job->kind = policy == ImportPolicy::Review ? Job::Kind::Examine : Job::Kind::Commit;
+            job->generation = generation;
+            promise.setProgressRange(0, total);
+            try {
+                // Without review, each scene is committed as soon as it is examined
+                // (one transaction each): a kill keeps every scene before it.
+                std::optional<ReferenceDatabase> db;
+                if (policy != ImportPolicy::Review)
+                    db.emplace(ReferenceDatabase::open(path.toStdString()));
+                int committed = 0;
+                job->candidates = examineImports(
+                    items, database.get(), parameters,
+                    [&](int done, int all, const QString& name) {
+                        promise.setProgressValueAndText(
+                            done, tr("Examining %1 (%2 of %3)…").arg(name).arg(done + 1).arg(all));
+                        return !promise.isCanceled();
+                    },
+                    [&](ImportCandidate& c) {
+                        if (!db)
+                            return;
+                        c.add = c.error.isEmpty() &&
+                                (policy == ImportPolicy::AddAll || !c.matchesExisting);
+                        if (!c.add)
+                            return;
+                        job->ids.push_back(db->addScene(c.scene));
+                        const QString name = QString::fromStdString(c.name);
+                        const int done = ++committed;
+                        QMetaObject::invokeMethod(
+                            this,
+                            [this, done, total, name] {
+                                committed_ << name;
+                                emit sceneCommitted(done, total, name);
+                            },
+                            Qt::QueuedConnection);
+                    });
+                job->stopped = promise.isCanceled();
+            } catch (const std::exception& e) {
+                job->error = QString::fromStdString(e.what());
+            }
+            promise.addResult(job);
+        }));
+}
+
+void CurationView::examined() {
+    stopBusy();
+    showReview();
+}
+
+void CurationView::reportStreamedImport() {
+    for (const QString& s : skipped_)
+        qWarning("srs-studio: import: skipped %s", qPrintable(s));
+    for (const auto& c : candidates_) {
+        if (!c.error.isEmpty())
+            qWarning("srs-studio: import: %s", qPrintable(c.error));
+        else if (c.matchesExisting)
+            qWarning(
+                "srs-studio: import: %s looks like the reference \"%s\" (G_cand %.3f, D_t %.3f)%s",
+                c.name.c_str(), c.matchedReference.c_str(), c.trace.gCand, c.trace.dT,
+                c.add ? "; added anyway" : "; skipped");
+    }
+}
+
+bool CurationView::reviewing() const {
+    return pages_->currentIndex() == 1;
+}
+
+void CurationView::showReview() {
+    const QSignalBlocker block(reviewTable_);
+    reviewTable_->setRowCount(int(candidates_.size()));
+    int matches = 0, errors = 0;
+    for (int r = 0; r < int(candidates_.size()); ++r) {
+        const auto& c = candidates_[std::size_t(r)];
+        auto* add = new QTableWidgetItem;
+        add->setFlags(c.error.isEmpty()
+                          ? Qt::ItemIsUserCheckable | Qt::ItemIsEnabled | Qt::ItemIsSelectable
+                          : Qt::ItemIsSelectable);
+        add->setCheckState(c.add ? Qt::Checked : Qt::Unchecked);
+        reviewTable_->setItem(r, Add, add);
+        reviewTable_->setItem(r, Name, new QTableWidgetItem(QString::fromStdString(c.name)));
+        reviewTable_->setItem(r, Frames, new QTableWidgetItem(framesText(c.item.frames)));
+        reviewTable_->setItem(
+            r, Keypoints,
+            new QTableWidgetItem(c.error.isEmpty() ? QString::number(c.scene.cell.keypointCount())
+                                                   : QString()));
+        QString verdict;
+        QColor colour(200, 240, 200);
+        if (!c.error.isEmpty()) {
+            verdict = tr("cannot be encoded: %1").arg(c.error);
+            colour = QColor(250, 200, 200);
+            ++errors;
+        } else if (c.matchesExisting) {
+            verdict = tr("no — the SRS accepts “%1” (G_cand %2, D_t %3, D_min %4%5)")
+                          .arg(QString::fromStdString(c.matchedReference))
+                          .arg(c.trace.gCand, 0, 'f', 3)
+                          .arg(c.trace.dT, 0, 'f', 3)
+                          .arg(c.trace.dMinUsed, 0, 'f', 3)
+                          .arg(c.trace.ambiguous ? tr(", Δ_s empty: ambiguous") : QString());
+            colour = QColor(255, 236, 110);
+            ++matches;
+        } else {
+            verdict = c.trace.pi.empty() ? tr("yes — the database is empty")
+                                         : tr("yes — the SRS rejects every reference (G_cand %1)")
+                                               .arg(c.trace.gCand, 0, 'f', 3);
+        }
+        for (const auto& w : c.scene.cell.warnings)
+            verdict += QStringLiteral(" ⚠ ") + QString::fromStdString(w);
+        auto* v = new QTableWidgetItem(verdict);
+        v->setBackground(colour);
+        v->setToolTip(c.error.isEmpty() ? QString::fromStdString(c.trace.explanation()) : c.error);
+        reviewTable_->setItem(r, Verdict, v);
+    }
+    reviewTable_->resizeColumnsToContents();
+    reviewTitle_->setText(
+        tr("%n scene(s) examined: %1 match a reference already in the database, %2 cannot be "
+           "encoded. Check what to add.",
+           nullptr, int(candidates_.size()))
+            .arg(matches)
+            .arg(errors) +
+        (skipped_.isEmpty()
+             ? QString()
+             : QStringLiteral("<br>") +
+                   tr("Skipped files: %1").arg(skipped_.join(QStringLiteral("; ")))));
+    pages_->setCurrentIndex(1);
+    title_->setText(tr("Import review"));
+    int first = -1;
+    for (int r = 0; r < int(candidates_.size()) && first < 0; ++r)
+        if (candidates_[std::size_t(r)].matchesExisting)
+            first = r;
+    reviewTable_->selectRow(first < 0 ? 0 : first);
+    showReviewMatch(first < 0 ? 0 : first);
+    emit finished(tr("Import examined: %1 of %2 match an existing reference")
+                      .arg(matches)
+                      .arg(candidates_.size()));
+}
+
+void CurationView::showReviewMatch(int row) {
+    if (row < 0 || row >= int(candidates_.size()) || !database_)
+        return;
+    const auto& c = candidates_[std::size_t(row)];
+    try {
+        const cv::Mat test = readImage(c.item.frames.front()).bgr;
+        if (!c.matchesExisting || !c.comparison || c.matchedIndex < 0) {
+            reviewMatch_->setImage(srs::widgets::matToImage(test));
+            return;
+        }
+        const auto& paths = database_->scenes[std::size_t(c.matchedIndex)].framePaths;
+        const cv::Mat reference = paths.empty()
+                                      ? cv::Mat(test.size(), test.type(), cv::Scalar::all(0))
+                                      : readImage(paths.front()).bgr;
+        std::vector<cv::Point2f> p1, p2;
+        for (const auto& m : c.comparison->matching.rows) {
+            p1.emplace_back(float(m.x1), float(m.y1));
+            p2.emplace_back(float(m.x2), float(m.y2));
+        }
+        reviewMatch_->setImage(
+            srs::widgets::matToImage(drawCorrespondences(test, reference, p1, p2)));
+    } catch (const std::exception& e) {
+        reviewMatch_->setImage({});
+        title_->setText(QString::fromStdString(e.what()));
+    }
+}
+
+void CurationView::setCandidateAdded(int index, bool add) {
+    if (index < 0 || index >= int(candidates_.size()))
+        return;
+    candidates_[std::size_t(index)].add = add && candidates_[std::size_t(index)].error.isEmpty();
+    if (auto* item = reviewTable_->item(index, Add)) {
+        const QSignalBlocker block(reviewTable_);
+        item->setCheckState(candidates_[std::size_t(index)].add ? Qt::Checked : Qt::Unchecked);
+    }
+}
+
+void CurationView::discardReview() {
+    candidates_.clear();
+    pages_->setCurrentIndex(0);
+    refreshModel();
+    emit finished(tr("Import discarded; nothing was added"));
+}
+
+void CurationView::commitReview() {
+    if (!session_ || busy_)
+        return;
+    int total = 0;
+    for (const auto& c : candidates_)
+        total += c.add && c.error.isEmpty() ? 1 : 0;
+    if (total == 0) {
+        discardReview();
+        return;
+    }
+    startBusy(tr("Adding %n scene(s), one transaction each…", nullptr, total), total);
+    const QString path = session_->path();
+    const int generation = generation_;
+    watcher_.setFuture(QtConcurrent::run([this, path, candidates = candidates_, generation,
+                                          total](QPromise<std::shared_ptr<Job>>& promise) {
+        auto job = std::make_shared<Job>();
+        job->kind = Job::Kind::Commit;
+        job->generation = generation;
+        promise.setProgressRange(0, total);
+        try {
+            job->ids = commitImports(
+                path, candidates,
+                [&](int done, int all, const QString& name) {
+                    promise.setProgressValueAndText(
+                        done, tr("Adding %1 (%2 of %3)…").arg(name).arg(done + 1).arg(all));
+                    return !promise.isCanceled();
+                },
+                [&, done = 0](const QString& name, std::int64_t) mutable {
+                    ++done;
+                    QMetaObject::invokeMethod(
+                        this,
+                        [this, done, total, name] {
+                            committed_ << name;
+                            emit sceneCommitted(done, total, name);
+                        },
+                        Qt::QueuedConnection);
+                });
+        } catch (const std::exception& e) {
+            job->error = QString::fromStdString(e.what());
+        }
+        job->stopped = promise.isCanceled();
+        promise.addResult(job);
+    }));
+}
+
+bool CurationView::reencodeScenes(const std::vector<std::int64_t>& ids,
+                                  const Parameters& parameters) {
+    if (!session_ || !database_ || busy_ || ids.empty()) {
+        lastError_ = tr("re-encode: select scenes of an open database (and wait for running work)");
+        emit failed(lastError_);
+        return false;
+    }
+    struct Source {
+        std::int64_t id;
+        std::string name;
+        std::vector<std::string> frames;
+    };
+    std::vector<Source> sources;
+    for (const auto id : ids) {
+        const int index = database_->indexOf(QString::number(id));
+        if (index < 0)
+            continue;
+        const auto& s = database_->scenes[std::size_t(index)];
+        sources.push_back({id, s.name, s.framePaths});
+    }
+    startBusy(tr("Re-encoding %n scene(s) from their frames…", nullptr, int(sources.size())),
+              int(sources.size()));
+    const int generation = generation_;
+    const QString path = database_->path;
+    watcher_.setFuture(QtConcurrent::run([sources, parameters, generation,
+                                          path](QPromise<std::shared_ptr<Job>>& promise) {
+        auto job = std::make_shared<Job>();
+        job->kind = Job::Kind::Reencode;
+        job->generation = generation;
+        job->parametersJson = toJson(parameters, -1);
+        promise.setProgressRange(0, int(sources.size()));
+        try {
+            for (std::size_t i = 0; i < sources.size(); ++i) {
+                const auto& s = sources[i];
+                promise.setProgressValueAndText(int(i), tr("Re-encoding %1 (%2 of %3)…")
+                                                            .arg(QString::fromStdString(s.name))
+                                                            .arg(i + 1)
+                                                            .arg(sources.size()));
+                if (promise.isCanceled()) {
+                    job->stopped = true;
+                    break;
+                }
+                if (s.frames.empty())
+                    throwBadInput(path.toStdString() + ": scene \"" + s.name + "\" has no frames");
+                const SceneCapture capture = loadSceneCapture(
+                    s.frames[0], s.frames.size() > 1 ? s.frames[1] : std::string());
+                job->ids.push_back(s.id);
+                job->cells.push_back(encodeScene(capture, parameters).cell);
+            }
+        } catch (const std::exception& e) {
+            job->error = QString::fromStdString(e.what());
+        }
+        promise.addResult(job);
+    }));
+    return true;
+}
+
+// ---- the interactive front ends -------------------------------------------------
+
+void CurationView::chooseAndImportFiles() {
+    const QStringList files = QFileDialog::getOpenFileNames(
+        this, tr("Import a scene: one image, or two (f1 then f2, camera moved sideways)"), {},
+        tr("Images (*.png *.jpg *.jpeg *.ppm *.pgm *.bmp *.tif *.tiff *.webp);;All files (*)"));
+    if (!files.isEmpty())
+        (void)importFiles(files);
+}
+
+void CurationView::chooseAndImportFolder() {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Import a folder of scenes"));
+    if (folder.isEmpty())
+        return;
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Naming pattern"));
+    auto* form = new QFormLayout(&dialog);
+    auto* first = new QComboBox(&dialog);
+    auto* second = new QComboBox(&dialog);
+    first->setEditable(true);
+    second->setEditable(true);
+    first->addItems({QStringLiteral("*_left.*"), QStringLiteral("*/view1.*"),
+                     QStringLiteral("*L.*"), QStringLiteral("*.*")});
+    second->addItems({QStringLiteral("*_right.*"), QStringLiteral("*/view5.*"),
+                      QStringLiteral("*R.*"), QString()});
+    connect(first, &QComboBox::currentIndexChanged, second, &QComboBox::setCurrentIndex);
+    form->addRow(
+        new QLabel(tr("Globs over the paths inside the folder: * matches any run of characters "
+                      "but '/', ? one; the first * names the scene. An empty f2 pattern: "
+                      "single-frame scenes."),
+                   &dialog));
+    form->addRow(tr("f1"), first);
+    form->addRow(tr("f2"), second);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(buttons);
+    if (dialog.exec() == QDialog::Accepted)
+        (void)importFolder(
+            folder, {first->currentText().toStdString(), second->currentText().toStdString()});
+}
+
+void CurationView::chooseAndImportManifest() {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import the references of a manifest"), {},
+                                     tr("Manifests (*.json);;All files (*)"));
+    if (!path.isEmpty())
+        (void)importManifest(path);
+}
+
+void CurationView::chooseAndReencode() {
+    const auto ids = selectedIds();
+    if (ids.empty() || !database_)
+        return;
+    const int index = database_->indexOf(QString::number(ids.front()));
+    const Parameters current = database_->parameters(index);
+    bool ok = false;
+    const QString json = QInputDialog::getMultiLineText(
+        this, tr("Re-encode %n scene(s)", nullptr, int(ids.size())),
+        tr("The parameters of the new encoding (JSON; see docs/parameters.md):"),
+        QString::fromStdString(toJson(current, 2)), &ok);
+    if (!ok)
+        return;
+    try {
+        (void)reencodeScenes(ids,
+                             parametersFromJson(json.toStdString(), "the re-encoding parameters"));
+    } catch (const std::exception& e) {
+        fail(QString::fromStdString(e.what()));
+    }
+}
+
+void CurationView::renameSelected() {
+    const auto ids = selectedIds();
+    if (ids.empty())
+        return;
+    const int row = model_->rowOf(ids.front());
+    bool ok = false;
+    const QString name =
+        QInputDialog::getText(this, tr("Rename"), tr("New name:"), QLineEdit::Normal,
+                              model_->entries()[std::size_t(row)].name, &ok);
+    if (ok)
+        (void)renameScene(ids.front(), name);
+}
+
+void CurationView::tagSelected() {
+    const auto ids = selectedIds();
+    if (ids.empty() || !session_)
+        return;
+    bool ok = false;
+    const QString tags =
+        QInputDialog::getText(this, tr("Tag %n scene(s)", nullptr, int(ids.size())),
+                              tr("Tags to add (comma-separated):"), QLineEdit::Normal, {}, &ok);
+    if (!ok || tags.trimmed().isEmpty())
+        return;
+    session_->undoStack()->beginMacro(tr("Tag %n scene(s)", nullptr, int(ids.size())));
+    for (const auto id : ids) {
+        const int row = model_->rowOf(id);
+        if (row >= 0)
+            (void)setSceneTags(id,
+                               model_->entries()[std::size_t(row)].tags.join(QStringLiteral(", ")) +
+                                   QStringLiteral(", ") + tags);
+    }
+    session_->undoStack()->endMacro();
+}
+
+void CurationView::removeSelected() {
+    const auto ids = selectedIds();
+    if (ids.empty())
+        return;
+    if (QMessageBox::question(this, tr("Delete scenes"),
+                              tr("Delete %n scene(s) from the database? (Undo brings them back.)",
+                                 nullptr, int(ids.size()))) == QMessageBox::Yes)
+        (void)removeScenes(ids);
+}
+
+}  // namespace srs::studio

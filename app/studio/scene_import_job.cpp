@@ -1,0 +1,124 @@
+#include "scene_import_job.hpp"
+
+#include <QFileInfo>
+#include <set>
+
+#include "srs/database/scene_import.hpp"
+#include "srs/error.hpp"
+#include "srs/evaluation/manifest.hpp"
+#include "srs/scene/scene_encoder.hpp"
+
+namespace srs::studio {
+
+ImportItems importItemsFromFiles(const QStringList& files) {
+    if (files.isEmpty() || files.size() > 2)
+        throwBadInput(
+            "import: pick one image (a single frame) or two (a sideways pair: f1, f2); got " +
+            std::to_string(files.size()));
+    ImportItem item;
+    item.name = QFileInfo(files[0]).completeBaseName().toStdString();
+    for (const QString& f : files)
+        item.frames.emplace_back(f.toStdString());
+    return {{item}, {}};
+}
+
+ImportItems importItemsFromFolder(const QString& folder, const FramePattern& pattern) {
+    const PatternScenes found = findPatternScenes(folder.toStdString(), pattern);
+    ImportItems out;
+    for (const auto& s : found.scenes)
+        out.items.push_back({s.name, {}, s.frames, {}});
+    for (const auto& s : found.skipped)
+        out.skipped << QString::fromStdString(s);
+    if (out.items.empty())
+        throwBadInput(folder.toStdString() + ": no scenes match \"" + pattern.first +
+                      (pattern.second.empty() ? std::string() : "\" / \"" + pattern.second) + "\"");
+    return out;
+}
+
+ImportItems importItemsFromManifest(const QString& manifest) {
+    const RecognitionManifest m = readRecognitionManifest(manifest.toStdString());
+    ImportItems out;
+    for (const auto& r : m.references)
+        out.items.push_back({r.id, r.place, r.frames, {}});
+    if (out.items.empty())
+        throwBadInput(manifest.toStdString() + ": the manifest has no references");
+    return out;
+}
+
+std::vector<ImportCandidate> examineImports(
+    const std::vector<ImportItem>& items, const StudioDatabase* database,
+    const Parameters& parameters, const std::function<bool(int, int, const QString&)>& step,
+    const std::function<void(ImportCandidate&)>& each) {
+    std::set<std::string> taken;
+    if (database != nullptr)
+        for (const auto& s : database->scenes)
+            taken.insert(s.name);
+    std::vector<ImportCandidate> out;
+    const int total = int(items.size());
+    for (int i = 0; i < total; ++i) {
+        const ImportItem& item = items[std::size_t(i)];
+        if (step && !step(i, total, QString::fromStdString(item.name)))
+            return out;
+        ImportCandidate c;
+        c.item = item;
+        c.name = item.name.empty() ? std::string("scene") : item.name;
+        for (int k = 2; taken.count(c.name); ++k)
+            c.name = item.name + "-" + std::to_string(k);
+        taken.insert(c.name);
+        try {
+            c.scene = encodeNewScene(c.name, item.place.empty() ? c.name : item.place, item.frames,
+                                     item.tags, parameters);
+        } catch (const std::exception& e) {
+            c.error = QString::fromStdString(e.what());
+            c.add = false;
+            if (each)
+                each(c);
+            out.push_back(std::move(c));
+            continue;
+        }
+        if (database != nullptr && !database->references.empty()) {
+            QueryResult q =
+                queryScene(c.scene.cell, database->references, parameters, Variant{}, 0);
+            if (const auto* m = q.trace.match()) {
+                c.matchesExisting = true;
+                c.matchedReference = m->referenceId;
+                c.matchedIndex = database->indexOf(QString::fromStdString(m->referenceId));
+                if (c.matchedIndex >= 0)
+                    c.comparison = std::move(q.comparisons[std::size_t(c.matchedIndex)]);
+                c.add = false;  // the user decides
+            }
+            c.trace = std::move(q.trace);
+        }
+        if (each)
+            each(c);
+        out.push_back(std::move(c));
+    }
+    if (step)
+        step(total, total, {});
+    return out;
+}
+
+std::vector<std::int64_t> commitImports(
+    const QString& path, const std::vector<ImportCandidate>& candidates,
+    const std::function<bool(int, int, const QString&)>& step,
+    const std::function<void(const QString&, std::int64_t)>& committed) {
+    auto db = ReferenceDatabase::open(path.toStdString());
+    int total = 0;
+    for (const auto& c : candidates)
+        total += c.add && c.error.isEmpty() ? 1 : 0;
+    std::vector<std::int64_t> ids;
+    for (const auto& c : candidates) {
+        if (!c.add || !c.error.isEmpty())
+            continue;
+        const QString name = QString::fromStdString(c.name);
+        if (step && !step(int(ids.size()), total, name))
+            break;
+        const std::int64_t id = db.addScene(c.scene);  // one transaction
+        ids.push_back(id);
+        if (committed)
+            committed(name, id);
+    }
+    return ids;
+}
+
+}  // namespace srs::studio

@@ -1,0 +1,408 @@
+// Curating a reference database in srs-studio, headless: import (one image,
+// a folder of pairs by a pattern, a manifest's references) with the "is this
+// a new place?" review checked against the core's query; rename, tags,
+// notes, place, search and tag filter; delete and undo bringing the scene
+// back bit for bit; re-encoding the selection equal to the core's encoding
+// and undone; and a kill of the studio in the middle of an import that loses
+// no committed scene and leaves none half written.
+#include <QLabel>
+#include <QListView>
+#include <QProcess>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "curation_view.hpp"
+#include "demo_database.hpp"
+#include "main_window.hpp"
+#include "srs/database/reference_database.hpp"
+#include "srs/scene/scene_encoder.hpp"
+#include "srs/widgets/image_view.hpp"
+#include "srs/widgets/mat_image.hpp"
+#include "srs/widgets/scene_library_model.hpp"
+
+using srs::studio::CurationView;
+using srs::studio::MainWindow;
+
+namespace {
+QString output(const QString& name) {
+    return qEnvironmentVariable("SRS_TEST_OUTPUT", QDir::tempPath()) + QLatin1Char('/') + name;
+}
+
+void saveShot(QWidget& w, const QString& name) {
+    const QImage shot = w.grab().toImage();
+    QVERIFY(shot.save(output(name)));
+    QVERIFY(srs::widgets::hasContent(shot));
+}
+
+int cyanPixels(const QImage& image) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            n += image.pixelColor(x, y) == QColor(0, 255, 255) ? 1 : 0;
+    return n;
+}
+
+std::int64_t idOf(const srs::ReferenceDatabase& db, const std::string& name) {
+    const auto id = db.findScene(name);
+    return id ? *id : -1;
+}
+}  // namespace
+
+class StudioCurationTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QTemporaryDir settings_;
+    QString samples_;
+    QString pairs_;  ///< a folder of *_left / *_right pairs
+
+    QString copySample(const QString& from, const QString& to) {
+        const QString target = dir_.filePath(to);
+        QDir().mkpath(QFileInfo(target).absolutePath());
+        QFile::remove(target);
+        if (!QFile::copy(samples_ + QLatin1Char('/') + from, target))
+            qFatal("cannot copy %s", qPrintable(from));
+        return target;
+    }
+
+  private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(settings_.isValid());
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+        samples_ = srs::studio::opencvSamplesDirectory();
+        if (!QFileInfo::exists(samples_ + QStringLiteral("/graf1.png")))
+            QSKIP("opencv-doc samples absent");
+        QVERIFY(dir_.isValid());
+        copySample(QStringLiteral("aloeL.jpg"), QStringLiteral("pairs/aloe_left.jpg"));
+        copySample(QStringLiteral("aloeR.jpg"), QStringLiteral("pairs/aloe_right.jpg"));
+        copySample(QStringLiteral("right.jpg"), QStringLiteral("pairs/books_left.jpg"));
+        copySample(QStringLiteral("left.jpg"), QStringLiteral("pairs/books_right.jpg"));
+        copySample(QStringLiteral("box.png"), QStringLiteral("pairs/lonely_left.png"));
+        pairs_ = dir_.filePath(QStringLiteral("pairs"));
+    }
+
+    void importReviewsEveryNewPlace() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const QString path = dir_.filePath(QStringLiteral("curated.srsdb"));
+        QVERIFY2(window.createDatabase(path, false), qPrintable(window.lastError()));
+        QCOMPARE(window.tabs()->currentIndex(), int(MainWindow::CurationTab));
+        auto* curation = window.curation();
+        QCOMPARE(curation->visibleCount(), 0);
+        QVERIFY(!window.createDatabase(path, false));  // never overwrites
+        QVERIFY(window.lastError().contains(path));
+
+        // one image: examined, reviewed (an empty database: a new place), added
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/box.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(curation->reviewing());
+        QCOMPARE(int(curation->reviewCandidates().size()), 1);
+        QVERIFY(curation->reviewCandidates()[0].add);
+        QVERIFY(curation->reviewTable()->item(0, 4)->text().contains(QStringLiteral("empty")));
+        curation->commitReview();
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(!curation->reviewing());
+        QCOMPARE(int(window.database()->scenes.size()), 1);
+        QCOMPARE(curation->model()->rowCount(), 1);
+
+        // a folder by pattern: aloe and books are pairs, lonely has no f2
+        QVERIFY(curation->importFolder(pairs_, {"*_left.*", "*_right.*"}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(int(curation->reviewCandidates().size()), 2);
+        curation->commitReview();
+        QVERIFY(window.waitUntilIdle(120000));
+        {
+            const auto db = srs::ReferenceDatabase::open(path.toStdString());
+            QCOMPARE(int(db.sceneCount()), 3);
+            const auto aloe = db.scene(idOf(db, "aloe"));
+            QCOMPARE(int(aloe.summary.framePaths.size()), 2);
+            QVERIFY(aloe.cell.hasDepth);
+            QVERIFY(!aloe.thumbnailPng.empty());
+            QVERIFY(db.findScene("books").has_value());
+            QVERIFY(!db.findScene("lonely").has_value());
+        }
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/graf1.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        curation->commitReview();
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(int(window.database()->scenes.size()), 4);
+        saveShot(window, QStringLiteral("curation_grid.png"));
+
+        // "is this a new place?": graf3 shows the place of graf1
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/graf3.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(curation->reviewing());
+        const auto& c = curation->reviewCandidates()[0];
+        // the core on the same input says the same
+        const srs::Parameters parameters = window.database()->parameters(0);
+        const auto cell =
+            srs::encodeScene(
+                srs::loadSceneCapture((samples_ + QStringLiteral("/graf3.png")).toStdString()),
+                parameters)
+                .cell;
+        const auto core = srs::queryScene(cell, window.database()->references, parameters, {}, 0);
+        QVERIFY(core.trace.accepted());
+        QCOMPARE(QString::fromStdString(core.trace.match()->referenceId), QStringLiteral("graf1"));
+        QVERIFY(c.matchesExisting);
+        QCOMPARE(QString::fromStdString(c.matchedReference), QStringLiteral("graf1"));
+        QCOMPARE(c.trace.dT, core.trace.dT);
+        QVERIFY(!c.add);  // not added unless the user checks it
+        QVERIFY(curation->reviewTable()->item(0, 4)->text().contains(QStringLiteral("graf1")));
+        QCOMPARE(curation->reviewTable()->item(0, 0)->checkState(), Qt::Unchecked);
+        // the match is shown: graf3 beside graf1 with cyan correspondence lines
+        const QImage match = curation->reviewMatchView()->image();
+        QVERIFY(match.width() > 1000);  // two frames side by side
+        QVERIFY2(cyanPixels(match) > 50, "no correspondences drawn");
+        saveShot(window, QStringLiteral("curation_review.png"));
+        curation->discardReview();
+        QCOMPARE(int(window.database()->scenes.size()), 4);  // nothing added
+
+        // a negative is a new place, checked by default; a name clash is renamed
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/baboon.jpg")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(!curation->reviewCandidates()[0].matchesExisting);
+        QVERIFY(curation->reviewCandidates()[0].add);
+        curation->discardReview();
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/box.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(QString::fromStdString(curation->reviewCandidates()[0].name),
+                 QStringLiteral("box-2"));
+        curation->discardReview();
+
+        // bad input: named, nothing changes
+        QVERIFY(!curation->importFiles({QStringLiteral("/nonexistent/a.png"),
+                                        QStringLiteral("b.png"), QStringLiteral("c.png")}));
+        QVERIFY(!curation->importFolder(QStringLiteral("/nonexistent/folder"), {"*.png", ""}));
+        QVERIFY(curation->lastError().contains(QStringLiteral("/nonexistent/folder")));
+        QVERIFY(curation->importFiles({QStringLiteral("/nonexistent/a.png")}));
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY(
+            curation->reviewCandidates()[0].error.contains(QStringLiteral("/nonexistent/a.png")));
+        QVERIFY(!curation->reviewCandidates()[0].add);
+        curation->commitReview();  // nothing to add
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(int(window.database()->scenes.size()), 4);
+
+        // a manifest's references, into another new database
+        const QString second = dir_.filePath(QStringLiteral("from_manifest.srsdb"));
+        QVERIFY(window.createDatabase(second, false));
+        const QString demoDb = dir_.filePath(QStringLiteral("demo.srsdb"));
+        QVERIFY(srs::studio::buildDemoDatabase(demoDb, {}, {}));
+        curation->setImportPolicy(CurationView::ImportPolicy::AddNewPlaces);
+        QVERIFY(curation->importManifest(srs::studio::demoManifestPath(demoDb)));
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(int(window.database()->scenes.size()), srs::studio::demoSceneCount());
+        QVERIFY(!curation->importManifest(dir_.filePath(QStringLiteral("nope.json"))));
+        QVERIFY(curation->lastError().contains(QStringLiteral("nope.json")));
+    }
+
+    void everyEditIsUndoable() {
+        const QString path = dir_.filePath(QStringLiteral("edits.srsdb"));
+        MainWindow window;
+        window.setHeadless(true);
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(window.createDatabase(path, false));
+        auto* curation = window.curation();
+        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
+        QVERIFY(curation->importFolder(pairs_, {"*_left.*", "*_right.*"}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/box.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QCOMPARE(curation->model()->rowCount(), 3);
+        auto* stack = curation->undoStack();
+        QVERIFY(stack);
+        QCOMPARE(stack->count(), 2);  // the two imports
+        auto db = [&] { return srs::ReferenceDatabase::open(path.toStdString()); };
+        const std::int64_t box = idOf(db(), "box");
+
+        // rename, undo, redo — in the database and in the view
+        QVERIFY(curation->renameScene(box, QStringLiteral("box_on_floor")));
+        QVERIFY(db().findScene("box_on_floor").has_value());
+        QVERIFY(curation->model()->rowOf(box) >= 0);
+        QCOMPARE(curation->model()->entries()[std::size_t(curation->model()->rowOf(box))].name,
+                 QStringLiteral("box_on_floor"));
+        QVERIFY(!curation->renameScene(box, QStringLiteral("aloe")));  // taken: refused, named
+        QVERIFY(curation->lastError().contains(QStringLiteral("aloe")));
+        curation->setLibraryLayout(CurationView::Layout::List);
+        QVERIFY(curation->listView()->isVisible());
+        saveShot(window, QStringLiteral("curation_renamed.png"));
+        stack->undo();
+        QVERIFY(db().findScene("box").has_value());
+        QVERIFY(!db().findScene("box_on_floor").has_value());
+        saveShot(window, QStringLiteral("curation_undone.png"));
+        stack->redo();
+        QVERIFY(db().findScene("box_on_floor").has_value());
+        stack->undo();
+
+        // tags, notes, place; the search and the tag filter
+        QVERIFY(curation->setSceneTags(box, QStringLiteral("indoor, toy, indoor")));
+        QCOMPARE(db().scene(box).summary.tags, (std::vector<std::string>{"indoor", "toy"}));
+        QVERIFY(curation->setSceneNotes(box, QStringLiteral("on the floor")));
+        QVERIFY(curation->setScenePlace(box, QStringLiteral("lab")));
+        QCOMPARE(db().scene(box).summary.place, std::string("lab"));
+        curation->setTagFilter(QStringLiteral("toy"));
+        QCOMPARE(curation->visibleCount(), 1);
+        curation->setTagFilter(QString());
+        curation->setSearchText(QStringLiteral("ALO"));
+        QCOMPARE(curation->visibleCount(), 1);
+        curation->setSearchText(QStringLiteral("floor"));  // the notes
+        QCOMPARE(curation->visibleCount(), 1);
+        curation->setSearchText(QString());
+        QCOMPARE(curation->visibleCount(), 3);
+        stack->undo();  // place
+        stack->undo();  // notes
+        QCOMPARE(db().scene(box).summary.place, std::string("box"));
+        QCOMPARE(db().scene(box).summary.notes, std::string());
+        QCOMPARE(db().scene(box).summary.tags.size(), std::size_t(2));
+
+        // rename aloe, delete it, undo both: it comes back whole, under its name
+        std::int64_t aloe = idOf(db(), "aloe");
+        const auto before = db().scene(aloe);
+        QVERIFY(curation->renameScene(aloe, QStringLiteral("aloe_vera")));
+        QVERIFY(curation->removeScenes({aloe}));
+        QCOMPARE(int(db().sceneCount()), 2);
+        QCOMPARE(curation->model()->rowCount(), 2);
+        // a new scene may now take the freed id; the undo must not touch it
+        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/graf1.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        stack->undo();  // the graf1 import
+        stack->undo();  // the removal
+        stack->undo();  // the rename
+        QCOMPARE(int(db().sceneCount()), 3);
+        QVERIFY(!db().findScene("graf1").has_value());
+        aloe = idOf(db(), "aloe");
+        QVERIFY(aloe >= 0);
+        const auto after = db().scene(aloe);
+        QVERIFY(srs::identical(after.cell, before.cell));
+        QCOMPARE(after.summary.framePaths, before.summary.framePaths);
+        QCOMPARE(after.summary.tags, before.summary.tags);
+        QCOMPARE(after.thumbnailPng, before.thumbnailPng);
+        QCOMPARE(after.parametersJson, before.parametersJson);
+        // redo all three, then undo the import and the removal again
+        stack->redo();
+        stack->redo();
+        QVERIFY(!db().findScene("aloe_vera").has_value());
+        stack->redo();
+        QVERIFY(db().findScene("graf1").has_value());
+        stack->undo();
+        stack->undo();
+        QVERIFY(db().findScene("aloe_vera").has_value());
+        QVERIFY(!db().findScene("graf1").has_value());
+    }
+
+    void reencodingTheSelectionIsTheCoresAndUndoable() {
+        const QString path = dir_.filePath(QStringLiteral("reencode.srsdb"));
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.createDatabase(path, false));
+        auto* curation = window.curation();
+        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/box.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        const std::int64_t box = window.database()->scenes.front().id;
+        const auto original = srs::ReferenceDatabase::open(path.toStdString()).scene(box);
+        srs::Parameters stricter;
+        stricter.features.surfHessianThreshold =
+            4 * srs::Parameters{}.features.surfHessianThreshold;
+        curation->select({box});
+        QCOMPARE(curation->selectedIds(), (std::vector<std::int64_t>{box}));
+        QVERIFY(curation->reencodeScenes(curation->selectedIds(), stricter));
+        QVERIFY(curation->busy());
+        QVERIFY(window.waitUntilIdle(120000));
+        const auto reencoded = srs::ReferenceDatabase::open(path.toStdString()).scene(box);
+        const auto core =
+            srs::encodeScene(
+                srs::loadSceneCapture((samples_ + QStringLiteral("/box.png")).toStdString()),
+                stricter)
+                .cell;
+        QVERIFY(srs::identical(reencoded.cell, core));
+        QCOMPARE(reencoded.parametersJson, srs::toJson(stricter, -1));
+        // a stricter Hessian threshold keeps a subset of the keypoints
+        QVERIFY(reencoded.cell.keypointCount() < original.cell.keypointCount());
+        curation->undoStack()->undo();
+        const auto back = srs::ReferenceDatabase::open(path.toStdString()).scene(box);
+        QVERIFY(srs::identical(back.cell, original.cell));
+        QCOMPARE(back.parametersJson, original.parametersJson);
+        // cancelled: nothing changes
+        QVERIFY(curation->reencodeScenes({box}, stricter));
+        curation->cancel();
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(srs::identical(srs::ReferenceDatabase::open(path.toStdString()).scene(box).cell,
+                               original.cell) ||
+                curation->undoStack()->count() == 2);  // it may have finished before the cancel
+    }
+
+    /// srs-studio --new-db X --import FOLDER, killed (SIGKILL) after its second
+    /// commit: every scene it reported committed is there, whole; no other.
+    void killDuringImportLosesNothingCommitted() {
+        const QString folder = dir_.filePath(QStringLiteral("many"));
+        QDir().mkpath(folder);
+        const int n = 12;
+        for (int i = 0; i < n; ++i) {
+            const QString stem = QStringLiteral("many/s%1").arg(i, 2, 10, QLatin1Char('0'));
+            copySample(QStringLiteral("aloeL.jpg"), stem + QStringLiteral("_left.jpg"));
+            copySample(QStringLiteral("aloeR.jpg"), stem + QStringLiteral("_right.jpg"));
+        }
+        const QString path = dir_.filePath(QStringLiteral("killed.srsdb"));
+        QProcess studio;
+        studio.setProcessChannelMode(QProcess::SeparateChannels);
+        studio.start(
+            QStringLiteral(SRS_STUDIO_PATH),
+            {QStringLiteral("--new-db"), path, QStringLiteral("--import"), folder,
+             QStringLiteral("--screenshot"), output(QStringLiteral("curation_killed.png"))});
+        QVERIFY(studio.waitForStarted());
+        QStringList committed;
+        QByteArray buffer;
+        QElapsedTimer clock;
+        clock.start();
+        while (committed.size() < 2 && clock.elapsed() < 120000 &&
+               studio.state() == QProcess::Running) {
+            studio.waitForReadyRead(100);
+            buffer += studio.readAllStandardError();
+            int eol;
+            while ((eol = int(buffer.indexOf('\n'))) >= 0) {
+                const QString line = QString::fromUtf8(buffer.left(eol));
+                buffer.remove(0, eol + 1);
+                const int at = int(line.indexOf(QStringLiteral(" committed ")));
+                if (at >= 0)
+                    committed << line.mid(at + 11).trimmed();
+            }
+        }
+        QVERIFY2(studio.state() == QProcess::Running, "the import ended before the kill");
+        studio.kill();
+        QVERIFY(studio.waitForFinished(10000));
+        QCOMPARE(committed.size(), 2);
+        // the database opens (integrity checked) and holds every reported scene, whole
+        const auto db = srs::ReferenceDatabase::open(path.toStdString());
+        const auto scenes = db.listScenes();
+        QVERIFY(int(scenes.size()) >= committed.size());
+        QVERIFY(int(scenes.size()) < n);  // killed in the middle
+        const auto reference = srs::encodeScene(
+            srs::loadSceneCapture((folder + QStringLiteral("/s00_left.jpg")).toStdString(),
+                                  (folder + QStringLiteral("/s00_right.jpg")).toStdString()),
+            srs::Parameters{});
+        for (const QString& name : committed)
+            QVERIFY2(db.findScene(name.toStdString()).has_value(), qPrintable(name));
+        for (const auto& s : scenes) {
+            const auto record = db.scene(s.id);  // every row reads back completely
+            QVERIFY2(srs::identical(record.cell, reference.cell), s.name.c_str());
+            QVERIFY(!record.thumbnailPng.empty());
+        }
+        qInfo("killed after %d reported commits: %d scenes in the database", int(committed.size()),
+              int(scenes.size()));
+    }
+};
+
+QTEST_MAIN(StudioCurationTest)
+#include "test_studio_curation.moc"

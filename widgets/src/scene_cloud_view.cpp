@@ -1,0 +1,947 @@
+#include "srs/widgets/scene_cloud_view.hpp"
+
+#include <QGuiApplication>
+#include <QLabel>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <set>
+
+#include "srs/depth/hierarchical_clustering.hpp"
+#include "srs/parameters.hpp"
+
+#ifdef SRS_WITH_VTK
+#include <QMouseEvent>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLWidget>
+#include <QWheelEvent>
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLState.h>
+#include <vtkPointData.h>
+#include <vtkPointPicker.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#endif
+
+namespace srs::widgets {
+
+namespace {
+
+QSurfaceFormat vtkSurfaceFormat() {
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+    format.setRedBufferSize(8);
+    format.setGreenBufferSize(8);
+    format.setBlueBufferSize(8);
+    format.setAlphaBufferSize(8);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    format.setSamples(0);
+    return format;
+}
+
+struct GlProbe {
+    bool available = false;
+    QString reason;
+};
+
+GlProbe probeGl() {
+#ifndef SRS_WITH_VTK
+    return {false, QStringLiteral("this build has no VTK (SRS_WITH_VTK=OFF)")};
+#else
+    if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance()))
+        return {false, QStringLiteral("no QGuiApplication")};
+    const QString platform = QGuiApplication::platformName();
+    // QOpenGLWidget under these platforms aborts or segfaults (PLATFORM.md).
+    if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
+        return {false, QStringLiteral("the Qt platform \"%1\" has no OpenGL").arg(platform)};
+    if (qEnvironmentVariableIntValue("SRS_DISABLE_GL") != 0)
+        return {false, QStringLiteral("OpenGL disabled by SRS_DISABLE_GL")};
+    QOpenGLContext context;
+    context.setFormat(vtkSurfaceFormat());
+    if (!context.create())
+        return {false, QStringLiteral("no OpenGL context could be created")};
+    QOffscreenSurface surface;
+    surface.setFormat(context.format());
+    surface.create();
+    if (!surface.isValid() || !context.makeCurrent(&surface))
+        return {false, QStringLiteral("the OpenGL context could not be made current")};
+    const auto version = context.format().version();
+    context.doneCurrent();
+    if (version < qMakePair(3, 2))
+        return {false, QStringLiteral("OpenGL %1.%2 is below the 3.2 VTK needs")
+                           .arg(version.first)
+                           .arg(version.second)};
+    return {true, {}};
+#endif
+}
+
+GlProbe glProbe() {
+    // Before a QGuiApplication exists the answer is not final: do not cache it.
+    if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance()))
+        return probeGl();
+    static const GlProbe probe = probeGl();
+    return probe;
+}
+
+struct PointRef {
+    Channel channel;
+    int row;
+};
+
+constexpr std::array<Channel, 3> kChannels{Channel::H, Channel::S, Channel::V};
+
+}  // namespace
+
+void setDefaultVtkSurfaceFormat() {
+    QSurfaceFormat::setDefaultFormat(vtkSurfaceFormat());
+}
+
+bool vtkOpenGlAvailable() {
+    return glProbe().available;
+}
+
+QString vtkOpenGlUnavailableReason() {
+    return glProbe().reason;
+}
+
+std::vector<SceneCorrespondence> verifiedCorrespondences(const SceneComparison& comparison) {
+    std::vector<SceneCorrespondence> out;
+    for (const Channel c : kChannels) {
+        const auto cu = static_cast<std::size_t>(c);
+        const auto& matches = comparison.matches[cu].matches;
+        const auto& inliers = comparison.epipolar[cu].inliers;
+        for (std::size_t i = 0; i < matches.size() && i < inliers.size(); ++i)
+            if (inliers[i] != 0)
+                out.push_back({c, matches[i].index1, matches[i].index2});
+    }
+    return out;
+}
+
+// How the encoder's layers are recovered (core/src/scene/scene_encoder.cpp,
+// core/src/depth/ordinal_depth.cpp): estimateOrdinalDepth runs AHC
+// (clusterHierarchically1d, depth.linkage) on the d_prox of the kept pass-(b)
+// flows, pooled over H, S and V, with N_clust = round(depth.cluster_fraction
+// x n) clamped to [1, n]. A Scene matrix row is written exactly when its flow
+// was kept, so the rows of the cell, pooled over the channels, are those n
+// values; and each row stores its layer's half-sample mode
+// (proximityAfterAhc), not its raw d_prox. Layers are intervals of the sorted
+// values, so their modes are distinct and keep the layers' order. Running the
+// same AHC on the stored values with k = min(N_clust, distinct values) merges
+// equal values first (zero cost under every linkage) and stops when each
+// distinct value is one cluster: the encoder's layers, numbered the same way
+// (by increasing d_prox, 0 = farthest). N_clust and the linkage come from the
+// cell's own parametersJson (defaults when it is absent or unreadable). For a
+// cell whose rows hold raw d_prox (hand-made or from another tool) this is the
+// AHC the encoder would have run on them.
+SceneDepthLayers depthLayersOf(const SceneCell& cell) {
+    SceneDepthLayers out;
+    std::vector<double> values;
+    for (const Channel c : kChannels) {
+        const auto& rows = cell.channel(c).keypoints;
+        out.layer[static_cast<std::size_t>(c)].assign(rows.size(), 0);
+        for (const auto& k : rows)
+            values.push_back(std::isfinite(k.dProx) ? double(k.dProx) : 0.0);
+    }
+    if (values.empty())
+        return out;
+    out.count = 1;
+    if (!cell.hasDepth)
+        return out;
+    DepthParameters depth;
+    if (!cell.parametersJson.empty()) {
+        try {
+            depth = parametersFromJson(cell.parametersJson, "Scene cell parameters").depth;
+        } catch (const std::exception&) {
+            // keep the defaults
+        }
+    }
+    const long n = static_cast<long>(values.size());
+    const long requested = std::clamp<long>(std::lround(depth.clusterFraction * double(n)), 1, n);
+    const long distinct = static_cast<long>(std::set<double>(values.begin(), values.end()).size());
+    const int k = static_cast<int>(std::min(requested, distinct));
+    const Clustering1d clustering = clusterHierarchically1d(values, k, depth.linkage);
+    std::size_t j = 0;
+    for (const Channel c : kChannels)
+        for (int& label : out.layer[static_cast<std::size_t>(c)])
+            label = clustering.labels[j++];
+    out.count = static_cast<int>(clustering.sizes.size());
+    return out;
+}
+
+QColor SceneCloudView::channelColour(Channel channel) {
+    switch (channel) {
+        case Channel::H:
+            return {235, 64, 52};
+        case Channel::S:
+            return {64, 200, 88};
+        case Channel::V:
+            break;
+    }
+    return {80, 140, 255};
+}
+
+QColor SceneCloudView::layerColour(int layer, int layerCount) {
+    const double t = layerCount > 1 ? std::clamp(double(layer) / (layerCount - 1), 0.0, 1.0) : 0.5;
+    return QColor::fromHsvF(float((1.0 - t) * 240.0 / 360.0), 0.85f, 0.95f);  // blue .. red
+}
+
+#ifdef SRS_WITH_VTK
+namespace {
+
+/// A QOpenGLWidget that renders a vtkGenericOpenGLRenderWindow into its
+/// framebuffer and forwards the mouse to a vtkGenericRenderWindowInteractor.
+class VtkGlWidget final : public QOpenGLWidget {
+  public:
+    VtkGlWidget(vtkGenericOpenGLRenderWindow* window, QWidget* parent)
+        : QOpenGLWidget(parent), window_(window) {
+        setObjectName(QStringLiteral("sceneCloudGl"));
+        setFormat(vtkSurfaceFormat());
+        setFocusPolicy(Qt::StrongFocus);
+        setMouseTracking(false);
+        window_->SetReadyForRendering(false);
+        window_->SetFrameBlitModeToNoBlit();  // we blit into Qt's framebuffer ourselves
+        window_->SetForceMaximumHardwareLineWidth(1);
+        window_->SetMultiSamples(0);
+        window_->SetOwnContext(false);
+        callback_->SetClientData(this);
+        callback_->SetCallback(&VtkGlWidget::onWindowEvent);
+        for (const unsigned long event :
+             {static_cast<unsigned long>(vtkCommand::WindowMakeCurrentEvent),
+              static_cast<unsigned long>(vtkCommand::WindowIsCurrentEvent),
+              static_cast<unsigned long>(vtkCommand::WindowSupportsOpenGLEvent),
+              static_cast<unsigned long>(vtkCommand::WindowIsDirectEvent),
+              static_cast<unsigned long>(vtkCommand::WindowFrameEvent)})
+            observers_.push_back(window_->AddObserver(event, callback_));
+        interactor_->SetRenderWindow(window_);
+        interactor_->SetInteractorStyle(style_);
+        interactor_->EnableRenderOff();  // a render request becomes update()
+        renderObserver_ = interactor_->AddObserver(vtkCommand::RenderEvent, callback_);
+        interactor_->Initialize();
+    }
+
+    ~VtkGlWidget() override {
+        release();
+        interactor_->RemoveObserver(renderObserver_);
+        for (const unsigned long id : observers_)
+            window_->RemoveObserver(id);
+    }
+
+    /// Frees VTK's GL resources while the context still exists.
+    void release() {
+        if (!initialized_)
+            return;
+        initialized_ = false;
+        if (context() && context()->isValid()) {
+            makeCurrent();
+            window_->Finalize();
+            doneCurrent();
+        }
+    }
+
+    std::function<void(QPointF)> onClick;
+    std::function<void()> beforeRender;  ///< runs with the final size, before each frame
+
+  protected:
+    void initializeGL() override {
+        connect(
+            context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { release(); },
+            Qt::DirectConnection);
+        updateSize();
+        window_->SetReadyForRendering(true);
+        initialized_ = window_->InitializeFromCurrentContext();
+        window_->SetReadyForRendering(false);
+    }
+
+    void resizeGL(int, int) override { updateSize(); }
+
+    void paintGL() override {
+        if (!initialized_)
+            return;
+        updateSize();
+        vtkOpenGLState* state = window_->GetState();
+        window_->SetReadyForRendering(true);
+        state->Reset();  // Qt changed the GL state since the last frame
+        state->Push();
+        state->vtkglDepthFunc(GL_LEQUAL);
+        if (beforeRender)
+            beforeRender();
+        window_->Render();
+        state->Pop();
+        window_->SetReadyForRendering(false);
+
+        vtkOpenGLFramebufferObject* display = window_->GetDisplayFramebuffer();
+        if (!display)
+            return;
+        QOpenGLExtraFunctions* f = context()->extraFunctions();
+        const int* size = window_->GetSize();
+        f->glBindFramebuffer(GL_READ_FRAMEBUFFER, display->GetFBOIndex());
+        f->glReadBuffer(GL_COLOR_ATTACHMENT0);
+        f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+        const GLenum target = GL_COLOR_ATTACHMENT0;
+        f->glDrawBuffers(1, &target);
+        f->glDisable(GL_SCISSOR_TEST);
+        f->glBlitFramebuffer(0, 0, size[0], size[1], 0, 0, size[0], size[1], GL_COLOR_BUFFER_BIT,
+                             GL_NEAREST);
+        // VTK leaves alpha < 1 where it blended; Qt composes with it: force 1.
+        f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+        f->glClearColor(0.f, 0.f, 0.f, 1.f);
+        f->glClear(GL_COLOR_BUFFER_BIT);
+        f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        f->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+    }
+
+    void mousePressEvent(QMouseEvent* event) override {
+        press_ = event->position();
+        dragged_ = false;
+        setEventInformation(event->position(), event->modifiers(), event->type());
+        switch (event->button()) {
+            case Qt::LeftButton:
+                interactor_->LeftButtonPressEvent();
+                break;
+            case Qt::RightButton:
+                interactor_->RightButtonPressEvent();
+                break;
+            case Qt::MiddleButton:
+                interactor_->MiddleButtonPressEvent();
+                break;
+            default:
+                break;
+        }
+        event->accept();
+    }
+
+    void mouseDoubleClickEvent(QMouseEvent* event) override { mousePressEvent(event); }
+
+    void mouseMoveEvent(QMouseEvent* event) override {
+        if ((event->position() - press_).manhattanLength() > 3.0)
+            dragged_ = true;
+        setEventInformation(event->position(), event->modifiers(), event->type());
+        interactor_->MouseMoveEvent();
+        event->accept();
+    }
+
+    void mouseReleaseEvent(QMouseEvent* event) override {
+        setEventInformation(event->position(), event->modifiers(), event->type());
+        switch (event->button()) {
+            case Qt::LeftButton:
+                interactor_->LeftButtonReleaseEvent();
+                if (!dragged_ && onClick)
+                    onClick(event->position());
+                break;
+            case Qt::RightButton:
+                interactor_->RightButtonReleaseEvent();
+                break;
+            case Qt::MiddleButton:
+                interactor_->MiddleButtonReleaseEvent();
+                break;
+            default:
+                break;
+        }
+        event->accept();
+    }
+
+    void wheelEvent(QWheelEvent* event) override {
+        setEventInformation(event->position(), event->modifiers(), event->type());
+        const int delta = event->angleDelta().y();
+        if (delta > 0)
+            interactor_->MouseWheelForwardEvent();
+        else if (delta < 0)
+            interactor_->MouseWheelBackwardEvent();
+        event->accept();
+    }
+
+    void enterEvent(QEnterEvent* event) override {
+        interactor_->EnterEvent();
+        QOpenGLWidget::enterEvent(event);
+    }
+
+    void leaveEvent(QEvent* event) override {
+        interactor_->LeaveEvent();
+        QOpenGLWidget::leaveEvent(event);
+    }
+
+  private:
+    void updateSize() {
+        const double ratio = devicePixelRatioF();
+        const int w = std::max(1, int(std::lround(width() * ratio)));
+        const int h = std::max(1, int(std::lround(height() * ratio)));
+        const int* current = window_->GetSize();
+        if (current[0] != w || current[1] != h)
+            window_->SetSize(w, h);
+        interactor_->UpdateSize(w, h);
+    }
+
+    void setEventInformation(QPointF position, Qt::KeyboardModifiers modifiers, QEvent::Type type) {
+        updateSize();
+        const double ratio = devicePixelRatioF();
+        interactor_->SetEventInformationFlipY(
+            int(std::lround(position.x() * ratio)), int(std::lround(position.y() * ratio)),
+            (modifiers & Qt::ControlModifier) ? 1 : 0, (modifiers & Qt::ShiftModifier) ? 1 : 0, 0,
+            type == QEvent::MouseButtonDblClick ? 1 : 0);
+    }
+
+    static void onWindowEvent(vtkObject*, unsigned long event, void* clientData, void* callData) {
+        auto* self = static_cast<VtkGlWidget*>(clientData);
+        switch (event) {
+            case vtkCommand::WindowMakeCurrentEvent:
+                // Only when not already current: inside paintGL Qt has bound its
+                // framebuffer, and makeCurrent() would rebind and blacken the frame.
+                if (self->context() && QOpenGLContext::currentContext() != self->context())
+                    self->makeCurrent();
+                break;
+            case vtkCommand::WindowIsCurrentEvent:
+                *static_cast<bool*>(callData) =
+                    self->context() && QOpenGLContext::currentContext() == self->context();
+                break;
+            case vtkCommand::WindowSupportsOpenGLEvent:
+            case vtkCommand::WindowIsDirectEvent:
+                *static_cast<int*>(callData) = 1;
+                break;
+            case vtkCommand::RenderEvent:
+                self->update();
+                break;
+            default:  // WindowFrameEvent: Qt swaps
+                break;
+        }
+    }
+
+    vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+    vtkNew<vtkGenericRenderWindowInteractor> interactor_;
+    vtkNew<vtkInteractorStyleTrackballCamera> style_;
+    vtkNew<vtkCallbackCommand> callback_;
+    std::vector<unsigned long> observers_;
+    unsigned long renderObserver_ = 0;
+    bool initialized_ = false;
+    QPointF press_;
+    bool dragged_ = false;
+};
+
+void setColour(vtkUnsignedCharArray* colours, const QColor& colour) {
+    const unsigned char rgb[3] = {static_cast<unsigned char>(colour.red()),
+                                  static_cast<unsigned char>(colour.green()),
+                                  static_cast<unsigned char>(colour.blue())};
+    colours->InsertNextTypedTuple(rgb);
+}
+
+}  // namespace
+#endif
+
+struct SceneCloudView::Impl {
+    struct Shown {
+        SceneCell cell;
+        SceneDepthLayers layers;
+        double xOffset = 0;
+    };
+    std::array<std::optional<Shown>, 2> scenes;
+    std::vector<SceneCorrespondence> correspondences;
+    std::array<bool, 3> visible{true, true, true};
+    Colouring colouring = Colouring::ByChannel;
+    double zMinimum = 0, zScale = 0;
+    QLabel* placeholder = nullptr;
+
+    [[nodiscard]] const SceneKeypoint* keypoint(int scene, Channel c, int row) const {
+        if (scene < 0 || scene > 1 || !scenes[std::size_t(scene)] || row < 0)
+            return nullptr;
+        const auto& rows = scenes[std::size_t(scene)]->cell.channel(c).keypoints;
+        return std::size_t(row) < rows.size() ? &rows[std::size_t(row)] : nullptr;
+    }
+
+    [[nodiscard]] std::array<double, 3> world(int scene, const SceneKeypoint& k) const {
+        const auto& shown = *scenes[std::size_t(scene)];
+        const double z = shown.cell.hasDepth ? (double(k.dProx) - zMinimum) * zScale : 0.0;
+        return {double(k.x) + shown.xOffset, -double(k.y), z};
+    }
+
+    [[nodiscard]] QColor colour(int scene, Channel c, int row) const {
+        if (colouring == Colouring::ByChannel)
+            return channelColour(c);
+        const auto& layers = scenes[std::size_t(scene)]->layers;
+        return layerColour(layers.layer[std::size_t(c)][std::size_t(row)], layers.count);
+    }
+
+    static cv::Size extent(const SceneCell& cell) {
+        if (cell.frameSize.width > 0 && cell.frameSize.height > 0)
+            return cell.frameSize;
+        float w = 1, h = 1;
+        for (const auto& m : cell.channels)
+            for (const auto& k : m.keypoints) {
+                w = std::max(w, k.x + 1);
+                h = std::max(h, k.y + 1);
+            }
+        return {int(std::ceil(w)), int(std::ceil(h))};
+    }
+
+    /// Candidate offset and the common z scale: the d_prox range of both
+    /// scenes (every channel, so toggles do not move points) spans 40% of the
+    /// larger frame side.
+    void layout() {
+        if (!scenes[0])
+            return;
+        const cv::Size test = extent(scenes[0]->cell);
+        scenes[0]->xOffset = 0;
+        if (scenes[1])
+            scenes[1]->xOffset = test.width * 1.12;
+        double lo = 0, hi = 0;
+        bool any = false;
+        int side = std::max(test.width, test.height);
+        for (const auto& s : scenes) {
+            if (!s)
+                continue;
+            const cv::Size e = extent(s->cell);
+            side = std::max({side, e.width, e.height});
+            if (!s->cell.hasDepth)
+                continue;
+            for (const auto& m : s->cell.channels)
+                for (const auto& k : m.keypoints) {
+                    if (!std::isfinite(k.dProx))
+                        continue;
+                    lo = any ? std::min(lo, double(k.dProx)) : double(k.dProx);
+                    hi = any ? std::max(hi, double(k.dProx)) : double(k.dProx);
+                    any = true;
+                }
+        }
+        zMinimum = lo;
+        zScale = any && hi > lo ? 0.4 * side / (hi - lo) : 0.0;
+    }
+
+#ifdef SRS_WITH_VTK
+    struct SceneActors {
+        vtkNew<vtkPolyData> points;
+        vtkNew<vtkPolyDataMapper> mapper;
+        vtkNew<vtkActor> actor;
+        vtkNew<vtkPolyData> frame;
+        vtkNew<vtkPolyDataMapper> frameMapper;
+        vtkNew<vtkActor> frameActor;
+        std::vector<PointRef> refs;  ///< per VTK point id
+    };
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    vtkNew<vtkRenderer> renderer;
+    std::array<SceneActors, 2> actors;
+    vtkNew<vtkPolyData> lines;
+    vtkNew<vtkPolyDataMapper> linesMapper;
+    vtkNew<vtkActor> linesActor;
+    vtkNew<vtkPointPicker> picker;
+    VtkGlWidget* gl = nullptr;
+
+    Impl() {
+        renderer->SetBackground(0.08, 0.09, 0.11);
+        window->AddRenderer(renderer);
+        for (auto& a : actors) {
+            a.mapper->SetInputData(a.points);
+            a.mapper->SetScalarModeToUsePointData();
+            a.mapper->SetColorModeToDirectScalars();
+            a.actor->SetMapper(a.mapper);
+            a.actor->GetProperty()->SetPointSize(7.0f);
+            a.actor->GetProperty()->LightingOff();
+            a.actor->VisibilityOff();
+            a.frameMapper->SetInputData(a.frame);
+            a.frameMapper->ScalarVisibilityOff();
+            a.frameActor->SetMapper(a.frameMapper);
+            a.frameActor->GetProperty()->SetColor(0.45, 0.47, 0.52);
+            a.frameActor->GetProperty()->LightingOff();
+            a.frameActor->PickableOff();
+            a.frameActor->VisibilityOff();
+            renderer->AddActor(a.frameActor);
+            renderer->AddActor(a.actor);
+            picker->AddPickList(a.actor);
+        }
+        linesMapper->SetInputData(lines);
+        linesMapper->SetScalarModeToUseCellData();
+        linesMapper->SetColorModeToDirectScalars();
+        linesActor->SetMapper(linesMapper);
+        linesActor->GetProperty()->SetLineWidth(1.5f);
+        linesActor->GetProperty()->LightingOff();
+        linesActor->PickableOff();
+        renderer->AddActor(linesActor);
+        picker->PickFromListOn();
+        picker->SetTolerance(0.012);
+    }
+
+    void rebuild() {
+        layout();
+        for (int s = 0; s < 2; ++s) {
+            auto& a = actors[std::size_t(s)];
+            vtkNew<vtkPoints> points;
+            vtkNew<vtkCellArray> vertices;
+            vtkNew<vtkUnsignedCharArray> colours;
+            colours->SetNumberOfComponents(3);
+            colours->SetName("colour");
+            a.refs.clear();
+            const auto& shown = scenes[std::size_t(s)];
+            if (shown) {
+                for (const Channel c : kChannels) {
+                    if (!visible[std::size_t(c)])
+                        continue;
+                    const auto& rows = shown->cell.channel(c).keypoints;
+                    for (std::size_t r = 0; r < rows.size(); ++r) {
+                        const auto p = world(s, rows[r]);
+                        const vtkIdType id = points->InsertNextPoint(p.data());
+                        vertices->InsertNextCell(1, &id);
+                        setColour(colours, colour(s, c, int(r)));
+                        a.refs.push_back({c, int(r)});
+                    }
+                }
+            }
+            a.points->Initialize();
+            a.points->SetPoints(points);
+            a.points->SetVerts(vertices);
+            a.points->GetPointData()->SetScalars(colours);
+            a.actor->SetVisibility(shown.has_value());
+
+            vtkNew<vtkPoints> corners;
+            vtkNew<vtkCellArray> outline;
+            if (shown) {
+                const cv::Size e = extent(shown->cell);
+                const double x0 = shown->xOffset, x1 = x0 + e.width, y1 = -double(e.height);
+                corners->InsertNextPoint(x0, 0, 0);
+                corners->InsertNextPoint(x1, 0, 0);
+                corners->InsertNextPoint(x1, y1, 0);
+                corners->InsertNextPoint(x0, y1, 0);
+                const vtkIdType loop[5] = {0, 1, 2, 3, 0};
+                outline->InsertNextCell(5, loop);
+            }
+            a.frame->Initialize();
+            a.frame->SetPoints(corners);
+            a.frame->SetLines(outline);
+            a.frameActor->SetVisibility(shown.has_value());
+        }
+
+        vtkNew<vtkPoints> ends;
+        vtkNew<vtkCellArray> segments;
+        vtkNew<vtkUnsignedCharArray> colours;
+        colours->SetNumberOfComponents(3);
+        colours->SetName("colour");
+        if (scenes[0] && scenes[1]) {
+            for (const auto& m : correspondences) {
+                if (!visible[std::size_t(m.channel)])
+                    continue;
+                const SceneKeypoint* a = keypoint(0, m.channel, m.testRow);
+                const SceneKeypoint* b = keypoint(1, m.channel, m.referenceRow);
+                if (!a || !b)
+                    continue;
+                const auto pa = world(0, *a), pb = world(1, *b);
+                const vtkIdType ids[2] = {ends->InsertNextPoint(pa.data()),
+                                          ends->InsertNextPoint(pb.data())};
+                segments->InsertNextCell(2, ids);
+                const QColor c = channelColour(m.channel);
+                setColour(colours,
+                          QColor((c.red() + 255) / 2, (c.green() + 255) / 2, (c.blue() + 255) / 2));
+            }
+        }
+        lines->Initialize();
+        lines->SetPoints(ends);
+        lines->SetLines(segments);
+        lines->GetCellData()->SetScalars(colours);
+        linesActor->SetVisibility(lines->GetNumberOfLines() > 0);
+        render();
+    }
+
+    void render() {
+        if (gl)
+            gl->update();
+    }
+
+    bool cameraPending = false;
+
+    /// With GL the reset waits for the next frame (or position query), when
+    /// the window has its final size: the fit depends on the aspect ratio.
+    void resetCamera() {
+        cameraPending = true;
+        if (gl)
+            render();
+        else
+            applyCamera();
+    }
+
+    void applyCamera() {
+        if (!cameraPending)
+            return;
+        cameraPending = false;
+        vtkCamera* camera = renderer->GetActiveCamera();
+        camera->SetFocalPoint(0, 0, 0);
+        camera->SetPosition(0, 0, 1);
+        camera->SetViewUp(0, 1, 0);
+        renderer->ResetCamera();
+        camera->Azimuth(-18);
+        camera->Elevation(16);
+        camera->OrthogonalizeViewUp();
+        renderer->ResetCamera();
+        // ResetCamera fits the bounding sphere into the narrower side; zoom in
+        // as far as the visible bounds still fit both sides (at most 1.25).
+        double b[6];
+        renderer->ComputeVisiblePropBounds(b);
+        const int* size = window->GetSize();
+        if (b[0] <= b[1] && size[0] > 0 && size[1] > 0) {
+            const double w = b[1] - b[0], h = b[3] - b[2], d = b[5] - b[4];
+            const double r = 0.5 * std::sqrt(w * w + h * h + d * d);
+            const double a = double(size[0]) / size[1];
+            double zoom = 1.25;
+            if (w > 0)
+                zoom = std::min(zoom, r * std::max(a, 1.0) / (0.5 * w * 1.08));
+            if (h > 0)
+                zoom = std::min(zoom, r * std::max(1.0 / a, 1.0) / (0.5 * h * 1.08));
+            if (zoom > 1.0)
+                camera->Zoom(zoom);
+        }
+        renderer->ResetCameraClippingRange();
+    }
+
+    [[nodiscard]] int count(int scene) const {
+        return static_cast<int>(actors[std::size_t(scene)].points->GetNumberOfVerts());
+    }
+#else
+    void rebuild() {
+        layout();
+    }
+    void resetCamera() {}
+    [[nodiscard]] int count(int) const {
+        return 0;
+    }
+#endif
+};
+
+SceneCloudView::SceneCloudView(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
+    setObjectName(QStringLiteral("sceneCloudView"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+#ifdef SRS_WITH_VTK
+    if (vtkOpenGlAvailable()) {
+        impl_->gl = new VtkGlWidget(impl_->window, this);
+        impl_->gl->onClick = [this](QPointF p) { pickAt(p); };
+        impl_->gl->beforeRender = [this] { impl_->applyCamera(); };
+        layout->addWidget(impl_->gl);
+    }
+#endif
+    if (!glAvailable()) {
+        impl_->placeholder = new QLabel(
+            tr("3-D view unavailable: OpenGL is unavailable (%1). Run the studio on an X11 "
+               "display (or under xvfb-run with QT_QPA_PLATFORM=xcb) to see the Scene matrices "
+               "in 3-D.")
+                .arg(vtkOpenGlUnavailableReason()),
+            this);
+        impl_->placeholder->setObjectName(QStringLiteral("sceneCloudPlaceholder"));
+        impl_->placeholder->setAlignment(Qt::AlignCenter);
+        impl_->placeholder->setWordWrap(true);
+        impl_->placeholder->setMinimumSize(240, 160);
+        layout->addWidget(impl_->placeholder);
+    }
+    setMinimumSize(240, 180);
+    impl_->rebuild();
+    impl_->resetCamera();
+}
+
+SceneCloudView::~SceneCloudView() {
+#ifdef SRS_WITH_VTK
+    // The GL widget (a Qt child) must release VTK's GL resources while the
+    // render window exists, i.e. before impl_ goes.
+    delete impl_->gl;
+    impl_->gl = nullptr;
+#endif
+}
+
+void SceneCloudView::setScene(const SceneCell& cell) {
+    impl_->scenes[0] = Impl::Shown{cell, depthLayersOf(cell), 0};
+    impl_->scenes[1].reset();
+    impl_->correspondences.clear();
+    impl_->rebuild();
+    impl_->resetCamera();
+}
+
+void SceneCloudView::setCandidate(const SceneCell& candidate,
+                                  const std::vector<SceneCorrespondence>& correspondences) {
+    const bool had = impl_->scenes[1].has_value();
+    impl_->scenes[1] = Impl::Shown{candidate, depthLayersOf(candidate), 0};
+    impl_->correspondences = correspondences;
+    impl_->rebuild();
+    if (!had)
+        impl_->resetCamera();
+}
+
+void SceneCloudView::clearCandidate() {
+    impl_->scenes[1].reset();
+    impl_->correspondences.clear();
+    impl_->rebuild();
+    impl_->resetCamera();
+}
+
+void SceneCloudView::clear() {
+    impl_->scenes = {};
+    impl_->correspondences.clear();
+    impl_->rebuild();
+}
+
+void SceneCloudView::setChannelVisible(Channel channel, bool visible) {
+    auto& v = impl_->visible[static_cast<std::size_t>(channel)];
+    if (v == visible)
+        return;
+    v = visible;
+    impl_->rebuild();
+}
+
+bool SceneCloudView::channelVisible(Channel channel) const {
+    return impl_->visible[static_cast<std::size_t>(channel)];
+}
+
+void SceneCloudView::setColouring(Colouring colouring) {
+    if (impl_->colouring == colouring)
+        return;
+    impl_->colouring = colouring;
+    impl_->rebuild();
+}
+
+SceneCloudView::Colouring SceneCloudView::colouring() const {
+    return impl_->colouring;
+}
+
+int SceneCloudView::pointsDrawn(int scene) const {
+    if (scene == kTestScene || scene == kCandidateScene)
+        return impl_->count(scene);
+    return impl_->count(kTestScene) + impl_->count(kCandidateScene);
+}
+
+int SceneCloudView::linesDrawn() const {
+#ifdef SRS_WITH_VTK
+    return static_cast<int>(impl_->lines->GetNumberOfLines());
+#else
+    return 0;
+#endif
+}
+
+int SceneCloudView::depthLayerCount(int scene) const {
+    if (scene < 0 || scene > 1 || !impl_->scenes[std::size_t(scene)])
+        return 0;
+    return impl_->scenes[std::size_t(scene)]->layers.count;
+}
+
+bool SceneCloudView::hasScene() const {
+    return impl_->scenes[0].has_value();
+}
+
+bool SceneCloudView::hasCandidate() const {
+    return impl_->scenes[1].has_value();
+}
+
+bool SceneCloudView::glAvailable() const {
+#ifdef SRS_WITH_VTK
+    return impl_->gl != nullptr;
+#else
+    return false;
+#endif
+}
+
+QString SceneCloudView::placeholderText() const {
+    return impl_->placeholder ? impl_->placeholder->text() : QString();
+}
+
+QWidget* SceneCloudView::renderWidget() const {
+#ifdef SRS_WITH_VTK
+    if (impl_->gl)
+        return impl_->gl;
+#endif
+    return impl_->placeholder;
+}
+
+QImage SceneCloudView::renderedImage() {
+#ifdef SRS_WITH_VTK
+    if (impl_->gl)
+        return impl_->gl->grabFramebuffer();
+#endif
+    return impl_->placeholder->grab().toImage();
+}
+
+QColor SceneCloudView::pointColour(int scene, Channel channel, int row) const {
+    if (!impl_->keypoint(scene, channel, row))
+        return {};
+    return impl_->colour(scene, channel, row);
+}
+
+std::optional<std::array<double, 3>> SceneCloudView::worldPosition(int scene, Channel channel,
+                                                                   int row) const {
+    const SceneKeypoint* k = impl_->keypoint(scene, channel, row);
+    if (!k)
+        return std::nullopt;
+    return impl_->world(scene, *k);
+}
+
+std::optional<QPointF> SceneCloudView::widgetPosition(int scene, Channel channel, int row) const {
+#ifdef SRS_WITH_VTK
+    const auto p = worldPosition(scene, channel, row);
+    if (!p || !impl_->gl)
+        return std::nullopt;
+    impl_->applyCamera();
+    vtkRenderer* renderer = impl_->renderer;
+    renderer->SetWorldPoint((*p)[0], (*p)[1], (*p)[2], 1.0);
+    renderer->WorldToDisplay();
+    double display[3];
+    renderer->GetDisplayPoint(display);
+    const double ratio = impl_->gl->devicePixelRatioF();
+    const int height = impl_->window->GetSize()[1];
+    // display y runs up from the bottom row; the widget's y runs down (FlipY)
+    return QPointF(display[0] / ratio, (height - 1 - display[1]) / ratio);
+#else
+    Q_UNUSED(scene);
+    Q_UNUSED(channel);
+    Q_UNUSED(row);
+    return std::nullopt;
+#endif
+}
+
+bool SceneCloudView::pickAt(QPointF widgetPoint) {
+#ifdef SRS_WITH_VTK
+    if (!impl_->gl)
+        return false;
+    impl_->applyCamera();
+    const double ratio = impl_->gl->devicePixelRatioF();
+    const int height = impl_->window->GetSize()[1];
+    const double x = widgetPoint.x() * ratio;
+    const double y = height - 1 - widgetPoint.y() * ratio;
+    if (impl_->picker->Pick(x, y, 0.0, impl_->renderer) == 0)
+        return false;
+    const vtkIdType id = impl_->picker->GetPointId();
+    vtkActor* actor = impl_->picker->GetActor();
+    for (int s = 0; s < 2; ++s) {
+        const auto& a = impl_->actors[std::size_t(s)];
+        if (actor != a.actor.Get() || id < 0 || std::size_t(id) >= a.refs.size())
+            continue;
+        const PointRef ref = a.refs[std::size_t(id)];
+        emit keypointPicked(s, static_cast<int>(ref.channel), ref.row);
+        return true;
+    }
+    return false;
+#else
+    Q_UNUSED(widgetPoint);
+    return false;
+#endif
+}
+
+void SceneCloudView::resetCamera() {
+    impl_->resetCamera();
+}
+
+}  // namespace srs::widgets
