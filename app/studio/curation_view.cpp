@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -26,6 +27,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QtConcurrent>
+#include <iterator>
 #include <optional>
 
 #include "curation_commands.hpp"
@@ -77,12 +79,12 @@ CurationView::CurationView(QWidget* parent)
       placeEdit_(new QLineEdit(this)),
       tagsEdit_(new QLineEdit(this)),
       notesEdit_(new QPlainTextEdit(this)),
-      applyDetails_(new QPushButton(tr("Apply"), this)),
+      applyDetails_(new QPushButton(this)),
       reviewTitle_(new QLabel(this)),
       reviewTable_(new QTableWidget(this)),
       reviewMatch_(new srs::widgets::ImageView(this)),
       progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)) {
+      cancel_(new QPushButton(this)) {
     setObjectName(QStringLiteral("curationView"));
     proxy_->setSourceModel(model_);
     proxy_->setDynamicSortFilter(true);
@@ -113,14 +115,10 @@ CurationView::CurationView(QWidget* parent)
     layouts_->addWidget(list_);
 
     search_->setObjectName(QStringLiteral("curationSearch"));
-    search_->setPlaceholderText(tr("Search name, place, tag, notes"));
     search_->setClearButtonEnabled(true);
     tagFilter_->setObjectName(QStringLiteral("curationTagFilter"));
     layoutToggle_->setObjectName(QStringLiteral("curationLayout"));
-    layoutToggle_->setText(tr("List"));
-    layoutToggle_->setToolTip(tr("Thumbnails in a grid, or a list with every column"));
     title_->setObjectName(QStringLiteral("curationTitle"));
-    title_->setText(tr("File ▸ New database… or Open database… to curate one"));
     progress_->setObjectName(QStringLiteral("curationProgress"));
     progress_->setMaximumWidth(220);
     progress_->hide();
@@ -134,13 +132,16 @@ CurationView::CurationView(QWidget* parent)
     detailsTitle_->setWordWrap(true);
     placeEdit_->setObjectName(QStringLiteral("curationPlace"));
     tagsEdit_->setObjectName(QStringLiteral("curationTags"));
-    tagsEdit_->setPlaceholderText(tr("comma-separated"));
     notesEdit_->setObjectName(QStringLiteral("curationNotes"));
     applyDetails_->setObjectName(QStringLiteral("curationApply"));
     form->addRow(detailsTitle_);
-    form->addRow(tr("Place"), placeEdit_);
-    form->addRow(tr("Tags"), tagsEdit_);
-    form->addRow(tr("Notes"), notesEdit_);
+    for (QWidget* field : {static_cast<QWidget*>(placeEdit_), static_cast<QWidget*>(tagsEdit_),
+                           static_cast<QWidget*>(notesEdit_)}) {
+        auto* label = new QLabel(details);
+        label->setBuddy(field);
+        form->addRow(label, field);
+        formLabels_.push_back(label);
+    }
     form->addRow(applyDetails_);
     details->setMinimumWidth(260);
 
@@ -157,8 +158,6 @@ CurationView::CurationView(QWidget* parent)
     reviewTitle_->setWordWrap(true);
     reviewTable_->setObjectName(QStringLiteral("curationReviewTable"));
     reviewTable_->setColumnCount(ReviewColumnCount);
-    reviewTable_->setHorizontalHeaderLabels(
-        {tr("add"), tr("name"), tr("frames"), tr("N_d"), tr("is this a new place?")});
     reviewTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     reviewTable_->setSelectionMode(QAbstractItemView::SingleSelection);
     reviewTable_->horizontalHeader()->setStretchLastSection(true);
@@ -168,9 +167,11 @@ CurationView::CurationView(QWidget* parent)
     reviewSplit->addWidget(reviewTable_);
     reviewSplit->addWidget(reviewMatch_);
     auto* reviewButtons = new QHBoxLayout;
-    auto* addChecked = new QPushButton(tr("Add the checked scenes"), reviewPage);
+    auto* addChecked = new QPushButton(reviewPage);
     addChecked->setObjectName(QStringLiteral("curationCommit"));
-    auto* discard = new QPushButton(tr("Discard"), reviewPage);
+    texts_.push_back({addChecked, QT_TR_NOOP("Add the checked scenes"), nullptr});
+    auto* discard = new QPushButton(reviewPage);
+    texts_.push_back({discard, QT_TR_NOOP("Discard"), nullptr});
     discard->setObjectName(QStringLiteral("curationDiscard"));
     reviewButtons->addStretch(1);
     reviewButtons->addWidget(discard);
@@ -191,7 +192,9 @@ CurationView::CurationView(QWidget* parent)
     buildToolbar();
     auto* filters = new QHBoxLayout;
     filters->addWidget(search_, 2);
-    filters->addWidget(new QLabel(tr("tag"), this));
+    tagLabel_ = new QLabel(this);
+    tagLabel_->setBuddy(tagFilter_);
+    filters->addWidget(tagLabel_);
     filters->addWidget(tagFilter_, 1);
     filters->addWidget(layoutToggle_);
     layout->addLayout(filters);
@@ -288,6 +291,44 @@ CurationView::CurationView(QWidget* parent)
             }
         }
     });
+    retranslate();
+}
+
+void CurationView::retranslate() {
+    applyDetails_->setText(tr("Apply"));
+    cancel_->setText(tr("Cancel"));
+    search_->setPlaceholderText(tr("Search name, place, tag, notes"));
+    layoutToggle_->setText(layout_ == Layout::Grid ? tr("List") : tr("Grid"));
+    layoutToggle_->setToolTip(tr("Thumbnails in a grid, or a list with every column"));
+    tagsEdit_->setPlaceholderText(tr("comma-separated"));
+    tagLabel_->setText(tr("tag"));
+    const char* const formTexts[] = {QT_TR_NOOP("Place"), QT_TR_NOOP("Tags"), QT_TR_NOOP("Notes")};
+    for (std::size_t i = 0; i < formLabels_.size() && i < std::size(formTexts); ++i)
+        formLabels_[i]->setText(tr(formTexts[i]));
+    reviewTable_->setHorizontalHeaderLabels(
+        {tr("add"), tr("name"), tr("frames"), tr("N_d"), tr("is this a new place?")});
+    for (const auto& t : texts_) {
+        t.button->setText(tr(t.text));
+        if (t.tip)
+            t.button->setToolTip(tr(t.tip));
+    }
+    if (tagFilter_->count() > 0)
+        tagFilter_->setItemText(0, tr("(any)"));
+    if (!database_)
+        title_->setText(tr("File ▸ New database… or Open database… to curate one"));
+    else if (!busy_ && pages_->currentIndex() == 0)
+        title_->setText(libraryTitle());
+    updateDetailsTitle();
+}
+
+void CurationView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
+}
+
+QString CurationView::libraryTitle() const {
+    return tr("%1 — %n scene(s)", nullptr, int(database_->scenes.size())).arg(database_->path);
 }
 
 CurationView::~CurationView() {
@@ -297,51 +338,55 @@ CurationView::~CurationView() {
 
 void CurationView::buildToolbar() {
     auto* bar = new QHBoxLayout;
-    auto button = [&](const QString& text, const QString& name, const QString& tip,
+    auto button = [&](const char* text, const QString& name, const char* tip,
                       void (CurationView::*slot)()) {
-        auto* b = new QPushButton(text, this);
+        auto* b = new QPushButton(this);
         b->setObjectName(name);
-        b->setToolTip(tip);
+        texts_.push_back({b, text, tip});
         connect(b, &QPushButton::clicked, this, slot);
         bar->addWidget(b);
         return b;
     };
-    button(tr("Import images…"), QStringLiteral("importImages"),
-           tr("One image (a single frame) or two (a sideways pair: f1 then f2)"),
+    button(QT_TR_NOOP("Import images…"), QStringLiteral("importImages"),
+           QT_TR_NOOP("One image (a single frame) or two (a sideways pair: f1 then f2)"),
            &CurationView::chooseAndImportFiles);
-    button(tr("Import folder…"), QStringLiteral("importFolder"),
-           tr("A folder of scenes named by a pattern, e.g. *_left.* / *_right.* or */view1.* / "
-              "*/view5.*"),
+    button(QT_TR_NOOP("Import folder…"), QStringLiteral("importFolder"),
+           QT_TR_NOOP("A folder of scenes named by a pattern, e.g. *_left.* / *_right.* or "
+                      "*/view1.* / */view5.*"),
            &CurationView::chooseAndImportFolder);
-    button(tr("Import manifest…"), QStringLiteral("importManifest"),
-           tr("The references of a recognition manifest"), &CurationView::chooseAndImportManifest);
-    auto* review = new QCheckBox(tr("review"), this);
+    button(QT_TR_NOOP("Import manifest…"), QStringLiteral("importManifest"),
+           QT_TR_NOOP("The references of a recognition manifest"),
+           &CurationView::chooseAndImportManifest);
+    auto* review = new QCheckBox(this);
     review->setObjectName(QStringLiteral("curationReviewImports"));
     review->setChecked(true);
-    review->setToolTip(
-        tr("Checked: examine the imports first and choose what to add (scenes matching an "
-           "existing reference are unchecked). Unchecked: add each new place as soon as it is "
-           "encoded, skip those matching a reference."));
+    texts_.push_back(
+        {review, QT_TR_NOOP("review"),
+         QT_TR_NOOP("Checked: examine the imports first and choose what to add (scenes matching "
+                    "an existing reference are unchecked). Unchecked: add each new place as soon "
+                    "as it is encoded, skip those matching a reference.")});
     connect(review, &QCheckBox::toggled, this,
             [this](bool on) { policy_ = on ? ImportPolicy::Review : ImportPolicy::AddNewPlaces; });
     bar->addWidget(review);
     bar->addSpacing(12);
-    button(tr("Rename…"), QStringLiteral("renameScene"), tr("Rename the current scene (F2)"),
-           &CurationView::renameSelected)
+    button(QT_TR_NOOP("Rename…"), QStringLiteral("renameScene"),
+           QT_TR_NOOP("Rename the current scene (F2)"), &CurationView::renameSelected)
         ->setShortcut(QKeySequence(Qt::Key_F2));
-    button(tr("Tag…"), QStringLiteral("tagScenes"), tr("Add tags to the selected scenes"),
-           &CurationView::tagSelected);
-    button(tr("Delete"), QStringLiteral("deleteScenes"), tr("Delete the selected scenes (Del)"),
-           &CurationView::removeSelected)
+    button(QT_TR_NOOP("Tag…"), QStringLiteral("tagScenes"),
+           QT_TR_NOOP("Add tags to the selected scenes"), &CurationView::tagSelected);
+    button(QT_TR_NOOP("Delete"), QStringLiteral("deleteScenes"),
+           QT_TR_NOOP("Delete the selected scenes (Del)"), &CurationView::removeSelected)
         ->setShortcut(QKeySequence::Delete);
-    button(tr("Re-encode…"), QStringLiteral("reencodeScenes"),
-           tr("Re-encode the selected scenes from their frames with other parameters"),
+    button(QT_TR_NOOP("Re-encode…"), QStringLiteral("reencodeScenes"),
+           QT_TR_NOOP("Re-encode the selected scenes from their frames with other parameters"),
            &CurationView::chooseAndReencode);
     bar->addSpacing(12);
-    auto* undo = new QPushButton(tr("Undo"), this);
+    auto* undo = new QPushButton(this);
     undo->setObjectName(QStringLiteral("curationUndo"));
-    auto* redo = new QPushButton(tr("Redo"), this);
+    texts_.push_back({undo, QT_TR_NOOP("Undo"), nullptr});
+    auto* redo = new QPushButton(this);
     redo->setObjectName(QStringLiteral("curationRedo"));
+    texts_.push_back({redo, QT_TR_NOOP("Redo"), nullptr});
     connect(undo, &QPushButton::clicked, this, [this] {
         if (session_)
             session_->undoStack()->undo();
@@ -417,8 +462,7 @@ void CurationView::refreshModel() {
         proxy_->setRequiredTag(tagFilter_->currentData().toString());
     }
     if (!busy_ && database_)
-        title_->setText(
-            tr("%1 — %n scene(s)", nullptr, int(database_->scenes.size())).arg(database_->path));
+        title_->setText(libraryTitle());
     select(selected);
     showDetails();
 }
@@ -473,18 +517,11 @@ int CurationView::visibleCount() const {
     return proxy_->rowCount();
 }
 
-void CurationView::showDetails() {
+void CurationView::updateDetailsTitle() {
     const auto ids = selectedIds();
     const int row = ids.empty() ? -1 : model_->rowOf(ids.front());
-    const bool one = row >= 0;
-    for (QWidget* w : {static_cast<QWidget*>(placeEdit_), static_cast<QWidget*>(tagsEdit_),
-                       static_cast<QWidget*>(notesEdit_), static_cast<QWidget*>(applyDetails_)})
-        w->setEnabled(one && session_ != nullptr);
-    if (!one) {
+    if (row < 0) {
         detailsTitle_->setText(ids.empty() ? tr("No scene selected") : QString());
-        placeEdit_->clear();
-        tagsEdit_->clear();
-        notesEdit_->clear();
         return;
     }
     const auto& e = model_->entries()[std::size_t(row)];
@@ -492,7 +529,24 @@ void CurationView::showDetails() {
         tr("<b>%1</b> — %2, N_d = %3%4")
             .arg(e.name.toHtmlEscaped(), e.hasDepth ? tr("pair") : tr("single frame"))
             .arg(e.keypoints)
-            .arg(ids.size() > 1 ? tr(" (%1 selected)").arg(ids.size()) : QString()));
+            .arg(ids.size() > 1 ? tr(" (%n selected)", nullptr, int(ids.size())) : QString()));
+}
+
+void CurationView::showDetails() {
+    const auto ids = selectedIds();
+    const int row = ids.empty() ? -1 : model_->rowOf(ids.front());
+    const bool one = row >= 0;
+    for (QWidget* w : {static_cast<QWidget*>(placeEdit_), static_cast<QWidget*>(tagsEdit_),
+                       static_cast<QWidget*>(notesEdit_), static_cast<QWidget*>(applyDetails_)})
+        w->setEnabled(one && session_ != nullptr);
+    updateDetailsTitle();
+    if (!one) {
+        placeEdit_->clear();
+        tagsEdit_->clear();
+        notesEdit_->clear();
+        return;
+    }
+    const auto& e = model_->entries()[std::size_t(row)];
     placeEdit_->setText(e.place);
     tagsEdit_->setText(e.tags.join(QStringLiteral(", ")));
     notesEdit_->setPlainText(e.notes);

@@ -15,6 +15,7 @@
 #include "scene_import_job.hpp"
 #include "studio_database.hpp"
 
+class QAbstractButton;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -108,6 +109,11 @@ class CurationView : public QWidget {
     void sceneCommitted(int done, int total, const QString& name);
 
   private:
+    /// Re-sets the static texts in the current language (QEvent::LanguageChange).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
+    [[nodiscard]] QString libraryTitle() const;
+    void updateDetailsTitle();
     struct Job;
     void buildToolbar();
     void refreshModel();
@@ -154,6 +160,14 @@ class CurationView : public QWidget {
     srs::widgets::ImageView* reviewMatch_;
     QProgressBar* progress_;
     QPushButton* cancel_;
+    QLabel* tagLabel_ = nullptr;
+    std::vector<QLabel*> formLabels_;  ///< Place, Tags, Notes
+    struct ButtonText {
+        QAbstractButton* button;
+        const char* text;
+        const char* tip;  ///< nullptr: none
+    };
+    std::vector<ButtonText> texts_;  ///< toolbar and review buttons, their source texts
     QFutureWatcher<std::shared_ptr<Job>> watcher_;
     std::vector<ImportCandidate> candidates_;
     ImportPolicy policy_ = ImportPolicy::Review;

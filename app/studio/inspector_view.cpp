@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -22,11 +23,12 @@ InspectorView::InspectorView(QWidget* parent)
       stages_(new QListWidget(this)),
       view_(new srs::widgets::ImageView(this)),
       compare_(new srs::widgets::ImageView(this)),
-      compareToggle_(new QCheckBox(tr("beside f1"), this)),
+      compareToggle_(new QCheckBox(this)),
       caption_(new QLabel(this)),
       title_(new QLabel(this)),
       progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)) {
+      cancel_(new QPushButton(this)),
+      scenesLabel_(new QLabel(this)) {
     setObjectName(QStringLiteral("inspectorView"));
     scenes_->setObjectName(QStringLiteral("sceneList"));
     scenes_->setIconSize({96, 72});
@@ -56,7 +58,7 @@ InspectorView::InspectorView(QWidget* parent)
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
-    leftLayout->addWidget(new QLabel(tr("Reference scenes"), left));
+    leftLayout->addWidget(scenesLabel_);
     leftLayout->addWidget(scenes_, 1);
     auto* right = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(right);
@@ -64,7 +66,6 @@ InspectorView::InspectorView(QWidget* parent)
     compare_->setObjectName(QStringLiteral("compareImage"));
     compare_->hide();
     compareToggle_->setObjectName(QStringLiteral("compareToggle"));
-    compareToggle_->setToolTip(tr("Show f1 beside the stage, zoom and pan synchronised"));
     auto* head = new QHBoxLayout;
     head->addWidget(title_, 1);
     head->addWidget(compareToggle_);
@@ -99,6 +100,34 @@ InspectorView::InspectorView(QWidget* parent)
             [this] { synchronise(compare_, view_); });
     connect(&watcher_, &QFutureWatcher<std::shared_ptr<InspectionResult>>::finished, this,
             &InspectorView::done);
+    retranslate();
+}
+
+void InspectorView::retranslate() {
+    compareToggle_->setText(tr("beside f1"));
+    compareToggle_->setToolTip(tr("Show f1 beside the stage, zoom and pan synchronised"));
+    cancel_->setText(tr("Cancel"));
+    scenesLabel_->setText(tr("Reference scenes"));
+    if (database_) {
+        for (int i = 0; i < scenes_->count() && i < int(database_->scenes.size()); ++i)
+            scenes_->item(i)->setText(sceneText(i));
+        if (!busy_ && pictures_.empty() && lastError_.isEmpty())
+            title_->setText(tr("%1 — pick a scene").arg(database_->path));
+    }
+}
+
+void InspectorView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
+}
+
+QString InspectorView::sceneText(int index) const {
+    const auto& s = database_->scenes[std::size_t(index)];
+    return tr("%1\n%2 keypoints%3")
+        .arg(QString::fromStdString(s.name))
+        .arg(s.keypoints)
+        .arg(s.hasDepth ? tr(", depth") : QString());
 }
 
 void InspectorView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
@@ -113,13 +142,8 @@ void InspectorView::setDatabase(std::shared_ptr<const StudioDatabase> database) 
     if (!database_)
         return;
     for (std::size_t i = 0; i < database_->scenes.size(); ++i) {
-        const auto& s = database_->scenes[i];
-        auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(database_->thumbnails[i])),
-                                         tr("%1\n%2 keypoints%3")
-                                             .arg(QString::fromStdString(s.name))
-                                             .arg(s.keypoints)
-                                             .arg(s.hasDepth ? tr(", depth") : QString()));
-        scenes_->addItem(item);
+        scenes_->addItem(new QListWidgetItem(QIcon(QPixmap::fromImage(database_->thumbnails[i])),
+                                             sceneText(int(i))));
     }
 }
 

@@ -61,6 +61,10 @@ class InspectorView : public QWidget {
     void failed(const QString& message);
 
   private:
+    /// Re-sets the static texts in the current language (QEvent::LanguageChange).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
+    [[nodiscard]] QString sceneText(int index) const;
     void showPicture(int row);
     void done();
     void synchronise(srs::widgets::ImageView* from, srs::widgets::ImageView* to);
@@ -76,6 +80,7 @@ class InspectorView : public QWidget {
     QLabel* title_;
     QProgressBar* progress_;
     QPushButton* cancel_;
+    QLabel* scenesLabel_;
     QFutureWatcher<std::shared_ptr<InspectionResult>> watcher_;
     std::vector<StagePicture> pictures_;
     int generation_ = 0;

@@ -10,6 +10,7 @@
 #endif
 
 #include "curation_view.hpp"
+#include "language.hpp"
 #include "main_window.hpp"
 #include "srs/widgets/scene_cloud_view.hpp"
 
@@ -50,12 +51,14 @@ int main(int argc, char** argv) {
         QStringLiteral("A reference of the database (inspector) or a test of the "
                        "manifest (query, stepper)."),
         QStringLiteral("id"));
-    const QCommandLineOption view(QStringLiteral("view"),
-                                  QStringLiteral("decision, inspector, query, stepper, curation or scene3d."),
-                                  QStringLiteral("name"));
+    const QCommandLineOption view(
+        QStringLiteral("view"),
+        QStringLiteral("decision, inspector, query, stepper, curation or scene3d."),
+        QStringLiteral("name"));
     const QCommandLineOption newDb(
         QStringLiteral("new-db"),
-        QStringLiteral("Create a new, empty reference database at FILE (never overwrites) and open it."),
+        QStringLiteral(
+            "Create a new, empty reference database at FILE (never overwrites) and open it."),
         QStringLiteral("file"));
     const QCommandLineOption import(
         QStringLiteral("import"),
@@ -66,8 +69,9 @@ int main(int argc, char** argv) {
         QStringLiteral("source"));
     const QCommandLineOption pattern(
         QStringLiteral("pattern"),
-        QStringLiteral("The folder import's naming pattern, \"f1;f2\" (default \"*_left.*;*_right.*\"; "
-                       "\"*.png\" alone: single frames)."),
+        QStringLiteral(
+            "The folder import's naming pattern, \"f1;f2\" (default \"*_left.*;*_right.*\"; "
+            "\"*.png\" alone: single frames)."),
         QStringLiteral("globs"), QStringLiteral("*_left.*;*_right.*"));
     const QCommandLineOption candidate(
         QStringLiteral("candidate"),
@@ -82,11 +86,28 @@ int main(int argc, char** argv) {
         QStringLiteral("screenshot-width"),
         QStringLiteral("Scale the screenshot to this width in pixels (default: the window's)."),
         QStringLiteral("px"));
-    for (const auto* o :
-         {&demo, &table, &db, &demoDb, &newDb, &import, &pattern, &tests, &scene, &candidate, &view, &screenshot,
-          &screenshotWidth})
+    const QCommandLineOption language(
+        QStringLiteral("language"),
+        QStringLiteral("The interface language for this run: system, %1 (default: the one chosen "
+                       "in View > Language).")
+            .arg(srs::studio::availableLanguages().join(QStringLiteral(", "))),
+        QStringLiteral("code"));
+    for (const auto* o : {&demo, &table, &db, &demoDb, &newDb, &import, &pattern, &tests, &scene,
+                          &candidate, &view, &screenshot, &screenshotWidth, &language})
         parser.addOption(*o);
     parser.process(app);
+    // The command line stays English (docs/translations.md); the windows speak
+    // the chosen language from their first paint.
+    if (parser.isSet(language)) {
+        if (!srs::studio::installLanguage(parser.value(language))) {
+            std::fprintf(stderr, "srs-studio: unknown language \"%s\" (system, %s)\n",
+                         qPrintable(parser.value(language)),
+                         qPrintable(srs::studio::availableLanguages().join(QStringLiteral(", "))));
+            return 2;
+        }
+    } else if (!srs::studio::installLanguage(srs::studio::savedLanguage())) {
+        (void)srs::studio::installLanguage(QStringLiteral("system"));
+    }
 
     srs::studio::MainWindow window;
     auto fail = [&](const QString& message) {
@@ -154,9 +175,8 @@ int main(int argc, char** argv) {
             return 0;  // a batch import: done
     }
     if (headless) {
-        if (parser.isSet(view) &&
-            !window.prepareView(parser.value(view), parser.value(scene), parser.value(tests),
-                                parser.value(candidate)))
+        if (parser.isSet(view) && !window.prepareView(parser.value(view), parser.value(scene),
+                                                      parser.value(tests), parser.value(candidate)))
             return fail(window.lastError());
         if (!parser.isSet(view) && !window.waitUntilIdle())
             return fail(QStringLiteral("timed out"));

@@ -1,8 +1,9 @@
 #include "main_window.hpp"
 
 #include <QAction>
-#include <QCloseEvent>
+#include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -13,7 +14,6 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
-#include <QUndoStack>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -21,21 +21,24 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
+#include <QUndoStack>
 #include <QVBoxLayout>
 #include <QtConcurrent>
+#include <iterator>
 
 #include "curation_session.hpp"
 #include "curation_view.hpp"
 #include "demo_database.hpp"
 #include "inspector_view.hpp"
+#include "language.hpp"
 #include "query_view.hpp"
+#include "scene3d_view.hpp"
 #include "srs/decision/match_statistics_csv.hpp"
 #include "srs/decision/scene_decision.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
 #include "srs/version.hpp"
 #include "srs/widgets/decision_panel.hpp"
-#include "scene3d_view.hpp"
 #include "stepper_view.hpp"
 
 // Resources compiled into a static library must be registered explicitly.
@@ -53,11 +56,17 @@ struct DemoCase {
     const char* params;
 };
 const DemoCase kDemos[] = {
-    {"c1", "Appendix C.1 — positive (Nat2_14)", ":/srs/demo/appendix_c1.csv", nullptr},
-    {"c2", "Appendix C.2 — negative (Nat2_66a)", ":/srs/demo/appendix_c2.csv", nullptr},
-    {"c31", "Appendix C.3.1 — ambiguous, rejected (Nat2_38a)", ":/srs/demo/appendix_c31.csv",
-     nullptr},
-    {"c32", "Appendix C.3.2 — ambiguous, accepted (Nat27a, D*_min = 0.03)",
+    {"c1", QT_TRANSLATE_NOOP("srs::studio::MainWindow", "Appendix C.1 — positive (Nat2_14)"),
+     ":/srs/demo/appendix_c1.csv", nullptr},
+    {"c2", QT_TRANSLATE_NOOP("srs::studio::MainWindow", "Appendix C.2 — negative (Nat2_66a)"),
+     ":/srs/demo/appendix_c2.csv", nullptr},
+    {"c31",
+     QT_TRANSLATE_NOOP("srs::studio::MainWindow",
+                       "Appendix C.3.1 — ambiguous, rejected (Nat2_38a)"),
+     ":/srs/demo/appendix_c31.csv", nullptr},
+    {"c32",
+     QT_TRANSLATE_NOOP("srs::studio::MainWindow",
+                       "Appendix C.3.2 — ambiguous, accepted (Nat27a, D*_min = 0.03)"),
      ":/srs/demo/appendix_c32.csv", ":/srs/demo/appendix_c32.params.json"},
 };
 
@@ -81,27 +90,27 @@ MainWindow::MainWindow(QWidget* parent)
       scene3d_(new Scene3dView(this)),
       status_(new QLabel(this)),
       progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)) {
+      cancel_(new QPushButton(this)) {
     initialiseStudioResources();
-    setWindowTitle(tr("srs-studio — Scene Recognition Strategy workbench"));
     setWindowIcon(QIcon(QStringLiteral(":/srs/icons/srs.svg")));
     resize(1100, 760);
     auto* decisionPage = new QWidget(this);
     auto* layout = new QVBoxLayout(decisionPage);
     auto* chooserRow = new QHBoxLayout;
-    chooserRow->addWidget(new QLabel(tr("Demo decision:"), decisionPage));
+    demoLabel_ = new QLabel(decisionPage);
+    chooserRow->addWidget(demoLabel_);
     for (const auto& d : kDemos)
-        demoChooser_->addItem(tr(d.title), QString::fromLatin1(d.key));
+        demoChooser_->addItem(QString(), QString::fromLatin1(d.key));
     demoChooser_->setObjectName(QStringLiteral("demoChooser"));
     chooserRow->addWidget(demoChooser_, 1);
     layout->addLayout(chooserRow);
     layout->addWidget(panel_, 1);
-    tabs_->addTab(decisionPage, tr("Decision"));
-    tabs_->addTab(inspector_, tr("Inspector"));
-    tabs_->addTab(query_, tr("Query"));
-    tabs_->addTab(stepper_, tr("Stepper"));
-    tabs_->addTab(curation_, tr("Database"));
-    tabs_->addTab(scene3d_, tr("3-D"));
+    tabs_->addTab(decisionPage, QString());
+    tabs_->addTab(inspector_, QString());
+    tabs_->addTab(query_, QString());
+    tabs_->addTab(stepper_, QString());
+    tabs_->addTab(curation_, QString());
+    tabs_->addTab(scene3d_, QString());
     tabs_->setObjectName(QStringLiteral("mainTabs"));
     setCentralWidget(tabs_);
     status_->setObjectName(QStringLiteral("statusLabel"));
@@ -120,6 +129,7 @@ MainWindow::MainWindow(QWidget* parent)
         connectView(view);
     connect(curation_, &CurationView::databaseChanged, this, [this] { (void)reloadDatabase(); });
     buildMenus();
+    retranslate();
     {
         const QSettings settings;
         restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -131,8 +141,8 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 void MainWindow::buildMenus() {
-    auto* file = menuBar()->addMenu(tr("&File"));
-    auto* open = file->addAction(tr("&Open Π_s table…"));
+    auto* file = textMenu(menuBar(), QT_TR_NOOP("&File"));
+    auto* open = textAction(file, QT_TR_NOOP("&Open Π_s table…"));
     open->setShortcut(QKeySequence::Open);
     connect(open, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open Π_s table"), {},
@@ -140,16 +150,16 @@ void MainWindow::buildMenus() {
         if (!path.isEmpty())
             openTable(path);
     });
-    auto* newDb = file->addAction(tr("&New database…"));
+    auto* newDb = textAction(file, QT_TR_NOOP("&New database…"));
     newDb->setShortcut(QKeySequence::New);
     connect(newDb, &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(
-            this, tr("New reference database"), {}, tr("Reference databases (*.srsdb)"));
+        const QString path = QFileDialog::getSaveFileName(this, tr("New reference database"), {},
+                                                          tr("Reference databases (*.srsdb)"));
         if (!path.isEmpty())
-            createDatabase(path.endsWith(QLatin1String(".srsdb")) ? path
-                                                                  : path + QStringLiteral(".srsdb"));
+            createDatabase(
+                path.endsWith(QLatin1String(".srsdb")) ? path : path + QStringLiteral(".srsdb"));
     });
-    auto* openDb = file->addAction(tr("Open &database…"));
+    auto* openDb = textAction(file, QT_TR_NOOP("Open &database…"));
     openDb->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
     connect(openDb, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(
@@ -159,9 +169,9 @@ void MainWindow::buildMenus() {
         if (!path.isEmpty())
             openDatabase(path);
     });
-    auto* demoDb = file->addAction(tr("Open d&emo database"));
+    auto* demoDb = textAction(file, QT_TR_NOOP("Open d&emo database"));
     connect(demoDb, &QAction::triggered, this, [this] { openDemoDatabase(); });
-    auto* tests = file->addAction(tr("Open &test set…"));
+    auto* tests = textAction(file, QT_TR_NOOP("Open &test set…"));
     tests->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     connect(tests, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(
@@ -171,28 +181,28 @@ void MainWindow::buildMenus() {
         if (!path.isEmpty())
             openTestSet(path);
     });
-    auto* demoTests = file->addAction(tr("Open demo test &set"));
+    auto* demoTests = textAction(file, QT_TR_NOOP("Open demo test &set"));
     connect(demoTests, &QAction::triggered, this, [this] {
         if (database_)
             openTestSet(demoManifestPath(database_->path));
     });
-    recentMenu_ = file->addMenu(tr("&Recent"));
+    recentMenu_ = textMenu(file, QT_TR_NOOP("&Recent"));
     recentMenu_->setObjectName(QStringLiteral("recentMenu"));
     rebuildRecentMenu();
     file->addSeparator();
-    auto* quit = file->addAction(tr("&Quit"));
+    auto* quit = textAction(file, QT_TR_NOOP("&Quit"));
     quit->setShortcut(QKeySequence::Quit);
     connect(quit, &QAction::triggered, qApp, &QApplication::quit);
 
-    auto* edit = menuBar()->addMenu(tr("&Edit"));
-    auto* undo = edit->addAction(tr("&Undo"));
+    auto* edit = textMenu(menuBar(), QT_TR_NOOP("&Edit"));
+    auto* undo = textAction(edit, QT_TR_NOOP("&Undo"));
     undo->setObjectName(QStringLiteral("undoAction"));
     undo->setShortcut(QKeySequence::Undo);
     connect(undo, &QAction::triggered, this, [this] {
         if (auto* stack = curation_->undoStack())
             stack->undo();
     });
-    auto* redo = edit->addAction(tr("&Redo"));
+    auto* redo = textAction(edit, QT_TR_NOOP("&Redo"));
     redo->setObjectName(QStringLiteral("redoAction"));
     redo->setShortcut(QKeySequence::Redo);
     connect(redo, &QAction::triggered, this, [this] {
@@ -203,33 +213,125 @@ void MainWindow::buildMenus() {
         auto* stack = curation_->undoStack();
         undo->setEnabled(stack && stack->canUndo());
         redo->setEnabled(stack && stack->canRedo());
-        undo->setText(stack && stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
-        redo->setText(stack && stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
+        undo->setText(stack && stack->canUndo() ? tr("&Undo %1").arg(stack->undoText())
+                                                : tr("&Undo"));
+        redo->setText(stack && stack->canRedo() ? tr("&Redo %1").arg(stack->redoText())
+                                                : tr("&Redo"));
     });
 
-    auto* view = menuBar()->addMenu(tr("&View"));
-    auto* decision = view->addAction(tr("&Decision"));
+    auto* view = textMenu(menuBar(), QT_TR_NOOP("&View"));
+    auto* decision = textAction(view, QT_TR_NOOP("&Decision"));
     connect(decision, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(DecisionTab); });
-    auto* inspector = view->addAction(tr("&Inspector"));
+    auto* inspector = textAction(view, QT_TR_NOOP("&Inspector"));
     inspector->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
     connect(inspector, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(InspectorTab); });
-    auto* query = view->addAction(tr("&Query"));
+    auto* query = textAction(view, QT_TR_NOOP("&Query"));
     query->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_2));
     connect(query, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(QueryTab); });
-    auto* stepper = view->addAction(tr("&Stepper"));
+    auto* stepper = textAction(view, QT_TR_NOOP("&Stepper"));
     stepper->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_3));
     connect(stepper, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(StepperTab); });
-    auto* curation = view->addAction(tr("Data&base"));
+    auto* curation = textAction(view, QT_TR_NOOP("Data&base"));
     curation->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_4));
     connect(curation, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(CurationTab); });
-    auto* cloud = view->addAction(tr("&3-D Scene matrices"));
+    auto* cloud = textAction(view, QT_TR_NOOP("&3-D Scene matrices"));
     cloud->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_5));
     connect(cloud, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(Scene3dTab); });
+    view->addSeparator();
+    buildLanguageMenu(textMenu(view, QT_TR_NOOP("&Language")));
 
-    auto* help = menuBar()->addMenu(tr("&Help"));
-    auto* about = help->addAction(tr("&About srs-studio"));
+    auto* help = textMenu(menuBar(), QT_TR_NOOP("&Help"));
+    auto* about = textAction(help, QT_TR_NOOP("&About srs-studio"));
     connect(about, &QAction::triggered, this, &MainWindow::showAbout);
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    connect(textAction(help, QT_TR_NOOP("About &Qt")), &QAction::triggered, qApp,
+            &QApplication::aboutQt);
+}
+
+QAction* MainWindow::textAction(QMenu* menu, const char* text) {
+    auto* action = menu->addAction(tr(text));
+    texts_.push_back({action, text});
+    return action;
+}
+
+QMenu* MainWindow::textMenu(QWidget* parent, const char* title) {
+    QMenu* menu = nullptr;
+    if (auto* bar = qobject_cast<QMenuBar*>(parent))
+        menu = bar->addMenu(tr(title));
+    else
+        menu = qobject_cast<QMenu*>(parent)->addMenu(tr(title));
+    texts_.push_back({menu->menuAction(), title});
+    return menu;
+}
+
+void MainWindow::buildLanguageMenu(QMenu* menu) {
+    languageMenu_ = menu;
+    languageMenu_->setObjectName(QStringLiteral("languageMenu"));
+    languageGroup_ = new QActionGroup(this);
+    languageGroup_->setExclusive(true);
+    QStringList codes{QStringLiteral("system")};
+    codes << availableLanguages();
+    for (const QString& code : codes) {
+        auto* action = menu->addAction(languageName(code));
+        action->setObjectName(QStringLiteral("language_") + code);
+        action->setData(code);
+        action->setCheckable(true);
+        languageGroup_->addAction(action);
+        connect(action, &QAction::triggered, this, [this, code] { (void)setLanguage(code); });
+        if (code == QLatin1String("system"))
+            menu->addSeparator();
+    }
+    checkLanguageAction(savedLanguage());
+}
+
+void MainWindow::checkLanguageAction(const QString& code) {
+    for (QAction* action : languageGroup_->actions())
+        action->setChecked(action->data().toString() == code);
+}
+
+bool MainWindow::setLanguage(const QString& code) {
+    if (!installLanguage(code)) {
+        checkLanguageAction(savedLanguage());
+        reportError(tr("The language \"%1\" is not available (%2)")
+                        .arg(code, availableLanguages().join(QStringLiteral(", "))),
+                    isVisible() && !headless_);
+        return false;
+    }
+    saveLanguage(code);
+    checkLanguageAction(code);
+    return true;
+}
+
+QAction* MainWindow::languageAction(const QString& code) const {
+    for (QAction* action : languageGroup_->actions())
+        if (action->data().toString() == code)
+            return action;
+    return nullptr;
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslate() {
+    setWindowTitle(titleFile_.isEmpty() ? tr("srs-studio — Scene Recognition Strategy workbench")
+                                        : tr("srs-studio — %1").arg(titleFile_));
+    demoLabel_->setText(tr("Demo decision:"));
+    for (int i = 0; i < int(std::size(kDemos)) && i < demoChooser_->count(); ++i)
+        demoChooser_->setItemText(i, tr(kDemos[i].title));
+    const char* const tabTitles[] = {QT_TR_NOOP("Decision"), QT_TR_NOOP("Inspector"),
+                                     QT_TR_NOOP("Query"),    QT_TR_NOOP("Stepper"),
+                                     QT_TR_NOOP("Database"), QT_TR_NOOP("3-D")};
+    for (int i = 0; i < int(std::size(tabTitles)) && i < tabs_->count(); ++i)
+        tabs_->setTabText(i, tr(tabTitles[i]));
+    cancel_->setText(tr("Cancel"));
+    for (const auto& [action, text] : texts_)
+        action->setText(tr(text));
+    if (languageGroup_)
+        for (QAction* action : languageGroup_->actions())
+            action->setText(languageName(action->data().toString()));
+    rebuildRecentMenu();
 }
 
 void MainWindow::showAbout() {
@@ -346,8 +448,8 @@ void MainWindow::rebuildRecentMenu() {
             continue;
         const QString kind = entry.left(colon);
         const QString path = entry.mid(colon + 1);
-        const QString label = kind == QLatin1String("tests") ? tr("&%1 %2 (test set)")
-                                                             : tr("&%1 %2 (database)");
+        const QString label =
+            kind == QLatin1String("tests") ? tr("&%1 %2 (test set)") : tr("&%1 %2 (database)");
         auto* action = recentMenu_->addAction(label.arg(++n).arg(QFileInfo(path).fileName()));
         action->setToolTip(path);
         action->setData(entry);
@@ -399,7 +501,8 @@ bool MainWindow::openDatabase(const QString& path, bool interactive) {
     rememberRecent(QStringLiteral("database"), path);
     if (!viewChosen_)
         tabs_->setCurrentIndex(InspectorTab);
-    setWindowTitle(tr("srs-studio — %1").arg(QFileInfo(path).fileName()));
+    titleFile_ = QFileInfo(path).fileName();
+    setWindowTitle(tr("srs-studio — %1").arg(titleFile_));
     setStatus(tr("Opened %1: %2 reference scenes").arg(path).arg(database_->scenes.size()));
     return true;
 }
@@ -415,7 +518,8 @@ void MainWindow::setViewsDatabase() {
 bool MainWindow::createDatabase(const QString& path, bool interactive) {
     try {
         if (QFileInfo::exists(path))
-            throw Error(ErrorKind::Io, path.toStdString() + ": the file exists; a new database never overwrites it");
+            throw Error(ErrorKind::Io, path.toStdString() +
+                                           ": the file exists; a new database never overwrites it");
         (void)CurationSession::create(path);
     } catch (const std::exception& e) {
         reportError(QString::fromStdString(e.what()), interactive);
@@ -520,11 +624,13 @@ bool MainWindow::openTestSet(const QString& path, bool interactive) {
 
 bool MainWindow::showView(const QString& name) {
     static const QStringList names{QStringLiteral("decision"), QStringLiteral("inspector"),
-                                   QStringLiteral("query"), QStringLiteral("stepper"),
+                                   QStringLiteral("query"),    QStringLiteral("stepper"),
                                    QStringLiteral("curation"), QStringLiteral("scene3d")};
     const int index = int(names.indexOf(name.toLower()));
     if (index < 0) {
-        lastError_ = tr("unknown view \"%1\" (decision, inspector, query, stepper, curation, scene3d)").arg(name);
+        lastError_ =
+            tr("unknown view \"%1\" (decision, inspector, query, stepper, curation, scene3d)")
+                .arg(name);
         return false;
     }
     tabs_->setCurrentIndex(index);
@@ -572,10 +678,9 @@ bool MainWindow::prepareView(const QString& view, const QString& scene, const QS
     if (v == QLatin1String("scene3d")) {
         if (!database_)
             return fail(tr("no reference database is open (--db FILE)"));
-        const QString name =
-            scene.isEmpty() && !database_->scenes.empty()
-                ? QString::fromStdString(database_->scenes.front().name)
-                : scene;
+        const QString name = scene.isEmpty() && !database_->scenes.empty()
+                                 ? QString::fromStdString(database_->scenes.front().name)
+                                 : scene;
         if (!scene3d_->showScene(name, candidate))
             return fail(scene3d_->lastError());
         if (!waitUntilIdle(timeoutMs))

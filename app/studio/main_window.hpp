@@ -7,10 +7,14 @@
 #include <QMainWindow>
 #include <QString>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "srs/parameters.hpp"
 #include "studio_database.hpp"
 
+class QAction;
+class QActionGroup;
 class QComboBox;
 class QLabel;
 class QMenu;
@@ -33,7 +37,14 @@ class StepperView;
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    enum Tab { DecisionTab = 0, InspectorTab = 1, QueryTab = 2, StepperTab = 3, CurationTab = 4, Scene3dTab = 5 };
+    enum Tab {
+        DecisionTab = 0,
+        InspectorTab = 1,
+        QueryTab = 2,
+        StepperTab = 3,
+        CurationTab = 4,
+        Scene3dTab = 5
+    };
 
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -90,11 +101,26 @@ class MainWindow : public QMainWindow {
     bool openRecent(const QString& entry);
     static constexpr int kMaxRecent = 8;
 
+    /// View ▸ Language: installs `code` ("system", "en", "de", ...) at once
+    /// and keeps it in QSettings ("language"); false for an unknown code.
+    bool setLanguage(const QString& code);
+    /// The checkable action of View ▸ Language for `code` (objectName "language_<code>").
+    [[nodiscard]] QAction* languageAction(const QString& code) const;
+    [[nodiscard]] QMenu* languageMenu() const { return languageMenu_; }
+
   private slots:
     void viewFailed(const QString& message);
 
   private:
     void buildMenus();
+    void buildLanguageMenu(QMenu* menu);
+    void checkLanguageAction(const QString& code);
+    /// A menu action / menu whose (untranslated) text retranslate() re-sets.
+    QAction* textAction(QMenu* menu, const char* text);
+    QMenu* textMenu(QWidget* parent, const char* title);
+    /// Re-sets every static text in the current language (QEvent::LanguageChange).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
     bool decideRows(const QString& source, const QByteArray& csv, const Parameters& parameters);
     void reportError(const QString& message, bool interactive);
     void setStatus(const QString& message);
@@ -116,6 +142,11 @@ class MainWindow : public QMainWindow {
     QProgressBar* progress_;
     QPushButton* cancel_;
     QMenu* recentMenu_ = nullptr;
+    QMenu* languageMenu_ = nullptr;
+    QActionGroup* languageGroup_ = nullptr;
+    QLabel* demoLabel_ = nullptr;
+    std::vector<std::pair<QAction*, const char*>> texts_;  ///< action, its source text
+    QString titleFile_;  ///< the open database's file name in the window title
     std::shared_ptr<const StudioDatabase> database_;
     std::unique_ptr<QFutureWatcher<QString>> demoWatcher_;
     QString demoPath_;

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -34,18 +35,17 @@ QueryView::QueryView(QWidget* parent)
     : QWidget(parent),
       f1_(new QLineEdit(this)),
       f2_(new QLineEdit(this)),
-      run_(new QPushButton(tr("&Query"), this)),
+      run_(new QPushButton(this)),
       progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)),
+      cancel_(new QPushButton(this)),
       pairCaption_(new QLabel(this)),
-      exportReport_(new QPushButton(tr("Export report…"), this)),
+      exportReport_(new QPushButton(this)),
       panel_(new srs::widgets::DecisionPanel(this)),
-      pairView_(new srs::widgets::ImageView(this)) {
+      pairView_(new srs::widgets::ImageView(this)),
+      testLabel_(new QLabel(this)) {
     setObjectName(QStringLiteral("queryView"));
     f1_->setObjectName(QStringLiteral("testFrame1"));
-    f1_->setPlaceholderText(tr("test frame f1"));
     f2_->setObjectName(QStringLiteral("testFrame2"));
-    f2_->setPlaceholderText(tr("f2 (optional: camera moved sideways)"));
     run_->setObjectName(QStringLiteral("queryButton"));
     progress_->setObjectName(QStringLiteral("queryProgress"));
     progress_->setRange(0, 0);
@@ -58,15 +58,14 @@ QueryView::QueryView(QWidget* parent)
     pairCaption_->setObjectName(QStringLiteral("correspondenceCaption"));
     pairCaption_->setWordWrap(true);
     exportReport_->setObjectName(QStringLiteral("exportReport"));
-    exportReport_->setToolTip(
-        tr("A one-page report of this decision: the test frames, the correspondences shown, "
-           "Π_s, Δ_s, Ξ_s, the explanation and the parameters (HTML or PDF)"));
     exportReport_->setEnabled(false);
 
-    auto* browse1 = new QPushButton(tr("…"), this);
-    auto* browse2 = new QPushButton(tr("…"), this);
+    auto* browse1 = new QPushButton(QStringLiteral("…"), this);
+    auto* browse2 = new QPushButton(QStringLiteral("…"), this);
+    browse1_ = browse1;
+    browse2_ = browse2;
     auto* input = new QHBoxLayout;
-    input->addWidget(new QLabel(tr("Test scene:"), this));
+    input->addWidget(testLabel_);
     input->addWidget(f1_, 2);
     input->addWidget(browse1);
     input->addWidget(f2_, 2);
@@ -126,6 +125,37 @@ QueryView::QueryView(QWidget* parent)
                     return;
                 showReference(database_->indexOf(QString::fromStdString(pi[row].referenceId)));
             });
+    retranslate();
+}
+
+void QueryView::retranslate() {
+    run_->setText(tr("&Query"));
+    cancel_->setText(tr("Cancel"));
+    exportReport_->setText(tr("Export report…"));
+    exportReport_->setToolTip(
+        tr("A one-page report of this decision: the test frames, the correspondences shown, "
+           "Π_s, Δ_s, Ξ_s, the explanation and the parameters (HTML or PDF)"));
+    f1_->setPlaceholderText(tr("test frame f1"));
+    f2_->setPlaceholderText(tr("f2 (optional: camera moved sideways)"));
+    browse1_->setToolTip(tr("Choose the test frame f1"));
+    browse2_->setToolTip(tr("Choose the test frame f2"));
+    testLabel_->setText(tr("Test scene:"));
+    if (outcome_)
+        redraw();
+    else if (database_ && !busy_ && lastError_.isEmpty())
+        pairCaption_->setText(introText());
+}
+
+void QueryView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
+}
+
+QString QueryView::introText() const {
+    return tr("Query a test scene against %1 (%2 references)")
+        .arg(database_->path)
+        .arg(database_->scenes.size());
 }
 
 void QueryView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
@@ -135,10 +165,7 @@ void QueryView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
     exportReport_->setEnabled(false);
     shownReference_ = -1;
     pairView_->setImage({});
-    pairCaption_->setText(database_ ? tr("Query a test scene against %1 (%2 references)")
-                                          .arg(database_->path)
-                                          .arg(database_->scenes.size())
-                                    : QString());
+    pairCaption_->setText(database_ ? introText() : QString());
 }
 
 void QueryView::query(const QString& f1, const QString& f2) {
@@ -217,7 +244,7 @@ void QueryView::done() {
         shown = database_->indexOf(QString::fromStdString(trace.pi[*trace.candidate].referenceId));
     showReference(shown);
     emit finished(tr("%1 — encoded in %2 ms, queried in %3 ms")
-                      .arg(QString::fromLatin1(toString(trace.decision)))
+                      .arg(srs::widgets::DecisionPanel::decisionText(trace.accepted()))
                       .arg(out->encodeMs, 0, 'f', 0)
                       .arg(out->result.milliseconds, 0, 'f', 0));
 }

@@ -35,7 +35,7 @@ struct QueryOutcome {
     QString error;
     QString f1, f2;  ///< the test frames' paths
     cv::Mat testFrame;
-    cv::Mat testFrame2;  ///< empty for a single-frame test
+    cv::Mat testFrame2;          ///< empty for a single-frame test
     std::string parametersJson;  ///< the Parameters of the encoding and the query
     QueryResult result;
     double encodeMs = 0;
@@ -76,6 +76,10 @@ class QueryView : public QWidget {
     void failed(const QString& message);
 
   private:
+    /// Re-sets the static texts in the current language (QEvent::LanguageChange).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
+    [[nodiscard]] QString introText() const;
     void done();
     void redraw();
     void exportReportInteractively();
@@ -92,6 +96,9 @@ class QueryView : public QWidget {
     QPushButton* exportReport_;
     srs::widgets::DecisionPanel* panel_;
     srs::widgets::ImageView* pairView_;
+    QLabel* testLabel_;
+    QPushButton* browse1_ = nullptr;
+    QPushButton* browse2_ = nullptr;
     QFutureWatcher<std::shared_ptr<QueryOutcome>> watcher_;
     std::shared_ptr<QueryOutcome> outcome_;
     std::map<int, cv::Mat> referenceFrames_;

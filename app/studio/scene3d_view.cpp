@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -48,22 +49,28 @@ Scene3dView::Scene3dView(QWidget* parent)
     candidateCombo_->setObjectName(QStringLiteral("scene3dCandidate"));
     candidateCombo_->setMinimumContentsLength(14);
     colourCombo_->setObjectName(QStringLiteral("scene3dColouring"));
-    colourCombo_->addItem(tr("channel"));
-    colourCombo_->addItem(tr("depth layer"));
+    colourCombo_->addItem(QString());
+    colourCombo_->addItem(QString());
     caption_->setObjectName(QStringLiteral("scene3dCaption"));
     caption_->setWordWrap(true);
     keypointCaption_->setObjectName(QStringLiteral("scene3dKeypoint"));
     keypointCaption_->setWordWrap(true);
-    keypointCaption_->setText(tr("Click a point to see its keypoint in the frame."));
     cloud_->setObjectName(QStringLiteral("scene3dCloud"));
     image_->setObjectName(QStringLiteral("scene3dFrame"));
-    auto* reset = new QPushButton(tr("Reset camera"), this);
+    auto* reset = new QPushButton(this);
     reset->setObjectName(QStringLiteral("scene3dResetCamera"));
+    reset_ = reset;
+    sceneLabel_ = new QLabel(this);
+    sceneLabel_->setBuddy(sceneCombo_);
+    candidateLabel_ = new QLabel(this);
+    candidateLabel_->setBuddy(candidateCombo_);
+    colourLabel_ = new QLabel(this);
+    colourLabel_->setBuddy(colourCombo_);
 
     auto* controls = new QHBoxLayout;
-    controls->addWidget(new QLabel(tr("Scene:"), this));
+    controls->addWidget(sceneLabel_);
     controls->addWidget(sceneCombo_);
-    controls->addWidget(new QLabel(tr("Candidate:"), this));
+    controls->addWidget(candidateLabel_);
     controls->addWidget(candidateCombo_);
     for (int c = 0; c < 3; ++c) {
         channels_[c] = new QCheckBox(QLatin1String(kChannelNames[c]), this);
@@ -74,7 +81,7 @@ Scene3dView::Scene3dView(QWidget* parent)
         connect(channels_[c], &QCheckBox::toggled, this,
                 [this, c](bool on) { cloud_->setChannelVisible(static_cast<Channel>(c), on); });
     }
-    controls->addWidget(new QLabel(tr("Colour by:"), this));
+    controls->addWidget(colourLabel_);
     controls->addWidget(colourCombo_);
     controls->addWidget(reset);
     controls->addStretch(1);
@@ -115,6 +122,28 @@ Scene3dView::Scene3dView(QWidget* parent)
     connect(cloud_, &SceneCloudView::keypointPicked, this, &Scene3dView::showKeypoint);
     connect(&watcher_, &QFutureWatcher<std::shared_ptr<Scene3dMatch>>::finished, this,
             &Scene3dView::done);
+    retranslate();
+}
+
+void Scene3dView::retranslate() {
+    colourCombo_->setItemText(0, tr("channel"));
+    colourCombo_->setItemText(1, tr("depth layer"));
+    reset_->setText(tr("Reset camera"));
+    sceneLabel_->setText(tr("Scene:"));
+    candidateLabel_->setText(tr("Candidate:"));
+    colourLabel_->setText(tr("Colour by:"));
+    if (candidateCombo_->count() > 0)
+        candidateCombo_->setItemText(0, noneText());
+    if (picked_)
+        showKeypoint(picked_->scene, picked_->channel, picked_->row);
+    else
+        keypointCaption_->setText(tr("Click a point to see its keypoint in the frame."));
+}
+
+void Scene3dView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
 }
 
 Scene3dView::~Scene3dView() {

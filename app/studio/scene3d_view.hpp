@@ -21,6 +21,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QPushButton;
 
 namespace srs::widgets {
 class ImageView;
@@ -84,6 +85,9 @@ class Scene3dView : public QWidget {
     void failed(const QString& message);
 
   private:
+    /// Re-sets the static texts in the current language (QEvent::LanguageChange).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
     void done();
     void fail(const QString& message);
     void showFrame(int sceneIndex, const SceneKeypoint* marked, int channel);
@@ -97,6 +101,10 @@ class Scene3dView : public QWidget {
     std::array<QCheckBox*, 3> channels_{};
     QLabel* caption_;
     QLabel* keypointCaption_;
+    QLabel* sceneLabel_ = nullptr;
+    QLabel* candidateLabel_ = nullptr;
+    QLabel* colourLabel_ = nullptr;
+    QPushButton* reset_ = nullptr;
     srs::widgets::SceneCloudView* cloud_;
     srs::widgets::ImageView* image_;
     QFutureWatcher<std::shared_ptr<Scene3dMatch>> watcher_;

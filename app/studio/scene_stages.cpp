@@ -1,6 +1,6 @@
 #include "scene_stages.hpp"
 
-#include <QObject>
+#include <QCoreApplication>
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
@@ -12,6 +12,12 @@ namespace srs::studio {
 
 namespace {
 using widgets::matToImage;
+
+/// The translation context of the stage titles and captions (built in the
+/// worker thread; QCoreApplication::translate is thread-safe).
+struct Stages {
+    Q_DECLARE_TR_FUNCTIONS(srs::studio::Stages)
+};
 
 const char* const kChannelNames[3] = {"H", "S", "V"};
 
@@ -99,7 +105,7 @@ cv::Mat depthLayers(const cv::Mat& f1, const std::vector<FlowCorrespondence>& fl
 
 std::vector<StagePicture> stagePictures(const SceneCapture& capture, const SceneEncoding& e) {
     std::vector<StagePicture> out;
-    const QString frames = QObject::tr("Frames");
+    const QString frames = Stages::tr("Frames");
     out.push_back({frames,
                    QStringLiteral("f1"),
                    qs(capture.f1Path.filename().string()),
@@ -121,14 +127,14 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
                        0});
 
     const auto& s = e.saliency;
-    const QString features = QObject::tr("Composite features");
+    const QString features = Stages::tr("Composite features");
     for (const auto& f : s.features) {
         const QString key = qs(f.key);
         out.push_back(mapPicture(features, QStringLiteral("C_f^%1").arg(key),
-                                 QObject::tr("composite feature %1").arg(key), f.composite,
+                                 Stages::tr("composite feature %1").arg(key), f.composite,
                                  QStringLiteral("C_f^%1").arg(key)));
     }
-    const QString pyramids = QObject::tr("Pyramid levels");
+    const QString pyramids = Stages::tr("Pyramid levels");
     for (const auto& f : s.features) {
         if (f.channels.empty())
             continue;
@@ -136,75 +142,74 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
         for (std::size_t k = 0; k < ch.pyramid.size(); ++k)
             out.push_back(mapPicture(
                 pyramids, QStringLiteral("P_%1(%2)").arg(qs(ch.name)).arg(k + 1),
-                QObject::tr("%1, level %2 of %3").arg(qs(f.key)).arg(k + 1).arg(ch.pyramid.size()),
+                Stages::tr("%1, level %2 of %3").arg(qs(f.key)).arg(k + 1).arg(ch.pyramid.size()),
                 ch.pyramid[k], QStringLiteral("P")));
     }
-    const QString differences = QObject::tr("Difference maps");
+    const QString differences = Stages::tr("Difference maps");
     for (const auto& f : s.features)
         for (const auto& d : f.differences)
             out.push_back(mapPicture(
                 differences,
                 QStringLiteral("P_diff^%1 (%2,%3)").arg(qs(f.key)).arg(d.centre).arg(d.surround),
-                QObject::tr("c = %1, s = %2 (eq 4.2)").arg(d.centre).arg(d.surround), d.map,
+                Stages::tr("c = %1, s = %2 (eq 4.2)").arg(d.centre).arg(d.surround), d.map,
                 QStringLiteral("P_diff")));
-    const QString conspicuity = QObject::tr("Conspicuity maps");
+    const QString conspicuity = Stages::tr("Conspicuity maps");
     for (const auto& f : s.features) {
         const QString key = qs(f.key);
         out.push_back(mapPicture(conspicuity,
                                  QStringLiteral("C^%1 · H %2").arg(key).arg(f.entropy, 0, 'f', 2),
-                                 QObject::tr("H(C^%1) = %2 bits: its weight in eq 4.4")
+                                 Stages::tr("H(C^%1) = %2 bits: its weight in eq 4.4")
                                      .arg(key)
                                      .arg(f.entropy, 0, 'f', 3),
                                  f.conspicuity, QStringLiteral("C^%1").arg(key)));
     }
-    const QString saliency = QObject::tr("Saliency");
-    out.push_back(mapPicture(saliency, QStringLiteral("S_m"), QObject::tr("saliency map (eq 4.4)"),
+    const QString saliency = Stages::tr("Saliency");
+    out.push_back(mapPicture(saliency, QStringLiteral("S_m"), Stages::tr("saliency map (eq 4.4)"),
                              s.saliencyFrame, QStringLiteral("S_m")));
     if (e.proximityDepth) {
         out.push_back(
             mapPicture(saliency, QStringLiteral("D_prox"),
-                       QObject::tr("sparse ordinal proximity at the flows of pass (a) (eq 5.7)"),
+                       Stages::tr("sparse ordinal proximity at the flows of pass (a) (eq 5.7)"),
                        e.proximityDepth->sparseProximity, QStringLiteral("D_prox")));
         out.push_back(mapPicture(saliency, QStringLiteral("D̂_prox"),
-                                 QObject::tr("dense ordinal proximity, nearer = larger (eq 5.7)"),
+                                 Stages::tr("dense ordinal proximity, nearer = larger (eq 5.7)"),
                                  e.proximityDepth->denseProximity, QStringLiteral("D̂_prox")));
     } else if (!s.proximity.empty()) {
         out.push_back(mapPicture(saliency, QStringLiteral("D̂_prox"),
-                                 QObject::tr("dense ordinal proximity"), s.proximity,
+                                 Stages::tr("dense ordinal proximity"), s.proximity,
                                  QStringLiteral("D̂_prox")));
     }
     out.push_back(mapPicture(saliency, QStringLiteral("S_dm"),
                              capture.isPair()
-                                 ? QObject::tr("depth-weighted saliency D̂_prox × S_m (eq 4.5)")
-                                 : QObject::tr("single frame: S_dm = S_m"),
+                                 ? Stages::tr("depth-weighted saliency D̂_prox × S_m (eq 4.5)")
+                                 : Stages::tr("single frame: S_dm = S_m"),
                              s.depthWeightedFrame, QStringLiteral("S_dm")));
 
-    const QString rois = QObject::tr("ROI extraction");
+    const QString rois = Stages::tr("ROI extraction");
     const auto& r = e.rois;
-    out.push_back(mapPicture(rois, QObject::tr("S_dm (8 bit)"),
-                             QObject::tr("input of the ROI steps"), r.input, QStringLiteral("S_dm"),
-                             -1));
+    out.push_back(mapPicture(rois, Stages::tr("S_dm (8 bit)"), Stages::tr("input of the ROI steps"),
+                             r.input, QStringLiteral("S_dm"), -1));
     for (std::size_t i = 0; i < r.iterations.size(); ++i) {
         const auto& it = r.iterations[i];
-        const QString pass = QObject::tr("pass %1, t_edge = %2, %3 ROIs%4")
+        const QString pass = Stages::tr("pass %1, t_edge = %2, %3 ROIs%4")
                                  .arg(i + 1)
                                  .arg(it.tEdge, 0, 'f', 3)
                                  .arg(it.count)
-                                 .arg(int(i) == r.chosen ? QObject::tr(" (kept)") : QString());
-        out.push_back(maskPicture(rois, QObject::tr("1 edges #%1").arg(i + 1), pass, it.edges));
-        out.push_back(maskPicture(rois, QObject::tr("2 dilated #%1").arg(i + 1), pass, it.dilated));
-        out.push_back(maskPicture(rois, QObject::tr("3 filled #%1").arg(i + 1), pass, it.filled));
+                                 .arg(int(i) == r.chosen ? Stages::tr(" (kept)") : QString());
+        out.push_back(maskPicture(rois, Stages::tr("1 edges #%1").arg(i + 1), pass, it.edges));
+        out.push_back(maskPicture(rois, Stages::tr("2 dilated #%1").arg(i + 1), pass, it.dilated));
+        out.push_back(maskPicture(rois, Stages::tr("3 filled #%1").arg(i + 1), pass, it.filled));
     }
-    out.push_back(maskPicture(rois, QObject::tr("4 selected"),
-                              QObject::tr("the kept mask after dropping small ROIs"),
+    out.push_back(maskPicture(rois, Stages::tr("4 selected"),
+                              Stages::tr("the kept mask after dropping small ROIs"),
                               r.filledFrame));
     {
         StagePicture lm{
             rois,
             QStringLiteral("L_m"),
-            QObject::tr("%1 ROIs in false colour%2")
+            Stages::tr("%1 ROIs in false colour%2")
                 .arg(r.rois.size())
-                .arg(r.converged ? QString() : QObject::tr(" (t_edge did not converge)")),
+                .arg(r.converged ? QString() : Stages::tr(" (t_edge did not converge)")),
             matToImage(labelsToFalseColour(r.labels)),
             {},
             QStringLiteral("label"),
@@ -216,14 +221,14 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
         out.push_back(lm);
     }
 
-    const QString keypoints = QObject::tr("Keypoints");
+    const QString keypoints = Stages::tr("Keypoints");
     for (int c = 0; c < 3; ++c) {
         if (!e.keypoints1.computed[c])
             continue;
         const auto one = oneChannel(e.keypoints1, c);
         out.push_back({keypoints,
-                       QObject::tr("SURF %1 (all)").arg(QLatin1String(kChannelNames[c])),
-                       QObject::tr("%1 keypoints over f1").arg(one.channels[c].keypoints.size()),
+                       Stages::tr("SURF %1 (all)").arg(QLatin1String(kChannelNames[c])),
+                       Stages::tr("%1 keypoints over f1").arg(one.channels[c].keypoints.size()),
                        matToImage(drawChannelKeypoints(capture.f1, one)),
                        {},
                        {},
@@ -236,11 +241,11 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
             continue;
         const auto salient = salientKeypoints(e.cell, c);
         out.push_back({keypoints,
-                       QObject::tr("salient SURF %1").arg(QLatin1String(kChannelNames[c])),
-                       QObject::tr("%1 rows of m_s^%2 (in L_m%3)")
+                       Stages::tr("salient SURF %1").arg(QLatin1String(kChannelNames[c])),
+                       Stages::tr("%1 rows of m_s^%2 (in L_m%3)")
                            .arg(salient.channels[c].keypoints.size())
                            .arg(QLatin1String(kChannelNames[c]))
-                           .arg(e.cell.hasDepth ? QObject::tr(", with depth") : QString()),
+                           .arg(e.cell.hasDepth ? Stages::tr(", with depth") : QString()),
                        matToImage(drawChannelKeypoints(capture.f1, salient)),
                        {},
                        {},
@@ -250,10 +255,10 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
     }
 
     if (capture.isPair()) {
-        const QString depth = QObject::tr("Depth");
+        const QString depth = Stages::tr("Depth");
         out.push_back({depth,
-                       QObject::tr("flow f1→f2 (pass a)"),
-                       QObject::tr("%1 verified flows of the strongest keypoints")
+                       Stages::tr("flow f1→f2 (pass a)"),
+                       Stages::tr("%1 verified flows of the strongest keypoints")
                            .arg(e.proximityCorrespondences.size()),
                        matToImage(flowArrows(capture.f1, e.proximityCorrespondences, {})),
                        {},
@@ -263,9 +268,8 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
                        0});
         out.push_back(
             {depth,
-             QObject::tr("flow f1→f2 (salient)"),
-             QObject::tr(
-                 "%1 verified flows of the salient keypoints (H magenta, S yellow, V green)")
+             Stages::tr("flow f1→f2 (salient)"),
+             Stages::tr("%1 verified flows of the salient keypoints (H magenta, S yellow, V green)")
                  .arg(e.correspondences.size()),
              matToImage(flowArrows(capture.f1, e.correspondences, e.correspondenceChannel)),
              {},
@@ -276,8 +280,8 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
         if (e.depth && e.depth->hasDepth()) {
             StagePicture layers{
                 depth,
-                QObject::tr("depth layers (AHC)"),
-                QObject::tr("%1 layers, blue far … red near").arg(e.depth->clusterCount),
+                Stages::tr("depth layers (AHC)"),
+                Stages::tr("%1 layers, blue far … red near").arg(e.depth->clusterCount),
                 matToImage(depthLayers(capture.f1, e.correspondences, *e.depth)),
                 {},
                 {},

@@ -2,7 +2,9 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -32,11 +34,13 @@ QString joined(const std::vector<std::string>& v) {
     QStringList out;
     for (const auto& s : v)
         out << QString::fromStdString(s);
-    return out.isEmpty() ? QStringLiteral("— (negative)") : out.join(QStringLiteral(", "));
+    return out.isEmpty() ? QCoreApplication::translate("srs::studio::StepperView", "— (negative)")
+                         : out.join(QStringLiteral(", "));
 }
 
 QString percent(double x) {
-    return std::isnan(x) ? QStringLiteral("n/a") : QString::number(x, 'f', 1) + QLatin1Char('%');
+    return std::isnan(x) ? QCoreApplication::translate("srs::studio::StepperView", "n/a")
+                         : QString::number(x, 'f', 1) + QLatin1Char('%');
 }
 }  // namespace
 
@@ -91,7 +95,7 @@ StepperView::StepperView(QWidget* parent)
     : QWidget(parent),
       title_(new QLabel(this)),
       progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)),
+      cancel_(new QPushButton(this)),
       tPercent_(new QDoubleSpinBox(this)),
       nTop_(new QSpinBox(this)),
       dMin_(new QDoubleSpinBox(this)),
@@ -100,15 +104,14 @@ StepperView::StepperView(QWidget* parent)
       dRatio_(new QDoubleSpinBox(this)),
       iterations_(new QSpinBox(this)),
       shownRun_(new QSpinBox(this)),
-      onlyWrong_(new QCheckBox(tr("only wrong decisions"), this)),
-      previous_(new QPushButton(tr("◀ Previous"), this)),
-      next_(new QPushButton(tr("Next ▶"), this)),
+      onlyWrong_(new QCheckBox(this)),
+      previous_(new QPushButton(this)),
+      next_(new QPushButton(this)),
       summaryLabel_(new QLabel(this)),
       table_(new QTableWidget(this)),
       panel_(new srs::widgets::DecisionPanel(this)) {
     setObjectName(QStringLiteral("stepperView"));
     title_->setObjectName(QStringLiteral("stepperTitle"));
-    title_->setText(tr("File ▸ Open test set… (a recognition manifest)"));
     progress_->setObjectName(QStringLiteral("stepperProgress"));
     progress_->setMaximumWidth(220);
     progress_->hide();
@@ -134,9 +137,6 @@ StepperView::StepperView(QWidget* parent)
     dMinAmbiguous_->setValue(defaults.dMinAmbiguous);
     onlyWrong_->setObjectName(QStringLiteral("onlyWrong"));
     variant_->setObjectName(QStringLiteral("variant"));
-    variant_->setToolTip(
-        tr("The variants of sec 7.3 and the ablations: decision-only ones decide again at "
-           "once, channel variants re-match, no_roi and no_depth_weight re-encode"));
     for (const auto& name : allVariantNames()) {
         const Variant v = variantFromName(name);
         if (v.rule != DecisionRule::BagOfWords)
@@ -148,14 +148,11 @@ StepperView::StepperView(QWidget* parent)
     dRatio_->setDecimals(2);
     dRatio_->setSingleStep(0.01);
     dRatio_->setValue(featureDefaults.dRatio);
-    dRatio_->setToolTip(tr("d_ratio of the test-reference matching: re-matches every test"));
     iterations_->setObjectName(QStringLiteral("iterations"));
     iterations_->setRange(1, 100);
     iterations_->setValue(1);
-    iterations_->setToolTip(tr("N_iter: runs of every test, run k seeds RANSAC with k (sec 7.2)"));
     shownRun_->setObjectName(QStringLiteral("shownRun"));
     shownRun_->setRange(1, 1);
-    shownRun_->setToolTip(tr("The run whose Π_s and decision are shown"));
     previous_->setObjectName(QStringLiteral("previousTest"));
     previous_->setShortcut(QKeySequence(Qt::Key_PageUp));
     next_->setObjectName(QStringLiteral("nextTest"));
@@ -164,8 +161,6 @@ StepperView::StepperView(QWidget* parent)
     summaryLabel_->setTextFormat(Qt::RichText);
     table_->setObjectName(QStringLiteral("stepperTable"));
     table_->setColumnCount(ColumnCount);
-    table_->setHorizontalHeaderLabels({tr("test"), tr("expect"), tr("decision"), tr("matched"),
-                                       tr("G_cand"), tr("D_t"), tr("verdict")});
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -177,22 +172,21 @@ StepperView::StepperView(QWidget* parent)
     head->addWidget(progress_);
     head->addWidget(cancel_);
     auto* controls = new QHBoxLayout;
-    controls->addWidget(new QLabel(tr("t_%"), this));
-    controls->addWidget(tPercent_);
-    controls->addWidget(new QLabel(tr("N_top"), this));
-    controls->addWidget(nTop_);
-    controls->addWidget(new QLabel(tr("D_min"), this));
-    controls->addWidget(dMin_);
-    controls->addWidget(new QLabel(tr("D*_min"), this));
-    controls->addWidget(dMinAmbiguous_);
-    controls->addWidget(new QLabel(tr("variant"), this));
-    controls->addWidget(variant_);
-    controls->addWidget(new QLabel(tr("d_ratio"), this));
-    controls->addWidget(dRatio_);
-    controls->addWidget(new QLabel(tr("N_iter"), this));
-    controls->addWidget(iterations_);
-    controls->addWidget(new QLabel(tr("run"), this));
-    controls->addWidget(shownRun_);
+    auto control = [&](const char* label, QWidget* box) {
+        auto* l = new QLabel(this);
+        l->setBuddy(box);
+        labels_.push_back({l, label});
+        controls->addWidget(l);
+        controls->addWidget(box);
+    };
+    control(QT_TR_NOOP("t_%"), tPercent_);
+    control(QT_TR_NOOP("N_top"), nTop_);
+    control(QT_TR_NOOP("D_min"), dMin_);
+    control(QT_TR_NOOP("D*_min"), dMinAmbiguous_);
+    control(QT_TR_NOOP("variant"), variant_);
+    control(QT_TR_NOOP("d_ratio"), dRatio_);
+    control(QT_TR_NOOP("N_iter"), iterations_);
+    control(QT_TR_NOOP("run"), shownRun_);
     controls->addSpacing(12);
     controls->addWidget(onlyWrong_);
     controls->addStretch(1);
@@ -238,6 +232,51 @@ StepperView::StepperView(QWidget* parent)
     connect(&watcher_, &Watcher::progressTextChanged, this, [this](const QString& text) {
         title_->setText(tr("%1 — %2").arg(manifestPath_, text));
     });
+    retranslate();
+}
+
+void StepperView::retranslate() {
+    cancel_->setText(tr("Cancel"));
+    onlyWrong_->setText(tr("only wrong decisions"));
+    previous_->setText(tr("◀ Previous"));
+    next_->setText(tr("Next ▶"));
+    variant_->setToolTip(
+        tr("The variants of sec 7.3 and the ablations: decision-only ones decide again at "
+           "once, channel variants re-match, no_roi and no_depth_weight re-encode"));
+    dRatio_->setToolTip(tr("d_ratio of the test-reference matching: re-matches every test"));
+    iterations_->setToolTip(tr("N_iter: runs of every test, run k seeds RANSAC with k (sec 7.2)"));
+    shownRun_->setToolTip(tr("The run whose Π_s and decision are shown"));
+    table_->setHorizontalHeaderLabels({tr("test"), tr("expect"), tr("decision"), tr("matched"),
+                                       tr("G_cand"), tr("D_t"), tr("verdict")});
+    for (const auto& [label, text] : labels_)
+        label->setText(tr(text));
+    if (manifestPath_.isEmpty()) {
+        title_->setText(tr("File ▸ Open test set… (a recognition manifest)"));
+    } else if (!busy_ && !tests_.empty()) {
+        updateSummary();
+        refreshTable();
+        showCurrent();
+    }
+}
+
+void StepperView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
+}
+
+void StepperView::updateSummary() {
+    summaryLabel_->setText(
+        tr("<b>P_acc</b> %1 (%2/%3) &nbsp; <b>P_rej</b> %4 (%5/%6) &nbsp; <b>P_overall</b> %7 "
+           "&nbsp; over %n run(s)",
+           nullptr, summary_.runs)
+            .arg(percent(summary_.pAcc))
+            .arg(summary_.correctPositives)
+            .arg(summary_.positives * summary_.runs)
+            .arg(percent(summary_.pRej))
+            .arg(summary_.correctNegatives)
+            .arg(summary_.negatives * summary_.runs)
+            .arg(percent(summary_.pOverall)));
 }
 
 void StepperView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
@@ -314,9 +353,9 @@ std::shared_ptr<StepperEncodings> encodeForVariant(const StudioDatabase& databas
             if (scene.framePaths.empty())
                 throwBadInput(database.path.toStdString() + ": scene \"" + scene.name +
                               "\" has no frames to re-encode");
-            const SceneCapture capture = loadSceneCapture(
-                scene.framePaths[0],
-                scene.framePaths.size() > 1 ? scene.framePaths[1] : std::string());
+            const SceneCapture capture =
+                loadSceneCapture(scene.framePaths[0],
+                                 scene.framePaths.size() > 1 ? scene.framePaths[1] : std::string());
             out->references.push_back({scene.name, database.references[i].place,
                                        encodeScene(capture, parameters, options).cell});
         }
@@ -419,8 +458,10 @@ void StepperView::startJob() {
             s.error = encodings->errors[std::size_t(i)];
             if (const auto& cell = encodings->tests[std::size_t(i)]) {
                 for (int k = 0; k < runs; ++k) {
-                    if (!step(encodeSteps + i * runs + k,
-                              tr("matching %1 (run %2 of %3)").arg(QString::fromStdString(t.id)).arg(k + 1).arg(runs)))
+                    if (!step(encodeSteps + i * runs + k, tr("matching %1 (run %2 of %3)")
+                                                              .arg(QString::fromStdString(t.id))
+                                                              .arg(k + 1)
+                                                              .arg(runs)))
                         return;
                     s.runs.push_back(
                         queryScene(*cell, references, parameters, v, std::uint64_t(k)).trace.pi);
@@ -539,17 +580,7 @@ void StepperView::decideAll() {
         t.correct = t.error.isEmpty() && t.correctRuns == int(t.runs.size());
     }
     summary_ = summarise(tests_);
-    summaryLabel_->setText(
-        tr("<b>P_acc</b> %1 (%2/%3) &nbsp; <b>P_rej</b> %4 (%5/%6) &nbsp; <b>P_overall</b> %7 "
-           "&nbsp; over %8 run(s)")
-            .arg(percent(summary_.pAcc))
-            .arg(summary_.correctPositives)
-            .arg(summary_.positives * summary_.runs)
-            .arg(percent(summary_.pRej))
-            .arg(summary_.correctNegatives)
-            .arg(summary_.negatives * summary_.runs)
-            .arg(percent(summary_.pOverall))
-            .arg(summary_.runs));
+    updateSummary();
     refreshTable();
     showCurrent();
 }
@@ -584,8 +615,9 @@ void StepperView::refreshTable() {
     for (int r = 0; r < int(tests_.size()); ++r) {
         const auto& t = tests_[r];
         const auto* match = t.trace.match();
-        const QString decision =
-            t.error.isEmpty() ? QString::fromLatin1(toString(t.trace.decision)) : tr("error");
+        const QString decision = t.error.isEmpty()
+                                     ? srs::widgets::DecisionPanel::decisionText(t.trace.accepted())
+                                     : tr("error");
         const QStringList cells{
             QString::fromStdString(t.id),
             joined(t.expect),

@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "srs/decision/decision_trace.hpp"
@@ -63,9 +64,9 @@ struct StepperEncodings {
 
 struct StepperSummary {
     int positives = 0, negatives = 0, decided = 0;
-    int runs = 1;                                ///< N_iter
+    int runs = 1;                                    ///< N_iter
     int correctPositives = 0, correctNegatives = 0;  ///< correct (test, run) decisions
-    double pAcc = 0, pRej = 0, pOverall = 0;  ///< percent; NaN without positives / negatives
+    double pAcc = 0, pRej = 0, pOverall = 0;         ///< percent; NaN without positives / negatives
 };
 
 class StepperView : public QWidget {
@@ -134,6 +135,10 @@ class StepperView : public QWidget {
     void decideAll();
     void refreshTable();
     void showCurrent();
+    void updateSummary();
+    /// Re-sets the static texts in the current language (QEvent::LanguageChange).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
 
     std::shared_ptr<const StudioDatabase> database_;
     QString manifestPath_;
@@ -152,6 +157,7 @@ class StepperView : public QWidget {
     QPushButton* previous_;
     QPushButton* next_;
     QLabel* summaryLabel_;
+    std::vector<std::pair<QLabel*, const char*>> labels_;  ///< control labels, source texts
     QTableWidget* table_;
     srs::widgets::DecisionPanel* panel_;
     QFutureWatcher<std::shared_ptr<JobResult>> watcher_;

@@ -15,3 +15,20 @@ foreach(source ${sources})
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg;SRS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}")
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg)
+
+# The translations are complete and up to date with the sources' tr() strings
+# (translations/check_translations.cmake, docs/translations.md).
+get_property(srs_tr_sources GLOBAL PROPERTY SRS_TRANSLATION_SOURCES)
+get_property(srs_tr_includes GLOBAL PROPERTY SRS_TRANSLATION_INCLUDES)
+get_property(srs_tr_ts GLOBAL PROPERTY SRS_TS_FILES)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/translation_check_inputs.cmake CONTENT
+"set(LUPDATE \"$<TARGET_FILE:Qt6::lupdate>\")
+set(TS_FILES \"${srs_tr_ts}\")
+set(SOURCES \"${srs_tr_sources}\")
+set(INCLUDES \"${srs_tr_includes}\")
+set(WORK_DIR \"${CMAKE_CURRENT_BINARY_DIR}/translation_check\")
+")
+add_test(NAME app_translations_complete
+         COMMAND ${CMAKE_COMMAND} -DINPUTS=${CMAKE_CURRENT_BINARY_DIR}/translation_check_inputs.cmake
+                 -P ${PROJECT_SOURCE_DIR}/translations/check_translations.cmake)
+set_tests_properties(app_translations_complete PROPERTIES TIMEOUT 120 LABELS app)

@@ -1,5 +1,6 @@
 #include "srs/widgets/decision_panel.hpp"
 
+#include <QEvent>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -21,7 +22,7 @@ namespace srs::widgets {
 
 namespace {
 QString number(double x, int decimals) {
-    return std::isnan(x) ? QStringLiteral("n/a") : QString::number(x, 'f', decimals);
+    return std::isnan(x) ? DecisionPanel::tr("n/a") : QString::number(x, 'f', decimals);
 }
 }  // namespace
 
@@ -33,11 +34,9 @@ DecisionPanel::DecisionPanel(QWidget* parent)
       decision_(new QLabel(this)),
       thresholds_(new QLabel(this)),
       explanation_(new QPlainTextEdit(this)),
-      export_(new QPushButton(tr("Export tables…"), this)) {
+      export_(new QPushButton(this)),
+      heading_(new QLabel(this)) {
     export_->setObjectName(QStringLiteral("exportTables"));
-    export_->setToolTip(
-        tr("Write Π_s, Δ_s and Ξ_s as pi.csv, delta.csv, xi.csv and all of "
-           "them with the decision and the parameters as decision.json"));
     export_->setEnabled(false);
     connect(export_, &QPushButton::clicked, this, &DecisionPanel::exportTablesInteractively);
     proxy_->setSourceModel(model_);
@@ -65,8 +64,7 @@ DecisionPanel::DecisionPanel(QWidget* parent)
     auto* topLayout = new QVBoxLayout(top);
     topLayout->setContentsMargins(0, 0, 0, 0);
     auto* heading = new QHBoxLayout;
-    heading->addWidget(
-        new QLabel(tr("Match statistic matrix Π_s (candidate in yellow, Δ_s in blue)"), top), 1);
+    heading->addWidget(heading_, 1);
     heading->addWidget(export_);
     topLayout->addLayout(heading);
     topLayout->addWidget(table_, 1);
@@ -79,6 +77,27 @@ DecisionPanel::DecisionPanel(QWidget* parent)
     splitter->setStretchFactor(1, 2);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(splitter);
+    retranslate();
+}
+
+QString DecisionPanel::decisionText(bool accepted) {
+    return accepted ? tr("ACCEPT") : tr("REJECT");
+}
+
+void DecisionPanel::retranslate() {
+    export_->setText(tr("Export tables…"));
+    export_->setToolTip(
+        tr("Write Π_s, Δ_s and Ξ_s as pi.csv, delta.csv, xi.csv and all of "
+           "them with the decision and the parameters as decision.json"));
+    heading_->setText(tr("Match statistic matrix Π_s (candidate in yellow, Δ_s in blue)"));
+    if (hasTrace_)
+        showTraceTexts();
+}
+
+void DecisionPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();  // the model hears the event itself (it is a child)
+    QWidget::changeEvent(event);
 }
 
 void DecisionPanel::setTrace(const DecisionTrace& trace, const QString& parametersJson) {
@@ -88,20 +107,28 @@ void DecisionPanel::setTrace(const DecisionTrace& trace, const QString& paramete
     export_->setEnabled(true);
     model_->setTrace(trace);
     table_->sortByColumn(MatchStatisticsModel::Gc, Qt::DescendingOrder);
+    showTraceTexts();
+}
+
+void DecisionPanel::showTraceTexts() {
+    const DecisionTrace& trace = trace_;
     const auto& xi = trace.xi;
     QString xiText = QStringLiteral("[%1").arg(number(xi.nPercent, 1));
-    for (double v : xi.rho) xiText += QLatin1Char(' ') + number(v, 2);
-    for (double v : xi.tau) xiText += QLatin1Char(' ') + number(v, 2);
+    for (double v : xi.rho)
+        xiText += QLatin1Char(' ') + number(v, 2);
+    for (double v : xi.tau)
+        xiText += QLatin1Char(' ') + number(v, 2);
     xiText += QLatin1Char(']');
-    thresholds_->setText(tr("<b>Ξ_s</b> = %1 &nbsp; <b>t_rank</b> = %2 &nbsp; <b>D_t</b> = %3 "
-                            "&nbsp; <b>D_min</b> = %4 &nbsp; <b>G_cand</b> = %5%6")
-                             .arg(xiText, number(trace.tRank(), 3), number(trace.dT, 3),
-                                  number(trace.dMinUsed, 3), number(trace.gCand, 3),
-                                  trace.ambiguous ? tr(" &nbsp; (ambiguous: Δ_s empty)")
-                                                  : QString()));
+    thresholds_->setText(
+        tr("<b>Ξ_s</b> = %1 &nbsp; <b>t_rank</b> = %2 &nbsp; <b>D_t</b> = %3 "
+           "&nbsp; <b>D_min</b> = %4 &nbsp; <b>G_cand</b> = %5%6")
+            .arg(xiText, number(trace.tRank(), 3), number(trace.dT, 3), number(trace.dMinUsed, 3),
+                 number(trace.gCand, 3),
+                 trace.ambiguous ? tr(" &nbsp; (ambiguous: Δ_s empty)") : QString()));
     const bool accepted = trace.accepted();
-    QString text = accepted ? tr("ACCEPT") : tr("REJECT");
-    if (const auto* m = trace.match()) text += QStringLiteral("  —  ") + QString::fromStdString(m->referenceId);
+    QString text = decisionText(accepted);
+    if (const auto* m = trace.match())
+        text += QStringLiteral("  —  ") + QString::fromStdString(m->referenceId);
     decision_->setText(text);
     QPalette palette = decision_->palette();
     palette.setColor(QPalette::Window, accepted ? acceptColour() : rejectColour());

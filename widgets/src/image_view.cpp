@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QContextMenuEvent>
+#include <QEvent>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QImageWriter>
@@ -36,7 +37,7 @@ class ImageCanvas : public QWidget {
         p.fillRect(rect(), QColor(40, 40, 40));
         if (view_->image_.isNull()) {
             p.setPen(Qt::lightGray);
-            p.drawText(rect(), Qt::AlignCenter, tr("no image"));
+            p.drawText(rect(), Qt::AlignCenter, ImageView::tr("no image"));
             return;
         }
         p.setRenderHint(QPainter::SmoothPixmapTransform, view_->zoom_ < 1.0);
@@ -90,7 +91,7 @@ ImageView::ImageView(QWidget* parent)
       canvas_(new ImageCanvas(this)),
       valueLabel_(new QLabel(this)),
       legend_(new ColourLegend(this)),
-      saveAction_(new QAction(tr("Save image as PNG…"), this)) {
+      saveAction_(new QAction(this)) {
     saveAction_->setObjectName(QStringLiteral("saveImageAction"));
     saveAction_->setEnabled(false);
     connect(saveAction_, &QAction::triggered, this, &ImageView::saveImageAs);
@@ -106,6 +107,26 @@ ImageView::ImageView(QWidget* parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(canvas_, 1);
     layout->addLayout(bottom);
+    retranslate();
+}
+
+void ImageView::retranslate() {
+    saveAction_->setText(tr("Save image as PNG…"));
+    valueLabel_->setText(sizeText());
+    canvas_->update();  // "no image"
+}
+
+void ImageView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
+}
+
+QString ImageView::sizeText() const {
+    return image_.isNull() ? QString()
+                           : tr("%1 × %2 px — wheel: zoom, drag: pan, double-click: fit")
+                                 .arg(image_.width())
+                                 .arg(image_.height());
 }
 
 ImageView::~ImageView() = default;
@@ -115,11 +136,7 @@ void ImageView::setImage(const QImage& image, const cv::Mat& values, const QStri
     values_ = values;
     valueName_ = valueName;
     saveAction_->setEnabled(!image.isNull());
-    valueLabel_->setText(image.isNull()
-                             ? QString()
-                             : tr("%1 × %2 px — wheel: zoom, drag: pan, double-click: fit")
-                                   .arg(image.width())
-                                   .arg(image.height()));
+    valueLabel_->setText(sizeText());
     fitToWindow();
 }
 

@@ -1,5 +1,6 @@
 #include "srs/widgets/match_statistics_model.hpp"
 
+#include <QEvent>
 #include <QFont>
 #include <algorithm>
 #include <cmath>
@@ -7,6 +8,19 @@
 namespace srs::widgets {
 
 MatchStatisticsModel::MatchStatisticsModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void MatchStatisticsModel::retranslate() {
+    if (columnCount() > 0)
+        emit headerDataChanged(Qt::Horizontal, 0, columnCount() - 1);
+    if (rowCount() > 0 && columnCount() > 0)
+        emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+}
+
+bool MatchStatisticsModel::event(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    return QAbstractTableModel::event(event);
+}
 
 void MatchStatisticsModel::setTrace(const DecisionTrace& trace) {
     beginResetModel();
@@ -28,17 +42,27 @@ bool MatchStatisticsModel::inDelta(int row) const {
 }
 
 QVariant MatchStatisticsModel::data(const QModelIndex& index, int role) const {
-    if (!index.isValid() || index.row() >= rowCount()) return {};
+    if (!index.isValid() || index.row() >= rowCount())
+        return {};
     const auto& r = trace_.pi[static_cast<std::size_t>(index.row())];
     const bool isCandidate =
         trace_.candidate && *trace_.candidate == static_cast<std::size_t>(index.row());
     auto number = [&](int column) -> double {
         switch (column) {
-            case NPercent: return r.nPercent;
-            case RhoX: case RhoY: case RhoZ: return r.rho[static_cast<std::size_t>(column - RhoX)];
-            case TauX: case TauY: case TauZ: return r.tau[static_cast<std::size_t>(column - TauX)];
-            case Gc: return r.gc;
-            default: return std::nan("");
+            case NPercent:
+                return r.nPercent;
+            case RhoX:
+            case RhoY:
+            case RhoZ:
+                return r.rho[static_cast<std::size_t>(column - RhoX)];
+            case TauX:
+            case TauY:
+            case TauZ:
+                return r.tau[static_cast<std::size_t>(column - TauX)];
+            case Gc:
+                return r.gc;
+            default:
+                return std::nan("");
         }
     };
     const int column = index.column();
@@ -47,17 +71,27 @@ QVariant MatchStatisticsModel::data(const QModelIndex& index, int role) const {
         dimensionColumn && !r.available[static_cast<std::size_t>((column - RhoX) % 3)];
     switch (role) {
         case Qt::DisplayRole:
-            if (column == Id) return QString::fromStdString(r.referenceId);
-            if (column == InDelta) return inDelta(index.row()) ? tr("Δ_s") : QString();
-            if (unavailable) return tr("n/a");
-            return QString::number(number(column), 'f', column == NPercent ? 1 : column == Gc ? 3 : 2);
+            if (column == Id)
+                return QString::fromStdString(r.referenceId);
+            if (column == InDelta)
+                return inDelta(index.row()) ? tr("Δ_s") : QString();
+            if (unavailable)
+                return tr("n/a");
+            return QString::number(number(column), 'f',
+                                   column == NPercent ? 1
+                                   : column == Gc     ? 3
+                                                      : 2);
         case SortRole:
-            if (column == Id) return QString::fromStdString(r.referenceId);
-            if (column == InDelta) return inDelta(index.row()) ? 1 : 0;
+            if (column == Id)
+                return QString::fromStdString(r.referenceId);
+            if (column == InDelta)
+                return inDelta(index.row()) ? 1 : 0;
             return unavailable ? -2.0 : number(column);
         case Qt::BackgroundRole:
-            if (isCandidate) return candidateColour();
-            if (inDelta(index.row())) return deltaColour();
+            if (isCandidate)
+                return candidateColour();
+            if (inDelta(index.row()))
+                return deltaColour();
             return {};
         case Qt::FontRole:
             if (isCandidate) {
@@ -70,8 +104,10 @@ QVariant MatchStatisticsModel::data(const QModelIndex& index, int role) const {
             return column == Id ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                                 : QVariant(Qt::AlignRight | Qt::AlignVCenter);
         case Qt::ToolTipRole:
-            if (isCandidate) return tr("Candidate match G_cand (eq 6.9)");
-            if (inDelta(index.row())) return tr("Row of the decision matrix Δ_s");
+            if (isCandidate)
+                return tr("Candidate match G_cand (eq 6.9)");
+            if (inDelta(index.row()))
+                return tr("Row of the decision matrix Δ_s");
             return {};
         default:
             return {};
@@ -80,20 +116,33 @@ QVariant MatchStatisticsModel::data(const QModelIndex& index, int role) const {
 
 QVariant MatchStatisticsModel::headerData(int section, Qt::Orientation orientation,
                                           int role) const {
-    if (role != Qt::DisplayRole) return {};
-    if (orientation == Qt::Vertical) return section + 1;
+    if (role != Qt::DisplayRole)
+        return {};
+    if (orientation == Qt::Vertical)
+        return section + 1;
     switch (section) {
-        case Id: return tr("Reference");
-        case NPercent: return tr("N%");
-        case RhoX: return QStringLiteral("Sρx");
-        case RhoY: return QStringLiteral("Sρy");
-        case RhoZ: return QStringLiteral("Sρz");
-        case TauX: return QStringLiteral("Kτx");
-        case TauY: return QStringLiteral("Kτy");
-        case TauZ: return QStringLiteral("Kτz");
-        case Gc: return QStringLiteral("G_c");
-        case InDelta: return tr("Δ_s");
-        default: return {};
+        case Id:
+            return tr("Reference");
+        case NPercent:
+            return tr("N%");
+        case RhoX:
+            return QStringLiteral("Sρx");
+        case RhoY:
+            return QStringLiteral("Sρy");
+        case RhoZ:
+            return QStringLiteral("Sρz");
+        case TauX:
+            return QStringLiteral("Kτx");
+        case TauY:
+            return QStringLiteral("Kτy");
+        case TauZ:
+            return QStringLiteral("Kτz");
+        case Gc:
+            return QStringLiteral("G_c");
+        case InDelta:
+            return tr("Δ_s");
+        default:
+            return {};
     }
 }
 

@@ -1,5 +1,6 @@
 #include "srs/widgets/scene_cloud_view.hpp"
 
+#include <QEvent>
 #include <QGuiApplication>
 #include <QLabel>
 #include <QOffscreenSurface>
@@ -65,39 +66,57 @@ QSurfaceFormat vtkSurfaceFormat() {
     return format;
 }
 
+/// Why there is no OpenGL: a source text (translated when shown) and its arguments.
 struct GlProbe {
     bool available = false;
-    QString reason;
+    const char* reason = nullptr;
+    QStringList arguments;
 };
 
 GlProbe probeGl() {
 #ifndef SRS_WITH_VTK
-    return {false, QStringLiteral("this build has no VTK (SRS_WITH_VTK=OFF)")};
+    return {false,
+            QT_TRANSLATE_NOOP("srs::widgets::SceneCloudView",
+                              "this build has no VTK (SRS_WITH_VTK=OFF)"),
+            {}};
 #else
     if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance()))
-        return {false, QStringLiteral("no QGuiApplication")};
+        return {false, QT_TRANSLATE_NOOP("srs::widgets::SceneCloudView", "no QGuiApplication"), {}};
     const QString platform = QGuiApplication::platformName();
     // QOpenGLWidget under these platforms aborts or segfaults (PLATFORM.md).
     if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
-        return {false, QStringLiteral("the Qt platform \"%1\" has no OpenGL").arg(platform)};
+        return {false,
+                QT_TRANSLATE_NOOP("srs::widgets::SceneCloudView",
+                                  "the Qt platform \"%1\" has no OpenGL"),
+                {platform}};
     if (qEnvironmentVariableIntValue("SRS_DISABLE_GL") != 0)
-        return {false, QStringLiteral("OpenGL disabled by SRS_DISABLE_GL")};
+        return {
+            false,
+            QT_TRANSLATE_NOOP("srs::widgets::SceneCloudView", "OpenGL disabled by SRS_DISABLE_GL"),
+            {}};
     QOpenGLContext context;
     context.setFormat(vtkSurfaceFormat());
     if (!context.create())
-        return {false, QStringLiteral("no OpenGL context could be created")};
+        return {
+            false,
+            QT_TRANSLATE_NOOP("srs::widgets::SceneCloudView", "no OpenGL context could be created"),
+            {}};
     QOffscreenSurface surface;
     surface.setFormat(context.format());
     surface.create();
     if (!surface.isValid() || !context.makeCurrent(&surface))
-        return {false, QStringLiteral("the OpenGL context could not be made current")};
+        return {false,
+                QT_TRANSLATE_NOOP("srs::widgets::SceneCloudView",
+                                  "the OpenGL context could not be made current"),
+                {}};
     const auto version = context.format().version();
     context.doneCurrent();
     if (version < qMakePair(3, 2))
-        return {false, QStringLiteral("OpenGL %1.%2 is below the 3.2 VTK needs")
-                           .arg(version.first)
-                           .arg(version.second)};
-    return {true, {}};
+        return {false,
+                QT_TRANSLATE_NOOP("srs::widgets::SceneCloudView",
+                                  "OpenGL %1.%2 is below the 3.2 VTK needs"),
+                {QString::number(version.first), QString::number(version.second)}};
+    return {true, nullptr, {}};
 #endif
 }
 
@@ -127,7 +146,13 @@ bool vtkOpenGlAvailable() {
 }
 
 QString vtkOpenGlUnavailableReason() {
-    return glProbe().reason;
+    const GlProbe probe = glProbe();
+    if (probe.reason == nullptr)
+        return {};
+    QString text = SceneCloudView::tr(probe.reason);
+    for (const QString& argument : probe.arguments)
+        text = text.arg(argument);
+    return text;
 }
 
 std::vector<SceneCorrespondence> verifiedCorrespondences(const SceneComparison& comparison) {
@@ -739,12 +764,7 @@ SceneCloudView::SceneCloudView(QWidget* parent) : QWidget(parent), impl_(std::ma
     }
 #endif
     if (!glAvailable()) {
-        impl_->placeholder = new QLabel(
-            tr("3-D view unavailable: OpenGL is unavailable (%1). Run the studio on an X11 "
-               "display (or under xvfb-run with QT_QPA_PLATFORM=xcb) to see the Scene matrices "
-               "in 3-D.")
-                .arg(vtkOpenGlUnavailableReason()),
-            this);
+        impl_->placeholder = new QLabel(this);
         impl_->placeholder->setObjectName(QStringLiteral("sceneCloudPlaceholder"));
         impl_->placeholder->setAlignment(Qt::AlignCenter);
         impl_->placeholder->setWordWrap(true);
@@ -752,8 +772,24 @@ SceneCloudView::SceneCloudView(QWidget* parent) : QWidget(parent), impl_(std::ma
         layout->addWidget(impl_->placeholder);
     }
     setMinimumSize(240, 180);
+    retranslate();
     impl_->rebuild();
     impl_->resetCamera();
+}
+
+void SceneCloudView::retranslate() {
+    if (impl_->placeholder)
+        impl_->placeholder->setText(
+            tr("3-D view unavailable: OpenGL is unavailable (%1). Run the studio on an X11 "
+               "display (or under xvfb-run with QT_QPA_PLATFORM=xcb) to see the Scene matrices "
+               "in 3-D.")
+                .arg(vtkOpenGlUnavailableReason()));
+}
+
+void SceneCloudView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
 }
 
 SceneCloudView::~SceneCloudView() {

@@ -1,5 +1,6 @@
 #include "srs/widgets/scene_library_model.hpp"
 
+#include <QEvent>
 #include <QIcon>
 #include <QPixmap>
 #include <algorithm>
@@ -7,6 +8,19 @@
 namespace srs::widgets {
 
 SceneLibraryModel::SceneLibraryModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void SceneLibraryModel::retranslate() {
+    if (columnCount() > 0)
+        emit headerDataChanged(Qt::Horizontal, 0, columnCount() - 1);
+    if (rowCount() > 0 && columnCount() > 0)
+        emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+}
+
+bool SceneLibraryModel::event(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    return QAbstractTableModel::event(event);
+}
 
 void SceneLibraryModel::setEntries(std::vector<SceneLibraryEntry> entries) {
     beginResetModel();

@@ -19,7 +19,7 @@ class MatchStatisticsModel;
 
 class DecisionPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit DecisionPanel(QWidget* parent = nullptr);
     /// Shows `trace`; `parametersJson` (the Parameters of the run) is recorded
     /// in decision.json by exportTables (only the decision parameters when empty).
@@ -42,10 +42,18 @@ public:
     [[nodiscard]] QLabel* thresholdLabel() const { return thresholds_; }
     [[nodiscard]] QPlainTextEdit* explanationView() const { return explanation_; }
 
+    /// "ACCEPT" / "REJECT" in the current language (the banner, the stepper's table).
+    static QString decisionText(bool accepted);
     static QColor acceptColour() { return {30, 140, 60}; }
     static QColor rejectColour() { return {190, 40, 40}; }
 
-private:
+  private:
+    /// Re-sets the static texts and the shown trace's texts in the current
+    /// language (QEvent::LanguageChange); the explanation is the core's (English).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
+    void showTraceTexts();
+
     MatchStatisticsModel* model_;
     QSortFilterProxyModel* proxy_;
     QTableView* table_;
@@ -53,6 +61,7 @@ private:
     QLabel* thresholds_;
     QPlainTextEdit* explanation_;
     QPushButton* export_;
+    QLabel* heading_;
     DecisionTrace trace_;
     QString parametersJson_;
     bool hasTrace_ = false;

@@ -59,6 +59,10 @@ class ImageView : public QWidget {
 
   private:
     friend class ImageCanvas;
+    /// Re-sets the texts in the current language (QEvent::LanguageChange).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
+    [[nodiscard]] QString sizeText() const;
     void hover(QPointF canvasPoint);
 
     QImage image_;

@@ -10,7 +10,7 @@ namespace srs::widgets {
 
 class MatchStatisticsModel : public QAbstractTableModel {
     Q_OBJECT
-public:
+  public:
     enum Column { Id, NPercent, RhoX, RhoY, RhoZ, TauX, TauY, TauZ, Gc, InDelta, ColumnCount };
     static constexpr int SortRole = Qt::UserRole + 1;  ///< numbers for numeric sorting
 
@@ -28,7 +28,12 @@ public:
     static QColor candidateColour() { return {255, 236, 110}; }
     static QColor deltaColour() { return {200, 225, 255}; }
 
-private:
+    /// Headers and texts in the current language: emits headerDataChanged and
+    /// dataChanged (also on QEvent::LanguageChange reaching the model).
+    void retranslate();
+    bool event(QEvent* event) override;
+
+  private:
     [[nodiscard]] bool inDelta(int row) const;
     DecisionTrace trace_;
 };

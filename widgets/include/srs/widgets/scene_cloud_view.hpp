@@ -133,6 +133,9 @@ class SceneCloudView : public QWidget {
     void keypointPicked(int scene, int channel, int row);
 
   private:
+    /// Re-sets the placeholder's text in the current language (QEvent::LanguageChange).
+    void retranslate();
+    void changeEvent(QEvent* event) override;
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

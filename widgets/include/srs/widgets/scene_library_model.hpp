@@ -46,6 +46,11 @@ class SceneLibraryModel : public QAbstractTableModel {
     [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation,
                                       int role) const override;
 
+    /// Headers and texts in the current language: emits headerDataChanged and
+    /// dataChanged (also on QEvent::LanguageChange reaching the model).
+    void retranslate();
+    bool event(QEvent* event) override;
+
   private:
     std::vector<SceneLibraryEntry> entries_;
 };
