@@ -635,6 +635,17 @@ bool CurationView::removeScenes(const std::vector<std::int64_t>& ids) {
     return int(session_->database().sceneCount()) == before - int(ids.size());
 }
 
+void CurationView::announceCommit(int done, int total, const QString& name) {
+    // from the worker: the GUI thread records it, after the commit happened
+    QMetaObject::invokeMethod(
+        this,
+        [this, done, total, name] {
+            committed_ << name;
+            emit sceneCommitted(done, total, name);
+        },
+        Qt::QueuedConnection);
+}
+
 void CurationView::fail(const QString& message) {
     lastError_ = message;
     title_->setText(message);
@@ -746,14 +757,7 @@ void CurationView::startExamine(ImportItems items) {
                             return;
                         job->ids.push_back(db->addScene(c.scene));
                         const QString name = QString::fromStdString(c.name);
-                        const int done = ++committed;
-                        QMetaObject::invokeMethod(
-                            this,
-                            [this, done, total, name] {
-                                committed_ << name;
-                                emit sceneCommitted(done, total, name);
-                            },
-                            Qt::QueuedConnection);
+                        announceCommit(++committed, total, name);
                     });
                 job->stopped = promise.isCanceled();
             } catch (const std::exception& e) {
@@ -927,14 +931,7 @@ void CurationView::commitReview() {
                     return !promise.isCanceled();
                 },
                 [&, done = 0](const QString& name, std::int64_t) mutable {
-                    ++done;
-                    QMetaObject::invokeMethod(
-                        this,
-                        [this, done, total, name] {
-                            committed_ << name;
-                            emit sceneCommitted(done, total, name);
-                        },
-                        Qt::QueuedConnection);
+                    announceCommit(++done, total, name);
                 });
         } catch (const std::exception& e) {
             job->error = QString::fromStdString(e.what());

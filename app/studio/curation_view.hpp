@@ -127,6 +127,8 @@ class CurationView : public QWidget {
     void showReview();
     void showReviewMatch(int row);
     void fail(const QString& message);
+    /// Thread-safe: queues sceneCommitted for the GUI thread.
+    void announceCommit(int done, int total, const QString& name);
     void startBusy(const QString& what, int total);
     void stopBusy();
     bool editField(std::int64_t id, SceneField field, const std::string& value);

@@ -24,29 +24,14 @@
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
 #include "srs/widgets/scene_library_model.hpp"
+#include "studio_test_support.hpp"
 
 using srs::studio::CurationView;
 using srs::studio::MainWindow;
-
+using srs::test::cyanPixels;
+using srs::test::output;
+using srs::test::saveShot;
 namespace {
-QString output(const QString& name) {
-    return qEnvironmentVariable("SRS_TEST_OUTPUT", QDir::tempPath()) + QLatin1Char('/') + name;
-}
-
-void saveShot(QWidget& w, const QString& name) {
-    const QImage shot = w.grab().toImage();
-    QVERIFY(shot.save(output(name)));
-    QVERIFY(srs::widgets::hasContent(shot));
-}
-
-int cyanPixels(const QImage& image) {
-    int n = 0;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x)
-            n += image.pixelColor(x, y) == QColor(0, 255, 255) ? 1 : 0;
-    return n;
-}
-
 std::int64_t idOf(const srs::ReferenceDatabase& db, const std::string& name) {
     const auto id = db.findScene(name);
     return id ? *id : -1;

@@ -19,12 +19,11 @@
 #include "srs/evaluation/manifest.hpp"
 #include "srs/widgets/decision_panel.hpp"
 #include "studio_database.hpp"
+#include "studio_test_support.hpp"
+
+using srs::test::output;
 
 namespace {
-
-QString output(const QString& name) {
-    return qEnvironmentVariable("SRS_TEST_OUTPUT", QDir::tempPath()) + QLatin1Char('/') + name;
-}
 
 QByteArray readAll(const QString& path) {
     QFile file(path);

@@ -20,8 +20,10 @@
 #include "srs/widgets/decision_panel.hpp"
 #include "srs/widgets/mat_image.hpp"
 #include "stepper_view.hpp"
+#include "studio_test_support.hpp"
 
 using srs::studio::MainWindow;
+using srs::test::output;
 
 namespace {
 const char* const kMainWindow = "srs::studio::MainWindow";
@@ -84,9 +86,6 @@ void compareTexts(const VisibleTexts& seen, const VisibleTexts& expected) {
     QVERIFY2(seen.banner.startsWith(expected.banner), qPrintable(seen.banner));
 }
 
-QString output(const QString& name) {
-    return qEnvironmentVariable("SRS_TEST_OUTPUT", QDir::tempPath()) + QLatin1Char('/') + name;
-}
 }  // namespace
 
 class StudioTranslationTest : public QObject {

@@ -8,9 +8,9 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
-#include <QSettings>
 #include <QProcess>
 #include <QProgressBar>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTableView>
@@ -32,8 +32,12 @@
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
 #include "stepper_view.hpp"
+#include "studio_test_support.hpp"
 
 using srs::studio::MainWindow;
+using srs::test::cyanPixels;
+using srs::test::output;
+using srs::test::saveShot;
 
 namespace {
 /// Counts timer ticks while the event loop turns and records the longest gap.
@@ -55,15 +59,6 @@ struct Heartbeat {
     }
 };
 
-QString output(const QString& name) {
-    return qEnvironmentVariable("SRS_TEST_OUTPUT", QDir::tempPath()) + QLatin1Char('/') + name;
-}
-
-void saveShot(QWidget& w, const QString& name) {
-    const QImage shot = w.grab().toImage();
-    QVERIFY(shot.save(output(name)));
-    QVERIFY(srs::widgets::hasContent(shot));
-}
 }  // namespace
 
 class StudioViewsTest : public QObject {
@@ -238,11 +233,7 @@ class StudioViewsTest : public QObject {
         QVERIFY(!rows.empty());
         const QImage pair = query->correspondenceView()->image();
         QVERIFY(srs::widgets::hasContent(pair));
-        int cyan = 0;
-        for (int y = 0; y < pair.height(); ++y)
-            for (int x = 0; x < pair.width(); ++x)
-                if (pair.pixelColor(x, y) == QColor(0, 255, 255))
-                    ++cyan;
+        const int cyan = cyanPixels(pair);
         QVERIFY2(cyan > 50, "no cyan correspondence lines");
         saveShot(window, QStringLiteral("studio_query.png"));
         // per-channel toggles: V off leaves the H and S lines
@@ -469,9 +460,11 @@ class StudioViewsTest : public QObject {
             const auto capture = srs::loadSceneCapture(
                 scene.framePaths[0], scene.framePaths.size() > 1 ? scene.framePaths[1] : "");
             noRoiRefs.push_back(
-                {scene.name, window.database()->references[std::size_t(window.database()->indexOf(
-                                 QString::fromStdString(scene.name)))]
-                                 .place,
+                {scene.name,
+                 window.database()
+                     ->references[std::size_t(
+                         window.database()->indexOf(QString::fromStdString(scene.name)))]
+                     .place,
                  srs::encodeScene(capture, encoding, srs::EncodingOptions::fromVariant(noRoi))
                      .cell});
         }

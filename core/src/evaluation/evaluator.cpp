@@ -1,5 +1,7 @@
 #include "srs/evaluation/evaluator.hpp"
 
+#include "srs/parallel_for.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -38,29 +40,10 @@ struct EncodedScene {
     double ms = 0;
 };
 
-/// Runs f(i) for i in [0, n) on `threads` workers; exceptions are rethrown in order.
+/// Runs f(i) for i in [0, n) on `threads` workers (0: all); exceptions are rethrown in order.
 template <class F>
 void parallelFor(std::size_t n, int threads, F f) {
-    const int workers = std::max(1, std::min<int>(resolveThreadCount(threads), static_cast<int>(n)));
-    std::atomic<std::size_t> next{0};
-    std::vector<std::exception_ptr> errors(n);
-    auto work = [&] {
-        for (std::size_t i = next++; i < n; i = next++) {
-            try {
-                f(i);
-            } catch (...) {
-                errors[i] = std::current_exception();
-            }
-        }
-    };
-    if (workers <= 1) {
-        work();
-    } else {
-        std::vector<std::jthread> pool;
-        for (int t = 0; t < workers; ++t) pool.emplace_back(work);
-    }
-    for (auto& e : errors)
-        if (e) std::rethrow_exception(e);
+    detail::parallelFor(n, resolveThreadCount(threads), f);
 }
 
 std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& scenes, const Parameters& parameters,

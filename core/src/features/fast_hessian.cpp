@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "parallel_for.hpp"
+#include "srs/parallel_for.hpp"
 
 namespace srs {
 

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "fast_hessian.hpp"
-#include "parallel_for.hpp"
+#include "srs/parallel_for.hpp"
 #include "srs/error.hpp"
 
 namespace srs {

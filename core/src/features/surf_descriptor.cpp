@@ -94,8 +94,13 @@ HaarResponse haarResponse(const IntegralImage& integral, int x, int y, int half)
 float surfOrientation(const IntegralImage& integral, float x, float y, float scale) noexcept {
     const auto& samples = orientationSamples();
     const int half = std::max(1, roundToInt(2.0 * scale));  // wavelet side 4s
+    // Votes are ordered by a pseudo-angle (monotone in the true angle, no
+    // trigonometry) and the window of width π/3 is tested geometrically:
+    // the angle θ from the window's first vote b to v is below π/3 iff
+    // b × v ≥ 0 and b·v > cos(π/3)|b||v|. Same windows as with atan2, a
+    // fraction of the cost (atan2 was a quarter of the encoder's time).
     struct Vote {
-        double angle, dx, dy;
+        double key, dx, dy, norm;
         int index;  // tie-break: a total order makes std::sort deterministic
     };
     std::array<Vote, 4 * (kOrientationRadius + 1) * (kOrientationRadius + 1)> votes;  // [0, n) used
@@ -108,9 +113,10 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
         if (dx == 0.0 && dy == 0.0) {
             continue;
         }
-        // float atan2: the angle only orders the votes and bounds the window.
-        votes[n] = {static_cast<double>(std::atan2(static_cast<float>(dy), static_cast<float>(dx))),
-                    dx, dy, static_cast<int>(n)};
+        // the "diamond angle" in [0, 4): 0 along +x, 1 along +y, ...
+        const double key = dy >= 0.0 ? (dx >= 0.0 ? dy / (dx + dy) : 1.0 - dx / (dy - dx))
+                                     : (dx < 0.0 ? 2.0 - dy / (-dx - dy) : 3.0 + dx / (dx - dy));
+        votes[n] = {key, dx, dy, std::sqrt(dx * dx + dy * dy), static_cast<int>(n)};
         ++n;
     }
     if (n == 0) {
@@ -118,11 +124,11 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     }
     std::sort(votes.begin(), votes.begin() + static_cast<std::ptrdiff_t>(n),
               [](const Vote& a, const Vote& b) {
-                  return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
+                  return a.key < b.key || (a.key == b.key && a.index < b.index);
               });
     // Sliding window of width π/3: the sums only change when the window
     // passes a vote, so every window starting at a vote covers all cases.
-    const double window = std::numbers::pi / 3.0;
+    const double cosWindow = 0.5;  // cos(π/3)
     double bestNorm = -1.0;
     double bestX = 0.0;
     double bestY = 0.0;
@@ -131,11 +137,18 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     double sumX = 0.0;
     double sumY = 0.0;
     for (std::size_t begin = 0; begin < n; ++begin) {
-        const double limit = votes[begin].angle + window;
+        const Vote& b = votes[begin];
+        end = std::max(end, begin);
         while (end < begin + n) {
             const bool wrapped = end >= n;
             const Vote& v = votes[wrapped ? end - n : end];
-            if ((wrapped ? v.angle + kTwoPi : v.angle) >= limit) {
+            // a wrapped vote at b's own angle is a full turn away
+            if (wrapped && v.key == b.key) {
+                break;
+            }
+            const double cross = b.dx * v.dy - b.dy * v.dx;
+            const double dot = b.dx * v.dx + b.dy * v.dy;
+            if (!(cross >= 0.0 && dot > cosWindow * b.norm * v.norm)) {
                 break;
             }
             sumX += v.dx;
@@ -148,8 +161,10 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
             bestX = sumX;
             bestY = sumY;
         }
-        sumX -= votes[begin].dx;
-        sumY -= votes[begin].dy;
+        if (end > begin) {
+            sumX -= b.dx;
+            sumY -= b.dy;
+        }
     }
     double angle = std::atan2(bestY, bestX);
     if (angle < 0.0) {

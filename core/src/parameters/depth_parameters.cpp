@@ -25,6 +25,25 @@ void describe(DepthParameters& p, FieldVisitor& v) {
             "D̂_prox fades to the farthest layer this many σ from any keypoint");
     v.field("proximity_maps_after_ahc", p.proximityMapsAfterAhc,
             "build D_prox and D̂_prox from the AHC-adjusted d_prox (else from the raw d_prox)");
+    v.field("refine_radius", p.refineRadius, 0, 64,
+            "flow refinement (project addition): ZNCC patch half-size for the sub-pixel x2 of "
+            "the salient flows; 0 turns refinement off");
+    v.field("refine_search_px", p.refineSearchPx, 1, 64,
+            "flow refinement: offsets searched on each side of the SURF match along the line");
+    v.field("refine_min_correlation", p.refineMinCorrelation, -1.0, 1.0,
+            "flow refinement: a best ZNCC below this drops the flow as a mismatch");
+    v.field("consistency_neighbours", p.consistencyNeighbours, 0, 1000,
+            "flow consistency (project addition): nearest pass-(a) flows a flow is checked "
+            "against; 0 turns the check off");
+    v.field("consistency_support", p.consistencySupport, 1, 1000,
+            "flow consistency: how many of those neighbours must agree");
+    v.field("consistency_tolerance_px", p.consistencyTolerancePx, 0.0, 1e4,
+            "flow consistency: horizontal flows within this many pixels agree");
+    v.field("consistency_gradient", p.consistencyGradient, 0.0, 10.0,
+            "flow consistency: allowance per pixel of distance to the neighbour (a slanted surface)");
+    v.field("replace_inconsistent_flows", p.replaceInconsistentFlows,
+            "a salient keypoint whose flow fails refinement or consistency keeps its place in the "
+            "Scene matrix with the median flow of its neighbours (else it is dropped)");
 }
 
 }  // namespace srs

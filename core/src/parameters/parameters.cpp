@@ -295,6 +295,10 @@ void validate(const Parameters& p) {
     if (p.features.ransacPointsPerTrial > p.features.ransacMinPoints)
         throwBadInput("parameters: features.ransac_points_per_trial must not exceed "
                       "features.ransac_min_points");
+    if (p.depth.consistencyNeighbours > 0 && p.depth.consistencySupport > p.depth.consistencyNeighbours)
+        throwBadInput("parameters: depth.consistency_support (" + std::to_string(p.depth.consistencySupport) +
+                      ") must not exceed depth.consistency_neighbours (" +
+                      std::to_string(p.depth.consistencyNeighbours) + ")");
 }
 
 std::uint64_t encodingHash(const Parameters& parameters) {

@@ -1,11 +1,18 @@
 #include "srs/scene/scene_encoder.hpp"
 
+#include "srs/depth/flow_consistency.hpp"
+#include "srs/depth/flow_refinement.hpp"
+
+#include <Eigen/Dense>
 #include <algorithm>
+#include <opencv2/imgproc.hpp>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "srs/error.hpp"
 #include "srs/image/image_io.hpp"
+#include "srs/parallel_for.hpp"
 #include "srs/stage_timer.hpp"
 
 namespace srs {
@@ -75,6 +82,7 @@ cv::Mat descriptorRows(const cv::Mat& descriptors, const std::vector<int>& rows)
 /// channel, verifies them by RANSAC and appends the verified flows.
 void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1,
                 const std::vector<int>& rows2, Channel channel, const FeatureParameters& fp, std::uint64_t seed,
+                const cv::Mat& grey1, const cv::Mat& grey2, const FlowRefinementParameters& refinement,
                 ChannelFlow& flow, std::vector<FlowCorrespondence>& correspondences,
                 std::vector<Channel>* channels, std::vector<std::string>& warnings) {
     flow.correspondenceOf.assign(k1.keypoints.size(), -1);
@@ -93,8 +101,19 @@ void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<in
         p2.emplace_back(b.x, b.y);
     }
     flow.epipolar = verifyEpipolar(p1, p2, fp, seed);
+    // x2 refined along the epipolar line; a poor correlation drops the flow
+    std::vector<FlowCorrespondence> candidates;
+    for (std::size_t i = 0; i < p1.size(); ++i) candidates.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, -1});
+    const RefinedFlows refined = refineFlows(grey1, grey2, candidates, refinement);
     for (std::size_t i = 0; i < flow.matches.matches.size(); ++i) {
         if (!flow.epipolar.inliers[i]) continue;
+        if (!refined.accepted[i]) {
+            flow.epipolar.inliers[i] = 0;
+            --flow.epipolar.inlierCount;
+            ++flow.poorlyCorrelated;
+            continue;
+        }
+        p2[i].x = refined.flows[i].x2;
         const auto& m = flow.matches.matches[i];
         flow.correspondenceOf[static_cast<std::size_t>(m.index1)] = static_cast<int>(correspondences.size());
         correspondences.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, m.index1});
@@ -129,7 +148,11 @@ double meanDistanceFromCentroid(const std::vector<FlowCorrespondence>& c, bool s
 /// pass (a) found no F, RANSAC runs on these matches.
 void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1, Channel channel,
                        const FeatureParameters& fp, std::uint64_t seed, const ChannelFlow& passA,
-                       const std::vector<FlowCorrespondence>& passACorrespondences, ChannelFlow& flow,
+                       const std::vector<FlowCorrespondence>& passACorrespondences,
+                       std::span<const FlowCorrespondence> consistencySupport,
+                       const FlowConsistencyParameters& consistency, const cv::Mat& grey1,
+                       const cv::Mat& grey2, const FlowRefinementParameters& refinement,
+                       bool replaceInconsistent, ChannelFlow& flow,
                        std::vector<FlowCorrespondence>& correspondences, std::vector<Channel>& channels,
                        std::vector<std::string>& warnings) {
     flow.correspondenceOf.assign(k1.keypoints.size(), -1);
@@ -142,13 +165,18 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
     if (!forward.matches.empty()) {
         std::vector<int> partners;
         for (const auto& m : forward.matches) partners.push_back(m.index2);
-        const cv::Mat dots = k1.descriptors * descriptorRows(k2.descriptors, partners).t();  // N1 x m
+        // m x N1 dot products (Eigen's blocked product: cv::Mat's gemm took 4x longer)
+        using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+        const cv::Mat b = descriptorRows(k2.descriptors, partners);
+        const Eigen::Map<const RowMatrix> all1(k1.descriptors.ptr<float>(), k1.descriptors.rows, k1.descriptors.cols);
+        const Eigen::Map<const RowMatrix> some2(b.ptr<float>(), b.rows, b.cols);
+        const RowMatrix dots = some2 * all1.transpose();  // m x N1
         for (std::size_t q = 0; q < forward.matches.size(); ++q) {
-            cv::Point best;
-            cv::minMaxLoc(dots.col(static_cast<int>(q)), nullptr, nullptr, nullptr, &best);
+            Eigen::Index best = 0;
+            dots.row(static_cast<Eigen::Index>(q)).maxCoeff(&best);  // the first of equal maxima
             auto m = forward.matches[q];
             m.index1 = rows1[static_cast<std::size_t>(m.index1)];
-            if (best.y == m.index1) kept.push_back(m);
+            if (best == m.index1) kept.push_back(m);
         }
     }
     flow.matches = forward;
@@ -182,12 +210,56 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
             warnings.push_back(std::string("channel ") + kChannelNames[static_cast<int>(channel)] + ": " +
                                flow.epipolar.skippedReason);
     }
+    // The epipolar line of a sideways pair is horizontal: a mismatch along it
+    // passes. Refine x2 by ZNCC along the line (a poor correlation: a
+    // mismatch), then keep a flow only when nearby pass-(a) flows agree with it.
+    std::vector<FlowCorrespondence> candidates;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+        candidates.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, kept[i].index1});
+    const RefinedFlows refined = refineFlows(grey1, grey2, candidates, refinement);
+    const auto consistent = consistentFlows(refined.flows, consistencySupport, consistency);
     for (std::size_t i = 0; i < kept.size(); ++i) {
         if (!flow.epipolar.inliers[i]) continue;
+        if (!refined.accepted[i] || !consistent[i]) {
+            ++(refined.accepted[i] ? flow.inconsistent : flow.poorlyCorrelated);
+            // Its own flow is unreliable: drop the keypoint, or (replace) give
+            // it the median flow of its verified neighbours.
+            const float u = replaceInconsistent
+                                ? neighbourhoodFlow(p1[i].x, p1[i].y, consistencySupport, consistency)
+                                : std::numeric_limits<float>::quiet_NaN();
+            if (std::isnan(u)) {
+                flow.epipolar.inliers[i] = 0;  // reported as not verified
+                --flow.epipolar.inlierCount;
+                continue;
+            }
+            ++flow.replaced;
+            p2[i].x = p1[i].x - u;
+        } else {
+            p2[i].x = refined.flows[i].x2;
+        }
         flow.correspondenceOf[static_cast<std::size_t>(kept[i].index1)] = static_cast<int>(correspondences.size());
         correspondences.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, kept[i].index1});
         channels.push_back(channel);
     }
+}
+
+/// One channel's flows, matched in parallel with the other channels.
+struct ChannelOutput {
+    std::vector<FlowCorrespondence> correspondences;
+    std::vector<Channel> channels;
+    std::vector<std::string> warnings;
+};
+
+/// Appends a channel's flows to the pooled ones; its correspondenceOf indices
+/// were into its own buffer and now point into the pool.
+void mergeChannel(ChannelOutput& out, ChannelFlow& flow, std::vector<FlowCorrespondence>& correspondences,
+                  std::vector<Channel>* channels, std::vector<std::string>& warnings) {
+    const int offset = static_cast<int>(correspondences.size());
+    for (int& j : flow.correspondenceOf)
+        if (j >= 0) j += offset;
+    correspondences.insert(correspondences.end(), out.correspondences.begin(), out.correspondences.end());
+    if (channels) channels->insert(channels->end(), out.channels.begin(), out.channels.end());
+    warnings.insert(warnings.end(), out.warnings.begin(), out.warnings.end());
 }
 
 }  // namespace
@@ -204,27 +276,43 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
     StageTimer timer(e.timingMs);
     const cv::Size frameSize = capture.f1.size();
     const auto& fp = parameters.features;
+    const int workers = resolveThreadCount(fp.threads);
 
     // Whole-frame SURF per channel in f1 (and f2), detected once for both passes.
     e.keypoints1 = detectChannelKeypoints(capture.f1, capture.greyscale, fp, {}, options.channels);
     timer.lap("surf_f1");
     bool proximityAvailable = false;
+    const FlowRefinementParameters refinement{parameters.depth.refineRadius, parameters.depth.refineSearchPx,
+                                              parameters.depth.refineMinCorrelation};
+    cv::Mat grey1, grey2;  // for the flow refinement
     if (capture.isPair()) {
         e.keypoints2 = detectChannelKeypoints(capture.f2, capture.greyscale, fp, {}, options.channels);
         timer.lap("surf_f2");
-        // Pass (a): the strongest keypoints' flow -> D_prox, D̂_prox.
+        if (refinement.radius > 0) {
+            cv::cvtColor(capture.f1, grey1, cv::COLOR_BGR2GRAY);
+            cv::cvtColor(capture.f2, grey2, cv::COLOR_BGR2GRAY);
+            grey1.convertTo(grey1, CV_32F);
+            grey2.convertTo(grey2, CV_32F);
+        }
+        // Pass (a): the strongest keypoints' flow -> D_prox, D̂_prox. The
+        // channels run in parallel into their own buffers, merged in channel
+        // order (the same result for any thread count).
         std::vector<std::string> passWarnings;
-        for (int c = 0; c < 3; ++c) {
+        std::array<ChannelOutput, 3> passA;
+        detail::parallelFor(3, workers, [&](int c) {
             const auto cu = static_cast<std::size_t>(c);
-            if (!e.keypoints1.computed[cu]) continue;
+            if (!e.keypoints1.computed[cu]) return;
             const auto& k1 = e.keypoints1.channels[cu];
             const auto& k2 = e.keypoints2.channels[cu];
             e.proximityKeypoints1[cu] = strongest(k1, parameters.depth.flowKeypointsPerChannel);
             e.proximityKeypoints2[cu] = strongest(k2, parameters.depth.flowKeypointsPerChannel);
             matchFlows(k1, k2, e.proximityKeypoints1[cu], e.proximityKeypoints2[cu], static_cast<Channel>(c), fp,
-                       channelSeed(options.seed, c), e.proximityFlows[cu], e.proximityCorrespondences, &e.proximityChannel,
-                       passWarnings);
-        }
+                       channelSeed(options.seed, c), grey1, grey2, refinement, e.proximityFlows[cu],
+                       passA[cu].correspondences, &passA[cu].channels, passA[cu].warnings);
+        });
+        for (std::size_t c = 0; c < 3; ++c)
+            mergeChannel(passA[c], e.proximityFlows[c], e.proximityCorrespondences, &e.proximityChannel, passWarnings);
+        for (const auto& w : passWarnings) e.warnings.push_back("D̂_prox flows: " + w);
         timer.lap("match_pass_a");
         e.proximityDepth = estimateOrdinalDepth(e.proximityCorrespondences, frameSize, parameters.depth);
         timer.lap("depth_pass_a");
@@ -260,17 +348,27 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
         }
     }
     bool hasDepth = false;
+    FlowConsistencyParameters consistency;
+    consistency.neighbours = parameters.depth.consistencyNeighbours;
+    consistency.minSupport = parameters.depth.consistencySupport;
+    consistency.tolerancePx = parameters.depth.consistencyTolerancePx;
+    consistency.gradient = parameters.depth.consistencyGradient;
     if (capture.isPair()) {
-        for (int c = 0; c < 3; ++c) {
+        std::array<ChannelOutput, 3> passB;
+        detail::parallelFor(3, workers, [&](int c) {
             const auto cu = static_cast<std::size_t>(c);
-            if (!e.keypoints1.computed[cu]) continue;
+            if (!e.keypoints1.computed[cu]) return;
             std::vector<FlowCorrespondence> passA;  // this channel's pass-(a) flows
             for (std::size_t i = 0; i < e.proximityCorrespondences.size(); ++i)
                 if (e.proximityChannel[i] == static_cast<Channel>(c)) passA.push_back(e.proximityCorrespondences[i]);
             matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu], static_cast<Channel>(c),
-                              fp, channelSeed(options.seed, c + 3), e.proximityFlows[cu], passA, e.flows[cu],
-                              e.correspondences, e.correspondenceChannel, e.warnings);
-        }
+                              fp, channelSeed(options.seed, c + 3), e.proximityFlows[cu], passA,
+                              e.proximityCorrespondences, consistency, grey1, grey2, refinement,
+                              parameters.depth.replaceInconsistentFlows, e.flows[cu],
+                              passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);
+        });
+        for (std::size_t c = 0; c < 3; ++c)
+            mergeChannel(passB[c], e.flows[c], e.correspondences, &e.correspondenceChannel, e.warnings);
         timer.lap("match_pass_b");
         e.depth = estimateOrdinalDepth(e.correspondences, frameSize, parameters.depth);
         timer.lap("depth_pass_b");

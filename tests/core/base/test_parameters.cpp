@@ -2,6 +2,9 @@
 // unknown keys and out-of-range values with a message naming the key and range.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "srs/error.hpp"
 #include "srs/parameters.hpp"
 
@@ -111,4 +114,29 @@ TEST(Parameters, DescribeListsEveryGroup) {
     for (const char* key : {"saliency.working_width", "features.d_ratio", "depth.z_max",
                             "decision.d_min_ambiguous", "evaluation.iterations"})
         EXPECT_NE(text.find(key), std::string::npos) << key;
+}
+
+// The precise-depth profile shipped in resources/ parses, turns both
+// additions on, and leaves the thesis defaults of everything else.
+TEST(Parameters, PreciseDepthProfile) {
+    std::ifstream in(SRS_SOURCE_DIR "/resources/params/precise_depth.json");
+    ASSERT_TRUE(in.good());
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto p = srs::parametersFromJson(json, "precise_depth.json");
+    const srs::Parameters defaults;
+    EXPECT_EQ(defaults.depth.refineRadius, 0);  // off by default
+    EXPECT_EQ(defaults.depth.consistencyNeighbours, 0);
+    EXPECT_EQ(p.depth.refineRadius, 5);
+    EXPECT_EQ(p.depth.consistencyNeighbours, 8);
+    EXPECT_EQ(p.depth.consistencySupport, 3);
+    EXPECT_EQ(p.features.dRatio, defaults.features.dRatio);
+    EXPECT_EQ(p.decision.dMin, defaults.decision.dMin);
+    EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));  // another encoding
+    // support above the neighbours is refused, naming both keys
+    try {
+        (void)srs::parametersFromJson(R"({"depth": {"consistency_neighbours": 2, "consistency_support": 3}})", "p.json");
+        FAIL() << "accepted";
+    } catch (const srs::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("consistency_support"), std::string::npos);
+    }
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "features/synthetic_images.hpp"
@@ -150,6 +151,77 @@ TEST(SurfDescriptor, FlatRegionGivesZerosAndLinearRampGivesKnownLayout) {
     // Upright ramp: the gradient points along +x, so the orientation is ~0.
     const float o = surfOrientation(r, 100, 100, 2.0F);
     EXPECT_LT(std::abs(angleDifference(o, 0.0)), 0.05);
+}
+
+
+// The orientation's sliding window, done the paper's way as a brute-force
+// reference: every vote's angle by atan2 in double precision, sorted, and for
+// every window starting at a vote the sum of the votes within π/3. The
+// implementation orders by a pseudo-angle and tests the window geometrically
+// (docs/features.md); both must pick the same window.
+double referenceOrientation(const IntegralImage& integral, float x, float y, float scale) {
+    const auto round = [](double v) { return v >= 0.0 ? static_cast<int>(v + 0.5) : -static_cast<int>(-v + 0.5); };
+    const int half = std::max(1, round(2.0 * scale));
+    struct Vote {
+        double angle, dx, dy;
+    };
+    std::vector<Vote> votes;
+    for (int j = -6; j <= 6; ++j)
+        for (int i = -6; i <= 6; ++i) {
+            if (i * i + j * j > 36)
+                continue;
+            const double w = std::exp(-(i * i + j * j) / 8.0);  // σ = 2s
+            const auto h = haarResponse(integral, round(x + i * scale), round(y + j * scale), half);
+            if (h.dx == 0.0 && h.dy == 0.0)
+                continue;
+            votes.push_back({std::atan2(w * h.dy, w * h.dx), w * h.dx, w * h.dy});
+        }
+    if (votes.empty())
+        return 0.0;
+    double best = -1, bx = 0, by = 0;
+    for (const auto& b : votes) {  // O(n²): every window that starts at a vote
+        double sx = 0, sy = 0;
+        for (const auto& v : votes) {
+            double d = v.angle - b.angle;
+            if (d < 0)
+                d += 2 * std::numbers::pi;
+            if (d < std::numbers::pi / 3) {
+                sx += v.dx;
+                sy += v.dy;
+            }
+        }
+        if (sx * sx + sy * sy > best) {
+            best = sx * sx + sy * sy;
+            bx = sx;
+            by = sy;
+        }
+    }
+    const double a = std::atan2(by, bx);
+    return a < 0 ? a + 2 * std::numbers::pi : a;
+}
+
+TEST(SurfOrientation, PicksTheSameWindowAsTheAtan2Reference) {
+    cv::Mat noise(240, 320, CV_32F);
+    cv::RNG rng(11);
+    rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
+    cv::GaussianBlur(noise, noise, cv::Size(0, 0), 2.0);
+    cv::Mat grey;
+    cv::normalize(noise, grey, 0, 255, cv::NORM_MINMAX, CV_8U);
+    const IntegralImage integral(grey);
+    int agree = 0, total = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const auto x = static_cast<float>(rng.uniform(0.0, 320.0));
+        const auto y = static_cast<float>(rng.uniform(0.0, 240.0));
+        const auto scale = static_cast<float>(rng.uniform(1.2, 6.0));
+        const double ours = surfOrientation(integral, x, y, scale);
+        const double reference = referenceOrientation(integral, x, y, scale);
+        ++total;
+        agree += std::abs(angleDifference(ours, reference)) < 1e-4 ? 1 : 0;
+    }
+    // Differences can only come from a vote exactly on a window edge, where
+    // the two tests round differently: none expected in 3000 keypoints.
+    RecordProperty("agree", agree);
+    EXPECT_GE(agree, total - 3) << agree << " of " << total;
 }
 
 }  // namespace

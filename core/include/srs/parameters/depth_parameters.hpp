@@ -22,6 +22,25 @@ struct DepthParameters {
     double proximitySigmaFraction = 0.08;  ///< σ of G_large as a fraction of the frame width (5.7)
     double proximitySupportSigmas = 3.0;  ///< D̂_prox fades to the farthest layer this many σ away
     bool proximityMapsAfterAhc = true;    ///< D_prox, D̂_prox from the AHC-adjusted d_prox
+    // The flow refinement (project addition, docs/depth.md): x2 of a salient
+    // flow (both passes) refined by ZNCC of (2 refine_radius + 1)² patches along the epipolar
+    // line within ±refine_search_px; a peak below refine_min_correlation or at
+    // the search border drops the flow. 0 radius: off.
+    int refineRadius = 0;  // off by default: see docs/depth.md "Precise depth"
+    int refineSearchPx = 3;
+    double refineMinCorrelation = 0.9;
+    // The flow-consistency check (project addition, docs/depth.md): a flow needs
+    // consistency_support of its consistency_neighbours nearest pass-(a) flows
+    // within consistency_tolerance_px + consistency_gradient × distance of its
+    // horizontal flow. 0 neighbours: off.
+    int consistencyNeighbours = 0;  // off by default (8 in the precise-depth profile)
+    int consistencySupport = 3;
+    double consistencyTolerancePx = 0.5;
+    double consistencyGradient = 0.02;  ///< + this × the neighbour's distance (px per px)
+    /// A salient keypoint whose flow fails the refinement or the consistency
+    /// check: false drops it, true gives it the median flow of its
+    /// consistency_neighbours nearest pass-(a) flows.
+    bool replaceInconsistentFlows = false;
 };
 
 void describe(DepthParameters& p, FieldVisitor& v);

@@ -66,6 +66,9 @@ struct ChannelFlow {
     MatchResult matches;                 ///< mutual-ratio matches f1→f2
     EpipolarResult epipolar;             ///< RANSAC inliers among them
     std::vector<int> correspondenceOf;   ///< per f1 keypoint: index into correspondences, or -1
+    int inconsistent = 0;                ///< epipolar inliers dropped by the flow-consistency check
+    int poorlyCorrelated = 0;            ///< epipolar inliers failing the ZNCC refinement
+    int replaced = 0;                    ///< of the failing ones, given their neighbours' median flow
 };
 
 /// Everything the encoder computed.

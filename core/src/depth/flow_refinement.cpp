@@ -1,0 +1,94 @@
+#include "srs/depth/flow_refinement.hpp"
+
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+namespace srs {
+
+namespace {
+
+/// Zero-mean, unit-norm copy of a patch; false when it is flat.
+bool normalise(cv::Mat& patch) {
+    const cv::Scalar mean = cv::mean(patch);
+    patch -= mean[0];
+    const double norm = cv::norm(patch);
+    if (norm < 1e-6)
+        return false;
+    patch /= norm;
+    return true;
+}
+
+}  // namespace
+
+RefinedFlows refineFlows(const cv::Mat& grey1, const cv::Mat& grey2,
+                         std::span<const FlowCorrespondence> flows,
+                         const FlowRefinementParameters& parameters) {
+    RefinedFlows out;
+    out.flows.assign(flows.begin(), flows.end());
+    out.correlation.assign(flows.size(), std::numeric_limits<float>::quiet_NaN());
+    out.accepted.assign(flows.size(), 1);
+    if (parameters.radius <= 0 || flows.empty())
+        return out;
+    CV_Assert(grey1.type() == CV_32F && grey2.type() == CV_32F && grey1.size() == grey2.size());
+    const int r = parameters.radius;
+    const int s = std::max(parameters.searchPx, 1);
+    const cv::Size patchSize(2 * r + 1, 2 * r + 1);
+    const cv::Size stripSize(2 * (r + s) + 1, 2 * r + 1);
+    const auto inside = [&](float x, float y, int halfWidth) {
+        return x - static_cast<float>(halfWidth) >= 0.f && y - static_cast<float>(r) >= 0.f &&
+               x + static_cast<float>(halfWidth) + 1.f < static_cast<float>(grey1.cols) &&
+               y + static_cast<float>(r) + 1.f < static_cast<float>(grey1.rows);
+    };
+    cv::Mat patch, strip;
+    const int side = 2 * r + 1;
+    const double count = static_cast<double>(side * side);
+    std::vector<double> score(static_cast<std::size_t>(2 * s + 1));
+    for (std::size_t i = 0; i < flows.size(); ++i) {
+        const auto& f = flows[i];
+        if (!inside(f.x1, f.y1, r) || !inside(f.x2, f.y2, r + s))
+            continue;
+        cv::getRectSubPix(grey1, patchSize, cv::Point2f(f.x1, f.y1), patch, CV_32F);
+        if (!normalise(patch))
+            continue;
+        // f2 around the match, at the same sub-pixel phase, one strip for all
+        // offsets. The patch has zero mean and unit norm, so the ZNCC with a
+        // window w is Σ p·w / sqrt(Σ w² − (Σ w)² / N).
+        cv::getRectSubPix(grey2, stripSize, cv::Point2f(f.x2, f.y2), strip, CV_32F);
+        int best = -1;
+        for (int d = -s; d <= s; ++d) {
+            double dot = 0.0, sum = 0.0, sumSq = 0.0;
+            for (int y = 0; y < side; ++y) {
+                const float* p = patch.ptr<float>(y);
+                const float* w = strip.ptr<float>(y) + (d + s);
+                for (int x = 0; x < side; ++x) {
+                    dot += static_cast<double>(p[x]) * w[x];
+                    sum += w[x];
+                    sumSq += static_cast<double>(w[x]) * w[x];
+                }
+            }
+            const double variance = sumSq - sum * sum / count;
+            const auto k = static_cast<std::size_t>(d + s);
+            score[k] = variance > 1e-12 ? dot / std::sqrt(variance) : -1.0;
+            if (best < 0 || score[k] > score[static_cast<std::size_t>(best)])
+                best = static_cast<int>(k);
+        }
+        const double peak = score[static_cast<std::size_t>(best)];
+        out.correlation[i] = static_cast<float>(peak);
+        out.accepted[i] = peak >= parameters.minCorrelation ? 1 : 0;
+        double offset = best - s;
+        if (best > 0 && best < 2 * s) {  // parabola through the peak and its neighbours
+            const double a = score[static_cast<std::size_t>(best - 1)],
+                         c = score[static_cast<std::size_t>(best + 1)];
+            const double denominator = a - 2.0 * peak + c;
+            if (denominator < 0.0)
+                offset += std::clamp(0.5 * (a - c) / denominator, -0.5, 0.5);
+        } else {
+            out.accepted[i] = 0;  // the best offset is at the search border: no peak found
+        }
+        out.flows[i].x2 = f.x2 + static_cast<float>(offset);
+    }
+    return out;
+}
+
+}  // namespace srs
