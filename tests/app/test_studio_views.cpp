@@ -605,6 +605,29 @@ class StudioViewsTest : public QObject {
         const QImage shot(out);
         QVERIFY(!shot.isNull());
         QVERIFY(srs::widgets::hasContent(shot));
+        // the 3-D view and the curation view render headless too (the 3-D
+        // view as its placeholder under offscreen), an unknown scene exits 2
+        for (const QString& v : {QStringLiteral("scene3d"), QStringLiteral("curation")}) {
+            const QString shotPath = output(QStringLiteral("studio_cli_%1.png").arg(v));
+            QFile::remove(shotPath);
+            QProcess s;
+            s.start(
+                QStringLiteral(SRS_STUDIO_PATH),
+                {QStringLiteral("--db"), db_, QStringLiteral("--view"), v,
+                 QStringLiteral("--scene"), QStringLiteral("aloe"), QStringLiteral("--candidate"),
+                 QStringLiteral("stereo_pair"), QStringLiteral("--screenshot"), shotPath});
+            QVERIFY(s.waitForFinished(60000));
+            QVERIFY2(s.exitCode() == 0, s.readAllStandardError().constData());
+            QVERIFY(srs::widgets::hasContent(QImage(shotPath)));
+        }
+        QProcess unknown;
+        unknown.start(QStringLiteral(SRS_STUDIO_PATH),
+                      {QStringLiteral("--db"), db_, QStringLiteral("--view"),
+                       QStringLiteral("scene3d"), QStringLiteral("--scene"),
+                       QStringLiteral("nowhere"), QStringLiteral("--screenshot"), out});
+        QVERIFY(unknown.waitForFinished(60000));
+        QCOMPARE(unknown.exitCode(), 2);
+        QVERIFY(unknown.readAllStandardError().contains("nowhere"));
         // a damaged database: exit 2 and a message naming it
         const QString damaged = dir_.filePath(QStringLiteral("damaged2.srsdb"));
         {
