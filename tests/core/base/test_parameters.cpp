@@ -29,7 +29,7 @@ TEST(Parameters, ThesisDefaults) {
     EXPECT_EQ(p.saliency.centreMax, 4);
     EXPECT_EQ(p.saliency.deltaMin, 3);
     EXPECT_EQ(p.saliency.deltaMax, 4);
-    EXPECT_DOUBLE_EQ(p.features.dRatio, 0.83);  // sec 5.1.3
+    EXPECT_DOUBLE_EQ(p.features.dRatio, 0.83);           // sec 5.1.3
     EXPECT_DOUBLE_EQ(p.features.ransacTolerance, 0.02);  // App. D console
     EXPECT_EQ(p.features.ransacMinPoints, 20);
     EXPECT_EQ(p.features.ransacPointsPerTrial, 10);
@@ -70,7 +70,8 @@ TEST(Parameters, RejectsUnknownKeysNamingThem) {
     EXPECT_NE(e.find("p.json"), std::string::npos);
     EXPECT_NE(e.find("decision.t_pct"), std::string::npos);
     EXPECT_NE(e.find("t_percent"), std::string::npos);  // lists the known keys
-    EXPECT_NE(errorOf(R"({"decisions": {}})").find("unknown group \"decisions\""), std::string::npos);
+    EXPECT_NE(errorOf(R"({"decisions": {}})").find("unknown group \"decisions\""),
+              std::string::npos);
 }
 
 TEST(Parameters, RejectsOutOfRangeNamingTheRange) {
@@ -79,7 +80,8 @@ TEST(Parameters, RejectsOutOfRangeNamingTheRange) {
     EXPECT_NE(e.find("[0, 100]"), std::string::npos);
     EXPECT_NE(errorOf(R"({"decision": {"n_top": 0}})").find("decision.n_top"), std::string::npos);
     EXPECT_NE(errorOf(R"({"decision": {"n_top": 2.5}})").find("integer"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"features": {"surf_upright": 1}})").find("true or false"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"features": {"surf_upright": 1}})").find("true or false"),
+              std::string::npos);
     EXPECT_NE(errorOf(R"({"decision": {"t_rank_rule": "mean"}})").find("per_family"),
               std::string::npos);
     EXPECT_NE(errorOf("{not json").find("not valid JSON"), std::string::npos);
@@ -134,7 +136,8 @@ TEST(Parameters, PreciseDepthProfile) {
     EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));  // another encoding
     // support above the neighbours is refused, naming both keys
     try {
-        (void)srs::parametersFromJson(R"({"depth": {"consistency_neighbours": 2, "consistency_support": 3}})", "p.json");
+        (void)srs::parametersFromJson(
+            R"({"depth": {"consistency_neighbours": 2, "consistency_support": 3}})", "p.json");
         FAIL() << "accepted";
     } catch (const srs::Error& e) {
         EXPECT_NE(std::string(e.what()).find("consistency_support"), std::string::npos);

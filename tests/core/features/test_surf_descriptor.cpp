@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <vector>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "features/synthetic_images.hpp"
 #include "srs/features/surf.hpp"
@@ -153,14 +153,15 @@ TEST(SurfDescriptor, FlatRegionGivesZerosAndLinearRampGivesKnownLayout) {
     EXPECT_LT(std::abs(angleDifference(o, 0.0)), 0.05);
 }
 
-
 // The orientation's sliding window, done the paper's way as a brute-force
 // reference: every vote's angle by atan2 in double precision, sorted, and for
 // every window starting at a vote the sum of the votes within π/3. The
 // implementation orders by a pseudo-angle and tests the window geometrically
 // (docs/features.md); both must pick the same window.
 double referenceOrientation(const IntegralImage& integral, float x, float y, float scale) {
-    const auto round = [](double v) { return v >= 0.0 ? static_cast<int>(v + 0.5) : -static_cast<int>(-v + 0.5); };
+    const auto round = [](double v) {
+        return v >= 0.0 ? static_cast<int>(v + 0.5) : -static_cast<int>(-v + 0.5);
+    };
     const int half = std::max(1, round(2.0 * scale));
     struct Vote {
         double angle, dx, dy;

@@ -4,6 +4,8 @@
 // wrong direction, vertical motion, frames of different sizes, a flat image,
 // a greyscale image) and determinism over thread counts.
 #include <gtest/gtest.h>
+#include <fstream>
+#include <iterator>
 
 #include <algorithm>
 #include <cmath>
@@ -252,6 +254,48 @@ TEST(SceneEncoder, DISABLED_LayeredSceneDepthOrderOfTheSalientKeypoints) {
             EXPECT_TRUE(e.cell.hasDepth) << joined(e.warnings);
             EXPECT_GE(score.rho, 0.95) << "seed " << seed << ", " << planes << " planes";
         }
+}
+
+// The same scenes with the precise-depth profile (resources/params/
+// precise_depth.json: ZNCC refinement and the local flow consistency) against
+// the defaults, on the generated disparity. Per scene the 0.95 is not
+// reached everywhere (measured: 6 of 9 with the profile, 5 of 9 with the
+// defaults; the three below keep 49-123 keypoints); what holds: the mean over
+// the 9 scenes is ≥ 0.95 (0.963; defaults 0.944), none is below 0.9, and the
+// profile beats the defaults on average.
+TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypointsPreciseDepth) {
+    std::ifstream in(SRS_SOURCE_DIR "/resources/params/precise_depth.json");
+    ASSERT_TRUE(in.good());
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    srs::Parameters precise = srs::parametersFromJson(json, "precise_depth.json");
+    precise.features.threads = 1;
+    double sumPrecise = 0, sumDefaults = 0, minPrecise = 1;
+    int scenes = 0;
+    for (std::uint64_t seed : {101u, 102u, 103u})
+        for (int planes = 3; planes <= 5; ++planes) {
+            const LayeredScene s = layeredScene(planes, seed);
+            const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f1, s.f2), precise);
+            const srs::SceneEncoding d = srs::encodeScene(captureOf(s.f1, s.f2), singleThreaded());
+            ASSERT_TRUE(e.cell.hasDepth) << joined(e.warnings);
+            const DepthScore score = scoreDepth(e.cell, s.disparity);
+            const DepthScore base = scoreDepth(d.cell, s.disparity);
+            std::printf(
+                "layered scene, seed %d, %d planes: precise depth %zu keypoints rho %.4f; "
+                "defaults %zu keypoints rho %.4f\n",
+                static_cast<int>(seed), planes, score.keypoints, score.rho, base.keypoints,
+                base.rho);
+            sumPrecise += score.rho;
+            sumDefaults += base.rho;
+            minPrecise = std::min(minPrecise, score.rho);
+            ++scenes;
+        }
+    const double meanPrecise = sumPrecise / scenes, meanDefaults = sumDefaults / scenes;
+    std::printf("mean rho: precise depth %.4f, defaults %.4f\n", meanPrecise, meanDefaults);
+    RecordProperty("mean_rho_precise", std::to_string(meanPrecise));
+    RecordProperty("mean_rho_defaults", std::to_string(meanDefaults));
+    EXPECT_GE(meanPrecise, 0.95);
+    EXPECT_GE(minPrecise, 0.9);
+    EXPECT_GT(meanPrecise, meanDefaults);
 }
 
 TEST(SceneEncoder, DebianAloeDepthOrder) {
