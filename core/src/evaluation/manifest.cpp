@@ -15,7 +15,8 @@ using nlohmann::json;
 
 json parseFile(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throwBadInput(file.string() + ": cannot open the manifest (missing or unreadable)");
+    if (!in)
+        throwBadInput(file.string() + ": cannot open the manifest (missing or unreadable)");
     std::ostringstream s;
     s << in.rdbuf();
     try {
@@ -26,11 +27,13 @@ json parseFile(const std::filesystem::path& file) {
 }
 
 void checkKeys(const json& object, const std::set<std::string>& allowed, const std::string& where) {
-    if (!object.is_object()) throwBadInput(where + ": expected an object");
+    if (!object.is_object())
+        throwBadInput(where + ": expected an object");
     for (const auto& [key, value] : object.items()) {
         if (allowed.count(key) == 0) {
             std::string list;
-            for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+            for (const auto& k : allowed)
+                list += (list.empty() ? "" : ", ") + k;
             throwBadInput(where + ": unknown key \"" + key + "\" (allowed: " + list + ")");
         }
     }
@@ -46,9 +49,11 @@ std::string requireString(const json& object, const char* key, const std::string
 std::filesystem::path resolve(const std::filesystem::path& manifest, const std::string& relative,
                               const std::string& where) {
     std::filesystem::path p = relative;
-    if (p.is_relative()) p = manifest.parent_path() / p;
+    if (p.is_relative())
+        p = manifest.parent_path() / p;
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(p, ec)) throwBadInput(where + ": missing file " + p.string());
+    if (!std::filesystem::is_regular_file(p, ec))
+        throwBadInput(where + ": missing file " + p.string());
     return p.lexically_normal();
 }
 
@@ -59,38 +64,60 @@ std::vector<std::filesystem::path> frames(const json& entry, const std::filesyst
         throwBadInput(where + ": \"frames\" must list one or two image files");
     std::vector<std::filesystem::path> out;
     for (const auto& f : *it) {
-        if (!f.is_string()) throwBadInput(where + ": \"frames\" entries must be strings");
+        if (!f.is_string())
+            throwBadInput(where + ": \"frames\" entries must be strings");
         out.push_back(resolve(file, f.get<std::string>(), where));
     }
     return out;
+}
+
+/// The part references and tests share: the allowed keys, a unique id, the
+/// frames. `where` becomes "<position> (<id>)" for the caller's messages.
+ManifestScene readScene(const json& entry, const std::set<std::string>& keys,
+                        const std::filesystem::path& file, const std::string& position,
+                        std::set<std::string>& ids, std::string& where) {
+    where = position;
+    checkKeys(entry, keys, where);
+    ManifestScene s;
+    s.id = requireString(entry, "id", where);
+    where += " (" + s.id + ")";
+    if (!ids.insert(s.id).second)
+        throwBadInput(where + ": duplicate id \"" + s.id + "\"");
+    s.frames = frames(entry, file, where);
+    return s;
 }
 
 }  // namespace
 
 const ManifestScene* RecognitionManifest::reference(const std::string& id) const {
     for (const auto& r : references)
-        if (r.id == id) return &r;
+        if (r.id == id)
+            return &r;
     return nullptr;
 }
 
 std::vector<std::string> RecognitionManifest::expectedPlaces(const ManifestScene& test) const {
     std::vector<std::string> places;
     for (const auto& id : test.expect)
-        if (const auto* r = reference(id)) places.push_back(r->place);
+        if (const auto* r = reference(id))
+            places.push_back(r->place);
     return places;
 }
 
 RecognitionManifest readRecognitionManifest(const std::filesystem::path& file) {
     const json j = parseFile(file);
     const std::string src = file.string();
-    checkKeys(j, {"name", "kind", "description", "source", "references", "tests", "parameters"}, src);
+    checkKeys(j, {"name", "kind", "description", "source", "references", "tests", "parameters"},
+              src);
     if (j.value("kind", std::string()) != "recognition")
-        throwBadInput(src + ": \"kind\" must be \"recognition\" (got \"" + j.value("kind", std::string()) + "\")");
+        throwBadInput(src + ": \"kind\" must be \"recognition\" (got \"" +
+                      j.value("kind", std::string()) + "\")");
     RecognitionManifest m;
     m.file = file;
     m.name = j.value("name", file.parent_path().filename().string());
     if (const auto p = j.find("parameters"); p != j.end()) {
-        if (!p->is_object()) throwBadInput(src + ": \"parameters\" must be an object");
+        if (!p->is_object())
+            throwBadInput(src + ": \"parameters\" must be an object");
         m.parametersJson = p->dump();
     }
     std::set<std::string> ids;
@@ -99,44 +126,42 @@ RecognitionManifest readRecognitionManifest(const std::filesystem::path& file) {
         throwBadInput(src + ": \"references\" must be a non-empty array");
     for (std::size_t i = 0; i < refs->size(); ++i) {
         const auto& r = (*refs)[i];
-        std::string where = src + ": references[" + std::to_string(i) + "]";
-        checkKeys(r, {"id", "frames", "place"}, where);
-        ManifestScene s;
-        s.id = requireString(r, "id", where);
-        where += " (" + s.id + ")";
-        if (!ids.insert(s.id).second) throwBadInput(where + ": duplicate id \"" + s.id + "\"");
-        s.frames = frames(r, file, where);
+        std::string where;
+        ManifestScene s = readScene(r, {"id", "frames", "place"}, file,
+                                    src + ": references[" + std::to_string(i) + "]", ids, where);
         s.place = r.contains("place") ? requireString(r, "place", where) : s.id;
         m.references.push_back(std::move(s));
     }
     const auto tests = j.find("tests");
     if (tests != j.end()) {
-        if (!tests->is_array()) throwBadInput(src + ": \"tests\" must be an array");
+        if (!tests->is_array())
+            throwBadInput(src + ": \"tests\" must be an array");
         for (std::size_t i = 0; i < tests->size(); ++i) {
             const auto& t = (*tests)[i];
-            std::string where = src + ": tests[" + std::to_string(i) + "]";
-            checkKeys(t, {"id", "frames", "expect"}, where);
-            ManifestScene s;
-            s.id = requireString(t, "id", where);
-            where += " (" + s.id + ")";
-            if (!ids.insert(s.id).second) throwBadInput(where + ": duplicate id \"" + s.id + "\"");
-            s.frames = frames(t, file, where);
-            if (!t.contains("expect")) throwBadInput(where + ": \"expect\" is required (null for a negative)");
+            std::string where;
+            ManifestScene s = readScene(t, {"id", "frames", "expect"}, file,
+                                        src + ": tests[" + std::to_string(i) + "]", ids, where);
+            if (!t.contains("expect"))
+                throwBadInput(where + ": \"expect\" is required (null for a negative)");
             const auto& e = t["expect"];
             if (e.is_string()) {
                 s.expect.push_back(e.get<std::string>());
             } else if (e.is_array()) {
                 for (const auto& x : e) {
-                    if (!x.is_string()) throwBadInput(where + ": \"expect\" entries must be reference ids");
+                    if (!x.is_string())
+                        throwBadInput(where + ": \"expect\" entries must be reference ids");
                     s.expect.push_back(x.get<std::string>());
                 }
-                if (s.expect.empty()) throwBadInput(where + ": \"expect\" is an empty list; use null for a negative");
+                if (s.expect.empty())
+                    throwBadInput(where + ": \"expect\" is an empty list; use null for a negative");
             } else if (!e.is_null()) {
-                throwBadInput(where + ": \"expect\" must be a reference id, a list of ids, or null");
+                throwBadInput(where +
+                              ": \"expect\" must be a reference id, a list of ids, or null");
             }
             for (const auto& id : s.expect)
                 if (m.reference(id) == nullptr)
-                    throwBadInput(where + ": \"expect\" names \"" + id + "\", which is not a reference");
+                    throwBadInput(where + ": \"expect\" names \"" + id +
+                                  "\", which is not a reference");
             m.tests.push_back(std::move(s));
         }
     }
@@ -147,7 +172,8 @@ DepthManifest readDepthManifest(const std::filesystem::path& file) {
     const json j = parseFile(file);
     const std::string src = file.string();
     checkKeys(j, {"name", "kind", "description", "source", "pairs"}, src);
-    if (j.value("kind", std::string()) != "depth") throwBadInput(src + ": \"kind\" must be \"depth\"");
+    if (j.value("kind", std::string()) != "depth")
+        throwBadInput(src + ": \"kind\" must be \"depth\"");
     DepthManifest m;
     m.file = file;
     m.name = j.value("name", std::string());
@@ -162,13 +188,16 @@ DepthManifest readDepthManifest(const std::filesystem::path& file) {
         DepthPair d;
         d.id = requireString(p, "id", where);
         where += " (" + d.id + ")";
-        if (!ids.insert(d.id).second) throwBadInput(where + ": duplicate id");
+        if (!ids.insert(d.id).second)
+            throwBadInput(where + ": duplicate id");
         d.frames = frames(p, file, where);
-        if (d.frames.size() != 2) throwBadInput(where + ": a depth pair needs two frames");
+        if (d.frames.size() != 2)
+            throwBadInput(where + ": a depth pair needs two frames");
         d.disparity = resolve(file, requireString(p, "disparity", where), where);
         d.disparityScale = p.value("disparity_scale", 1.0);
         d.invalidValue = p.value("invalid_value", 0.0);
-        if (!(d.disparityScale > 0)) throwBadInput(where + ": \"disparity_scale\" must be positive");
+        if (!(d.disparityScale > 0))
+            throwBadInput(where + ": \"disparity_scale\" must be positive");
         m.pairs.push_back(std::move(d));
     }
     return m;

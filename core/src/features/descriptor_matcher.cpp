@@ -144,15 +144,21 @@ cv::Mat continuous(const cv::Mat& m) {
     return m.isContinuous() ? m : m.clone();
 }
 
-}  // namespace
-
-MatchResult matchDescriptorsBruteForce(const cv::Mat& descriptors1, const cv::Mat& descriptors2,
-                                       double dRatio) {
+/// Checks the inputs (throws) and starts the result both matchers fill.
+MatchResult startResult(const cv::Mat& descriptors1, const cv::Mat& descriptors2, double dRatio) {
     checkDescriptors(descriptors1, descriptors2);
     MatchResult result;
     result.rows1 = descriptors1.rows;
     result.rows2 = descriptors2.rows;
     result.dRatio = dRatio;
+    return result;
+}
+
+}  // namespace
+
+MatchResult matchDescriptorsBruteForce(const cv::Mat& descriptors1, const cv::Mat& descriptors2,
+                                       double dRatio) {
+    MatchResult result = startResult(descriptors1, descriptors2, dRatio);
     if (descriptors1.empty() || descriptors2.empty()) {
         return result;
     }
@@ -192,11 +198,7 @@ MatchResult matchDescriptorsBruteForce(const cv::Mat& descriptors1, const cv::Ma
 
 MatchResult matchDescriptors(const cv::Mat& descriptors1, const cv::Mat& descriptors2,
                              double dRatio) {
-    checkDescriptors(descriptors1, descriptors2);
-    MatchResult result;
-    result.rows1 = descriptors1.rows;
-    result.rows2 = descriptors2.rows;
-    result.dRatio = dRatio;
+    MatchResult result = startResult(descriptors1, descriptors2, dRatio);
     if (descriptors1.empty() || descriptors2.empty()) {
         return result;
     }
