@@ -64,7 +64,7 @@ QString framesText(const std::vector<std::filesystem::path>& frames) {
 }  // namespace
 
 CurationView::CurationView(QWidget* parent)
-    : QWidget(parent),
+    : StudioView(parent),
       model_(new srs::widgets::SceneLibraryModel(this)),
       proxy_(new srs::widgets::SceneFilterProxy(this)),
       pages_(new QStackedWidget(this)),

@@ -14,6 +14,7 @@
 #include "curation_session.hpp"
 #include "scene_import_job.hpp"
 #include "studio_database.hpp"
+#include "studio_view.hpp"
 
 class QAbstractButton;
 class QComboBox;
@@ -36,7 +37,7 @@ class SceneLibraryModel;
 
 namespace srs::studio {
 
-class CurationView : public QWidget {
+class CurationView : public StudioView {
     Q_OBJECT
   public:
     /// What happens after an import was examined.
@@ -94,15 +95,10 @@ class CurationView : public QWidget {
     [[nodiscard]] QTableView* listView() const { return list_; }
 
     void cancel();
-    [[nodiscard]] bool busy() const { return busy_; }
-    [[nodiscard]] QString lastError() const { return lastError_; }
     /// Scenes the last import committed (their names).
     [[nodiscard]] QStringList lastCommitted() const { return committed_; }
 
   signals:
-    void started(const QString& what);
-    void finished(const QString& message);
-    void failed(const QString& message);
     /// The database file changed: the views should reload it.
     void databaseChanged(const QString& path);
     /// An imported scene was committed (one transaction), `done` of `total`.
@@ -176,9 +172,7 @@ class CurationView : public QWidget {
     Layout layout_ = Layout::Grid;
     QStringList committed_;
     QStringList skipped_;
-    bool busy_ = false;
     int generation_ = 0;
-    QString lastError_;
 };
 
 }  // namespace srs::studio

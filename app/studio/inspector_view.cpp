@@ -18,7 +18,7 @@
 namespace srs::studio {
 
 InspectorView::InspectorView(QWidget* parent)
-    : QWidget(parent),
+    : StudioView(parent),
       scenes_(new QListWidget(this)),
       stages_(new QListWidget(this)),
       view_(new srs::widgets::ImageView(this)),

@@ -9,6 +9,7 @@
 
 #include "scene_stages.hpp"
 #include "studio_database.hpp"
+#include "studio_view.hpp"
 
 class QCheckBox;
 class QLabel;
@@ -31,7 +32,7 @@ struct InspectionResult {
     double milliseconds = 0;
 };
 
-class InspectorView : public QWidget {
+class InspectorView : public StudioView {
     Q_OBJECT
   public:
     explicit InspectorView(QWidget* parent = nullptr);
@@ -42,7 +43,6 @@ class InspectorView : public QWidget {
     bool inspect(const QString& name);
     void cancel();
 
-    [[nodiscard]] bool busy() const { return busy_; }
     [[nodiscard]] QListWidget* sceneList() const { return scenes_; }
     [[nodiscard]] QListWidget* stageList() const { return stages_; }
     [[nodiscard]] srs::widgets::ImageView* imageView() const { return view_; }
@@ -51,14 +51,8 @@ class InspectorView : public QWidget {
     [[nodiscard]] srs::widgets::ImageView* compareView() const { return compare_; }
     void setCompareVisible(bool on);
     [[nodiscard]] const std::vector<StagePicture>& pictures() const { return pictures_; }
-    [[nodiscard]] QString lastError() const { return lastError_; }
     /// Shows stage `title` (first match), returns false when absent.
     bool showStage(const QString& title);
-
-  signals:
-    void started(const QString& what);
-    void finished(const QString& message);
-    void failed(const QString& message);
 
   private:
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
@@ -84,8 +78,6 @@ class InspectorView : public QWidget {
     QFutureWatcher<std::shared_ptr<InspectionResult>> watcher_;
     std::vector<StagePicture> pictures_;
     int generation_ = 0;
-    bool busy_ = false;
-    QString lastError_;
 };
 
 }  // namespace srs::studio

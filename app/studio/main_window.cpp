@@ -1,5 +1,8 @@
 #include "main_window.hpp"
 
+#include <algorithm>
+#include <array>
+
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -123,9 +126,7 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancel_);
-    for (QObject* view : {static_cast<QObject*>(inspector_), static_cast<QObject*>(query_),
-                          static_cast<QObject*>(stepper_), static_cast<QObject*>(curation_),
-                          static_cast<QObject*>(scene3d_)})
+    for (StudioView* view : views())
         connectView(view);
     connect(curation_, &CurationView::databaseChanged, this, [this] { (void)reloadDatabase(); });
     buildMenus();
@@ -412,10 +413,14 @@ void MainWindow::setStatus(const QString& message) {
     status_->setText(message);
 }
 
-void MainWindow::connectView(QObject* view) {
-    connect(view, SIGNAL(started(QString)), status_, SLOT(setText(QString)));
-    connect(view, SIGNAL(finished(QString)), status_, SLOT(setText(QString)));
-    connect(view, SIGNAL(failed(QString)), this, SLOT(viewFailed(QString)));
+std::array<StudioView*, 5> MainWindow::views() const {
+    return {inspector_, query_, stepper_, curation_, scene3d_};
+}
+
+void MainWindow::connectView(StudioView* view) {
+    connect(view, &StudioView::started, status_, &QLabel::setText);
+    connect(view, &StudioView::finished, status_, &QLabel::setText);
+    connect(view, &StudioView::failed, this, &MainWindow::viewFailed);
 }
 
 void MainWindow::viewFailed(const QString& message) {
@@ -639,8 +644,9 @@ bool MainWindow::showView(const QString& name) {
 }
 
 bool MainWindow::busy() const {
-    return demoWatcher_ != nullptr || inspector_->busy() || query_->busy() || stepper_->busy() ||
-           curation_->busy() || scene3d_->busy();
+    const auto all = views();
+    return demoWatcher_ != nullptr ||
+           std::any_of(all.begin(), all.end(), [](const StudioView* v) { return v->busy(); });
 }
 
 bool MainWindow::waitUntilIdle(int timeoutMs) {

@@ -6,6 +6,7 @@
 #include <QFutureWatcher>
 #include <QMainWindow>
 #include <QString>
+#include <array>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -30,6 +31,7 @@ namespace srs::studio {
 
 class CurationView;
 class Scene3dView;
+class StudioView;
 class InspectorView;
 class QueryView;
 class StepperView;
@@ -124,7 +126,8 @@ class MainWindow : public QMainWindow {
     bool decideRows(const QString& source, const QByteArray& csv, const Parameters& parameters);
     void reportError(const QString& message, bool interactive);
     void setStatus(const QString& message);
-    void connectView(QObject* view);
+    [[nodiscard]] std::array<StudioView*, 5> views() const;
+    void connectView(StudioView* view);
     void setViewsDatabase();
     void rememberRecent(const QString& key, const QString& path);
     void rebuildRecentMenu();

@@ -32,7 +32,7 @@
 namespace srs::studio {
 
 QueryView::QueryView(QWidget* parent)
-    : QWidget(parent),
+    : StudioView(parent),
       f1_(new QLineEdit(this)),
       f2_(new QLineEdit(this)),
       run_(new QPushButton(this)),

@@ -16,6 +16,7 @@
 
 #include "srs/scene/scene_query.hpp"
 #include "studio_database.hpp"
+#include "studio_view.hpp"
 
 class QCheckBox;
 class QLabel;
@@ -41,7 +42,7 @@ struct QueryOutcome {
     double encodeMs = 0;
 };
 
-class QueryView : public QWidget {
+class QueryView : public StudioView {
     Q_OBJECT
   public:
     explicit QueryView(QWidget* parent = nullptr);
@@ -60,20 +61,13 @@ class QueryView : public QWidget {
     /// `directory` (DecisionPanel::exportTables). False with lastError().
     bool exportTables(const QString& directory);
 
-    [[nodiscard]] bool busy() const { return busy_; }
     [[nodiscard]] srs::widgets::DecisionPanel* decisionPanel() const { return panel_; }
     [[nodiscard]] srs::widgets::ImageView* correspondenceView() const { return pairView_; }
     [[nodiscard]] QCheckBox* channelToggle(int channel) const { return channels_[channel]; }
     [[nodiscard]] const QueryOutcome* outcome() const { return outcome_.get(); }
     [[nodiscard]] int shownReference() const { return shownReference_; }
     [[nodiscard]] int shownLines() const { return shownLines_; }
-    [[nodiscard]] QString lastError() const { return lastError_; }
     [[nodiscard]] QPushButton* exportReportButton() const { return exportReport_; }
-
-  signals:
-    void started(const QString& what);
-    void finished(const QString& message);
-    void failed(const QString& message);
 
   private:
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
@@ -105,8 +99,6 @@ class QueryView : public QWidget {
     int shownReference_ = -1;
     int shownLines_ = 0;
     int generation_ = 0;
-    bool busy_ = false;
-    QString lastError_;
 };
 
 }  // namespace srs::studio

@@ -35,7 +35,7 @@ QString noneText() {
 }  // namespace
 
 Scene3dView::Scene3dView(QWidget* parent)
-    : QWidget(parent),
+    : StudioView(parent),
       sceneCombo_(new QComboBox(this)),
       candidateCombo_(new QComboBox(this)),
       colourCombo_(new QComboBox(this)),

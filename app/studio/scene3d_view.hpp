@@ -17,6 +17,7 @@
 
 #include "srs/widgets/scene_cloud_view.hpp"
 #include "studio_database.hpp"
+#include "studio_view.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -38,7 +39,7 @@ struct Scene3dMatch {
     double milliseconds = 0;
 };
 
-class Scene3dView : public QWidget {
+class Scene3dView : public StudioView {
     Q_OBJECT
   public:
     /// A picked keypoint: scene 0 = the scene, 1 = the candidate; channel 0..2 = H, S, V.
@@ -63,8 +64,6 @@ class Scene3dView : public QWidget {
     /// Marks a keypoint in the image view (what picking a point does).
     void showKeypoint(int scene, int channel, int row);
 
-    [[nodiscard]] bool busy() const { return busy_; }
-    [[nodiscard]] QString lastError() const { return lastError_; }
     [[nodiscard]] QString shownScene() const;      ///< empty when none
     [[nodiscard]] QString shownCandidate() const;  ///< empty when none
     [[nodiscard]] std::optional<Pick> picked() const { return picked_; }
@@ -78,11 +77,6 @@ class Scene3dView : public QWidget {
     [[nodiscard]] QCheckBox* channelToggle(int channel) const { return channels_[channel]; }
     [[nodiscard]] QLabel* caption() const { return caption_; }
     [[nodiscard]] QLabel* keypointCaption() const { return keypointCaption_; }
-
-  signals:
-    void started(const QString& what);
-    void finished(const QString& message);
-    void failed(const QString& message);
 
   private:
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
@@ -115,8 +109,6 @@ class Scene3dView : public QWidget {
     int candidateIndex_ = -1;
     std::optional<Pick> picked_;
     int generation_ = 0;
-    bool busy_ = false;
-    QString lastError_;
 };
 
 }  // namespace srs::studio

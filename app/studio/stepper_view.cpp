@@ -92,7 +92,7 @@ struct StepperView::JobResult {
 };
 
 StepperView::StepperView(QWidget* parent)
-    : QWidget(parent),
+    : StudioView(parent),
       title_(new QLabel(this)),
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(this)),

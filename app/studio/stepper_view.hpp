@@ -23,6 +23,7 @@
 #include "srs/evaluation/manifest.hpp"
 #include "srs/scene/scene_query.hpp"
 #include "studio_database.hpp"
+#include "studio_view.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -69,7 +70,7 @@ struct StepperSummary {
     double pAcc = 0, pRej = 0, pOverall = 0;         ///< percent; NaN without positives / negatives
 };
 
-class StepperView : public QWidget {
+class StepperView : public StudioView {
     Q_OBJECT
   public:
     explicit StepperView(QWidget* parent = nullptr);
@@ -109,22 +110,15 @@ class StepperView : public QWidget {
     void previous();
     void setOnlyWrong(bool on);
 
-    [[nodiscard]] bool busy() const { return busy_; }
     [[nodiscard]] int current() const { return current_; }
     [[nodiscard]] const std::vector<SteppedTest>& tests() const { return tests_; }
     [[nodiscard]] const StepperSummary& summary() const { return summary_; }
     [[nodiscard]] QTableWidget* table() const { return table_; }
     [[nodiscard]] QLabel* summaryLabel() const { return summaryLabel_; }
     [[nodiscard]] srs::widgets::DecisionPanel* decisionPanel() const { return panel_; }
-    [[nodiscard]] QString lastError() const { return lastError_; }
     [[nodiscard]] QString manifestPath() const { return manifestPath_; }
     /// Visible (not filtered out) table rows.
     [[nodiscard]] int visibleRows() const;
-
-  signals:
-    void started(const QString& what);
-    void finished(const QString& message);
-    void failed(const QString& message);
 
   private:
     struct JobResult;
@@ -170,8 +164,6 @@ class StepperView : public QWidget {
     int matchingJobs_ = 0;
     StepperSummary summary_;
     int current_ = -1;
-    bool busy_ = false;
-    QString lastError_;
 };
 
 /// Right or wrong (sec 7.1): a positive is right when accepted with a

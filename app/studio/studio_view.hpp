@@ -1,0 +1,29 @@
+#pragma once
+// What every background-working view of the studio shares (inspector, query,
+// stepper, curation, 3-D): it says when its work starts, ends or fails (the
+// main window shows these in the status bar and reports failures), whether
+// work is running, and the last error.
+#include <QString>
+#include <QWidget>
+
+namespace srs::studio {
+
+class StudioView : public QWidget {
+    Q_OBJECT
+  public:
+    using QWidget::QWidget;
+
+    [[nodiscard]] bool busy() const { return busy_; }
+    [[nodiscard]] QString lastError() const { return lastError_; }
+
+  signals:
+    void started(const QString& what);
+    void finished(const QString& message);
+    void failed(const QString& message);
+
+  protected:
+    bool busy_ = false;
+    QString lastError_;
+};
+
+}  // namespace srs::studio
