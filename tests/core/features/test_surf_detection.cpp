@@ -77,6 +77,22 @@ double consistentMatchFraction(const SurfResult& a, const SurfResult& b, const c
 class SurfUnderHomography : public ::testing::Test {
   protected:
     void SetUp() override { image = test::texturedImage(480, 480, 42); }
+    /// Keypoints of `image` re-detected in `warped` (= image under h, scaled by
+    /// `zoom`) at rate ≥ minRate, and > 30 one-to-one matches ≥ 80 % of them
+    /// within 3 px of the mapped keypoint.
+    void expectRepeatable(const cv::Mat& warped, const cv::Matx33d& h, double zoom, double minRate) {
+        const SurfResult a = detectAndDescribe(image, testParameters());
+        const SurfResult b = detectAndDescribe(warped, testParameters());
+        const Redetection r = redetection(a, b, h, zoom, warped.size());
+        ASSERT_GT(r.inside, 50);
+        EXPECT_GE(r.rate(), minRate) << r.found << "/" << r.inside;
+        int matches = 0;
+        const double consistent = consistentMatchFraction(a, b, h, &matches);
+        EXPECT_GT(matches, 30);
+        EXPECT_GE(consistent, 0.80) << matches << " matches";
+        RecordProperty("redetection", std::to_string(r.rate()));
+        RecordProperty("consistent_matches", std::to_string(consistent));
+    }
     cv::Mat image;
 };
 
@@ -86,17 +102,7 @@ TEST_F(SurfUnderHomography, ScaleOneAndAHalf) {
     const cv::Matx33d h(zoom, 0, c.x - zoom * c.x, 0, zoom, c.y - zoom * c.y, 0, 0, 1);
     cv::Mat warped;
     cv::warpPerspective(image, warped, cv::Mat(h), image.size(), cv::INTER_LINEAR);
-    const SurfResult a = detectAndDescribe(image, testParameters());
-    const SurfResult b = detectAndDescribe(warped, testParameters());
-    const Redetection r = redetection(a, b, h, zoom, warped.size());
-    ASSERT_GT(r.inside, 50);
-    EXPECT_GE(r.rate(), 0.70) << r.found << "/" << r.inside;
-    int matches = 0;
-    const double consistent = consistentMatchFraction(a, b, h, &matches);
-    EXPECT_GT(matches, 30);
-    EXPECT_GE(consistent, 0.80) << matches << " matches";
-    RecordProperty("redetection", std::to_string(r.rate()));
-    RecordProperty("consistent_matches", std::to_string(consistent));
+    expectRepeatable(warped, h, zoom, 0.70);
 }
 
 TEST_F(SurfUnderHomography, RotationThirtyDegrees) {
@@ -106,17 +112,7 @@ TEST_F(SurfUnderHomography, RotationThirtyDegrees) {
                         rotation.at<double>(1, 1), rotation.at<double>(1, 2), 0, 0, 1);
     cv::Mat warped;
     cv::warpAffine(image, warped, rotation, image.size(), cv::INTER_LINEAR);
-    const SurfResult a = detectAndDescribe(image, testParameters());
-    const SurfResult b = detectAndDescribe(warped, testParameters());
-    const Redetection r = redetection(a, b, h, 1.0, warped.size());
-    ASSERT_GT(r.inside, 50);
-    EXPECT_GE(r.rate(), 0.60) << r.found << "/" << r.inside;
-    int matches = 0;
-    const double consistent = consistentMatchFraction(a, b, h, &matches);
-    EXPECT_GT(matches, 30);
-    EXPECT_GE(consistent, 0.80) << matches << " matches";
-    RecordProperty("redetection", std::to_string(r.rate()));
-    RecordProperty("consistent_matches", std::to_string(consistent));
+    expectRepeatable(warped, h, 1.0, 0.60);
 }
 
 TEST_F(SurfUnderHomography, BrightnessChange) {
