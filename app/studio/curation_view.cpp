@@ -965,36 +965,35 @@ bool CurationView::reencodeScenes(const std::vector<std::int64_t>& ids,
               int(sources.size()));
     const int generation = generation_;
     const QString path = database_->path;
-    watcher_.setFuture(QtConcurrent::run([sources, parameters, generation,
-                                          path](QPromise<std::shared_ptr<Job>>& promise) {
-        auto job = std::make_shared<Job>();
-        job->kind = Job::Kind::Reencode;
-        job->generation = generation;
-        job->parametersJson = toJson(parameters, -1);
-        promise.setProgressRange(0, int(sources.size()));
-        try {
-            for (std::size_t i = 0; i < sources.size(); ++i) {
-                const auto& s = sources[i];
-                promise.setProgressValueAndText(int(i), tr("Re-encoding %1 (%2 of %3)…")
-                                                            .arg(QString::fromStdString(s.name))
-                                                            .arg(i + 1)
-                                                            .arg(sources.size()));
-                if (promise.isCanceled()) {
-                    job->stopped = true;
-                    break;
+    watcher_.setFuture(QtConcurrent::run(
+        [sources, parameters, generation, path](QPromise<std::shared_ptr<Job>>& promise) {
+            auto job = std::make_shared<Job>();
+            job->kind = Job::Kind::Reencode;
+            job->generation = generation;
+            job->parametersJson = toJson(parameters, -1);
+            promise.setProgressRange(0, int(sources.size()));
+            try {
+                for (std::size_t i = 0; i < sources.size(); ++i) {
+                    const auto& s = sources[i];
+                    promise.setProgressValueAndText(int(i), tr("Re-encoding %1 (%2 of %3)…")
+                                                                .arg(QString::fromStdString(s.name))
+                                                                .arg(i + 1)
+                                                                .arg(sources.size()));
+                    if (promise.isCanceled()) {
+                        job->stopped = true;
+                        break;
+                    }
+                    const SceneCapture capture = loadSceneCapture(
+                        std::vector<std::filesystem::path>(s.frames.begin(), s.frames.end()),
+                        path.toStdString() + ": scene \"" + s.name + "\"");
+                    job->ids.push_back(s.id);
+                    job->cells.push_back(encodeScene(capture, parameters).cell);
                 }
-                if (s.frames.empty())
-                    throwBadInput(path.toStdString() + ": scene \"" + s.name + "\" has no frames");
-                const SceneCapture capture = loadSceneCapture(
-                    s.frames[0], s.frames.size() > 1 ? s.frames[1] : std::string());
-                job->ids.push_back(s.id);
-                job->cells.push_back(encodeScene(capture, parameters).cell);
+            } catch (const std::exception& e) {
+                job->error = QString::fromStdString(e.what());
             }
-        } catch (const std::exception& e) {
-            job->error = QString::fromStdString(e.what());
-        }
-        promise.addResult(job);
-    }));
+            promise.addResult(job);
+        }));
     return true;
 }
 

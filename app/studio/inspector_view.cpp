@@ -12,7 +12,6 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
-#include "srs/error.hpp"
 #include "srs/widgets/image_view.hpp"
 
 namespace srs::studio {
@@ -180,10 +179,9 @@ void InspectorView::inspect(int index) {
         QElapsedTimer clock;
         clock.start();
         try {
-            if (frames.empty())
-                throwBadInput(name.toStdString() + ": the scene stores no frame paths");
             const SceneCapture capture =
-                loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::string());
+                loadSceneCapture(std::vector<std::filesystem::path>(frames.begin(), frames.end()),
+                                 name.toStdString());
             const SceneEncoding encoding = encodeScene(capture, parameters);
             result->pictures = stagePictures(capture, encoding);
             result->warnings = encoding.warnings;

@@ -21,7 +21,6 @@
 #include <limits>
 
 #include "srs/decision/scene_decision.hpp"
-#include "srs/error.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/widgets/decision_panel.hpp"
 
@@ -350,12 +349,10 @@ std::shared_ptr<StepperEncodings> encodeForVariant(const StudioDatabase& databas
             const auto& scene = database.scenes[i];
             if (!step(n++, QString::fromStdString(scene.name)))
                 return nullptr;
-            if (scene.framePaths.empty())
-                throwBadInput(database.path.toStdString() + ": scene \"" + scene.name +
-                              "\" has no frames to re-encode");
             const SceneCapture capture =
-                loadSceneCapture(scene.framePaths[0],
-                                 scene.framePaths.size() > 1 ? scene.framePaths[1] : std::string());
+                loadSceneCapture(std::vector<std::filesystem::path>(scene.framePaths.begin(),
+                                                                    scene.framePaths.end()),
+                                 database.path.toStdString() + ": scene \"" + scene.name + "\"");
             out->references.push_back({scene.name, database.references[i].place,
                                        encodeScene(capture, parameters, options).cell});
         }
@@ -364,8 +361,7 @@ std::shared_ptr<StepperEncodings> encodeForVariant(const StudioDatabase& databas
         if (!step(n++, QString::fromStdString(t.id)))
             return nullptr;
         try {
-            const SceneCapture capture = loadSceneCapture(
-                t.frames[0], t.frames.size() > 1 ? t.frames[1] : std::filesystem::path());
+            const SceneCapture capture = loadSceneCapture(t.frames, t.id);
             out->tests.emplace_back(encodeScene(capture, parameters, options).cell);
             out->errors.emplace_back();
         } catch (const std::exception& e) {

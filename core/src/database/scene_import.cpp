@@ -10,8 +10,7 @@ NewScene encodeNewScene(const std::string& name, const std::string& place,
                         const std::vector<std::filesystem::path>& frames,
                         const std::vector<std::string>& tags, const Parameters& parameters,
                         const EncodingOptions& options) {
-    if (frames.empty() || frames.size() > 2) throwBadInput(name + ": a scene has one or two frames");
-    const SceneCapture capture = loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::filesystem::path());
+    const SceneCapture capture = loadSceneCapture(frames, name);
     return newSceneOf(name, place, capture, encodeScene(capture, parameters, options).cell, tags, parameters);
 }
 

@@ -47,6 +47,12 @@ SceneCapture loadSceneCapture(const std::filesystem::path& f1, const std::filesy
     return c;
 }
 
+SceneCapture loadSceneCapture(const std::vector<std::filesystem::path>& frames, const std::string& scene) {
+    if (frames.empty() || frames.size() > 2)
+        throwBadInput(scene + ": a scene has one or two frames (f1[, f2]), not " + std::to_string(frames.size()));
+    return loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::filesystem::path());
+}
+
 EncodingOptions EncodingOptions::fromVariant(const Variant& v, std::uint64_t seed) {
     EncodingOptions o;
     o.channels = v.channels;

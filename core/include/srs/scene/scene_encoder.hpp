@@ -50,6 +50,10 @@ struct SceneCapture {
 /// image and Error(BadInput) for frames of different sizes.
 [[nodiscard]] SceneCapture loadSceneCapture(const std::filesystem::path& f1,
                                             const std::filesystem::path& f2 = {});
+/// The same from a scene's frame list (f1[, f2]); Error(BadInput) naming
+/// `scene` for no or more than two frames.
+[[nodiscard]] SceneCapture loadSceneCapture(const std::vector<std::filesystem::path>& frames,
+                                            const std::string& scene);
 
 /// The encoding options a variant sets (thesis sec 7.3 channel masks, the ablations).
 struct EncodingOptions {
