@@ -119,11 +119,7 @@ CurationView::CurationView(QWidget* parent)
     tagFilter_->setObjectName(QStringLiteral("curationTagFilter"));
     layoutToggle_->setObjectName(QStringLiteral("curationLayout"));
     title_->setObjectName(QStringLiteral("curationTitle"));
-    progress_->setObjectName(QStringLiteral("curationProgress"));
-    progress_->setMaximumWidth(220);
-    progress_->hide();
-    cancel_->setObjectName(QStringLiteral("curationCancel"));
-    cancel_->hide();
+    prepareProgress(progress_, cancel_, QStringLiteral("curation"));
 
     // the details of the current scene
     auto* details = new QWidget(this);

@@ -43,6 +43,7 @@
 #include "srs/version.hpp"
 #include "srs/widgets/decision_panel.hpp"
 #include "stepper_view.hpp"
+#include "studio_view.hpp"
 
 // Resources compiled into a static library must be registered explicitly.
 static void initialiseStudioResources() {
@@ -117,11 +118,7 @@ MainWindow::MainWindow(QWidget* parent)
     tabs_->setObjectName(QStringLiteral("mainTabs"));
     setCentralWidget(tabs_);
     status_->setObjectName(QStringLiteral("statusLabel"));
-    progress_->setObjectName(QStringLiteral("mainProgress"));
-    progress_->setMaximumWidth(220);
-    progress_->hide();
-    cancel_->setObjectName(QStringLiteral("mainCancel"));
-    cancel_->hide();
+    prepareProgress(progress_, cancel_, QStringLiteral("main"));
     connect(cancel_, &QPushButton::clicked, this, &MainWindow::cancelDemoBuild);
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(progress_);

@@ -111,11 +111,7 @@ StepperView::StepperView(QWidget* parent)
       panel_(new srs::widgets::DecisionPanel(this)) {
     setObjectName(QStringLiteral("stepperView"));
     title_->setObjectName(QStringLiteral("stepperTitle"));
-    progress_->setObjectName(QStringLiteral("stepperProgress"));
-    progress_->setMaximumWidth(220);
-    progress_->hide();
-    cancel_->setObjectName(QStringLiteral("stepperCancel"));
-    cancel_->hide();
+    prepareProgress(progress_, cancel_, QStringLiteral("stepper"));
     const DecisionParameters defaults;
     tPercent_->setObjectName(QStringLiteral("tPercent"));
     tPercent_->setRange(0, 100);

@@ -3,6 +3,8 @@
 // stepper, curation, 3-D): it says when its work starts, ends or fails (the
 // main window shows these in the status bar and reports failures), whether
 // work is running, and the last error.
+#include <QProgressBar>
+#include <QPushButton>
 #include <QString>
 #include <QWidget>
 
@@ -25,5 +27,15 @@ class StudioView : public QWidget {
     bool busy_ = false;
     QString lastError_;
 };
+
+/// A progress bar and its Cancel button as every view shows them: hidden until
+/// work runs, named `<prefix>Progress` / `<prefix>Cancel` (tests find them).
+inline void prepareProgress(QProgressBar* bar, QPushButton* cancel, const QString& prefix) {
+    bar->setObjectName(prefix + QStringLiteral("Progress"));
+    bar->setMaximumWidth(220);
+    bar->hide();
+    cancel->setObjectName(prefix + QStringLiteral("Cancel"));
+    cancel->hide();
+}
 
 }  // namespace srs::studio
