@@ -2,7 +2,9 @@
 // Debian's aloeL/aloeR (opencv-doc) resized to 640x480. Single-threaded
 // (features.threads = 1) and with all threads; each stage's mean time per
 // encoding and share of the total come from SceneEncoding::timingMs as
-// counters. A second family sweeps the whole-frame SURF settings
+// counters; inside the concurrent stage (SURF of both frames and S_m) the
+// thread time per task kind too. Single-threaded also turns off OpenCV's own
+// parallel loops. A second family sweeps the whole-frame SURF settings
 // (features.surf_hessian_threshold, features.surf_max_keypoints),
 // single-threaded, to see where the time goes (docs/encoding.md).
 // Issue 5 targets: <= 300 ms single-threaded, <= 150 ms with all threads.
@@ -10,6 +12,7 @@
 
 #include <filesystem>
 #include <map>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -48,7 +51,7 @@ void encode(benchmark::State& state, const srs::Parameters& parameters) {
         state.SkipWithError("aloeL.jpg/aloeR.jpg not found (opencv-doc samples)");
         return;
     }
-    std::map<std::string, double> stageMs;
+    std::map<std::string, double> stageMs, taskMs;
     double totalMs = 0;
     std::size_t keypoints1 = 0, salient = 0;
     for (auto _ : state) {
@@ -57,6 +60,8 @@ void encode(benchmark::State& state, const srs::Parameters& parameters) {
             stageMs[stage] += ms;
             totalMs += ms;
         }
+        for (const auto& [task, ms] : e.taskMs)
+            taskMs[task] += ms;
         keypoints1 = static_cast<std::size_t>(e.keypoints1.totalKeypoints());
         salient = e.cell.keypointCount();
         benchmark::DoNotOptimize(e.cell.channels.data());
@@ -66,6 +71,9 @@ void encode(benchmark::State& state, const srs::Parameters& parameters) {
         state.counters[stage + "_ms"] = ms / n;
         state.counters[stage + "_%"] = totalMs > 0 ? 100.0 * ms / totalMs : 0.0;
     }
+    // inside the concurrent stage: thread time per task kind
+    for (const auto& [task, ms] : taskMs)
+        state.counters["task_" + task + "_ms"] = ms / n;
     state.counters["total_ms"] = totalMs / n;
     state.counters["keypoints_f1"] = static_cast<double>(keypoints1);
     state.counters["salient_surf"] = static_cast<double>(salient);
@@ -75,7 +83,12 @@ void encode(benchmark::State& state, const srs::Parameters& parameters) {
 void BM_EncodePair640x480(benchmark::State& state) {
     srs::Parameters p;
     p.features.threads = static_cast<int>(state.range(0));  // 0: all hardware threads
+    // Single-threaded means OpenCV's own parallel loops too (resize, blur, cvtColor).
+    const int openCvThreads = cv::getNumThreads();
+    if (p.features.threads == 1)
+        cv::setNumThreads(0);
     encode(state, p);
+    cv::setNumThreads(openCvThreads);
 }
 BENCHMARK(BM_EncodePair640x480)
     ->ArgName("threads")

@@ -74,36 +74,45 @@ int ChannelKeypoints::totalKeypoints() const {
     return total;
 }
 
-ChannelKeypoints detectChannelKeypoints(const cv::Mat& image, bool greyscale,
-                                        const FeatureParameters& params, const cv::Mat& mask,
-                                        ChannelMask channels) {
-    if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != image.size())) {
+SurfResult detectChannel(const HsvChannels& hsv, Channel channel, const FeatureParameters& params,
+                         const cv::Mat& mask) {
+    const cv::Mat* plane = &hsv.value;
+    cv::Mat channelMask = mask;
+    if (channel == Channel::H) {
+        plane = &hsv.hue;
+        channelMask = hsv.hueMask;
+        if (!channelMask.empty() && !mask.empty()) {
+            channelMask = channelMask & mask;
+        }
+    } else if (channel == Channel::S) {
+        plane = &hsv.saturation;
+    }
+    return detectAndDescribe(*plane, params, channelMask);
+}
+
+void checkChannelMask(const cv::Mat& mask, cv::Size frame) {
+    if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != frame)) {
         throwBadInput("channel keypoints: the mask must be 8-bit, one channel and " +
-                      std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                      std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                       " like the frame, got " + std::to_string(mask.cols) + "x" +
                       std::to_string(mask.rows));
     }
+}
+
+ChannelKeypoints detectChannelKeypoints(const cv::Mat& image, bool greyscale,
+                                        const FeatureParameters& params, const cv::Mat& mask,
+                                        ChannelMask channels) {
+    checkChannelMask(mask, image.size());
     const HsvChannels hsv = toHsvChannels(image, greyscale, params);
     ChannelKeypoints out;
     out.greyscale = hsv.greyscale;
     for (int c = 0; c < 3; ++c) {
         out.channels[c].descriptors = cv::Mat(0, kSurfDescriptorSize, CV_32F);
-    }
-    const auto run = [&](Channel channel, const cv::Mat& plane, const cv::Mat& channelMask) {
-        const int c = static_cast<int>(channel);
-        if (!channels[c] || plane.empty()) {
-            return;
+        if (channels[c] && hsv.has(static_cast<Channel>(c))) {
+            out.channels[c] = detectChannel(hsv, static_cast<Channel>(c), params, mask);
+            out.computed[c] = true;
         }
-        out.channels[c] = detectAndDescribe(plane, params, channelMask);
-        out.computed[c] = true;
-    };
-    cv::Mat hueMask = hsv.hueMask;
-    if (!hueMask.empty() && !mask.empty()) {
-        hueMask = hueMask & mask;
     }
-    run(Channel::H, hsv.hue, hueMask);
-    run(Channel::S, hsv.saturation, mask);
-    run(Channel::V, hsv.value, mask);
     return out;
 }
 

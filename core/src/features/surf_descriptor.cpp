@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -101,9 +102,9 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     // fraction of the cost (atan2 was a quarter of the encoder's time).
     struct Vote {
         double key, dx, dy, norm;
-        int index;  // tie-break: a total order makes std::sort deterministic
     };
-    std::array<Vote, 4 * (kOrientationRadius + 1) * (kOrientationRadius + 1)> votes;  // [0, n) used
+    constexpr std::size_t kMaxVotes = 4 * (kOrientationRadius + 1) * (kOrientationRadius + 1);
+    std::array<Vote, kMaxVotes> unsorted;  // [0, n) used, in sample order
     std::size_t n = 0;
     for (const OrientationSample& s : samples) {
         const HaarResponse h =
@@ -116,16 +117,42 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
         // the "diamond angle" in [0, 4): 0 along +x, 1 along +y, ...
         const double key = dy >= 0.0 ? (dx >= 0.0 ? dy / (dx + dy) : 1.0 - dx / (dy - dx))
                                      : (dx < 0.0 ? 2.0 - dy / (-dx - dy) : 3.0 + dx / (dx - dy));
-        votes[n] = {key, dx, dy, std::sqrt(dx * dx + dy * dy), static_cast<int>(n)};
-        ++n;
+        unsorted[n++] = {key, dx, dy, std::sqrt(dx * dx + dy * dy)};
     }
     if (n == 0) {
         return 0.0F;
     }
-    std::sort(votes.begin(), votes.begin() + static_cast<std::ptrdiff_t>(n),
-              [](const Vote& a, const Vote& b) {
-                  return a.key < b.key || (a.key == b.key && a.index < b.index);
-              });
+    // Ordered by (key, sample order): a bucket pass stable in sample order,
+    // then an insertion sort inside each bucket (stable too), so equal keys
+    // keep their sample order -- the same total order a comparison sort with
+    // the sample index as tie-break gives, at a fraction of its cost.
+    constexpr int kBuckets = 64;  // 16 per quadrant of the diamond angle
+    std::array<std::uint8_t, kMaxVotes> bucketOf;
+    std::array<int, kBuckets + 1> start{};
+    for (std::size_t k = 0; k < n; ++k) {
+        bucketOf[k] = static_cast<std::uint8_t>(
+            std::min(kBuckets - 1, static_cast<int>(unsorted[k].key * 16.0)));
+        ++start[bucketOf[k] + 1];
+    }
+    for (int b = 0; b < kBuckets; ++b) {
+        start[b + 1] += start[b];
+    }
+    std::array<Vote, kMaxVotes> votes;
+    std::array<int, kBuckets> fill{};
+    for (std::size_t k = 0; k < n; ++k) {
+        const int b = bucketOf[k];
+        votes[static_cast<std::size_t>(start[b] + fill[b]++)] = unsorted[k];
+    }
+    for (int b = 0; b < kBuckets; ++b) {
+        for (int k = start[b] + 1; k < start[b + 1]; ++k) {
+            const Vote v = votes[static_cast<std::size_t>(k)];
+            int m = k;
+            for (; m > start[b] && votes[static_cast<std::size_t>(m - 1)].key > v.key; --m) {
+                votes[static_cast<std::size_t>(m)] = votes[static_cast<std::size_t>(m - 1)];
+            }
+            votes[static_cast<std::size_t>(m)] = v;
+        }
+    }
     // Sliding window of width π/3: the sums only change when the window
     // passes a vote, so every window starting at a vote covers all cases.
     const double cosWindow = 0.5;  // cos(π/3)

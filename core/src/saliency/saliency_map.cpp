@@ -56,6 +56,13 @@ cv::Mat toBgr8(const cv::Mat& image) {
     return bgr;
 }
 
+void checkProximity(const cv::Mat& proximity) {
+    if (!proximity.empty() && proximity.channels() != 1) {
+        throwBadInput("saliency: the proximity map must have one channel (got " +
+                      std::to_string(proximity.channels()) + ")");
+    }
+}
+
 cv::Mat resizeTo(const cv::Mat& m, cv::Size size, int upInterpolation = cv::INTER_LINEAR) {
     if (m.size() == size)
         return m;
@@ -127,12 +134,15 @@ const ConspicuityFeature& SaliencyResult::feature(std::string_view key) const {
 
 SaliencyResult computeSaliency(const cv::Mat& image, const SaliencyParameters& p,
                                const cv::Mat& proximity) {
+    checkProximity(proximity);
+    SaliencyResult r = computeSaliencyMap(image, p);
+    weightByProximity(r, proximity, p);
+    return r;
+}
+
+SaliencyResult computeSaliencyMap(const cv::Mat& image, const SaliencyParameters& p) {
     validate(p);
     const cv::Mat bgr = toBgr8(image);
-    if (!proximity.empty() && proximity.channels() != 1) {
-        throwBadInput("saliency: the proximity map must have one channel (got " +
-                      std::to_string(proximity.channels()) + ")");
-    }
     SaliencyResult r;
     StageTimer timer(r.timingMs);
     r.frameSize = bgr.size();
@@ -195,7 +205,14 @@ SaliencyResult computeSaliency(const cv::Mat& image, const SaliencyParameters& p
     r.saliency = normalisedToUnit(resizeTo(r.saliencyRaw, r.workingSize, cv::INTER_CUBIC));
     r.saliencyFrame = normalisedToUnit(resizeTo(r.saliency, r.frameSize));
     timer.lap("resize_out");
+    r.depthWeighted = r.saliency;  // S_dm = S_m until weighted, sharing its data
+    r.depthWeightedFrame = r.saliencyFrame;
+    return r;
+}
 
+void weightByProximity(SaliencyResult& r, const cv::Mat& proximity, const SaliencyParameters& p) {
+    checkProximity(proximity);
+    StageTimer timer(r.timingMs);
     // eq 4.5: S_dm = D̂_prox x S_m.
     if (!proximity.empty() && p.depthWeighting) {
         cv::Mat prox;
@@ -213,11 +230,11 @@ SaliencyResult computeSaliency(const cv::Mat& image, const SaliencyParameters& p
         r.depthWeighted = normalisedToUnit(r.proximity.mul(r.saliency));
         r.depthWeightedFrame = normalisedToUnit(resizeTo(r.depthWeighted, r.frameSize));
     } else {
+        r.proximity = cv::Mat();
         r.depthWeighted = r.saliency;  // S_dm = S_m, sharing its data
         r.depthWeightedFrame = r.saliencyFrame;
     }
     timer.lap("depth");
-    return r;
 }
 
 }  // namespace srs

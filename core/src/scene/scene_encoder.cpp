@@ -284,42 +284,105 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
     const auto& fp = parameters.features;
     const int workers = resolveThreadCount(fp.threads);
 
-    // Whole-frame SURF per channel in f1 (and f2), detected once for both passes.
-    e.keypoints1 = detectChannelKeypoints(capture.f1, capture.greyscale, fp, {}, options.channels);
-    timer.lap("surf_f1");
-    bool proximityAvailable = false;
+    // Whole-frame SURF per channel of f1 (and f2), detected once for both
+    // passes; S_m of f1, which needs nothing else; pass (a) of each channel
+    // as soon as its two frames are detected: all side by side, the larger
+    // tasks first. Each task writes its own slot, so the result is the same
+    // for any thread count.
+    const int frameCount = capture.isPair() ? 2 : 1;
     const FlowRefinementParameters refinement{parameters.depth.refineRadius, parameters.depth.refineSearchPx,
                                               parameters.depth.refineMinCorrelation};
-    cv::Mat grey1, grey2;  // for the flow refinement
-    if (capture.isPair()) {
-        e.keypoints2 = detectChannelKeypoints(capture.f2, capture.greyscale, fp, {}, options.channels);
-        timer.lap("surf_f2");
-        if (refinement.radius > 0) {
-            cv::cvtColor(capture.f1, grey1, cv::COLOR_BGR2GRAY);
-            cv::cvtColor(capture.f2, grey2, cv::COLOR_BGR2GRAY);
-            grey1.convertTo(grey1, CV_32F);
-            grey2.convertTo(grey2, CV_32F);
+    std::array<HsvChannels, 2> hsv;
+    std::array<cv::Mat, 2> grey;  // for the flow refinement
+    detail::parallelFor(frameCount, workers, [&](int f) {
+        const cv::Mat& frame = f == 0 ? capture.f1 : capture.f2;
+        hsv[static_cast<std::size_t>(f)] = toHsvChannels(frame, capture.greyscale, fp);
+        if (capture.isPair() && refinement.radius > 0) {
+            cv::cvtColor(frame, grey[static_cast<std::size_t>(f)], cv::COLOR_BGR2GRAY);
+            grey[static_cast<std::size_t>(f)].convertTo(grey[static_cast<std::size_t>(f)], CV_32F);
         }
-        // Pass (a): the strongest keypoints' flow -> D_prox, D̂_prox. The
-        // channels run in parallel into their own buffers, merged in channel
-        // order (the same result for any thread count).
+    });
+    const cv::Mat& grey1 = grey[0];
+    const cv::Mat& grey2 = grey[1];
+    timer.lap("hsv");
+
+    enum class Kind { Surf, SaliencyMap, PassA };
+    struct Task {
+        Kind kind;
+        int frame;    // Surf
+        int channel;  // Surf, PassA
+    };
+    std::vector<Task> tasks;
+    std::vector<std::vector<std::size_t>> after;
+    std::array<std::vector<std::size_t>, 3> surfTasksOf;  // per channel
+    for (const int c : {2, 1, 0}) {  // V and S hold the most keypoints, H the fewest
+        const auto cu = static_cast<std::size_t>(c);
+        if (!options.channels[cu] || !hsv[0].has(static_cast<Channel>(c))) continue;
+        for (int f = 0; f < frameCount; ++f) {
+            surfTasksOf[cu].push_back(tasks.size());
+            tasks.push_back({Kind::Surf, f, c});
+            after.emplace_back();
+        }
+    }
+    tasks.push_back({Kind::SaliencyMap, 0, -1});
+    after.emplace_back();
+    if (capture.isPair())
+        for (const int c : {2, 1, 0})
+            if (!surfTasksOf[static_cast<std::size_t>(c)].empty()) {
+                tasks.push_back({Kind::PassA, 0, c});
+                after.push_back(surfTasksOf[static_cast<std::size_t>(c)]);
+            }
+    FeatureParameters taskFeatures = fp;  // the threads left over go inside each SURF task
+    const int surfTaskCount = static_cast<int>(surfTasksOf[0].size() + surfTasksOf[1].size() + surfTasksOf[2].size()) + 1;
+    taskFeatures.threads = std::max(1, (workers + surfTaskCount - 1) / surfTaskCount);
+    std::array<ChannelKeypoints*, 2> frameKeypoints{&e.keypoints1, &e.keypoints2};
+    std::array<ChannelOutput, 3> passA;
+    std::vector<double> taskMs(tasks.size(), 0.0);
+    detail::parallelForAfter(after, workers, [&](std::size_t t) {
+        const auto start = std::chrono::steady_clock::now();
+        const Task& task = tasks[t];
+        const auto c = static_cast<std::size_t>(task.channel);
+        if (task.kind == Kind::SaliencyMap) {
+            e.saliency = computeSaliencyMap(capture.f1, parameters.saliency);
+        } else if (task.kind == Kind::Surf) {
+            const auto f = static_cast<std::size_t>(task.frame);
+            frameKeypoints[f]->channels[c] =
+                detectChannel(hsv[f], static_cast<Channel>(task.channel), taskFeatures);
+            frameKeypoints[f]->computed[c] = true;
+        } else {
+            // Pass (a): the strongest keypoints' flow -> D_prox, D̂_prox.
+            const auto& k1 = e.keypoints1.channels[c];
+            const auto& k2 = e.keypoints2.channels[c];
+            e.proximityKeypoints1[c] = strongest(k1, parameters.depth.flowKeypointsPerChannel);
+            e.proximityKeypoints2[c] = strongest(k2, parameters.depth.flowKeypointsPerChannel);
+            matchFlows(k1, k2, e.proximityKeypoints1[c], e.proximityKeypoints2[c], static_cast<Channel>(task.channel),
+                       fp, channelSeed(options.seed, task.channel), grey1, grey2, refinement, e.proximityFlows[c],
+                       passA[c].correspondences, &passA[c].channels, passA[c].warnings);
+        }
+        taskMs[t] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    });
+    for (int f = 0; f < frameCount; ++f) {
+        ChannelKeypoints& k = *frameKeypoints[static_cast<std::size_t>(f)];
+        k.greyscale = hsv[static_cast<std::size_t>(f)].greyscale;
+        for (std::size_t c = 0; c < 3; ++c)
+            if (!k.computed[c]) k.channels[c].descriptors = cv::Mat(0, kSurfDescriptorSize, CV_32F);
+    }
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+        const Task& task = tasks[t];
+        e.taskMs[task.kind == Kind::SaliencyMap ? "saliency_map"
+                 : task.kind == Kind::PassA     ? "match_pass_a"
+                 : task.frame == 0              ? "surf_f1"
+                                                : "surf_f2"] += taskMs[t];
+    }
+    timer.lap("surf_saliency_map_pass_a");
+
+    bool proximityAvailable = false;
+    if (capture.isPair()) {
+        // the channels' flows merged in channel order
         std::vector<std::string> passWarnings;
-        std::array<ChannelOutput, 3> passA;
-        detail::parallelFor(3, workers, [&](int c) {
-            const auto cu = static_cast<std::size_t>(c);
-            if (!e.keypoints1.computed[cu]) return;
-            const auto& k1 = e.keypoints1.channels[cu];
-            const auto& k2 = e.keypoints2.channels[cu];
-            e.proximityKeypoints1[cu] = strongest(k1, parameters.depth.flowKeypointsPerChannel);
-            e.proximityKeypoints2[cu] = strongest(k2, parameters.depth.flowKeypointsPerChannel);
-            matchFlows(k1, k2, e.proximityKeypoints1[cu], e.proximityKeypoints2[cu], static_cast<Channel>(c), fp,
-                       channelSeed(options.seed, c), grey1, grey2, refinement, e.proximityFlows[cu],
-                       passA[cu].correspondences, &passA[cu].channels, passA[cu].warnings);
-        });
         for (std::size_t c = 0; c < 3; ++c)
             mergeChannel(passA[c], e.proximityFlows[c], e.proximityCorrespondences, &e.proximityChannel, passWarnings);
         for (const auto& w : passWarnings) e.warnings.push_back("D̂_prox flows: " + w);
-        timer.lap("match_pass_a");
         e.proximityDepth = estimateOrdinalDepth(e.proximityCorrespondences, frameSize, parameters.depth);
         timer.lap("depth_pass_a");
         for (const auto& w : e.proximityDepth->warnings) e.warnings.push_back("depth (D̂_prox): " + w);
@@ -328,11 +391,10 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
             e.warnings.push_back("no usable f1→f2 flow: no D̂_prox, S_dm = S_m");
     }
 
-    // S_m, D̂_prox, S_dm and the ROIs L_m.
+    // S_dm = D̂_prox × S_m (eq 4.5) and the ROIs L_m.
     const bool weight = proximityAvailable && options.useDepthWeight && parameters.saliency.depthWeighting;
-    e.saliency = computeSaliency(capture.f1, parameters.saliency,
-                                 weight ? e.proximityDepth->denseProximity : cv::Mat());
-    timer.lap("saliency");
+    weightByProximity(e.saliency, weight ? e.proximityDepth->denseProximity : cv::Mat(), parameters.saliency);
+    timer.lap("depth_weighting");
     e.rois = extractSalientRois(e.saliency.depthWeighted, frameSize, parameters.saliency);
     timer.lap("rois");
     if (options.useRoi && e.rois.rois.empty())
@@ -364,11 +426,11 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
         detail::parallelFor(3, workers, [&](int c) {
             const auto cu = static_cast<std::size_t>(c);
             if (!e.keypoints1.computed[cu]) return;
-            std::vector<FlowCorrespondence> passA;  // this channel's pass-(a) flows
+            std::vector<FlowCorrespondence> channelPassA;  // this channel's pass-(a) flows
             for (std::size_t i = 0; i < e.proximityCorrespondences.size(); ++i)
-                if (e.proximityChannel[i] == static_cast<Channel>(c)) passA.push_back(e.proximityCorrespondences[i]);
+                if (e.proximityChannel[i] == static_cast<Channel>(c)) channelPassA.push_back(e.proximityCorrespondences[i]);
             matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu], static_cast<Channel>(c),
-                              fp, channelSeed(options.seed, c + 3), e.proximityFlows[cu], passA,
+                              fp, channelSeed(options.seed, c + 3), e.proximityFlows[cu], channelPassA,
                               e.proximityCorrespondences, consistency, grey1, grey2, refinement,
                               parameters.depth.replaceInconsistentFlows, e.flows[cu],
                               passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);

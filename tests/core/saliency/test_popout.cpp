@@ -156,6 +156,18 @@ TEST(Saliency, DepthWeightingMovesTheWinnerToTheNearSide) {
     // Without proximity S_dm is S_m.
     const srs::SaliencyResult plain = srs::computeSaliency(img, p);
     EXPECT_EQ(cv::norm(plain.depthWeighted, plain.saliency, cv::NORM_INF), 0.0);
+    // In two steps (as the encoder runs it: S_m while SURF works, then eq 4.5)
+    // the same maps, exactly; weighting again with no proximity undoes it.
+    srs::SaliencyResult split = srs::computeSaliencyMap(img, p);
+    EXPECT_EQ(cv::norm(split.depthWeighted, plain.saliency, cv::NORM_INF), 0.0);
+    srs::weightByProximity(split, prox, p);
+    EXPECT_EQ(cv::norm(split.depthWeighted, s.depthWeighted, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(split.depthWeightedFrame, s.depthWeightedFrame, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(split.proximity, s.proximity, cv::NORM_INF), 0.0);
+    srs::weightByProximity(split, cv::Mat(), p);
+    EXPECT_TRUE(split.proximity.empty());
+    EXPECT_EQ(cv::norm(split.depthWeighted, plain.saliency, cv::NORM_INF), 0.0);
+    EXPECT_THROW(srs::weightByProximity(split, cv::Mat(384, 512, CV_32FC3, cv::Scalar::all(1)), p), srs::Error);
 }
 
 TEST(Saliency, DeterministicAndKeepsEveryIntermediate) {

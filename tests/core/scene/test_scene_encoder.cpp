@@ -435,23 +435,36 @@ TEST(SceneEncoder, SingleFrameHasNoDepth) {
 
 // ---- determinism -----------------------------------------------------------
 
-TEST(SceneEncoder, SameInputAndSeedGiveAnIdenticalCellWithOneOrTwoThreads) {
+TEST(SceneEncoder, SameInputAndSeedGiveAnIdenticalCellWithAnyThreadCount) {
     const LayeredScene s = layeredScene(5, 16);
     const srs::SceneCapture c = captureOf(s.f1, s.f2);
     srs::EncodingOptions options;
     options.seed = 42;
-    srs::Parameters one = singleThreaded();
-    srs::Parameters two;
-    two.features.threads = 2;
+    const srs::Parameters one = singleThreaded();
     const srs::SceneEncoding a = srs::encodeScene(c, one, options);
     const srs::SceneEncoding b = srs::encodeScene(c, one, options);
-    const srs::SceneEncoding t = srs::encodeScene(c, two, options);
     ASSERT_GT(a.cell.keypointCount(), 0u);
+    ASSERT_GT(a.proximityCorrespondences.size(), 0u);
     EXPECT_TRUE(srs::identical(a.cell, b.cell));
-    // features.threads is left out of the encoding hash (it never changes a
-    // result); only the recorded parameters JSON differs
-    EXPECT_EQ(t.cell.parametersHash, a.cell.parametersHash);
-    srs::SceneCell tc = t.cell;
-    tc.parametersJson = a.cell.parametersJson;
-    EXPECT_TRUE(srs::identical(a.cell, tc));
+    // 2: SURF tasks, S_m and pass (a) side by side; 3 and 7: more workers
+    // than some stages have tasks; 16: threads left over inside each SURF task
+    for (const int threads : {2, 3, 7, 16}) {
+        srs::Parameters many;
+        many.features.threads = threads;
+        const srs::SceneEncoding t = srs::encodeScene(c, many, options);
+        // features.threads is left out of the encoding hash (it never changes a
+        // result); only the recorded parameters JSON differs
+        EXPECT_EQ(t.cell.parametersHash, a.cell.parametersHash);
+        srs::SceneCell tc = t.cell;
+        tc.parametersJson = a.cell.parametersJson;
+        EXPECT_TRUE(srs::identical(a.cell, tc)) << threads << " threads";
+        ASSERT_EQ(t.proximityCorrespondences.size(), a.proximityCorrespondences.size()) << threads << " threads";
+        for (std::size_t i = 0; i < a.proximityCorrespondences.size(); ++i) {
+            EXPECT_EQ(t.proximityCorrespondences[i].x2, a.proximityCorrespondences[i].x2);
+            EXPECT_EQ(t.proximityChannel[i], a.proximityChannel[i]);
+        }
+        EXPECT_EQ(cv::norm(t.saliency.depthWeighted, a.saliency.depthWeighted, cv::NORM_INF), 0.0)
+            << threads << " threads";
+        EXPECT_EQ(t.keypoints2.totalKeypoints(), a.keypoints2.totalKeypoints());
+    }
 }

@@ -67,4 +67,12 @@ struct SaliencyResult {
 [[nodiscard]] SaliencyResult computeSaliency(const cv::Mat& bgr, const SaliencyParameters& p,
                                              const cv::Mat& proximity = {});
 
+/// The first half of computeSaliency: every map up to S_m (eq 4.4), with
+/// S_dm = S_m. It needs only the frame, so the encoder runs it while SURF works.
+[[nodiscard]] SaliencyResult computeSaliencyMap(const cv::Mat& bgr, const SaliencyParameters& p);
+
+/// The second half: S_dm = D̂_prox × S_m (eq 4.5) into `r`, or S_dm = S_m when
+/// `proximity` is empty or saliency.depth_weighting is off. Throws like computeSaliency.
+void weightByProximity(SaliencyResult& r, const cv::Mat& proximity, const SaliencyParameters& p);
+
 }  // namespace srs

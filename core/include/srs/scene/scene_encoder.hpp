@@ -100,7 +100,11 @@ struct SceneEncoding {
     /// after the epipolar/depth filter (= in the Scene matrix).
     std::array<std::array<int, 3>, 3> keypointCounts{};
     std::vector<std::string> warnings;
-    std::map<std::string, double> timingMs;        ///< per stage, wall clock
+    std::map<std::string, double> timingMs;        ///< per stage, wall clock (their sum: the whole encoding)
+    /// Time inside the tasks of the concurrent stage "surf_saliency_map_pass_a",
+    /// summed per kind ("surf_f1", "surf_f2", "saliency_map", "match_pass_a"); single-threaded
+    /// they add up to that stage.
+    std::map<std::string, double> taskMs;
     EncodingOptions options;
 };
 
