@@ -138,9 +138,10 @@ std::string cell(const std::optional<double>& v) {
 struct PairResult {
     std::string id;
     int sceneKeypoints = 0;
-    int scored = 0;      ///< scene keypoints with a valid truth and a d_prox before AHC
-    int sgbmScored = 0;  ///< of those, with a valid SGBM disparity
-    int flows = 0;       ///< kept pass-(a) flows with a valid truth
+    int withoutDepth = 0;  ///< scene keypoints kept with d_prox unknown (not scored)
+    int scored = 0;        ///< scene keypoints with a valid truth and a d_prox before AHC
+    int sgbmScored = 0;    ///< of those, with a valid SGBM disparity
+    int flows = 0;         ///< kept pass-(a) flows with a valid truth
     /// Fraction of the scored keypoints (and of all kept flows) whose
     /// horizontal flow is more than 1 px from the true disparity: mismatches.
     std::optional<double> outliers, flowsOutliers;
@@ -188,6 +189,11 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
             ++r.sceneKeypoints;
             if (!e.depth)
                 continue;
+            if (std::isnan(
+                    k.dProx)) {  // kept with its depth unknown (keep_unreliable_without_depth)
+                ++r.withoutDepth;
+                continue;
+            }
             const cv::Point p = pixel(k.x, k.y);
             const auto t = trueDisparity(p);
             if (!t)
@@ -331,6 +337,7 @@ void runDepth(const DepthOptions& o) {
                          {"spearman_after_ahc", jsonValue(r.rhoAfterAhc)},
                          {"sgbm_spearman", jsonValue(r.sgbmRho)},
                          {"scene_keypoints", r.sceneKeypoints},
+                         {"scene_keypoints_without_depth", r.withoutDepth},
                          {"sgbm_keypoints", r.sgbmScored},
                          {"flows", r.flows},
                          {"flows_spearman", jsonValue(r.flowsRho)},

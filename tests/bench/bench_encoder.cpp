@@ -90,6 +90,20 @@ void BM_EncodePair640x480(benchmark::State& state) {
     encode(state, p);
     cv::setNumThreads(openCvThreads);
 }
+void BM_EncodePair640x480SerialOpenCv(benchmark::State& state) {
+    srs::Parameters p;
+    p.features.threads = static_cast<int>(state.range(0));
+    const int openCvThreads = cv::getNumThreads();
+    cv::setNumThreads(0);
+    encode(state, p);
+    cv::setNumThreads(openCvThreads);
+}
+BENCHMARK(BM_EncodePair640x480SerialOpenCv)
+    ->ArgName("threads")
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 BENCHMARK(BM_EncodePair640x480)
     ->ArgName("threads")
     ->Arg(1)

@@ -499,7 +499,10 @@ struct SceneCloudView::Impl {
 
     [[nodiscard]] std::array<double, 3> world(int scene, const SceneKeypoint& k) const {
         const auto& shown = *scenes[std::size_t(scene)];
-        const double z = shown.cell.hasDepth ? (double(k.dProx) - zMinimum) * zScale : 0.0;
+        // a keypoint of unknown depth (d_prox NaN) sits on the far plane
+        const double z = shown.cell.hasDepth && std::isfinite(k.dProx)
+                             ? (double(k.dProx) - zMinimum) * zScale
+                             : 0.0;
         return {double(k.x) + shown.xOffset, -double(k.y), z};
     }
 

@@ -1,5 +1,6 @@
 #include "srs/decision/global_configuration_coefficient.hpp"
 
+#include <cmath>
 #include <vector>
 
 #include "srs/decision/rank_correlation.hpp"
@@ -31,8 +32,10 @@ MatchStatisticRow globalConfigurationCoefficient(const MatchingMatrix& matches,
     }
     const std::size_t n = matches.rows.size();
     std::array<std::vector<double>, 3> first, second;
-    for (auto& v : first) v.reserve(n);
-    for (auto& v : second) v.reserve(n);
+    for (auto& v : first)
+        v.reserve(n);
+    for (auto& v : second)
+        v.reserve(n);
     for (const auto& m : matches.rows) {
         first[0].push_back(m.x1);
         first[1].push_back(m.y1);
@@ -41,13 +44,27 @@ MatchStatisticRow globalConfigurationCoefficient(const MatchingMatrix& matches,
         second[1].push_back(m.y2);
         second[2].push_back(m.d2);
     }
-    const bool enough = n >= static_cast<std::size_t>(parameters.minMatchesForCorrelation);
+    // z only over the pairs whose depths are both known (a keypoint kept with
+    // an unreliable flow has d_prox NaN, depth.keep_unreliable_without_depth)
+    std::vector<double> z1, z2;
+    for (std::size_t k = 0; k < n; ++k)
+        if (std::isfinite(first[2][k]) && std::isfinite(second[2][k])) {
+            z1.push_back(first[2][k]);
+            z2.push_back(second[2][k]);
+        }
+    if (z1.size() < n) {
+        first[2] = std::move(z1);
+        second[2] = std::move(z2);
+    }
+    const auto minimum = static_cast<std::size_t>(parameters.minMatchesForCorrelation);
     for (int i = 0; i < 3; ++i) {
+        const bool enough = first[static_cast<std::size_t>(i)].size() >= minimum;
         row.rhoDefined[i] = false;
         row.tauDefined[i] = false;
         row.rho[i] = 0.0;
         row.tau[i] = 0.0;
-        if (!available[i] || !enough) continue;
+        if (!available[i] || !enough)
+            continue;
         if (const auto rho = spearmanRho(first[i], second[i])) {  // eq 6.6
             row.rho[i] = *rho;
             row.rhoDefined[i] = true;

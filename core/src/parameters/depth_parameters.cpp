@@ -5,8 +5,9 @@ namespace srs {
 void describe(DepthParameters& p, FieldVisitor& v) {
     v.field("focal_length_px", p.focalLengthPx, 1e-3, 1e6, "f in pixels (eq 5.5)");
     v.field("omega_y", p.omegaY, -1.0, 1.0, "ω_y, radians between the frames (eq 5.5, App. B)");
-    v.field("flow_keypoints_per_channel", p.flowKeypointsPerChannel, 8, 1000000,
-            "encoder pass (a): the strongest SURF keypoints per channel whose f1-f2 flow gives D_prox");
+    v.field(
+        "flow_keypoints_per_channel", p.flowKeypointsPerChannel, 8, 1000000,
+        "encoder pass (a): the strongest SURF keypoints per channel whose f1-f2 flow gives D_prox");
     v.field("camera_moves_right", p.cameraMovesRight,
             "frame 2 was taken with the camera moved to the right of frame 1");
     v.field("z_max", p.zMax, 1.0, 1e6,
@@ -39,11 +40,18 @@ void describe(DepthParameters& p, FieldVisitor& v) {
             "flow consistency: how many of those neighbours must agree");
     v.field("consistency_tolerance_px", p.consistencyTolerancePx, 0.0, 1e4,
             "flow consistency: horizontal flows within this many pixels agree");
-    v.field("consistency_gradient", p.consistencyGradient, 0.0, 10.0,
-            "flow consistency: allowance per pixel of distance to the neighbour (a slanted surface)");
+    v.field(
+        "consistency_gradient", p.consistencyGradient, 0.0, 10.0,
+        "flow consistency: allowance per pixel of distance to the neighbour (a slanted surface)");
     v.field("replace_inconsistent_flows", p.replaceInconsistentFlows,
             "a salient keypoint whose flow fails refinement or consistency keeps its place in the "
             "Scene matrix with the median flow of its neighbours (else it is dropped)");
+    v.field(
+        "keep_unreliable_without_depth", p.keepUnreliableWithoutDepth,
+        "a salient keypoint whose flow fails refinement or consistency (and is not replaced) stays "
+        "in the Scene "
+        "matrix with its depth unknown (d_prox NaN: x and y are compared, z is not); else it is "
+        "dropped");
 }
 
 }  // namespace srs

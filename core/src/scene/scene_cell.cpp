@@ -1,5 +1,7 @@
 #include "srs/scene/scene_cell.hpp"
 
+#include <bit>
+#include <cstdint>
 #include <cstring>
 
 namespace srs {
@@ -16,7 +18,8 @@ cv::Mat SceneMatrix::asMatrix() const {
         row[4] = k.strength;
         row[5] = k.orientation;
         row[6] = k.laplacian;
-        if (!descriptors.empty()) std::memcpy(row + 7, descriptors.ptr<float>(r), 64 * sizeof(float));
+        if (!descriptors.empty())
+            std::memcpy(row + 7, descriptors.ptr<float>(r), 64 * sizeof(float));
     }
     return m;
 }
@@ -24,7 +27,8 @@ cv::Mat SceneMatrix::asMatrix() const {
 std::size_t SceneCell::keypointCount(const ChannelMask& mask) const {
     std::size_t n = 0;
     for (std::size_t c = 0; c < 3; ++c)
-        if (mask[c]) n += channels[c].size();
+        if (mask[c])
+            n += channels[c].size();
     return n;
 }
 
@@ -46,6 +50,26 @@ ChannelKeypoints channelKeypointsOf(const SceneCell& cell, Channel channel) {
     return out;
 }
 
+namespace {
+
+/// Field by field, floats by their bits: a NaN d_prox (depth unknown) equals itself.
+bool sameBits(const std::vector<SceneKeypoint>& a, const std::vector<SceneKeypoint>& b) {
+    if (a.size() != b.size())
+        return false;
+    const auto bits = [](float v) { return std::bit_cast<std::uint32_t>(v); };
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const auto& p = a[i];
+        const auto& q = b[i];
+        if (bits(p.x) != bits(q.x) || bits(p.y) != bits(q.y) || bits(p.dProx) != bits(q.dProx) ||
+            bits(p.scale) != bits(q.scale) || bits(p.strength) != bits(q.strength) ||
+            bits(p.orientation) != bits(q.orientation) || p.laplacian != q.laplacian)
+            return false;
+    }
+    return true;
+}
+
+}  // namespace
+
 bool identical(const SceneCell& a, const SceneCell& b) {
     if (a.hasDepth != b.hasDepth || a.greyscale != b.greyscale || a.frameSize != b.frameSize ||
         a.parametersHash != b.parametersHash || a.parametersJson != b.parametersJson ||
@@ -54,8 +78,10 @@ bool identical(const SceneCell& a, const SceneCell& b) {
     for (std::size_t c = 0; c < 3; ++c) {
         const auto& x = a.channels[c];
         const auto& y = b.channels[c];
-        if (x.keypoints != y.keypoints) return false;
-        if (x.descriptors.rows != y.descriptors.rows) return false;
+        if (!sameBits(x.keypoints, y.keypoints))
+            return false;
+        if (x.descriptors.rows != y.descriptors.rows)
+            return false;
         if (x.descriptors.rows > 0 &&
             (x.descriptors.cols != y.descriptors.cols ||
              std::memcmp(x.descriptors.data, y.descriptors.data,

@@ -5,10 +5,10 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <opencv2/imgproc.hpp>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 #include "srs/error.hpp"
 #include "srs/image/image_io.hpp"
@@ -37,8 +37,8 @@ SceneCapture loadSceneCapture(const std::filesystem::path& f1, const std::filesy
         const auto second = readImage(f2);
         if (second.bgr.size() != first.bgr.size())
             throwBadInput("frames of different sizes: " + f1.string() + " is " +
-                          std::to_string(first.bgr.cols) + "x" + std::to_string(first.bgr.rows) + ", " +
-                          f2.string() + " is " + std::to_string(second.bgr.cols) + "x" +
+                          std::to_string(first.bgr.cols) + "x" + std::to_string(first.bgr.rows) +
+                          ", " + f2.string() + " is " + std::to_string(second.bgr.cols) + "x" +
                           std::to_string(second.bgr.rows));
         c.f2 = second.bgr;
         c.f2Path = f2;
@@ -47,9 +47,11 @@ SceneCapture loadSceneCapture(const std::filesystem::path& f1, const std::filesy
     return c;
 }
 
-SceneCapture loadSceneCapture(const std::vector<std::filesystem::path>& frames, const std::string& scene) {
+SceneCapture loadSceneCapture(const std::vector<std::filesystem::path>& frames,
+                              const std::string& scene) {
     if (frames.empty() || frames.size() > 2)
-        throwBadInput(scene + ": a scene has one or two frames (f1[, f2]), not " + std::to_string(frames.size()));
+        throwBadInput(scene + ": a scene has one or two frames (f1[, f2]), not " +
+                      std::to_string(frames.size()));
     return loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::filesystem::path());
 }
 
@@ -67,10 +69,12 @@ namespace {
 /// Indices of the `limit` strongest keypoints (all when limit >= size), in detection order.
 std::vector<int> strongest(const SurfResult& r, int limit) {
     std::vector<int> idx(r.keypoints.size());
-    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+    for (std::size_t i = 0; i < idx.size(); ++i)
+        idx[i] = static_cast<int>(i);
     if (limit > 0 && idx.size() > static_cast<std::size_t>(limit)) {
         std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
-            return r.keypoints[static_cast<std::size_t>(a)].response > r.keypoints[static_cast<std::size_t>(b)].response;
+            return r.keypoints[static_cast<std::size_t>(a)].response >
+                   r.keypoints[static_cast<std::size_t>(b)].response;
         });
         idx.resize(static_cast<std::size_t>(limit));
         std::sort(idx.begin(), idx.end());
@@ -80,20 +84,24 @@ std::vector<int> strongest(const SurfResult& r, int limit) {
 
 cv::Mat descriptorRows(const cv::Mat& descriptors, const std::vector<int>& rows) {
     cv::Mat out(static_cast<int>(rows.size()), descriptors.cols, CV_32F);
-    for (std::size_t r = 0; r < rows.size(); ++r) descriptors.row(rows[r]).copyTo(out.row(static_cast<int>(r)));
+    for (std::size_t r = 0; r < rows.size(); ++r)
+        descriptors.row(rows[r]).copyTo(out.row(static_cast<int>(r)));
     return out;
 }
 
 /// Matches the f1 keypoints `rows1` with the f2 keypoints `rows2` of one
 /// channel, verifies them by RANSAC and appends the verified flows.
 void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1,
-                const std::vector<int>& rows2, Channel channel, const FeatureParameters& fp, std::uint64_t seed,
-                const cv::Mat& grey1, const cv::Mat& grey2, const FlowRefinementParameters& refinement,
-                ChannelFlow& flow, std::vector<FlowCorrespondence>& correspondences,
-                std::vector<Channel>* channels, std::vector<std::string>& warnings) {
+                const std::vector<int>& rows2, Channel channel, const FeatureParameters& fp,
+                std::uint64_t seed, const cv::Mat& grey1, const cv::Mat& grey2,
+                const FlowRefinementParameters& refinement, ChannelFlow& flow,
+                std::vector<FlowCorrespondence>& correspondences, std::vector<Channel>* channels,
+                std::vector<std::string>& warnings) {
     flow.correspondenceOf.assign(k1.keypoints.size(), -1);
-    if (rows1.empty() || rows2.empty()) return;
-    flow.matches = matchDescriptors(descriptorRows(k1.descriptors, rows1), descriptorRows(k2.descriptors, rows2), fp.dRatio);
+    if (rows1.empty() || rows2.empty())
+        return;
+    flow.matches = matchDescriptors(descriptorRows(k1.descriptors, rows1),
+                                    descriptorRows(k2.descriptors, rows2), fp.dRatio);
     // report indices of keypoints1 / keypoints2, not of the subsets
     for (auto& m : flow.matches.matches) {
         m.index1 = rows1[static_cast<std::size_t>(m.index1)];
@@ -109,10 +117,12 @@ void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<in
     flow.epipolar = verifyEpipolar(p1, p2, fp, seed);
     // x2 refined along the epipolar line; a poor correlation drops the flow
     std::vector<FlowCorrespondence> candidates;
-    for (std::size_t i = 0; i < p1.size(); ++i) candidates.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, -1});
+    for (std::size_t i = 0; i < p1.size(); ++i)
+        candidates.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, -1});
     const RefinedFlows refined = refineFlows(grey1, grey2, candidates, refinement);
     for (std::size_t i = 0; i < flow.matches.matches.size(); ++i) {
-        if (!flow.epipolar.inliers[i]) continue;
+        if (!flow.epipolar.inliers[i])
+            continue;
         if (!refined.accepted[i]) {
             flow.epipolar.inliers[i] = 0;
             --flow.epipolar.inlierCount;
@@ -121,18 +131,21 @@ void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<in
         }
         p2[i].x = refined.flows[i].x2;
         const auto& m = flow.matches.matches[i];
-        flow.correspondenceOf[static_cast<std::size_t>(m.index1)] = static_cast<int>(correspondences.size());
+        flow.correspondenceOf[static_cast<std::size_t>(m.index1)] =
+            static_cast<int>(correspondences.size());
         correspondences.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, m.index1});
-        if (channels) channels->push_back(channel);
+        if (channels)
+            channels->push_back(channel);
     }
     if (!flow.epipolar.ransacRan && !flow.matches.matches.empty())
-        warnings.push_back(std::string("channel ") + kChannelNames[static_cast<int>(channel)] + ": " +
-                           flow.epipolar.skippedReason);
+        warnings.push_back(std::string("channel ") + kChannelNames[static_cast<int>(channel)] +
+                           ": " + flow.epipolar.skippedReason);
 }
 
 /// Mean distance of points from their centroid (the scale of Hartley's normalisation).
 double meanDistanceFromCentroid(const std::vector<FlowCorrespondence>& c, bool second) {
-    if (c.empty()) return 0.0;
+    if (c.empty())
+        return 0.0;
     double cx = 0, cy = 0;
     for (const auto& f : c) {
         cx += second ? f.x2 : f.x1;
@@ -141,7 +154,8 @@ double meanDistanceFromCentroid(const std::vector<FlowCorrespondence>& c, bool s
     cx /= static_cast<double>(c.size());
     cy /= static_cast<double>(c.size());
     double d = 0;
-    for (const auto& f : c) d += std::hypot((second ? f.x2 : f.x1) - cx, (second ? f.y2 : f.y1) - cy);
+    for (const auto& f : c)
+        d += std::hypot((second ? f.x2 : f.x1) - cx, (second ? f.y2 : f.y1) - cy);
     return d / static_cast<double>(c.size());
 }
 
@@ -152,29 +166,35 @@ double meanDistanceFromCentroid(const std::vector<FlowCorrespondence>& c, bool s
 /// of the channel with the RANSAC tolerance (the squared Sampson distance in
 /// Hartley-normalised units, here converted with pass (a)'s point scale). When
 /// pass (a) found no F, RANSAC runs on these matches.
-void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1, Channel channel,
-                       const FeatureParameters& fp, std::uint64_t seed, const ChannelFlow& passA,
+void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1,
+                       Channel channel, const FeatureParameters& fp, std::uint64_t seed,
+                       const ChannelFlow& passA,
                        const std::vector<FlowCorrespondence>& passACorrespondences,
                        std::span<const FlowCorrespondence> consistencySupport,
                        const FlowConsistencyParameters& consistency, const cv::Mat& grey1,
                        const cv::Mat& grey2, const FlowRefinementParameters& refinement,
-                       bool replaceInconsistent, ChannelFlow& flow,
-                       std::vector<FlowCorrespondence>& correspondences, std::vector<Channel>& channels,
-                       std::vector<std::string>& warnings) {
+                       bool replaceInconsistent, bool keepWithoutDepth, ChannelFlow& flow,
+                       std::vector<FlowCorrespondence>& correspondences,
+                       std::vector<Channel>& channels, std::vector<std::string>& warnings) {
     flow.correspondenceOf.assign(k1.keypoints.size(), -1);
-    if (rows1.empty() || k2.keypoints.empty()) return;
+    if (rows1.empty() || k2.keypoints.empty())
+        return;
     std::vector<int> all2(k2.keypoints.size());
-    for (std::size_t i = 0; i < all2.size(); ++i) all2[i] = static_cast<int>(i);
-    const MatchResult forward = matchDescriptors(descriptorRows(k1.descriptors, rows1), k2.descriptors, fp.dRatio);
+    for (std::size_t i = 0; i < all2.size(); ++i)
+        all2[i] = static_cast<int>(i);
+    const MatchResult forward =
+        matchDescriptors(descriptorRows(k1.descriptors, rows1), k2.descriptors, fp.dRatio);
     // reverse check against every f1 keypoint
     std::vector<DescriptorMatch> kept;
     if (!forward.matches.empty()) {
         std::vector<int> partners;
-        for (const auto& m : forward.matches) partners.push_back(m.index2);
+        for (const auto& m : forward.matches)
+            partners.push_back(m.index2);
         // m x N1 dot products (Eigen's blocked product: cv::Mat's gemm took 4x longer)
         using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
         const cv::Mat b = descriptorRows(k2.descriptors, partners);
-        const Eigen::Map<const RowMatrix> all1(k1.descriptors.ptr<float>(), k1.descriptors.rows, k1.descriptors.cols);
+        const Eigen::Map<const RowMatrix> all1(k1.descriptors.ptr<float>(), k1.descriptors.rows,
+                                               k1.descriptors.cols);
         const Eigen::Map<const RowMatrix> some2(b.ptr<float>(), b.rows, b.cols);
         const RowMatrix dots = some2 * all1.transpose();  // m x N1
         for (std::size_t q = 0; q < forward.matches.size(); ++q) {
@@ -182,7 +202,8 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
             dots.row(static_cast<Eigen::Index>(q)).maxCoeff(&best);  // the first of equal maxima
             auto m = forward.matches[q];
             m.index1 = rows1[static_cast<std::size_t>(m.index1)];
-            if (best == m.index1) kept.push_back(m);
+            if (best == m.index1)
+                kept.push_back(m);
         }
     }
     flow.matches = forward;
@@ -213,8 +234,8 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
     } else {
         flow.epipolar = verifyEpipolar(p1, p2, fp, seed);
         if (!flow.epipolar.ransacRan && !kept.empty())
-            warnings.push_back(std::string("channel ") + kChannelNames[static_cast<int>(channel)] + ": " +
-                               flow.epipolar.skippedReason);
+            warnings.push_back(std::string("channel ") + kChannelNames[static_cast<int>(channel)] +
+                               ": " + flow.epipolar.skippedReason);
     }
     // The epipolar line of a sideways pair is horizontal: a mismatch along it
     // passes. Refine x2 by ZNCC along the line (a poor correlation: a
@@ -225,17 +246,24 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
     const RefinedFlows refined = refineFlows(grey1, grey2, candidates, refinement);
     const auto consistent = consistentFlows(refined.flows, consistencySupport, consistency);
     for (std::size_t i = 0; i < kept.size(); ++i) {
-        if (!flow.epipolar.inliers[i]) continue;
+        if (!flow.epipolar.inliers[i])
+            continue;
         if (!refined.accepted[i] || !consistent[i]) {
             ++(refined.accepted[i] ? flow.inconsistent : flow.poorlyCorrelated);
-            // Its own flow is unreliable: drop the keypoint, or (replace) give
-            // it the median flow of its verified neighbours.
-            const float u = replaceInconsistent
-                                ? neighbourhoodFlow(p1[i].x, p1[i].y, consistencySupport, consistency)
-                                : std::numeric_limits<float>::quiet_NaN();
+            // Its own flow is unreliable: give it the median flow of its
+            // verified neighbours (replace), keep it with its depth unknown
+            // (keepWithoutDepth), or drop it.
+            const float u = replaceInconsistent ? neighbourhoodFlow(p1[i].x, p1[i].y,
+                                                                    consistencySupport, consistency)
+                                                : std::numeric_limits<float>::quiet_NaN();
             if (std::isnan(u)) {
                 flow.epipolar.inliers[i] = 0;  // reported as not verified
                 --flow.epipolar.inlierCount;
+                if (keepWithoutDepth) {
+                    flow.correspondenceOf[static_cast<std::size_t>(kept[i].index1)] =
+                        ChannelFlow::kWithoutDepth;
+                    ++flow.keptWithoutDepth;
+                }
                 continue;
             }
             ++flow.replaced;
@@ -243,7 +271,8 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
         } else {
             p2[i].x = refined.flows[i].x2;
         }
-        flow.correspondenceOf[static_cast<std::size_t>(kept[i].index1)] = static_cast<int>(correspondences.size());
+        flow.correspondenceOf[static_cast<std::size_t>(kept[i].index1)] =
+            static_cast<int>(correspondences.size());
         correspondences.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, kept[i].index1});
         channels.push_back(channel);
     }
@@ -258,13 +287,17 @@ struct ChannelOutput {
 
 /// Appends a channel's flows to the pooled ones; its correspondenceOf indices
 /// were into its own buffer and now point into the pool.
-void mergeChannel(ChannelOutput& out, ChannelFlow& flow, std::vector<FlowCorrespondence>& correspondences,
-                  std::vector<Channel>* channels, std::vector<std::string>& warnings) {
+void mergeChannel(ChannelOutput& out, ChannelFlow& flow,
+                  std::vector<FlowCorrespondence>& correspondences, std::vector<Channel>* channels,
+                  std::vector<std::string>& warnings) {
     const int offset = static_cast<int>(correspondences.size());
     for (int& j : flow.correspondenceOf)
-        if (j >= 0) j += offset;
-    correspondences.insert(correspondences.end(), out.correspondences.begin(), out.correspondences.end());
-    if (channels) channels->insert(channels->end(), out.channels.begin(), out.channels.end());
+        if (j >= 0)
+            j += offset;
+    correspondences.insert(correspondences.end(), out.correspondences.begin(),
+                           out.correspondences.end());
+    if (channels)
+        channels->insert(channels->end(), out.channels.begin(), out.channels.end());
     warnings.insert(warnings.end(), out.warnings.begin(), out.warnings.end());
 }
 
@@ -272,8 +305,10 @@ void mergeChannel(ChannelOutput& out, ChannelFlow& flow, std::vector<FlowCorresp
 
 SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& parameters,
                           const EncodingOptions& options) {
-    if (capture.f1.empty()) throwBadInput("encode: the first frame is empty");
-    if (capture.f1.type() != CV_8UC3) throwBadInput("encode: frames must be 8-bit BGR");
+    if (capture.f1.empty())
+        throwBadInput("encode: the first frame is empty");
+    if (capture.f1.type() != CV_8UC3)
+        throwBadInput("encode: frames must be 8-bit BGR");
     if (capture.isPair() && capture.f2.size() != capture.f1.size())
         throwBadInput("encode: frames of different sizes (" + capture.f1Path.string() + ", " +
                       capture.f2Path.string() + ")");
@@ -290,7 +325,8 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
     // tasks first. Each task writes its own slot, so the result is the same
     // for any thread count.
     const int frameCount = capture.isPair() ? 2 : 1;
-    const FlowRefinementParameters refinement{parameters.depth.refineRadius, parameters.depth.refineSearchPx,
+    const FlowRefinementParameters refinement{parameters.depth.refineRadius,
+                                              parameters.depth.refineSearchPx,
                                               parameters.depth.refineMinCorrelation};
     std::array<HsvChannels, 2> hsv;
     std::array<cv::Mat, 2> grey;  // for the flow refinement
@@ -317,7 +353,8 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
     std::array<std::vector<std::size_t>, 3> surfTasksOf;  // per channel
     for (const int c : {2, 1, 0}) {  // V and S hold the most keypoints, H the fewest
         const auto cu = static_cast<std::size_t>(c);
-        if (!options.channels[cu] || !hsv[0].has(static_cast<Channel>(c))) continue;
+        if (!options.channels[cu] || !hsv[0].has(static_cast<Channel>(c)))
+            continue;
         for (int f = 0; f < frameCount; ++f) {
             surfTasksOf[cu].push_back(tasks.size());
             tasks.push_back({Kind::Surf, f, c});
@@ -333,7 +370,8 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
                 after.push_back(surfTasksOf[static_cast<std::size_t>(c)]);
             }
     FeatureParameters taskFeatures = fp;  // the threads left over go inside each SURF task
-    const int surfTaskCount = static_cast<int>(surfTasksOf[0].size() + surfTasksOf[1].size() + surfTasksOf[2].size()) + 1;
+    const int surfTaskCount =
+        static_cast<int>(surfTasksOf[0].size() + surfTasksOf[1].size() + surfTasksOf[2].size()) + 1;
     taskFeatures.threads = std::max(1, (workers + surfTaskCount - 1) / surfTaskCount);
     std::array<ChannelKeypoints*, 2> frameKeypoints{&e.keypoints1, &e.keypoints2};
     std::array<ChannelOutput, 3> passA;
@@ -355,17 +393,22 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
             const auto& k2 = e.keypoints2.channels[c];
             e.proximityKeypoints1[c] = strongest(k1, parameters.depth.flowKeypointsPerChannel);
             e.proximityKeypoints2[c] = strongest(k2, parameters.depth.flowKeypointsPerChannel);
-            matchFlows(k1, k2, e.proximityKeypoints1[c], e.proximityKeypoints2[c], static_cast<Channel>(task.channel),
-                       fp, channelSeed(options.seed, task.channel), grey1, grey2, refinement, e.proximityFlows[c],
-                       passA[c].correspondences, &passA[c].channels, passA[c].warnings);
+            matchFlows(k1, k2, e.proximityKeypoints1[c], e.proximityKeypoints2[c],
+                       static_cast<Channel>(task.channel), fp,
+                       channelSeed(options.seed, task.channel), grey1, grey2, refinement,
+                       e.proximityFlows[c], passA[c].correspondences, &passA[c].channels,
+                       passA[c].warnings);
         }
-        taskMs[t] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        taskMs[t] =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
     });
     for (int f = 0; f < frameCount; ++f) {
         ChannelKeypoints& k = *frameKeypoints[static_cast<std::size_t>(f)];
         k.greyscale = hsv[static_cast<std::size_t>(f)].greyscale;
         for (std::size_t c = 0; c < 3; ++c)
-            if (!k.computed[c]) k.channels[c].descriptors = cv::Mat(0, kSurfDescriptorSize, CV_32F);
+            if (!k.computed[c])
+                k.channels[c].descriptors = cv::Mat(0, kSurfDescriptorSize, CV_32F);
     }
     for (std::size_t t = 0; t < tasks.size(); ++t) {
         const Task& task = tasks[t];
@@ -381,19 +424,25 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
         // the channels' flows merged in channel order
         std::vector<std::string> passWarnings;
         for (std::size_t c = 0; c < 3; ++c)
-            mergeChannel(passA[c], e.proximityFlows[c], e.proximityCorrespondences, &e.proximityChannel, passWarnings);
-        for (const auto& w : passWarnings) e.warnings.push_back("D̂_prox flows: " + w);
-        e.proximityDepth = estimateOrdinalDepth(e.proximityCorrespondences, frameSize, parameters.depth);
+            mergeChannel(passA[c], e.proximityFlows[c], e.proximityCorrespondences,
+                         &e.proximityChannel, passWarnings);
+        for (const auto& w : passWarnings)
+            e.warnings.push_back("D̂_prox flows: " + w);
+        e.proximityDepth =
+            estimateOrdinalDepth(e.proximityCorrespondences, frameSize, parameters.depth);
         timer.lap("depth_pass_a");
-        for (const auto& w : e.proximityDepth->warnings) e.warnings.push_back("depth (D̂_prox): " + w);
+        for (const auto& w : e.proximityDepth->warnings)
+            e.warnings.push_back("depth (D̂_prox): " + w);
         proximityAvailable = e.proximityDepth->hasDepth();
         if (!proximityAvailable)
             e.warnings.push_back("no usable f1→f2 flow: no D̂_prox, S_dm = S_m");
     }
 
     // S_dm = D̂_prox × S_m (eq 4.5) and the ROIs L_m.
-    const bool weight = proximityAvailable && options.useDepthWeight && parameters.saliency.depthWeighting;
-    weightByProximity(e.saliency, weight ? e.proximityDepth->denseProximity : cv::Mat(), parameters.saliency);
+    const bool weight =
+        proximityAvailable && options.useDepthWeight && parameters.saliency.depthWeighting;
+    weightByProximity(e.saliency, weight ? e.proximityDepth->denseProximity : cv::Mat(),
+                      parameters.saliency);
     timer.lap("depth_weighting");
     e.rois = extractSalientRois(e.saliency.depthWeighted, frameSize, parameters.saliency);
     timer.lap("rois");
@@ -408,9 +457,12 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
         for (std::size_t i = 0; i < k1.keypoints.size(); ++i) {
             const auto& k = k1.keypoints[i];
             if (options.useRoi) {
-                const int x = std::clamp(static_cast<int>(std::lround(k.x)), 0, frameSize.width - 1);
-                const int y = std::clamp(static_cast<int>(std::lround(k.y)), 0, frameSize.height - 1);
-                if (labels.empty() || labels.at<std::uint16_t>(y, x) == 0) continue;
+                const int x =
+                    std::clamp(static_cast<int>(std::lround(k.x)), 0, frameSize.width - 1);
+                const int y =
+                    std::clamp(static_cast<int>(std::lround(k.y)), 0, frameSize.height - 1);
+                if (labels.empty() || labels.at<std::uint16_t>(y, x) == 0)
+                    continue;
             }
             salient[static_cast<std::size_t>(c)].push_back(static_cast<int>(i));
         }
@@ -425,25 +477,33 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
         std::array<ChannelOutput, 3> passB;
         detail::parallelFor(3, workers, [&](int c) {
             const auto cu = static_cast<std::size_t>(c);
-            if (!e.keypoints1.computed[cu]) return;
+            if (!e.keypoints1.computed[cu])
+                return;
             std::vector<FlowCorrespondence> channelPassA;  // this channel's pass-(a) flows
             for (std::size_t i = 0; i < e.proximityCorrespondences.size(); ++i)
-                if (e.proximityChannel[i] == static_cast<Channel>(c)) channelPassA.push_back(e.proximityCorrespondences[i]);
-            matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu], static_cast<Channel>(c),
-                              fp, channelSeed(options.seed, c + 3), e.proximityFlows[cu], channelPassA,
-                              e.proximityCorrespondences, consistency, grey1, grey2, refinement,
-                              parameters.depth.replaceInconsistentFlows, e.flows[cu],
+                if (e.proximityChannel[i] == static_cast<Channel>(c))
+                    channelPassA.push_back(e.proximityCorrespondences[i]);
+            matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu],
+                              static_cast<Channel>(c), fp, channelSeed(options.seed, c + 3),
+                              e.proximityFlows[cu], channelPassA, e.proximityCorrespondences,
+                              consistency, grey1, grey2, refinement,
+                              parameters.depth.replaceInconsistentFlows,
+                              parameters.depth.keepUnreliableWithoutDepth, e.flows[cu],
                               passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);
         });
         for (std::size_t c = 0; c < 3; ++c)
-            mergeChannel(passB[c], e.flows[c], e.correspondences, &e.correspondenceChannel, e.warnings);
+            mergeChannel(passB[c], e.flows[c], e.correspondences, &e.correspondenceChannel,
+                         e.warnings);
         timer.lap("match_pass_b");
         e.depth = estimateOrdinalDepth(e.correspondences, frameSize, parameters.depth);
         timer.lap("depth_pass_b");
-        for (const auto& w : e.depth->warnings) e.warnings.push_back("depth: " + w);
+        for (const auto& w : e.depth->warnings)
+            e.warnings.push_back("depth: " + w);
         hasDepth = e.depth->hasDepth();
         if (!hasDepth)
-            e.warnings.push_back("no usable flow of the salient keypoints: the scene is encoded without depth (z unavailable)");
+            e.warnings.push_back(
+                "no usable flow of the salient keypoints: the scene is encoded without depth (z "
+                "unavailable)");
     }
 
     SceneCell& cell = e.cell;
@@ -461,21 +521,33 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
             const auto& k = k1.keypoints[static_cast<std::size_t>(i)];
             float dProx = 0.0f;
             if (hasDepth) {
-                const int j = e.flows[cu].correspondenceOf.empty() ? -1 : e.flows[cu].correspondenceOf[static_cast<std::size_t>(i)];
-                if (j < 0 || e.depth->status[static_cast<std::size_t>(j)] != FlowStatus::Kept) continue;
-                dProx = static_cast<float>(e.depth->proximityAfterAhc[static_cast<std::size_t>(j)]);
+                const int j = e.flows[cu].correspondenceOf.empty()
+                                  ? -1
+                                  : e.flows[cu].correspondenceOf[static_cast<std::size_t>(i)];
+                if (j == ChannelFlow::kWithoutDepth) {
+                    dProx = std::numeric_limits<float>::quiet_NaN();  // its flow is unreliable: z
+                                                                      // unknown
+                } else {
+                    if (j < 0 || e.depth->status[static_cast<std::size_t>(j)] != FlowStatus::Kept)
+                        continue;
+                    dProx =
+                        static_cast<float>(e.depth->proximityAfterAhc[static_cast<std::size_t>(j)]);
+                }
             }
             rows.push_back(i);
             e.sceneKeypointIndex[cu].push_back(i);
             matrix.keypoints.push_back({k.x, k.y, dProx, k.scale, k.response, k.orientation,
                                         static_cast<std::int8_t>(k.laplacian >= 0 ? 1 : -1)});
         }
-        if (!rows.empty()) matrix.descriptors = descriptorRows(k1.descriptors, rows);
-        e.keypointCounts[cu] = {static_cast<int>(k1.keypoints.size()), static_cast<int>(salient[cu].size()),
+        if (!rows.empty())
+            matrix.descriptors = descriptorRows(k1.descriptors, rows);
+        e.keypointCounts[cu] = {static_cast<int>(k1.keypoints.size()),
+                                static_cast<int>(salient[cu].size()),
                                 static_cast<int>(matrix.keypoints.size())};
     }
     timer.lap("scene_matrix");
-    if (cell.keypointCount() == 0) e.warnings.push_back("the Scene cell has no keypoints");
+    if (cell.keypointCount() == 0)
+        e.warnings.push_back("the Scene cell has no keypoints");
     cell.warnings = e.warnings;
     return e;
 }

@@ -131,6 +131,8 @@ TEST(Parameters, PreciseDepthProfile) {
     EXPECT_EQ(p.depth.refineRadius, 5);
     EXPECT_EQ(p.depth.consistencyNeighbours, 8);
     EXPECT_EQ(p.depth.consistencySupport, 3);
+    EXPECT_TRUE(p.depth.keepUnreliableWithoutDepth);  // keeps the keypoints for the decision
+    EXPECT_FALSE(defaults.depth.keepUnreliableWithoutDepth);
     EXPECT_EQ(p.features.dRatio, defaults.features.dRatio);
     EXPECT_EQ(p.decision.dMin, defaults.decision.dMin);
     EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));  // another encoding

@@ -167,7 +167,8 @@ TEST(Saliency, DepthWeightingMovesTheWinnerToTheNearSide) {
     srs::weightByProximity(split, cv::Mat(), p);
     EXPECT_TRUE(split.proximity.empty());
     EXPECT_EQ(cv::norm(split.depthWeighted, plain.saliency, cv::NORM_INF), 0.0);
-    EXPECT_THROW(srs::weightByProximity(split, cv::Mat(384, 512, CV_32FC3, cv::Scalar::all(1)), p), srs::Error);
+    EXPECT_THROW(srs::weightByProximity(split, cv::Mat(384, 512, CV_32FC3, cv::Scalar::all(1)), p),
+                 srs::Error);
 }
 
 TEST(Saliency, DeterministicAndKeepsEveryIntermediate) {

@@ -2,7 +2,9 @@
 // byte flips of a valid file give a clear error, never a crash or a silent change.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <random>
 
 #include "srs/error.hpp"
@@ -23,9 +25,11 @@ srs::SceneCell sampleCell(std::uint64_t seed, int perChannel) {
         const int n = perChannel + c;
         m.descriptors.create(n, 64, CV_32F);
         for (int i = 0; i < n; ++i) {
-            m.keypoints.push_back({u(rng) * 640, u(rng) * 480, u(rng), 1.2f + u(rng) * 10, u(rng) * 1e4f,
-                                   u(rng) * 6.28f, static_cast<std::int8_t>(i % 2 ? 1 : -1)});
-            for (int d = 0; d < 64; ++d) m.descriptors.at<float>(i, d) = u(rng) - 0.5f;
+            m.keypoints.push_back({u(rng) * 640, u(rng) * 480, u(rng), 1.2f + u(rng) * 10,
+                                   u(rng) * 1e4f, u(rng) * 6.28f,
+                                   static_cast<std::int8_t>(i % 2 ? 1 : -1)});
+            for (int d = 0; d < 64; ++d)
+                m.descriptors.at<float>(i, d) = u(rng) - 0.5f;
         }
     }
     return cell;
@@ -54,6 +58,17 @@ TEST(SceneCellFile, RoundTripIsExact) {
     srs::writeSceneCell(path, cell);
     EXPECT_TRUE(srs::identical(cell, srs::readSceneCell(path)));
     std::filesystem::remove(path);
+}
+
+TEST(SceneCellFile, UnknownDepthRoundTrips) {
+    auto cell = sampleCell(3, 5);
+    cell.channels[1].keypoints[2].dProx = std::numeric_limits<float>::quiet_NaN();
+    const auto again = srs::deserialiseSceneCell(srs::serialiseSceneCell(cell), "memory");
+    EXPECT_TRUE(std::isnan(again.channels[1].keypoints[2].dProx));
+    EXPECT_TRUE(srs::identical(cell, again));  // NaN equals itself bit for bit
+    auto other = cell;
+    other.channels[1].keypoints[2].dProx = 0.5f;
+    EXPECT_FALSE(srs::identical(cell, other));
 }
 
 TEST(SceneCellFile, EmptyChannelsAndNoDepth) {

@@ -146,7 +146,7 @@ DepthScore scoreDepth(const srs::SceneCell& cell, const cv::Mat& truth) {
             const int x = std::clamp(static_cast<int>(std::lround(k.x)), 0, truth.cols - 1);
             const int y = std::clamp(static_cast<int>(std::lround(k.y)), 0, truth.rows - 1);
             const double d = truth.at<double>(y, x);
-            if (d <= 0)
+            if (d <= 0 || std::isnan(k.dProx))  // no truth, or depth unknown
                 continue;
             prox.push_back(k.dProx);
             t.push_back(d);
@@ -296,6 +296,52 @@ TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypointsPreciseDepth) {
     EXPECT_GE(meanPrecise, 0.95);
     EXPECT_GE(minPrecise, 0.9);
     EXPECT_GT(meanPrecise, meanDefaults);
+}
+
+// depth.keep_unreliable_without_depth: the keypoints whose flow fails the
+// refinement or the consistency check stay, with d_prox NaN; every other row
+// is exactly the row the encoder gives without the option.
+TEST(SceneEncoder, UnreliableFlowsKeepTheirKeypointsWithoutDepth) {
+    std::ifstream in(SRS_SOURCE_DIR "/resources/params/precise_depth.json");
+    ASSERT_TRUE(in.good());
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    srs::Parameters keep = srs::parametersFromJson(json, "precise_depth.json");
+    keep.features.threads = 1;
+    ASSERT_TRUE(keep.depth.keepUnreliableWithoutDepth);
+    srs::Parameters drop = keep;
+    drop.depth.keepUnreliableWithoutDepth = false;
+    int keptTotal = 0;
+    for (std::uint64_t seed : {101u, 102u}) {
+        const LayeredScene s = layeredScene(4, seed);
+        const srs::SceneEncoding k = srs::encodeScene(captureOf(s.f1, s.f2), keep);
+        const srs::SceneEncoding d = srs::encodeScene(captureOf(s.f1, s.f2), drop);
+        ASSERT_TRUE(k.cell.hasDepth) << joined(k.warnings);
+        for (std::size_t c = 0; c < 3; ++c) {
+            std::vector<srs::SceneKeypoint> known;
+            int unknown = 0;
+            for (const auto& row : k.cell.channels[c].keypoints) {
+                if (std::isnan(row.dProx))
+                    ++unknown;
+                else
+                    known.push_back(row);
+            }
+            EXPECT_EQ(unknown, k.flows[c].keptWithoutDepth) << "channel " << c;
+            EXPECT_EQ(d.flows[c].keptWithoutDepth, 0);
+            // the failing flows are the same ones in both runs
+            EXPECT_EQ(k.flows[c].inconsistent + k.flows[c].poorlyCorrelated,
+                      d.flows[c].inconsistent + d.flows[c].poorlyCorrelated);
+            EXPECT_EQ(unknown, k.flows[c].inconsistent + k.flows[c].poorlyCorrelated);
+            EXPECT_EQ(known, d.cell.channels[c].keypoints) << "channel " << c;
+            EXPECT_EQ(k.cell.channels[c].size(),
+                      d.cell.channels[c].size() + static_cast<std::size_t>(unknown));
+            keptTotal += unknown;
+        }
+        // the depth order of the rows with a depth is the profile's
+        EXPECT_EQ(scoreDepth(k.cell, s.disparity).rho, scoreDepth(d.cell, s.disparity).rho);
+        // NaN survives the identity check and the .srsc round trip
+        EXPECT_TRUE(srs::identical(k.cell, srs::encodeScene(captureOf(s.f1, s.f2), keep).cell));
+    }
+    EXPECT_GT(keptTotal, 0) << "no flow failed: the test checks nothing";
 }
 
 TEST(SceneEncoder, DebianAloeDepthOrder) {
@@ -458,7 +504,8 @@ TEST(SceneEncoder, SameInputAndSeedGiveAnIdenticalCellWithAnyThreadCount) {
         srs::SceneCell tc = t.cell;
         tc.parametersJson = a.cell.parametersJson;
         EXPECT_TRUE(srs::identical(a.cell, tc)) << threads << " threads";
-        ASSERT_EQ(t.proximityCorrespondences.size(), a.proximityCorrespondences.size()) << threads << " threads";
+        ASSERT_EQ(t.proximityCorrespondences.size(), a.proximityCorrespondences.size())
+            << threads << " threads";
         for (std::size_t i = 0; i < a.proximityCorrespondences.size(); ++i) {
             EXPECT_EQ(t.proximityCorrespondences[i].x2, a.proximityCorrespondences[i].x2);
             EXPECT_EQ(t.proximityChannel[i], a.proximityChannel[i]);

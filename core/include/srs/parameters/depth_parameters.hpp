@@ -10,9 +10,10 @@ namespace srs {
 enum class AhcLinkage { Single, Average, Ward };
 
 struct DepthParameters {
-    double focalLengthPx = 700.0;   ///< f in eq 5.5 (cancels in the normalised depth when ω_y = 0)
-    double omegaY = 0.0;            ///< ω_y in eq 5.5, radians per frame pair (App. B: 0)
-    int flowKeypointsPerChannel = 1500;  ///< encoder pass (a): strongest keypoints per channel for D̂_prox
+    double focalLengthPx = 700.0;  ///< f in eq 5.5 (cancels in the normalised depth when ω_y = 0)
+    double omegaY = 0.0;           ///< ω_y in eq 5.5, radians per frame pair (App. B: 0)
+    int flowKeypointsPerChannel =
+        1500;  ///< encoder pass (a): strongest keypoints per channel for D̂_prox
     bool cameraMovesRight = true;   ///< frames[1] taken with the camera to the right of frames[0]
     double zMax = 100.0;            ///< Z_max: normalised depths lie in [1, Z_max]; farther dropped
     double maxFlowFraction = 0.25;  ///< flows longer than this x frame width are dropped (5.2.2)
@@ -41,6 +42,11 @@ struct DepthParameters {
     /// check: false drops it, true gives it the median flow of its
     /// consistency_neighbours nearest pass-(a) flows.
     bool replaceInconsistentFlows = false;
+    /// A salient keypoint whose flow fails the refinement or the consistency
+    /// check (and is not replaced): true keeps it in the Scene matrix with its depth
+    /// unknown (d_prox NaN: its x and y take part in the decision, its z does
+    /// not); false drops it.
+    bool keepUnreliableWithoutDepth = false;
 };
 
 void describe(DepthParameters& p, FieldVisitor& v);

@@ -15,12 +15,13 @@ namespace srs {
 /// The localisation part of a salient-SURF keypoint (def 5.7): a Scene matrix
 /// row without its descriptor. Coordinates are in f1's pixels.
 struct SceneKeypoint {
-    float x = 0, y = 0;        ///< sub-pixel position in f1
-    float dProx = 0;           ///< ordinal proximity d_prox (eq 5.6); 0 when no depth
-    float scale = 0;           ///< SURF scale s
-    float strength = 0;        ///< determinant-of-Hessian response
-    float orientation = 0;     ///< radians
-    std::int8_t laplacian = 0; ///< sign of the Laplacian (+1 / -1)
+    float x = 0, y = 0;  ///< sub-pixel position in f1
+    float dProx = 0;  ///< ordinal proximity d_prox (eq 5.6); 0 when the cell has no depth, NaN when
+                      ///< this keypoint's is unknown
+    float scale = 0;  ///< SURF scale s
+    float strength = 0;         ///< determinant-of-Hessian response
+    float orientation = 0;      ///< radians
+    std::int8_t laplacian = 0;  ///< sign of the Laplacian (+1 / -1)
 
     friend bool operator==(const SceneKeypoint&, const SceneKeypoint&) = default;
 };

@@ -37,10 +37,10 @@ namespace srs {
 
 /// One or two frames of a scene (frames[1] taken with the camera moved sideways).
 struct SceneCapture {
-    cv::Mat f1;                     ///< CV_8UC3 BGR
-    cv::Mat f2;                     ///< empty for a single-frame scene
-    bool greyscale = false;         ///< the frames carry no colour (only V is encoded)
-    std::filesystem::path f1Path;   ///< for messages and the database
+    cv::Mat f1;                    ///< CV_8UC3 BGR
+    cv::Mat f2;                    ///< empty for a single-frame scene
+    bool greyscale = false;        ///< the frames carry no colour (only V is encoded)
+    std::filesystem::path f1Path;  ///< for messages and the database
     std::filesystem::path f2Path;
 
     [[nodiscard]] bool isPair() const { return !f2.empty(); }
@@ -67,40 +67,48 @@ struct EncodingOptions {
 
 /// Per channel, the f1→f2 matching of pass (a).
 struct ChannelFlow {
-    MatchResult matches;                 ///< mutual-ratio matches f1→f2
-    EpipolarResult epipolar;             ///< RANSAC inliers among them
-    std::vector<int> correspondenceOf;   ///< per f1 keypoint: index into correspondences, or -1
-    int inconsistent = 0;                ///< epipolar inliers dropped by the flow-consistency check
-    int poorlyCorrelated = 0;            ///< epipolar inliers failing the ZNCC refinement
-    int replaced = 0;                    ///< of the failing ones, given their neighbours' median flow
+    MatchResult matches;      ///< mutual-ratio matches f1→f2
+    EpipolarResult epipolar;  ///< RANSAC inliers among them
+    /// per f1 keypoint: index into correspondences, -1 (no flow) or
+    /// kWithoutDepth (in the Scene matrix with d_prox unknown)
+    std::vector<int> correspondenceOf;
+    static constexpr int kWithoutDepth = -2;
+    int inconsistent = 0;      ///< epipolar inliers dropped by the flow-consistency check
+    int poorlyCorrelated = 0;  ///< epipolar inliers failing the ZNCC refinement
+    int replaced = 0;          ///< of the failing ones, given their neighbours' median flow
+    int keptWithoutDepth = 0;  ///< of the failing ones, kept with d_prox unknown
 };
 
 /// Everything the encoder computed.
 struct SceneEncoding {
-    SceneCell cell;                                ///< M_s: the result
-    ChannelKeypoints keypoints1;                   ///< whole-frame SURF in f1 (uncapped unless surf_max_keypoints)
-    ChannelKeypoints keypoints2;                   ///< whole-frame SURF in f2 (pairs)
+    SceneCell cell;               ///< M_s: the result
+    ChannelKeypoints keypoints1;  ///< whole-frame SURF in f1 (uncapped unless surf_max_keypoints)
+    ChannelKeypoints keypoints2;  ///< whole-frame SURF in f2 (pairs)
     // Pass (a): the strongest keypoints' flow gives D̂_prox for S_dm.
-    std::array<std::vector<int>, 3> proximityKeypoints1;  ///< indices into keypoints1 used in pass (a)
-    std::array<std::vector<int>, 3> proximityKeypoints2;  ///< indices into keypoints2 used in pass (a)
-    std::array<ChannelFlow, 3> proximityFlows;            ///< correspondenceOf over keypoints1 indices
+    std::array<std::vector<int>, 3>
+        proximityKeypoints1;  ///< indices into keypoints1 used in pass (a)
+    std::array<std::vector<int>, 3>
+        proximityKeypoints2;                    ///< indices into keypoints2 used in pass (a)
+    std::array<ChannelFlow, 3> proximityFlows;  ///< correspondenceOf over keypoints1 indices
     std::vector<FlowCorrespondence> proximityCorrespondences;
-    std::vector<Channel> proximityChannel;               ///< channel of each pass-(a) correspondence
-    std::optional<OrdinalDepthResult> proximityDepth;     ///< D_prox, D̂_prox (pairs)
+    std::vector<Channel> proximityChannel;             ///< channel of each pass-(a) correspondence
+    std::optional<OrdinalDepthResult> proximityDepth;  ///< D_prox, D̂_prox (pairs)
     // Pass (b): the keypoints of f1 inside L_m, their own flow and d_prox.
-    std::array<ChannelFlow, 3> flows;              ///< per channel; correspondenceOf over keypoints1 indices
-    std::vector<FlowCorrespondence> correspondences;  ///< pooled verified matches of the salient keypoints
-    std::vector<Channel> correspondenceChannel;    ///< channel of each correspondence
-    std::optional<OrdinalDepthResult> depth;       ///< d_prox and AHC layers of the salient keypoints
+    std::array<ChannelFlow, 3> flows;  ///< per channel; correspondenceOf over keypoints1 indices
+    std::vector<FlowCorrespondence>
+        correspondences;  ///< pooled verified matches of the salient keypoints
+    std::vector<Channel> correspondenceChannel;  ///< channel of each correspondence
+    std::optional<OrdinalDepthResult> depth;     ///< d_prox and AHC layers of the salient keypoints
     /// Per channel, the keypoints1 index of each Scene-matrix row.
     std::array<std::vector<int>, 3> sceneKeypointIndex;
-    SaliencyResult saliency;                       ///< S_m, D̂_prox, S_dm and every map
-    RoiResult rois;                                ///< L_m and every step
+    SaliencyResult saliency;  ///< S_m, D̂_prox, S_dm and every map
+    RoiResult rois;           ///< L_m and every step
     /// Per channel: keypoints of f1 before the filters, after the ROI filter,
     /// after the epipolar/depth filter (= in the Scene matrix).
     std::array<std::array<int, 3>, 3> keypointCounts{};
     std::vector<std::string> warnings;
-    std::map<std::string, double> timingMs;        ///< per stage, wall clock (their sum: the whole encoding)
+    std::map<std::string, double>
+        timingMs;  ///< per stage, wall clock (their sum: the whole encoding)
     /// Time inside the tasks of the concurrent stage "surf_saliency_map_pass_a",
     /// summed per kind ("surf_f1", "surf_f2", "saliency_map", "match_pass_a"); single-threaded
     /// they add up to that stage.
