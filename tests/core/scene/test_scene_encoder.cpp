@@ -158,6 +158,16 @@ DepthScore scoreDepth(const srs::SceneCell& cell, const cv::Mat& truth) {
     return s;
 }
 
+/// resources/params/precise_depth.json, single-threaded.
+srs::Parameters preciseDepthParameters() {
+    std::ifstream in(SRS_SOURCE_DIR "/resources/params/precise_depth.json");
+    EXPECT_TRUE(in.good()) << "resources/params/precise_depth.json not found";
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    srs::Parameters p = srs::parametersFromJson(json, "precise_depth.json");
+    p.features.threads = 1;
+    return p;
+}
+
 bool anyWarningContains(const std::vector<std::string>& warnings, const std::string& text) {
     return std::any_of(warnings.begin(), warnings.end(),
                        [&](const std::string& w) { return w.find(text) != std::string::npos; });
@@ -264,11 +274,7 @@ TEST(SceneEncoder, DISABLED_LayeredSceneDepthOrderOfTheSalientKeypoints) {
 // the 9 scenes is ≥ 0.95 (0.963; defaults 0.944), none is below 0.9, and the
 // profile beats the defaults on average.
 TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypointsPreciseDepth) {
-    std::ifstream in(SRS_SOURCE_DIR "/resources/params/precise_depth.json");
-    ASSERT_TRUE(in.good());
-    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    srs::Parameters precise = srs::parametersFromJson(json, "precise_depth.json");
-    precise.features.threads = 1;
+    const srs::Parameters precise = preciseDepthParameters();
     double sumPrecise = 0, sumDefaults = 0, minPrecise = 1;
     int scenes = 0;
     for (std::uint64_t seed : {101u, 102u, 103u})
@@ -302,11 +308,7 @@ TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypointsPreciseDepth) {
 // refinement or the consistency check stay, with d_prox NaN; every other row
 // is exactly the row the encoder gives without the option.
 TEST(SceneEncoder, UnreliableFlowsKeepTheirKeypointsWithoutDepth) {
-    std::ifstream in(SRS_SOURCE_DIR "/resources/params/precise_depth.json");
-    ASSERT_TRUE(in.good());
-    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    srs::Parameters keep = srs::parametersFromJson(json, "precise_depth.json");
-    keep.features.threads = 1;
+    const srs::Parameters keep = preciseDepthParameters();
     ASSERT_TRUE(keep.depth.keepUnreliableWithoutDepth);
     srs::Parameters drop = keep;
     drop.depth.keepUnreliableWithoutDepth = false;
