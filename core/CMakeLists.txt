@@ -25,7 +25,8 @@ srs_core_stage(base
           src/parameters/decision_parameters.cpp
           src/parameters/evaluation_parameters.cpp
           src/variant.cpp
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+          src/worker_pool.cpp
+  PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)
 
 srs_core_stage(decision
   SOURCES src/decision/rank_correlation.cpp

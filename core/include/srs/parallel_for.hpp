@@ -3,11 +3,15 @@
 // slot, so results never depend on which thread ran which task; the calling
 // thread works too. Exceptions are rethrown after all tasks ran: the one of
 // the lowest task index, so the error reported does not depend on timing.
+// The helper threads are a persistent pool (core/src/worker_pool.cpp), shared
+// by every caller; nested and concurrent calls are fine, since each caller
+// runs its own tasks and waits only for helpers that already started them.
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -15,6 +19,11 @@
 #include <vector>
 
 namespace srs::detail {
+
+/// Runs `work` on the calling thread and, at the same time, on up to
+/// `helpers` threads of the pool; returns once every run has returned.
+/// `work` must take tasks until none is left, and must not throw.
+void runWithHelpers(int helpers, const std::function<void()>& work);
 
 /// Runs task(i) for i in [0, taskCount) on `workers` threads (≤ 1: in the caller).
 template <class Index, class Task>
@@ -48,13 +57,7 @@ void parallelFor(Index taskCount, int workers, const Task& task) {
             }
         }
     };
-    {
-        std::vector<std::jthread> pool;
-        pool.reserve(static_cast<std::size_t>(threads - 1));
-        for (int t = 1; t < threads; ++t)
-            pool.emplace_back(work);
-        work();
-    }
+    runWithHelpers(threads - 1, work);
     for (auto& e : errors)
         if (e)
             std::rethrow_exception(e);

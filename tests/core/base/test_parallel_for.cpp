@@ -103,4 +103,46 @@ TEST(ParallelForAfter, ADependencyOnALaterTaskIsALogicError) {
     EXPECT_EQ(runs, 0);
 }
 
+// The helpers are a persistent pool: the same helper thread serves later calls
+// (its thread-local workspaces are reused), nested and concurrent calls finish.
+TEST(ParallelFor, HelperThreadsPersistAcrossCalls) {
+    // A helper's thread_local record survives from one call to the next only
+    // if the thread does. The pool holds at most 7 helpers in this binary (the
+    // largest request above is 8 workers), so over 20 calls some helper serves
+    // in two calls; threads made afresh per call would never remember one.
+    thread_local int lastCallServedHere = -1;
+    const auto caller = std::this_thread::get_id();
+    std::atomic<int> reused{0}, helped{0};
+    for (int call = 0; call < 20; ++call)
+        parallelFor(4, 2, [&, call](int) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            if (std::this_thread::get_id() == caller)
+                return;
+            ++helped;
+            if (lastCallServedHere >= 0 && lastCallServedHere != call)
+                ++reused;
+            lastCallServedHere = call;
+        });
+    EXPECT_GT(helped.load(), 0);
+    EXPECT_GT(reused.load(), 0);
+}
+
+TEST(ParallelFor, NestedAndConcurrentCallsFinishWithEveryTaskOnce) {
+    // 3 callers at once, each 6 outer tasks on 3 workers, each of which runs
+    // 50 inner tasks on 2 workers: 900 inner runs, each exactly once.
+    std::vector<std::atomic<int>> runs(3 * 6 * 50);
+    std::vector<std::jthread> callers;
+    for (int c = 0; c < 3; ++c)
+        callers.emplace_back([&, c] {
+            parallelFor(6, 3, [&](int outer) {
+                parallelFor(50, 2, [&](int inner) {
+                    ++runs[static_cast<std::size_t>((c * 6 + outer) * 50 + inner)];
+                });
+            });
+        });
+    callers.clear();  // joins
+    for (const auto& r : runs)
+        EXPECT_EQ(r.load(), 1);
+}
+
 }  // namespace
