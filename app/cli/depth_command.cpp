@@ -189,8 +189,8 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
             ++r.sceneKeypoints;
             if (!e.depth)
                 continue;
-            if (std::isnan(
-                    k.dProx)) {  // kept with its depth unknown (keep_unreliable_without_depth)
+            // kept with its depth unknown (keep_unreliable_without_depth)
+            if (std::isnan(k.dProx)) {
                 ++r.withoutDepth;
                 continue;
             }

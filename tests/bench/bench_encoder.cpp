@@ -80,23 +80,25 @@ void encode(benchmark::State& state, const srs::Parameters& parameters) {
     state.counters["threads"] = srs::resolveThreadCount(parameters.features.threads);
 }
 
-void BM_EncodePair640x480(benchmark::State& state) {
+/// The encoder on aloe640 with features.threads = state.range(0) (0: all
+/// hardware threads); `serialOpenCv` turns OpenCV's own parallel loops
+/// (resize, blur, cvtColor) off for the run, as cv::setNumThreads(0) does.
+void encodePair(benchmark::State& state, bool serialOpenCv) {
     srs::Parameters p;
-    p.features.threads = static_cast<int>(state.range(0));  // 0: all hardware threads
-    // Single-threaded means OpenCV's own parallel loops too (resize, blur, cvtColor).
+    p.features.threads = static_cast<int>(state.range(0));
     const int openCvThreads = cv::getNumThreads();
-    if (p.features.threads == 1)
+    if (serialOpenCv)
         cv::setNumThreads(0);
     encode(state, p);
     cv::setNumThreads(openCvThreads);
 }
+
+// Single-threaded means OpenCV's loops too.
+void BM_EncodePair640x480(benchmark::State& state) {
+    encodePair(state, state.range(0) == 1);
+}
 void BM_EncodePair640x480SerialOpenCv(benchmark::State& state) {
-    srs::Parameters p;
-    p.features.threads = static_cast<int>(state.range(0));
-    const int openCvThreads = cv::getNumThreads();
-    cv::setNumThreads(0);
-    encode(state, p);
-    cv::setNumThreads(openCvThreads);
+    encodePair(state, true);
 }
 BENCHMARK(BM_EncodePair640x480SerialOpenCv)
     ->ArgName("threads")

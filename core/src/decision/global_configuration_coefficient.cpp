@@ -39,22 +39,14 @@ MatchStatisticRow globalConfigurationCoefficient(const MatchingMatrix& matches,
     for (const auto& m : matches.rows) {
         first[0].push_back(m.x1);
         first[1].push_back(m.y1);
-        first[2].push_back(m.d1);
         second[0].push_back(m.x2);
         second[1].push_back(m.y2);
-        second[2].push_back(m.d2);
-    }
-    // z only over the pairs whose depths are both known (a keypoint kept with
-    // an unreliable flow has d_prox NaN, depth.keep_unreliable_without_depth)
-    std::vector<double> z1, z2;
-    for (std::size_t k = 0; k < n; ++k)
-        if (std::isfinite(first[2][k]) && std::isfinite(second[2][k])) {
-            z1.push_back(first[2][k]);
-            z2.push_back(second[2][k]);
+        // z only over the pairs whose depths are both known (a keypoint kept
+        // with an unreliable flow has d_prox NaN, depth.keep_unreliable_without_depth)
+        if (std::isfinite(m.d1) && std::isfinite(m.d2)) {
+            first[2].push_back(m.d1);
+            second[2].push_back(m.d2);
         }
-    if (z1.size() < n) {
-        first[2] = std::move(z1);
-        second[2] = std::move(z2);
     }
     const auto minimum = static_cast<std::size_t>(parameters.minMatchesForCorrelation);
     for (int i = 0; i < 3; ++i) {

@@ -74,22 +74,9 @@ int ChannelKeypoints::totalKeypoints() const {
     return total;
 }
 
-SurfResult detectChannel(const HsvChannels& hsv, Channel channel, const FeatureParameters& params,
-                         const cv::Mat& mask) {
-    const cv::Mat* plane = &hsv.value;
-    cv::Mat channelMask = mask;
-    if (channel == Channel::H) {
-        plane = &hsv.hue;
-        channelMask = hsv.hueMask;
-        if (!channelMask.empty() && !mask.empty()) {
-            channelMask = channelMask & mask;
-        }
-    } else if (channel == Channel::S) {
-        plane = &hsv.saturation;
-    }
-    return detectAndDescribe(*plane, params, channelMask);
-}
+namespace {
 
+/// Throws Error(BadInput) unless `mask` is empty or CV_8UC1 of the frame's size.
 void checkChannelMask(const cv::Mat& mask, cv::Size frame) {
     if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != frame)) {
         throwBadInput("channel keypoints: the mask must be 8-bit, one channel and " +
@@ -97,6 +84,20 @@ void checkChannelMask(const cv::Mat& mask, cv::Size frame) {
                       " like the frame, got " + std::to_string(mask.cols) + "x" +
                       std::to_string(mask.rows));
     }
+}
+
+}  // namespace
+
+SurfResult detectChannel(const HsvChannels& hsv, Channel channel, const FeatureParameters& params,
+                         const cv::Mat& mask) {
+    cv::Mat channelMask = mask;
+    if (channel == Channel::H) {
+        channelMask = hsv.hueMask;
+        if (!channelMask.empty() && !mask.empty()) {
+            channelMask = channelMask & mask;
+        }
+    }
+    return detectAndDescribe(hsv.plane(channel), params, channelMask);
 }
 
 ChannelKeypoints detectChannelKeypoints(const cv::Mat& image, bool greyscale,

@@ -363,6 +363,7 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
     }
     tasks.push_back({Kind::SaliencyMap, 0, -1});
     after.emplace_back();
+    const int concurrentTasks = static_cast<int>(tasks.size());  // before the pass-(a) tasks
     if (capture.isPair())
         for (const int c : {2, 1, 0})
             if (!surfTasksOf[static_cast<std::size_t>(c)].empty()) {
@@ -370,9 +371,7 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
                 after.push_back(surfTasksOf[static_cast<std::size_t>(c)]);
             }
     FeatureParameters taskFeatures = fp;  // the threads left over go inside each SURF task
-    const int surfTaskCount =
-        static_cast<int>(surfTasksOf[0].size() + surfTasksOf[1].size() + surfTasksOf[2].size()) + 1;
-    taskFeatures.threads = std::max(1, (workers + surfTaskCount - 1) / surfTaskCount);
+    taskFeatures.threads = std::max(1, (workers + concurrentTasks - 1) / concurrentTasks);
     std::array<ChannelKeypoints*, 2> frameKeypoints{&e.keypoints1, &e.keypoints2};
     std::array<ChannelOutput, 3> passA;
     std::vector<double> taskMs(tasks.size(), 0.0);
@@ -479,14 +478,10 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
             const auto cu = static_cast<std::size_t>(c);
             if (!e.keypoints1.computed[cu])
                 return;
-            std::vector<FlowCorrespondence> channelPassA;  // this channel's pass-(a) flows
-            for (std::size_t i = 0; i < e.proximityCorrespondences.size(); ++i)
-                if (e.proximityChannel[i] == static_cast<Channel>(c))
-                    channelPassA.push_back(e.proximityCorrespondences[i]);
             matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu],
                               static_cast<Channel>(c), fp, channelSeed(options.seed, c + 3),
-                              e.proximityFlows[cu], channelPassA, e.proximityCorrespondences,
-                              consistency, grey1, grey2, refinement,
+                              e.proximityFlows[cu], passA[cu].correspondences,
+                              e.proximityCorrespondences, consistency, grey1, grey2, refinement,
                               parameters.depth.replaceInconsistentFlows,
                               parameters.depth.keepUnreliableWithoutDepth, e.flows[cu],
                               passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);

@@ -18,10 +18,11 @@ struct HsvChannels {
     cv::Mat value;       ///< CV_8UC1, max(R, G, B); the grey level itself for a greyscale frame
     cv::Mat hueMask;  ///< CV_8UC1: 255 where hue keypoints may lie (saturated, away from the wrap)
     bool greyscale = false;
-    /// False for H and S of a greyscale frame.
-    [[nodiscard]] bool has(Channel c) const {
-        return !(c == Channel::H ? hue : c == Channel::S ? saturation : value).empty();
+    [[nodiscard]] const cv::Mat& plane(Channel c) const {
+        return c == Channel::H ? hue : c == Channel::S ? saturation : value;
     }
+    /// False for H and S of a greyscale frame.
+    [[nodiscard]] bool has(Channel c) const { return !plane(c).empty(); }
 };
 
 /// BGR (CV_8UC3) or grey (CV_8UC1) to H, S, V. For a greyscale frame (one
@@ -50,9 +51,6 @@ struct ChannelKeypoints {
 /// channels of both frames side by side.
 [[nodiscard]] SurfResult detectChannel(const HsvChannels& hsv, Channel channel,
                                        const FeatureParameters& params, const cv::Mat& mask = {});
-
-/// Throws Error(BadInput) unless `mask` is empty or CV_8UC1 of the frame's size.
-void checkChannelMask(const cv::Mat& mask, cv::Size frame);
 
 /// SURF in each requested channel; `mask` (optional, CV_8UC1 of the frame's
 /// size: the ROIs L_m) restricts every channel, and hue further by hueMask.
