@@ -6,6 +6,12 @@
 
 #include "srs/parallel_for.hpp"
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define SRS_RESPONSES_AVX2 1
+#else
+#define SRS_RESPONSES_AVX2 0
+#endif
+
 namespace srs {
 
 int surfFilterSize(int octave, int layer) noexcept {
@@ -111,14 +117,17 @@ bool solve3(const std::array<std::array<double, 3>, 3>& a, const std::array<doub
     return true;
 }
 
-}  // namespace
-
-// Determinant and Laplacian sign of rows [rowBegin, rowEnd) and columns
-// [colBegin, colEnd) of the grid of step `step`, for filter size `size`: the
-// same box filters as hessianBoxResponses, with the table rows and column
-// offsets hoisted out of the loop and float arithmetic on exact integer sums.
-void computeResponseRows(const IntegralImage& integral, int size, int step, int rowBegin,
-                         int rowEnd, int colBegin, int colEnd, int cols, float* determinant) {
+// computeResponseRows for a grid step known at compile time (kStep > 0), so
+// that the column loop reads the table at a constant stride and the compiler
+// vectorises it (the step-1 octave is most of the work), or for any step (0).
+// Exact integer sums and the same float operations in every lane: the result
+// is the same bit for bit whichever instantiation runs.
+template <int kStep>
+[[gnu::always_inline]] inline void responseRows(const IntegralImage& integral, int size,
+                                                int runtimeStep, int rowBegin, int rowEnd,
+                                                int colBegin, int colEnd, int cols,
+                                                float* determinant) {
+    const int step = kStep > 0 ? kStep : runtimeStep;
     const int l = size / 3;
     const int half = (size - 1) / 2;
     const int lobeHalf = (l - 1) / 2;
@@ -155,6 +164,69 @@ void computeResponseRows(const IntegralImage& integral, int size, int step, int 
             det[c] = fxx * fyy - 0.81F * fxy * fxy;  // det(H_approx), paper eq 4
         }
     }
+}
+
+// The step-specialised loops, compiled for the baseline target...
+void responseRowsByStep(const IntegralImage& integral, int size, int step, int rowBegin, int rowEnd,
+                        int colBegin, int colEnd, int cols, float* determinant) {
+    switch (step) {
+        case 1:
+            responseRows<1>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                            determinant);
+            break;
+        case 2:
+            responseRows<2>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                            determinant);
+            break;
+        default:
+            responseRows<0>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                            determinant);
+            break;
+    }
+}
+
+#if SRS_RESPONSES_AVX2
+// ...and for AVX2 (eight lanes instead of four), chosen at run time where the
+// CPU has it. AVX2 without FMA: each lane does exactly the baseline's integer
+// and float operations, so both give the same bits.
+__attribute__((target("avx2"))) void responseRowsByStepAvx2(const IntegralImage& integral, int size,
+                                                            int step, int rowBegin, int rowEnd,
+                                                            int colBegin, int colEnd, int cols,
+                                                            float* determinant) {
+    switch (step) {
+        case 1:
+            responseRows<1>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                            determinant);
+            break;
+        case 2:
+            responseRows<2>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                            determinant);
+            break;
+        default:
+            responseRows<0>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                            determinant);
+            break;
+    }
+}
+#endif
+
+}  // namespace
+
+// Determinant and Laplacian sign of rows [rowBegin, rowEnd) and columns
+// [colBegin, colEnd) of the grid of step `step`, for filter size `size`: the
+// same box filters as hessianBoxResponses, with the table rows and column
+// offsets hoisted out of the loop and float arithmetic on exact integer sums.
+void computeResponseRows(const IntegralImage& integral, int size, int step, int rowBegin,
+                         int rowEnd, int colBegin, int colEnd, int cols, float* determinant) {
+#if SRS_RESPONSES_AVX2
+    static const bool avx2 = __builtin_cpu_supports("avx2") != 0;
+    if (avx2) {
+        responseRowsByStepAvx2(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                               determinant);
+        return;
+    }
+#endif
+    responseRowsByStep(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols, determinant);
 }
 
 FastHessianDetections detectFastHessian(const IntegralImage& integral,

@@ -53,29 +53,34 @@ const std::array<double, kDescriptorSamples * kDescriptorSamples>& descriptorWei
 }
 
 // Rounds half away from zero, like std::lround, without the library call.
-int roundToInt(double v) {
+int roundToInt(double v) noexcept {
     return v >= 0.0 ? static_cast<int>(v + 0.5) : -static_cast<int>(-v + 0.5);
 }
 
-// haarResponse without clipping, for samples whose wavelet lies inside the image.
-HaarResponse haarInside(const IntegralImage& integral, int x, int y, int half) noexcept {
-    const auto box = [&](int x0, int y0, int x1, int y1) {
-        return static_cast<double>(integral.boxSumUnchecked(x0, y0, x1, y1));
-    };
-    const double right = box(x + 1, y - half, x + half + 1, y + half + 1);
-    const double left = box(x - half, y - half, x, y + half + 1);
-    const double bottom = box(x - half, y + 1, x + half + 1, y + half + 1);
-    const double top = box(x - half, y - half, x + half + 1, y);
+// Haar responses (right - left, bottom - top) of lobe size `half` centred on
+// (x, y) from 12 table look-ups in integer arithmetic: exact, like the clipped
+// haarResponse, since the box sums are integers below 2^32. Inside the image only.
+struct IntegerHaar {
+    std::int64_t dx, dy;
+};
+[[gnu::always_inline]] inline IntegerHaar integerHaarInside(const IntegralImage& integral, int x,
+                                                            int y, int half) noexcept {
+    const std::uint32_t* r0 = integral.row(y - half);
+    const std::uint32_t* r1 = integral.row(y);
+    const std::uint32_t* r2 = integral.row(y + 1);
+    const std::uint32_t* r3 = integral.row(y + half + 1);
+    const int c0 = x - half, c1 = x, c2 = x + 1, c3 = x + half + 1;
+    const auto right = static_cast<std::int64_t>(r3[c3] - r3[c2] - r0[c3] + r0[c2]);
+    const auto left = static_cast<std::int64_t>(r3[c1] - r3[c0] - r0[c1] + r0[c0]);
+    const auto bottom = static_cast<std::int64_t>(r3[c3] - r3[c0] - r2[c3] + r2[c0]);
+    const auto top = static_cast<std::int64_t>(r1[c3] - r1[c0] - r0[c3] + r0[c0]);
     return {right - left, bottom - top};
 }
 
-// haarResponse, taking the unclipped path when the wavelet lies inside the image.
-HaarResponse haarAt(const IntegralImage& integral, int x, int y, int half) noexcept {
-    if (x - half >= 0 && y - half >= 0 && x + half + 1 <= integral.width() &&
-        y + half + 1 <= integral.height()) {
-        return haarInside(integral, x, y, half);
-    }
-    return haarResponse(integral, x, y, half);
+// Whether the wavelet of lobe size `half` at (x, y) lies inside the image.
+bool waveletInside(const IntegralImage& integral, int x, int y, int half) noexcept {
+    return x - half >= 0 && y - half >= 0 && x + half + 1 <= integral.width() &&
+           y + half + 1 <= integral.height();
 }
 
 }  // namespace
@@ -95,33 +100,67 @@ HaarResponse haarResponse(const IntegralImage& integral, int x, int y, int half)
 float surfOrientation(const IntegralImage& integral, float x, float y, float scale) noexcept {
     const auto& samples = orientationSamples();
     const int half = std::max(1, roundToInt(2.0 * scale));  // wavelet side 4s
+    // The samples lie on a grid: column i at round(x + i s), row j at round(y + j s).
+    constexpr int kGrid = 2 * kOrientationRadius + 1;
+    std::array<int, kGrid> cols{};
+    std::array<int, kGrid> rows{};
+    for (int k = -kOrientationRadius; k <= kOrientationRadius; ++k) {
+        cols[k + kOrientationRadius] = roundToInt(x + k * scale);
+        rows[k + kOrientationRadius] = roundToInt(y + k * scale);
+    }
+    constexpr std::size_t kMaxVotes = kGrid * kGrid;
+    // Votes in sample order, structure of arrays; zero votes are left out.
+    alignas(32) std::array<double, kMaxVotes> vx;
+    alignas(32) std::array<double, kMaxVotes> vy;
+    std::size_t n = 0;
+    for (const OrientationSample& s : samples) {
+        const int px = cols[s.i + kOrientationRadius];
+        const int py = rows[s.j + kOrientationRadius];
+        double hx, hy;
+        if (waveletInside(integral, px, py, half)) {
+            const IntegerHaar h = integerHaarInside(integral, px, py, half);
+            hx = static_cast<double>(h.dx);
+            hy = static_cast<double>(h.dy);
+        } else {
+            const HaarResponse h = haarResponse(integral, px, py, half);
+            hx = h.dx;
+            hy = h.dy;
+        }
+        const double dx = s.weight * hx;
+        const double dy = s.weight * hy;
+        vx[n] = dx;
+        vy[n] = dy;
+        n += (dx != 0.0 || dy != 0.0) ? 1 : 0;
+    }
+    if (n == 0) {
+        return 0.0F;
+    }
     // Votes are ordered by a pseudo-angle (monotone in the true angle, no
     // trigonometry) and the window of width π/3 is tested geometrically:
     // the angle θ from the window's first vote b to v is below π/3 iff
     // b × v ≥ 0 and b·v > cos(π/3)|b||v|. Same windows as with atan2, a
     // fraction of the cost (atan2 was a quarter of the encoder's time).
+    // The "diamond angle" in [0, 4): 0 along +x, 1 along +y, ..., as
+    // offset + numerator / denominator per quadrant, without branches.
+    alignas(32) std::array<double, kMaxVotes> key;
+    alignas(32) std::array<double, kMaxVotes> norm;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double dx = vx[k];
+        const double dy = vy[k];
+        const bool up = dy >= 0.0;
+        const bool right = dx >= 0.0;
+        const bool left = dx < 0.0;
+        // quadrant 0: dy / (dx + dy); 1: 1 - dx / (dy - dx);
+        //          2: 2 - dy / (-dx - dy); 3: 3 + dx / (dx - dy)
+        const double num = up ? (right ? dy : -dx) : (left ? -dy : dx);
+        const double den = up ? (right ? dx + dy : dy - dx) : (left ? -dx - dy : dx - dy);
+        const double offset = up ? (right ? 0.0 : 1.0) : (left ? 2.0 : 3.0);
+        key[k] = offset + num / den;
+        norm[k] = std::sqrt(dx * dx + dy * dy);
+    }
     struct Vote {
         double key, dx, dy, norm;
     };
-    constexpr std::size_t kMaxVotes = 4 * (kOrientationRadius + 1) * (kOrientationRadius + 1);
-    std::array<Vote, kMaxVotes> unsorted;  // [0, n) used, in sample order
-    std::size_t n = 0;
-    for (const OrientationSample& s : samples) {
-        const HaarResponse h =
-            haarAt(integral, roundToInt(x + s.i * scale), roundToInt(y + s.j * scale), half);
-        const double dx = s.weight * h.dx;
-        const double dy = s.weight * h.dy;
-        if (dx == 0.0 && dy == 0.0) {
-            continue;
-        }
-        // the "diamond angle" in [0, 4): 0 along +x, 1 along +y, ...
-        const double key = dy >= 0.0 ? (dx >= 0.0 ? dy / (dx + dy) : 1.0 - dx / (dy - dx))
-                                     : (dx < 0.0 ? 2.0 - dy / (-dx - dy) : 3.0 + dx / (dx - dy));
-        unsorted[n++] = {key, dx, dy, std::sqrt(dx * dx + dy * dy)};
-    }
-    if (n == 0) {
-        return 0.0F;
-    }
     // Ordered by (key, sample order): a bucket pass stable in sample order,
     // then an insertion sort inside each bucket (stable too), so equal keys
     // keep their sample order -- the same total order a comparison sort with
@@ -130,18 +169,20 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     std::array<std::uint8_t, kMaxVotes> bucketOf;
     std::array<int, kBuckets + 1> start{};
     for (std::size_t k = 0; k < n; ++k) {
-        bucketOf[k] = static_cast<std::uint8_t>(
-            std::min(kBuckets - 1, static_cast<int>(unsorted[k].key * 16.0)));
+        bucketOf[k] =
+            static_cast<std::uint8_t>(std::min(kBuckets - 1, static_cast<int>(key[k] * 16.0)));
         ++start[bucketOf[k] + 1];
     }
     for (int b = 0; b < kBuckets; ++b) {
         start[b + 1] += start[b];
     }
-    std::array<Vote, kMaxVotes> votes;
+    // Sorted votes, then the same votes again (index k >= n is vote k - n
+    // turned by 2π) so that the window can run past the end without a test.
+    std::array<Vote, 2 * kMaxVotes> votes;
     std::array<int, kBuckets> fill{};
     for (std::size_t k = 0; k < n; ++k) {
         const int b = bucketOf[k];
-        votes[static_cast<std::size_t>(start[b] + fill[b]++)] = unsorted[k];
+        votes[static_cast<std::size_t>(start[b] + fill[b]++)] = {key[k], vx[k], vy[k], norm[k]};
     }
     for (int b = 0; b < kBuckets; ++b) {
         for (int k = start[b] + 1; k < start[b + 1]; ++k) {
@@ -153,38 +194,39 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
             votes[static_cast<std::size_t>(m)] = v;
         }
     }
+    std::copy(votes.begin(), votes.begin() + static_cast<std::ptrdiff_t>(n),
+              votes.begin() + static_cast<std::ptrdiff_t>(n));
     // Sliding window of width π/3: the sums only change when the window
     // passes a vote, so every window starting at a vote covers all cases.
     const double cosWindow = 0.5;  // cos(π/3)
     double bestNorm = -1.0;
     double bestX = 0.0;
     double bestY = 0.0;
-    // Votes in the doubled sequence: index k >= n is vote k - n turned by 2π.
     std::size_t end = 0;
     double sumX = 0.0;
     double sumY = 0.0;
     for (std::size_t begin = 0; begin < n; ++begin) {
         const Vote& b = votes[begin];
+        const double bNorm = cosWindow * b.norm;
         end = std::max(end, begin);
         while (end < begin + n) {
-            const bool wrapped = end >= n;
-            const Vote& v = votes[wrapped ? end - n : end];
+            const Vote& v = votes[end];
             // a wrapped vote at b's own angle is a full turn away
-            if (wrapped && v.key == b.key) {
+            if (end >= n && v.key == b.key) {
                 break;
             }
             const double cross = b.dx * v.dy - b.dy * v.dx;
             const double dot = b.dx * v.dx + b.dy * v.dy;
-            if (!(cross >= 0.0 && dot > cosWindow * b.norm * v.norm)) {
+            if (!(cross >= 0.0 && dot > bNorm * v.norm)) {
                 break;
             }
             sumX += v.dx;
             sumY += v.dy;
             ++end;
         }
-        const double norm = sumX * sumX + sumY * sumY;
-        if (norm > bestNorm) {
-            bestNorm = norm;
+        const double windowNorm = sumX * sumX + sumY * sumY;
+        if (windowNorm > bestNorm) {
+            bestNorm = windowNorm;
             bestX = sumX;
             bestY = sumY;
         }
@@ -208,26 +250,50 @@ std::array<float, kSurfDescriptorSize> surfDescriptor(const IntegralImage& integ
     const double cosT = std::cos(static_cast<double>(orientation));
     const double sinT = std::sin(static_cast<double>(orientation));
     const int half = std::max(1, roundToInt(scale));  // wavelet side 2s
+    // Sample (i, j) sits at (x + u cosθ - v sinθ, y + u sinθ + v cosθ) with
+    // u = (i - 9.5) s, v = (j - 9.5) s: the products once per row and column.
+    std::array<double, kDescriptorSamples> tCos{};
+    std::array<double, kDescriptorSamples> tSin{};
+    for (int k = 0; k < kDescriptorSamples; ++k) {
+        const double t = (k - 9.5) * scale;
+        tCos[k] = t * cosT;
+        tSin[k] = t * sinT;
+    }
+    // Per sub-region, its 5 x 5 samples in row order: the same additions, in
+    // the same order, as one pass over the 20 x 20 samples in row order.
     std::array<double, kSurfDescriptorSize> sums{};
-    for (int j = 0; j < kDescriptorSamples; ++j) {
-        const double v = (j - 9.5) * scale;
-        for (int i = 0; i < kDescriptorSamples; ++i) {
-            const double u = (i - 9.5) * scale;
-            // Sample position in the image: keypoint frame rotated by the orientation.
-            const double px = x + u * cosT - v * sinT;
-            const double py = y + u * sinT + v * cosT;
-            const int ix = roundToInt(px);
-            const int iy = roundToInt(py);
-            const HaarResponse h = haarAt(integral, ix, iy, half);
-            const double w = weights[j * kDescriptorSamples + i];
-            // Responses expressed along the keypoint's axes.
-            const double ru = w * (h.dx * cosT + h.dy * sinT);
-            const double rv = w * (-h.dx * sinT + h.dy * cosT);
-            const int cell = (j / 5) * 4 + (i / 5);
-            sums[cell * 4 + 0] += ru;
-            sums[cell * 4 + 1] += rv;
-            sums[cell * 4 + 2] += std::abs(ru);
-            sums[cell * 4 + 3] += std::abs(rv);
+    for (int cellRow = 0; cellRow < 4; ++cellRow) {
+        for (int cellCol = 0; cellCol < 4; ++cellCol) {
+            double su = 0.0, sv = 0.0, au = 0.0, av = 0.0;
+            for (int j = cellRow * 5; j < cellRow * 5 + 5; ++j) {
+                for (int i = cellCol * 5; i < cellCol * 5 + 5; ++i) {
+                    const int px = roundToInt(x + tCos[i] - tSin[j]);
+                    const int py = roundToInt(y + tSin[i] + tCos[j]);
+                    double hx, hy;
+                    if (waveletInside(integral, px, py, half)) {
+                        const IntegerHaar h = integerHaarInside(integral, px, py, half);
+                        hx = static_cast<double>(h.dx);
+                        hy = static_cast<double>(h.dy);
+                    } else {
+                        const HaarResponse h = haarResponse(integral, px, py, half);
+                        hx = h.dx;
+                        hy = h.dy;
+                    }
+                    const double w = weights[j * kDescriptorSamples + i];
+                    // Responses expressed along the keypoint's axes.
+                    const double ru = w * (hx * cosT + hy * sinT);
+                    const double rv = w * (-hx * sinT + hy * cosT);
+                    su += ru;
+                    sv += rv;
+                    au += std::abs(ru);
+                    av += std::abs(rv);
+                }
+            }
+            const int cell = cellRow * 4 + cellCol;
+            sums[cell * 4 + 0] = su;
+            sums[cell * 4 + 1] = sv;
+            sums[cell * 4 + 2] = au;
+            sums[cell * 4 + 3] = av;
         }
     }
     double norm = 0.0;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -151,6 +152,72 @@ TEST(SurfDescriptor, FlatRegionGivesZerosAndLinearRampGivesKnownLayout) {
     // Upright ramp: the gradient points along +x, so the orientation is ~0.
     const float o = surfOrientation(r, 100, 100, 2.0F);
     EXPECT_LT(std::abs(angleDifference(o, 0.0)), 0.05);
+}
+
+// The descriptor as the paper defines it, written out plainly: the 20 x 20
+// samples in row order, each a clipped Haar response at the rotated,
+// rounded position, Gaussian weighted, turned into the keypoint's frame and
+// summed into its sub-region. The implementation precomputes the positions,
+// takes an unclipped integer path when the whole window is inside and sums
+// sub-region by sub-region; none of that may change a single bit.
+std::array<float, 64> referenceDescriptor(const IntegralImage& integral, float x, float y,
+                                          float scale, float orientation) {
+    const auto round = [](double v) {
+        return v >= 0.0 ? static_cast<int>(v + 0.5) : -static_cast<int>(-v + 0.5);
+    };
+    const double c = std::cos(static_cast<double>(orientation));
+    const double s = std::sin(static_cast<double>(orientation));
+    const int half = std::max(1, round(scale));
+    std::array<double, 64> sums{};
+    for (int j = 0; j < 20; ++j)
+        for (int i = 0; i < 20; ++i) {
+            const double u = (i - 9.5) * scale;
+            const double v = (j - 9.5) * scale;
+            const auto h =
+                haarResponse(integral, round(x + u * c - v * s), round(y + u * s + v * c), half);
+            const double w =
+                std::exp(-((i - 9.5) * (i - 9.5) + (j - 9.5) * (j - 9.5)) / (2.0 * 3.3 * 3.3));
+            const double ru = w * (h.dx * c + h.dy * s);
+            const double rv = w * (-h.dx * s + h.dy * c);
+            const int cell = (j / 5) * 4 + i / 5;
+            sums[cell * 4 + 0] += ru;
+            sums[cell * 4 + 1] += rv;
+            sums[cell * 4 + 2] += std::abs(ru);
+            sums[cell * 4 + 3] += std::abs(rv);
+        }
+    double norm = 0;
+    for (const double v : sums)
+        norm += v * v;
+    std::array<float, 64> d{};
+    if (norm > 0)
+        for (int k = 0; k < 64; ++k)
+            d[k] = static_cast<float>(sums[k] * (1.0 / std::sqrt(norm)));
+    return d;
+}
+
+TEST(SurfDescriptor, EqualsThePlainDefinitionBitForBit) {
+    cv::Mat noise(240, 320, CV_32F);
+    cv::RNG rng(23);
+    rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
+    cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.5);
+    cv::Mat grey;
+    cv::normalize(noise, grey, 0, 255, cv::NORM_MINMAX, CV_8U);
+    const IntegralImage integral(grey);
+    int clipped = 0;
+    for (int k = 0; k < 2000; ++k) {
+        // Anywhere in the frame, so that many windows cross the border.
+        const auto x = static_cast<float>(rng.uniform(0.0, 320.0));
+        const auto y = static_cast<float>(rng.uniform(0.0, 240.0));
+        const auto scale = static_cast<float>(rng.uniform(1.2, 8.0));
+        const auto orientation = static_cast<float>(rng.uniform(0.0, 2 * std::numbers::pi));
+        const auto ours = surfDescriptor(integral, x, y, scale, orientation);
+        const auto reference = referenceDescriptor(integral, x, y, scale, orientation);
+        ASSERT_EQ(std::memcmp(ours.data(), reference.data(), sizeof(float) * 64), 0)
+            << "keypoint " << k << " at (" << x << ", " << y << "), s " << scale;
+        const double reach = 9.5 * std::sqrt(2.0) * scale + scale + 2;
+        clipped += x < reach || y < reach || x > 320 - reach || y > 240 - reach;
+    }
+    EXPECT_GT(clipped, 500);  // both paths exercised
 }
 
 // The orientation's sliding window, done the paper's way as a brute-force
