@@ -6,6 +6,10 @@
 #include <numbers>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "srs/features/surf.hpp"
 
 namespace srs {
@@ -83,6 +87,52 @@ bool waveletInside(const IntegralImage& integral, int x, int y, int half) noexce
            y + half + 1 <= integral.height();
 }
 
+// The votes' "diamond angle" in [0, 4) (0 along +x, 1 along +y, ...; monotone
+// in the true angle) and length, offset + numerator / denominator by quadrant:
+//   0: dy / (dx + dy)          1: 1 - dx / (dy - dx)
+//   2: 2 - dy / (-dx - dy)     3: 3 + dx / (dx - dy)
+// Two votes at a time with SSE2 where available: the same IEEE operations
+// (negation, +, -, /, sqrt), so the same bits as the scalar loop.
+void pseudoAnglesAndNorms(const double* vx, const double* vy, std::size_t n, double* key,
+                          double* norm) noexcept {
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    const __m128d zero = _mm_setzero_pd();
+    const __m128d sign = _mm_set1_pd(-0.0);
+    const __m128d one = _mm_set1_pd(1.0);
+    const __m128d two = _mm_set1_pd(2.0);
+    const __m128d three = _mm_set1_pd(3.0);
+    const auto select = [](__m128d mask, __m128d a, __m128d b) {
+        return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
+    };
+    for (; k + 2 <= n; k += 2) {
+        const __m128d dx = _mm_loadu_pd(vx + k);
+        const __m128d dy = _mm_loadu_pd(vy + k);
+        const __m128d up = _mm_cmpge_pd(dy, zero);
+        const __m128d right = _mm_cmpge_pd(dx, zero);  // else dx < 0 (never NaN)
+        const __m128d minusDx = _mm_xor_pd(dx, sign);
+        const __m128d minusDy = _mm_xor_pd(dy, sign);
+        const __m128d num = select(up, select(right, dy, minusDx), select(right, dx, minusDy));
+        const __m128d den = select(up, select(right, _mm_add_pd(dx, dy), _mm_sub_pd(dy, dx)),
+                                   select(right, _mm_sub_pd(dx, dy), _mm_sub_pd(minusDx, dy)));
+        const __m128d offset = select(up, select(right, zero, one), select(right, three, two));
+        _mm_storeu_pd(key + k, _mm_add_pd(offset, _mm_div_pd(num, den)));
+        _mm_storeu_pd(norm + k, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy))));
+    }
+#endif
+    for (; k < n; ++k) {
+        const double dx = vx[k];
+        const double dy = vy[k];
+        const bool up = dy >= 0.0;
+        const bool right = dx >= 0.0;
+        const double num = up ? (right ? dy : -dx) : (right ? dx : -dy);
+        const double den = up ? (right ? dx + dy : dy - dx) : (right ? dx - dy : -dx - dy);
+        const double offset = up ? (right ? 0.0 : 1.0) : (right ? 3.0 : 2.0);
+        key[k] = offset + num / den;
+        norm[k] = std::sqrt(dx * dx + dy * dy);
+    }
+}
+
 }  // namespace
 
 HaarResponse haarResponse(const IntegralImage& integral, int x, int y, int half) noexcept {
@@ -140,24 +190,9 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     // the angle θ from the window's first vote b to v is below π/3 iff
     // b × v ≥ 0 and b·v > cos(π/3)|b||v|. Same windows as with atan2, a
     // fraction of the cost (atan2 was a quarter of the encoder's time).
-    // The "diamond angle" in [0, 4): 0 along +x, 1 along +y, ..., as
-    // offset + numerator / denominator per quadrant, without branches.
     alignas(32) std::array<double, kMaxVotes> key;
     alignas(32) std::array<double, kMaxVotes> norm;
-    for (std::size_t k = 0; k < n; ++k) {
-        const double dx = vx[k];
-        const double dy = vy[k];
-        const bool up = dy >= 0.0;
-        const bool right = dx >= 0.0;
-        const bool left = dx < 0.0;
-        // quadrant 0: dy / (dx + dy); 1: 1 - dx / (dy - dx);
-        //          2: 2 - dy / (-dx - dy); 3: 3 + dx / (dx - dy)
-        const double num = up ? (right ? dy : -dx) : (left ? -dy : dx);
-        const double den = up ? (right ? dx + dy : dy - dx) : (left ? -dx - dy : dx - dy);
-        const double offset = up ? (right ? 0.0 : 1.0) : (left ? 2.0 : 3.0);
-        key[k] = offset + num / den;
-        norm[k] = std::sqrt(dx * dx + dy * dy);
-    }
+    pseudoAnglesAndNorms(vx.data(), vy.data(), n, key.data(), norm.data());
     struct Vote {
         double key, dx, dy, norm;
     };
@@ -165,12 +200,12 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     // then an insertion sort inside each bucket (stable too), so equal keys
     // keep their sample order -- the same total order a comparison sort with
     // the sample index as tie-break gives, at a fraction of its cost.
-    constexpr int kBuckets = 64;  // 16 per quadrant of the diamond angle
+    constexpr int kBuckets = 256;  // 64 per quadrant of the diamond angle
     std::array<std::uint8_t, kMaxVotes> bucketOf;
     std::array<int, kBuckets + 1> start{};
     for (std::size_t k = 0; k < n; ++k) {
         bucketOf[k] =
-            static_cast<std::uint8_t>(std::min(kBuckets - 1, static_cast<int>(key[k] * 16.0)));
+            static_cast<std::uint8_t>(std::min(kBuckets - 1, static_cast<int>(key[k] * 64.0)));
         ++start[bucketOf[k] + 1];
     }
     for (int b = 0; b < kBuckets; ++b) {
