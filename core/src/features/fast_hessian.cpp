@@ -6,6 +6,10 @@
 
 #include "srs/parallel_for.hpp"
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define SRS_RESPONSES_AVX2 1
 #else
@@ -210,6 +214,39 @@ __attribute__((target("avx2"))) void responseRowsByStepAvx2(const IntegralImage&
 }
 #endif
 
+// Whether any of values[0..3] exceeds `threshold` and its 8 neighbours in the
+// grid of row length `cols` (false also for NaN, like the scalar tests).
+// Reads values[-cols - 1 .. cols + 4].
+bool sameLayerMaximumAmongFour(const float* values, int cols, float threshold) noexcept {
+#if defined(__SSE2__)
+    const __m128 v = _mm_loadu_ps(values);
+    __m128 ok = _mm_cmpgt_ps(v, _mm_set1_ps(threshold));
+    ok = _mm_and_ps(ok, _mm_cmpgt_ps(v, _mm_loadu_ps(values - 1)));
+    ok = _mm_and_ps(ok, _mm_cmpgt_ps(v, _mm_loadu_ps(values + 1)));
+    for (const int dr : {-cols, cols}) {
+        const float* row = values + dr;
+        ok = _mm_and_ps(ok, _mm_cmpgt_ps(v, _mm_loadu_ps(row - 1)));
+        ok = _mm_and_ps(ok, _mm_cmpgt_ps(v, _mm_loadu_ps(row)));
+        ok = _mm_and_ps(ok, _mm_cmpgt_ps(v, _mm_loadu_ps(row + 1)));
+    }
+    return _mm_movemask_ps(ok) != 0;
+#else
+    for (int k = 0; k < 4; ++k) {
+        const float* centre = values + k;
+        bool maximum = *centre > threshold;
+        for (int dr = -1; dr <= 1 && maximum; ++dr) {
+            for (int dc = -1; dc <= 1 && maximum; ++dc) {
+                maximum = (dr == 0 && dc == 0) || *centre > centre[dr * cols + dc];
+            }
+        }
+        if (maximum) {
+            return true;
+        }
+    }
+    return false;
+#endif
+}
+
 }  // namespace
 
 // Determinant and Laplacian sign of rows [rowBegin, rowEnd) and columns
@@ -323,8 +360,17 @@ FastHessianDetections detectFastHessian(const IntegralImage& integral,
         const ResponseLayer& above = octave.layers[task.layer + 1];
         const int cols = octave.cols;
         DetectOutput& result = outputs[t];
+        const int colBegin = above.colBegin + 1;
+        const int colEnd = above.colEnd - 1;
         for (int r = task.rowBegin; r < task.rowEnd; ++r) {
-            for (int c = above.colBegin + 1; c + 1 < above.colEnd; ++c) {
+            const float* hereRow = here.determinant + static_cast<std::size_t>(r) * cols;
+            for (int c = colBegin; c < colEnd; ++c) {
+                // Four columns at a time: skip those that are not above the
+                // threshold and their 8 neighbours in this layer (most are not).
+                if (c + 4 <= colEnd && !sameLayerMaximumAmongFour(hereRow + c, cols, threshold)) {
+                    c += 3;
+                    continue;
+                }
                 const std::size_t centre = static_cast<std::size_t>(r) * cols + c;
                 const float v = here.determinant[centre];
                 if (!(v > threshold)) {
