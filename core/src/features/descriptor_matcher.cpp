@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "float_dot_products.hpp"
 #include "srs/error.hpp"
 
 namespace srs {
@@ -211,7 +212,8 @@ MatchResult matchDescriptors(const cv::Mat& descriptors1, const cv::Mat& descrip
     const Eigen::Map<const RowMatrix> b(d2.ptr<float>(), n2, dims);
 
     // Rounding bound of the float GEMM: |fl(a·b) - a·b| <= γ_D Σ|a_k b_k| <=
-    // γ_D |a| |b| with γ_D ≈ D u, u = 2^-24; taken 4x larger for safety. Any
+    // γ_D |a| |b| with γ_D ≈ D u, u = 2^-24, whatever the order of the sum and
+    // whether it is fused (FMA); taken 4x larger for safety. Any
     // entry within twice the bound of a float extreme is re-evaluated exactly.
     const double maxNorm1 = a.rowwise().norm().maxCoeff();
     const double maxNorm2 = b.rowwise().norm().maxCoeff();
@@ -226,6 +228,7 @@ MatchResult matchDescriptors(const cv::Mat& descriptors1, const cv::Mat& descrip
     constexpr int kRowBlock = 128;
     constexpr int kColumnBlock = 32;
     RowMatrix block(std::min(kRowBlock, n1), n2);
+    const detail::FloatDotProducts dotProducts(d2.ptr<float>(), n2, dims);
     std::vector<float> columnMax(n2, -std::numeric_limits<float>::infinity());
     std::vector<float> columnFloor(n2, -std::numeric_limits<float>::infinity());
     std::vector<std::vector<std::pair<float, int>>> columnNear(n2);
@@ -233,7 +236,7 @@ MatchResult matchDescriptors(const cv::Mat& descriptors1, const cv::Mat& descrip
     std::vector<int> rowCandidates;
     for (int i0 = 0; i0 < n1; i0 += kRowBlock) {
         const int rows = std::min(kRowBlock, n1 - i0);
-        block.topRows(rows).noalias() = a.middleRows(i0, rows) * b.transpose();
+        dotProducts.compute(d1.ptr<float>(i0), rows, block.data());
         for (int r = 0; r < rows; ++r) {
             const int i = i0 + r;
             float* row = block.data() + static_cast<std::size_t>(r) * n2;

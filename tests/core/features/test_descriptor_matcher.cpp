@@ -54,7 +54,10 @@ TEST(DescriptorMatcher, HandComputedAngles) {
 
 TEST(DescriptorMatcher, EqualsBruteForceOnRandomDescriptors) {
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-        const cv::Mat d1 = randomUnitRows(300, 64, seed);
+        // 300 to 303 rows: row blocks of 128 end with 44 to 47 rows, so every
+        // remainder of the dot-product kernel's groups of four rows is met;
+        // 250 columns end with a partial panel of 16.
+        const cv::Mat d1 = randomUnitRows(299 + static_cast<int>(seed), 64, seed);
         cv::Mat d2 = randomUnitRows(250, 64, seed + 100);
         // Plant 100 noisy copies of rows of d1 so that there are real matches.
         std::mt19937_64 rng(seed);
@@ -71,6 +74,18 @@ TEST(DescriptorMatcher, EqualsBruteForceOnRandomDescriptors) {
             if (ratio == 0.83) {
                 EXPECT_GE(fast.matches.size(), 90U);  // the planted pairs
             }
+        }
+    }
+}
+
+TEST(DescriptorMatcher, EqualsBruteForceForAnyDescriptorWidth) {
+    // The float dot products run over any width, one element at a time.
+    for (const int dims : {1, 3, 37, 128}) {
+        const cv::Mat d1 = randomUnitRows(45, dims, 31);
+        const cv::Mat d2 = randomUnitRows(33, dims, 32);
+        for (const double ratio : {0.83, 1.0}) {
+            expectEqualResults(matchDescriptors(d1, d2, ratio),
+                               matchDescriptorsBruteForce(d1, d2, ratio));
         }
     }
 }
