@@ -19,6 +19,76 @@ bool normalise(cv::Mat& patch) {
     return true;
 }
 
+/// 2-D Gauss-Newton alignment (Lucas-Kanade with gain and offset) of the f1
+/// patch `t` (zero mean) against f2 around (x, y): minimises
+/// Σ (t − a W(x + δx, y + δy) − b)² for δ, the gain a from the covariance, W
+/// sampled bilinearly with central-difference gradients; up to `iterations`
+/// steps, each below one pixel. False when the patch is flat, anticorrelated,
+/// the system is singular, a step diverges or the window leaves the frame.
+bool alignSubPixel(const cv::Mat& grey2, const cv::Mat& t, int r, int iterations, double& x,
+                   double& y) {
+    const int side = 2 * r + 1;
+    const double count = static_cast<double>(side * side);
+    const cv::Size wideSize(side + 2, side + 2);
+    cv::Mat w;
+    for (int it = 0; it < iterations; ++it) {
+        if (x - r - 2 < 0 || y - r - 2 < 0 || x + r + 3 >= grey2.cols || y + r + 3 >= grey2.rows)
+            return false;
+        cv::getRectSubPix(grey2, wideSize,
+                          cv::Point2f(static_cast<float>(x), static_cast<float>(y)), w, CV_32F);
+        double sw = 0, sww = 0, stw = 0;                   // W and its products
+        double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;  // gradients gx, gy
+        double sxw = 0, syw = 0, stx = 0, sty = 0;
+        for (int yy = 0; yy < side; ++yy) {
+            const float* tp = t.ptr<float>(yy);
+            const float* above = w.ptr<float>(yy);
+            const float* here = w.ptr<float>(yy + 1);
+            const float* below = w.ptr<float>(yy + 2);
+            for (int xx = 0; xx < side; ++xx) {
+                const double wv = here[xx + 1];
+                const double gx = 0.5 * (here[xx + 2] - here[xx]);
+                const double gy = 0.5 * (below[xx + 1] - above[xx + 1]);
+                const double tv = tp[xx];
+                sw += wv;
+                sww += wv * wv;
+                stw += tv * wv;
+                sx += gx;
+                sy += gy;
+                sxx += gx * gx;
+                syy += gy * gy;
+                sxy += gx * gy;
+                sxw += gx * wv;
+                syw += gy * wv;
+                stx += tv * gx;
+                sty += tv * gy;
+            }
+        }
+        // Centred sums (t already has zero mean).
+        const double varW = sww - sw * sw / count;
+        if (varW < 1e-9)
+            return false;
+        const double gain = stw / varW;
+        if (!(gain > 0.0))
+            return false;
+        const double cxx = sxx - sx * sx / count, cyy = syy - sy * sy / count,
+                     cxy = sxy - sx * sy / count;
+        const double bx = stx / gain - (sxw - sx * sw / count);
+        const double by = sty / gain - (syw - sy * sw / count);
+        const double det = cxx * cyy - cxy * cxy;
+        if (!(det > 1e-9 * (cxx + cyy) * (cxx + cyy)))
+            return false;
+        const double dx = (cyy * bx - cxy * by) / det;
+        const double dy = (cxx * by - cxy * bx) / det;
+        if (!(std::abs(dx) < 1.0 && std::abs(dy) < 1.0))
+            return false;
+        x += dx;
+        y += dy;
+        if (std::abs(dx) < 1e-3 && std::abs(dy) < 1e-3)
+            break;
+    }
+    return true;
+}
+
 }  // namespace
 
 RefinedFlows refineFlows(const cv::Mat& grey1, const cv::Mat& grey2,
@@ -86,7 +156,23 @@ RefinedFlows refineFlows(const cv::Mat& grey1, const cv::Mat& grey2,
         } else {
             out.accepted[i] = 0;  // the best offset is at the search border: no peak found
         }
-        out.flows[i].x2 = f.x2 + static_cast<float>(offset);
+        double x2 = f.x2 + offset;
+        double y2 = f.y2;
+        if (out.accepted[i] && parameters.iterations > 0) {
+            // From the ZNCC peak, x and y together: a y2 off by its SURF
+            // localisation shifts the best x of an oblique texture (aperture).
+            cv::Mat t;
+            cv::getRectSubPix(grey1, patchSize, cv::Point2f(f.x1, f.y1), t, CV_32F);
+            t -= cv::mean(t)[0];
+            double x = x2, y = y2;
+            if (alignSubPixel(grey2, t, r, parameters.iterations, x, y) && std::abs(x - x2) < 0.5 &&
+                std::abs(y - y2) < 1.0) {
+                x2 = x;
+                y2 = y;
+            }
+        }
+        out.flows[i].x2 = static_cast<float>(x2);
+        out.flows[i].y2 = static_cast<float>(y2);
     }
     return out;
 }

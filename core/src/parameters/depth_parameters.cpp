@@ -33,6 +33,9 @@ void describe(DepthParameters& p, FieldVisitor& v) {
             "flow refinement: offsets searched on each side of the SURF match along the line");
     v.field("refine_min_correlation", p.refineMinCorrelation, -1.0, 1.0,
             "flow refinement: a best ZNCC below this drops the flow as a mismatch");
+    v.field("refine_iterations", p.refineIterations, 0, 50,
+            "flow refinement: Gauss-Newton steps aligning the patch in x and y from the ZNCC "
+            "peak (sub-pixel; docs/depth.md); 0: the parabola through the peak only");
     v.field("consistency_neighbours", p.consistencyNeighbours, 0, 1000,
             "flow consistency (project addition): nearest pass-(a) flows a flow is checked "
             "against; 0 turns the check off");

@@ -325,9 +325,9 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
     // tasks first. Each task writes its own slot, so the result is the same
     // for any thread count.
     const int frameCount = capture.isPair() ? 2 : 1;
-    const FlowRefinementParameters refinement{parameters.depth.refineRadius,
-                                              parameters.depth.refineSearchPx,
-                                              parameters.depth.refineMinCorrelation};
+    const FlowRefinementParameters refinement{
+        parameters.depth.refineRadius, parameters.depth.refineSearchPx,
+        parameters.depth.refineMinCorrelation, parameters.depth.refineIterations};
     std::array<HsvChannels, 2> hsv;
     std::array<cv::Mat, 2> grey;  // for the flow refinement
     detail::parallelFor(frameCount, workers, [&](int f) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
@@ -47,6 +48,47 @@ TEST(FlowRefinement, FindsTheSubPixelShiftAlongTheLine) {
         EXPECT_NEAR(refined.flows[i].x1 - refined.flows[i].x2, shift, 0.1) << i;  // u refined
         EXPECT_EQ(refined.flows[i].y2, flows[i].y2);
     }
+}
+
+// The 2-D alignment after the ZNCC peak: on an oblique texture a y2 that is off, as SURF's
+// localisation leaves it, pulls the ZNCC's best x along the stripes; aligning x and y together
+// recovers the true flow, which the parabola alone cannot.
+TEST(FlowRefinement, TwoDimensionalAlignmentRemovesTheApertureError) {
+    // Noise smeared along a line at 30° from the x axis: texture elongated obliquely.
+    cv::Mat f1 = texture({240, 160}, 11);
+    cv::Mat line = cv::Mat::zeros(15, 15, CV_32F);
+    cv::line(line, {7 - 6, 7 + 3}, {7 + 6, 7 - 3}, cv::Scalar(1.0), 1, cv::LINE_AA);
+    line /= cv::sum(line)[0];
+    cv::filter2D(f1, f1, -1, line);
+    double parabolaError = 0, alignedError = 0, alignedY = 0;
+    int n = 0;
+    for (const double shift : {2.1, 2.35, 2.5, 2.8}) {
+        const cv::Mat f2 = shifted(f1, shift);
+        std::vector<srs::FlowCorrespondence> flows;
+        for (float x = 30; x < 210; x += 15)
+            for (float y = 30; y < 130; y += 15)
+                flows.push_back({x, y, x - 2.0f, y + 0.2f, 0});  // y2 0.2 px off
+        srs::FlowRefinementParameters p{5, 3, 0.5};
+        const auto parabola = srs::refineFlows(f1, f2, flows, p);
+        p.iterations = 5;
+        const auto aligned = srs::refineFlows(f1, f2, flows, p);
+        for (std::size_t i = 0; i < flows.size(); ++i) {
+            parabolaError += std::abs(parabola.flows[i].x1 - parabola.flows[i].x2 - shift);
+            alignedError += std::abs(aligned.flows[i].x1 - aligned.flows[i].x2 - shift);
+            alignedY += std::abs(aligned.flows[i].y2 - flows[i].y1);  // truth: y2 = y1
+            ++n;
+        }
+    }
+    parabolaError /= n;
+    alignedError /= n;
+    alignedY /= n;
+    RecordProperty("parabola_mean_error", std::to_string(parabolaError));
+    RecordProperty("aligned_mean_error", std::to_string(alignedError));
+    std::printf("mean |u error|: parabola %.4f px, aligned %.4f px; aligned |y2 error| %.4f px\n",
+                parabolaError, alignedError, alignedY);
+    EXPECT_GT(parabolaError, 0.1);  // the aperture error is there
+    EXPECT_LT(alignedError, 0.05);
+    EXPECT_LT(alignedY, 0.05);
 }
 
 TEST(FlowRefinement, RejectsMismatchesAndLeavesWhatItCannotCheck) {

@@ -8,7 +8,9 @@
 // (ZNCC) with patches of f2 along the horizontal through the matched point,
 // within ±search px of it; the best offset, refined by a parabola through its
 // neighbours, gives x2. A best ZNCC below minCorrelation marks the flow as a
-// mismatch.
+// mismatch. Optionally (iterations > 0) x2 and y2 are then aligned together
+// by Gauss-Newton steps on the patch, which removes the parabola's bias and
+// the x error an imprecise y2 causes on oblique texture.
 #include <opencv2/core.hpp>
 #include <span>
 #include <vector>
@@ -21,10 +23,13 @@ struct FlowRefinementParameters {
     int radius = 5;               ///< patch half-size: (2r+1)² pixels; 0 turns refinement off
     int searchPx = 3;             ///< offsets −search..search around the matched x2
     double minCorrelation = 0.8;  ///< best ZNCC below this: a mismatch
+    /// Gauss-Newton steps of a 2-D sub-pixel alignment (x2 and y2, with gain
+    /// and offset) from the ZNCC peak; 0: the parabola through the peak only.
+    int iterations = 0;
 };
 
 struct RefinedFlows {
-    std::vector<FlowCorrespondence> flows;  ///< x2 refined (y2 unchanged)
+    std::vector<FlowCorrespondence> flows;  ///< x2 refined (and y2 with iterations > 0)
     std::vector<float> correlation;       ///< best ZNCC per flow (NaN: patch off the frame or flat)
     std::vector<unsigned char> accepted;  ///< best ZNCC ≥ minCorrelation
 };

@@ -30,6 +30,7 @@ struct DepthParameters {
     int refineRadius = 0;  // off by default: see docs/depth.md "Precise depth"
     int refineSearchPx = 3;
     double refineMinCorrelation = 0.9;
+    int refineIterations = 0;  ///< Gauss-Newton steps of the 2-D sub-pixel alignment; 0: parabola
     // The flow-consistency check (project addition, docs/depth.md): a flow needs
     // consistency_support of its consistency_neighbours nearest pass-(a) flows
     // within consistency_tolerance_px + consistency_gradient × distance of its
