@@ -267,15 +267,14 @@ TEST(SceneEncoder, DISABLED_LayeredSceneDepthOrderOfTheSalientKeypoints) {
 }
 
 // The same scenes with the precise-depth profile (resources/params/
-// precise_depth.json: ZNCC refinement and the local flow consistency) against
-// the defaults, on the generated disparity. Per scene the issue's 0.95 is not
-// reached everywhere (measured: 6 of 9 with the profile, 5 of 9 with the
-// defaults; the three below keep 49-123 keypoints); what holds: the mean over
-// the 9 scenes is ≥ 0.95 (0.963; defaults 0.944), none is below 0.9, and the
-// profile beats the defaults on average.
+// precise_depth.json: ZNCC refinement with the 2-D sub-pixel alignment, and
+// the local flow consistency) against the defaults, on the generated
+// disparity: issue 5's ρ ≥ 0.95 in every scene (measured: 0.952-0.997, mean
+// 0.981; the defaults reach it in 5 of 9, mean 0.944), and the profile beats
+// the defaults on average.
 TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypointsPreciseDepth) {
     const srs::Parameters precise = preciseDepthParameters();
-    double sumPrecise = 0, sumDefaults = 0, minPrecise = 1;
+    double sumPrecise = 0, sumDefaults = 0;
     int scenes = 0;
     for (std::uint64_t seed : {101u, 102u, 103u})
         for (int planes = 3; planes <= 5; ++planes) {
@@ -290,17 +289,15 @@ TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypointsPreciseDepth) {
                 "defaults %zu keypoints rho %.4f\n",
                 static_cast<int>(seed), planes, score.keypoints, score.rho, base.keypoints,
                 base.rho);
+            EXPECT_GE(score.rho, 0.95) << "seed " << seed << ", " << planes << " planes";
             sumPrecise += score.rho;
             sumDefaults += base.rho;
-            minPrecise = std::min(minPrecise, score.rho);
             ++scenes;
         }
     const double meanPrecise = sumPrecise / scenes, meanDefaults = sumDefaults / scenes;
     std::printf("mean rho: precise depth %.4f, defaults %.4f\n", meanPrecise, meanDefaults);
     RecordProperty("mean_rho_precise", std::to_string(meanPrecise));
     RecordProperty("mean_rho_defaults", std::to_string(meanDefaults));
-    EXPECT_GE(meanPrecise, 0.95);
-    EXPECT_GE(minPrecise, 0.9);
     EXPECT_GT(meanPrecise, meanDefaults);
 }
 
