@@ -170,9 +170,11 @@ template <int kStep>
     }
 }
 
-// The step-specialised loops, compiled for the baseline target...
-void responseRowsByStep(const IntegralImage& integral, int size, int step, int rowBegin, int rowEnd,
-                        int colBegin, int colEnd, int cols, float* determinant) {
+// The step-specialised loops (inlined into each caller, so compiled for its target)...
+[[gnu::always_inline]] inline void responseRowsForStep(const IntegralImage& integral, int size,
+                                                       int step, int rowBegin, int rowEnd,
+                                                       int colBegin, int colEnd, int cols,
+                                                       float* determinant) {
     switch (step) {
         case 1:
             responseRows<1>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
@@ -189,6 +191,13 @@ void responseRowsByStep(const IntegralImage& integral, int size, int step, int r
     }
 }
 
+// ...for the baseline target...
+void responseRowsByStep(const IntegralImage& integral, int size, int step, int rowBegin, int rowEnd,
+                        int colBegin, int colEnd, int cols, float* determinant) {
+    responseRowsForStep(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                        determinant);
+}
+
 #if SRS_RESPONSES_AVX2
 // ...and for AVX2 (eight lanes instead of four), chosen at run time where the
 // CPU has it. AVX2 without FMA: each lane does exactly the baseline's integer
@@ -197,20 +206,8 @@ __attribute__((target("avx2"))) void responseRowsByStepAvx2(const IntegralImage&
                                                             int step, int rowBegin, int rowEnd,
                                                             int colBegin, int colEnd, int cols,
                                                             float* determinant) {
-    switch (step) {
-        case 1:
-            responseRows<1>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
-                            determinant);
-            break;
-        case 2:
-            responseRows<2>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
-                            determinant);
-            break;
-        default:
-            responseRows<0>(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
-                            determinant);
-            break;
-    }
+    responseRowsForStep(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
+                        determinant);
 }
 #endif
 

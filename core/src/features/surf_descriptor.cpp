@@ -147,6 +147,21 @@ HaarResponse haarResponse(const IntegralImage& integral, int x, int y, int half)
     return {right - left, bottom - top};
 }
 
+namespace {
+
+// haarResponse at a sample: the exact integer path when the wavelet lies
+// inside the image (the same values), the clipped boxes otherwise.
+[[gnu::always_inline]] inline HaarResponse haarSample(const IntegralImage& integral, int x, int y,
+                                                      int half) noexcept {
+    if (waveletInside(integral, x, y, half)) {
+        const IntegerHaar h = integerHaarInside(integral, x, y, half);
+        return {static_cast<double>(h.dx), static_cast<double>(h.dy)};
+    }
+    return haarResponse(integral, x, y, half);
+}
+
+}  // namespace
+
 float surfOrientation(const IntegralImage& integral, float x, float y, float scale) noexcept {
     const auto& samples = orientationSamples();
     const int half = std::max(1, roundToInt(2.0 * scale));  // wavelet side 4s
@@ -166,18 +181,9 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     for (const OrientationSample& s : samples) {
         const int px = cols[s.i + kOrientationRadius];
         const int py = rows[s.j + kOrientationRadius];
-        double hx, hy;
-        if (waveletInside(integral, px, py, half)) {
-            const IntegerHaar h = integerHaarInside(integral, px, py, half);
-            hx = static_cast<double>(h.dx);
-            hy = static_cast<double>(h.dy);
-        } else {
-            const HaarResponse h = haarResponse(integral, px, py, half);
-            hx = h.dx;
-            hy = h.dy;
-        }
-        const double dx = s.weight * hx;
-        const double dy = s.weight * hy;
+        const HaarResponse h = haarSample(integral, px, py, half);
+        const double dx = s.weight * h.dx;
+        const double dy = s.weight * h.dy;
         vx[n] = dx;
         vy[n] = dy;
         n += (dx != 0.0 || dy != 0.0) ? 1 : 0;
@@ -304,16 +310,9 @@ std::array<float, kSurfDescriptorSize> surfDescriptor(const IntegralImage& integ
                 for (int i = cellCol * 5; i < cellCol * 5 + 5; ++i) {
                     const int px = roundToInt(x + tCos[i] - tSin[j]);
                     const int py = roundToInt(y + tSin[i] + tCos[j]);
-                    double hx, hy;
-                    if (waveletInside(integral, px, py, half)) {
-                        const IntegerHaar h = integerHaarInside(integral, px, py, half);
-                        hx = static_cast<double>(h.dx);
-                        hy = static_cast<double>(h.dy);
-                    } else {
-                        const HaarResponse h = haarResponse(integral, px, py, half);
-                        hx = h.dx;
-                        hy = h.dy;
-                    }
+                    const HaarResponse h = haarSample(integral, px, py, half);
+                    const double hx = h.dx;
+                    const double hy = h.dy;
                     const double w = weights[j * kDescriptorSamples + i];
                     // Responses expressed along the keypoint's axes.
                     const double ru = w * (hx * cosT + hy * sinT);

@@ -154,6 +154,16 @@ TEST(SurfDescriptor, FlatRegionGivesZerosAndLinearRampGivesKnownLayout) {
     EXPECT_LT(std::abs(angleDifference(o, 0.0)), 0.05);
 }
 
+/// 320 x 240 uniform noise blurred by σ, stretched to 0-255 (draws from `rng`).
+cv::Mat smoothNoise(cv::RNG& rng, double sigma) {
+    cv::Mat noise(240, 320, CV_32F);
+    rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
+    cv::GaussianBlur(noise, noise, cv::Size(0, 0), sigma);
+    cv::Mat grey;
+    cv::normalize(noise, grey, 0, 255, cv::NORM_MINMAX, CV_8U);
+    return grey;
+}
+
 // The descriptor as the paper defines it, written out plainly: the 20 x 20
 // samples in row order, each a clipped Haar response at the rotated,
 // rounded position, Gaussian weighted, turned into the keypoint's frame and
@@ -196,13 +206,8 @@ std::array<float, 64> referenceDescriptor(const IntegralImage& integral, float x
 }
 
 TEST(SurfDescriptor, EqualsThePlainDefinitionBitForBit) {
-    cv::Mat noise(240, 320, CV_32F);
     cv::RNG rng(23);
-    rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
-    cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.5);
-    cv::Mat grey;
-    cv::normalize(noise, grey, 0, 255, cv::NORM_MINMAX, CV_8U);
-    const IntegralImage integral(grey);
+    const IntegralImage integral(smoothNoise(rng, 1.5));
     int clipped = 0;
     for (int k = 0; k < 2000; ++k) {
         // Anywhere in the frame, so that many windows cross the border.
@@ -269,13 +274,8 @@ double referenceOrientation(const IntegralImage& integral, float x, float y, flo
 }
 
 TEST(SurfOrientation, PicksTheSameWindowAsTheAtan2Reference) {
-    cv::Mat noise(240, 320, CV_32F);
     cv::RNG rng(11);
-    rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
-    cv::GaussianBlur(noise, noise, cv::Size(0, 0), 2.0);
-    cv::Mat grey;
-    cv::normalize(noise, grey, 0, 255, cv::NORM_MINMAX, CV_8U);
-    const IntegralImage integral(grey);
+    const IntegralImage integral(smoothNoise(rng, 2.0));
     int agree = 0, total = 0;
     for (int k = 0; k < 3000; ++k) {
         const auto x = static_cast<float>(rng.uniform(0.0, 320.0));
