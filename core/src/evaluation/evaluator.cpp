@@ -28,7 +28,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double median(std::vector<double> v) {
     v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
-    if (v.empty()) return kNaN;
+    if (v.empty())
+        return kNaN;
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
@@ -46,9 +47,9 @@ void parallelFor(std::size_t n, int threads, F f) {
     detail::parallelFor(n, resolveThreadCount(threads), f);
 }
 
-std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& scenes, const Parameters& parameters,
-                                    const EncodingOptions& options, int threads,
-                                    const std::function<void(std::size_t)>& done) {
+std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& scenes,
+                                    const Parameters& parameters, const EncodingOptions& options,
+                                    int threads, const std::function<void(std::size_t)>& done) {
     std::vector<EncodedScene> out(scenes.size());
     Parameters single = parameters;
     single.features.threads = 1;  // parallel over scenes instead
@@ -58,17 +59,22 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
         const auto start = std::chrono::steady_clock::now();
         SceneCapture capture;
         try {
-            capture = loadSceneCapture(s.frames[0], s.frames.size() > 1 ? s.frames[1] : std::filesystem::path());
+            capture = loadSceneCapture(s.frames[0],
+                                       s.frames.size() > 1 ? s.frames[1] : std::filesystem::path());
         } catch (const Error& e) {
             throwBadInput("scene \"" + s.id + "\": " + e.what());
         }
         auto e = encodeScene(capture, single, options);
         out[i].cell = std::move(e.cell);
-        out[i].bowDescriptors = e.keypoints1.channels[static_cast<std::size_t>(Channel::V)].descriptors;
-        out[i].ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        out[i].bowDescriptors =
+            e.keypoints1.channels[static_cast<std::size_t>(Channel::V)].descriptors;
+        out[i].ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
         ++finished;
     });
-    if (done) done(finished);
+    if (done)
+        done(finished);
     return out;
 }
 
@@ -77,47 +83,89 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
 EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const Parameters& base,
                                      const EvaluationOptions& options) {
     const Parameters parameters =
-        manifest.parametersJson.empty() ? base : parametersFromJson(manifest.parametersJson, manifest.file.string(), base);
+        manifest.parametersJson.empty()
+            ? base
+            : parametersFromJson(manifest.parametersJson, manifest.file.string(), base);
     EvaluationResult result;
     result.dataset = manifest.name;
     result.iterations = options.iterations;
     result.parametersJson = toJson(parameters, -1);
-    if (manifest.tests.empty()) throwBadInput(manifest.file.string() + ": the manifest has no tests");
+    if (manifest.tests.empty())
+        throwBadInput(manifest.file.string() + ": the manifest has no tests");
     auto progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
-        if (options.progress) options.progress(stage, done, total);
+        if (options.progress)
+            options.progress(stage, done, total);
     };
 
     std::vector<const ManifestScene*> scenes;
-    for (const auto& r : manifest.references) scenes.push_back(&r);
-    for (const auto& t : manifest.tests) scenes.push_back(&t);
+    for (const auto& r : manifest.references)
+        scenes.push_back(&r);
+    for (const auto& t : manifest.tests)
+        scenes.push_back(&t);
     const std::size_t nRef = manifest.references.size();
 
     // One encoding per encoding setting, reused across iterations and variants.
     std::map<std::string, std::vector<EncodedScene>> encodings;
     std::vector<double> encodeMs;
     for (const auto& v : options.variants) {
-        const std::string key = v.rule == DecisionRule::BagOfWords ? std::string("srs") : v.encodingKey();
-        if (encodings.count(key)) continue;
+        const std::string key =
+            v.rule == DecisionRule::BagOfWords ? std::string("srs") : v.encodingKey();
+        if (encodings.count(key))
+            continue;
         progress("encoding (" + key + ")", 0, scenes.size());
         EncodingOptions eo;
         eo.useRoi = key != "no_roi";
         eo.useDepthWeight = key != "no_depth_weight";
-        encodings[key] = encodeAll(scenes, parameters, eo, options.threads,
-                                   [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); });
+        encodings[key] = encodeAll(scenes, parameters, eo, options.threads, [&](std::size_t d) {
+            progress("encoding (" + key + ")", d, scenes.size());
+        });
         if (key == "srs" || encodeMs.empty())
-            for (const auto& e : encodings[key]) encodeMs.push_back(e.ms);
+            for (const auto& e : encodings[key])
+                encodeMs.push_back(e.ms);
     }
     result.encodeMsMedian = median(encodeMs);
 
     const int nIter = options.iterations;
+    const std::size_t nTests = manifest.tests.size();
+    const std::size_t nRuns = nTests * static_cast<std::size_t>(nIter);
+    // Each (test, run) is matched against every reference once per encoding,
+    // all channels; every variant of that encoding is then decided from it
+    // (statisticRow keeps its channels' rows: the same Π_s as matching those
+    // channels alone, since each channel has its own RANSAC seed).
+    struct Matched {
+        std::vector<MatchingMatrix> perReference;
+        double msPerRef = kNaN;  ///< the matching's time per reference
+    };
+    std::map<std::string, std::vector<Matched>> matchings;
+    const auto matchingFor =
+        [&](const std::string& key, const std::vector<EncodedScene>& enc,
+            const std::vector<ReferenceScene>& refs) -> const std::vector<Matched>& {
+        if (const auto it = matchings.find(key); it != matchings.end())
+            return it->second;
+        std::vector<Matched> matched(nRuns);
+        const Variant everyChannel;  // the rule does not matter for the matching
+        std::atomic<std::size_t> done{0};
+        parallelFor(nRuns, options.threads, [&](std::size_t i) {
+            const std::size_t t = i / static_cast<std::size_t>(nIter);
+            const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
+            auto q = queryScene(enc[nRef + t].cell, refs, parameters, everyChannel, k, 1);
+            for (auto& c : q.comparisons)
+                matched[i].perReference.push_back(std::move(c.matching));
+            matched[i].msPerRef = nRef ? q.milliseconds / static_cast<double>(nRef) : kNaN;
+            ++done;
+        });
+        progress("matching (" + key + ")", done, nRuns);
+        return matchings.emplace(key, std::move(matched)).first->second;
+    };
     for (const auto& variant : options.variants) {
         VariantSummary summary;
         summary.name = variant.name;
-        const auto& enc = encodings[variant.rule == DecisionRule::BagOfWords ? std::string("srs") : variant.encodingKey()];
+        const auto& enc =
+            encodings[variant.rule == DecisionRule::BagOfWords ? std::string("srs")
+                                                               : variant.encodingKey()];
         std::vector<ReferenceScene> refs;
         for (std::size_t r = 0; r < nRef; ++r)
             refs.push_back({manifest.references[r].id, manifest.references[r].place, enc[r].cell});
-        const std::size_t nTests = manifest.tests.size();
         struct Run {
             bool accepted = false;
             std::string matchId, candidatePlace;
@@ -126,36 +174,49 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         std::vector<Run> runs(nTests * static_cast<std::size_t>(nIter));
         if (variant.rule == DecisionRule::BagOfWords) {
             std::vector<cv::Mat> refDescriptors;
-            for (std::size_t r = 0; r < nRef; ++r) refDescriptors.push_back(enc[r].bowDescriptors);
+            for (std::size_t r = 0; r < nRef; ++r)
+                refDescriptors.push_back(enc[r].bowDescriptors);
             const BagOfWords bow(refDescriptors, parameters.evaluation.bowVocabularySize,
                                  parameters.evaluation.bowKmeansIterations, 0);
             for (std::size_t t = 0; t < nTests; ++t) {
                 const auto s = bow.scores(enc[nRef + t].bowDescriptors);
-                const auto best = static_cast<std::size_t>(std::max_element(s.begin(), s.end()) - s.begin());
+                const auto best =
+                    static_cast<std::size_t>(std::max_element(s.begin(), s.end()) - s.begin());
                 Run run;
                 run.score = s[best];
                 run.candidatePlace = refs[best].place;
                 run.accepted = s[best] > parameters.evaluation.bowScoreThreshold;
-                if (run.accepted) run.matchId = refs[best].id;
-                for (int k = 0; k < nIter; ++k) runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)] = run;  // deterministic
+                if (run.accepted)
+                    run.matchId = refs[best].id;
+                for (int k = 0; k < nIter; ++k)
+                    runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)] =
+                        run;  // deterministic
             }
         } else {
+            const std::vector<Matched>& matched = matchingFor(variant.encodingKey(), enc, refs);
             std::atomic<std::size_t> done{0};
             const std::size_t total = runs.size();
             parallelFor(total, options.threads, [&](std::size_t i) {
                 const std::size_t t = i / static_cast<std::size_t>(nIter);
-                const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
-                const auto q = queryScene(enc[nRef + t].cell, refs, parameters, variant, k, 1);
+                const SceneCell& test = enc[nRef + t].cell;
+                std::vector<MatchStatisticRow> pi;
+                pi.reserve(nRef);
+                for (std::size_t r = 0; r < nRef; ++r)
+                    pi.push_back(statisticRow(matched[i].perReference[r], test, refs[r], parameters,
+                                              variant.channels));
+                const DecisionTrace trace =
+                    decideScene(std::move(pi), parameters.decision, variant);
                 Run run;
-                run.accepted = q.trace.accepted();
-                if (const auto* m = q.trace.match()) run.matchId = m->referenceId;
-                if (q.trace.candidate) {
-                    const auto& c = q.trace.pi[*q.trace.candidate];
+                run.accepted = trace.accepted();
+                if (const auto* m = trace.match())
+                    run.matchId = m->referenceId;
+                if (trace.candidate) {
+                    const auto& c = trace.pi[*trace.candidate];
                     run.candidatePlace = c.place;
-                    run.score = variant.rule == DecisionRule::Simple ? c.nPercent : q.trace.gCand;
+                    run.score = variant.rule == DecisionRule::Simple ? c.nPercent : trace.gCand;
                 }
-                run.dT = q.trace.dT;
-                run.msPerRef = nRef ? q.milliseconds / static_cast<double>(nRef) : kNaN;
+                run.dT = trace.dT;
+                run.msPerRef = matched[i].msPerRef;
                 runs[i] = run;
                 ++done;
             });
@@ -175,16 +236,20 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             keypoints.push_back(static_cast<double>(o.keypoints));
             std::vector<double> scores, dts;
             for (int k = 0; k < nIter; ++k) {
-                const auto& run = runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)];
-                const bool placeOk = std::find(places.begin(), places.end(), run.candidatePlace) != places.end();
+                const auto& run =
+                    runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)];
+                const bool placeOk =
+                    std::find(places.begin(), places.end(), run.candidatePlace) != places.end();
                 const bool correct = o.positive ? (run.accepted && placeOk) : !run.accepted;
                 o.accepted += run.accepted ? 1 : 0;
                 o.correct += correct ? 1 : 0;
-                if (run.accepted) ++o.matched[run.matchId];
+                if (run.accepted)
+                    ++o.matched[run.matchId];
                 scores.push_back(run.score);
                 dts.push_back(run.dT);
                 msPerRef.push_back(run.msPerRef);
-                retrievals.push_back({std::isnan(run.score) ? -1.0 : run.score, o.positive, o.positive && placeOk});
+                retrievals.push_back(
+                    {std::isnan(run.score) ? -1.0 : run.score, o.positive, o.positive && placeOk});
             }
             o.gCandMedian = median(scores);
             o.dTMedian = median(dts);
@@ -197,16 +262,19 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         summary.pRej = summary.nNeg ? 100.0 * correctNeg / (summary.nNeg * nIter) : kNaN;
         const double nTest = summary.nPos + summary.nNeg;
         summary.pOverall = ((summary.nPos ? summary.pAcc * summary.nPos : 0.0) +
-                            (summary.nNeg ? summary.pRej * summary.nNeg : 0.0)) / nTest;
+                            (summary.nNeg ? summary.pRej * summary.nNeg : 0.0)) /
+                           nTest;
         summary.pr = precisionRecall(std::move(retrievals));
         summary.keypointsMedian = median(keypoints);
         summary.queryMsPerReferenceMedian = median(msPerRef);
         result.variants.push_back(std::move(summary));
     }
     for (const auto& v : result.variants)
-        if (v.name == "srs") result.queryMsPerReferenceMedian = v.queryMsPerReferenceMedian;
+        if (v.name == "srs")
+            result.queryMsPerReferenceMedian = v.queryMsPerReferenceMedian;
     if (std::isnan(result.queryMsPerReferenceMedian) || result.queryMsPerReferenceMedian == 0)
-        result.queryMsPerReferenceMedian = result.variants.empty() ? kNaN : result.variants[0].queryMsPerReferenceMedian;
+        result.queryMsPerReferenceMedian =
+            result.variants.empty() ? kNaN : result.variants[0].queryMsPerReferenceMedian;
     return result;
 }
 
@@ -230,7 +298,8 @@ std::string evaluationToJson(const EvaluationResult& r) {
         x["keypoints_median"] = num(v.keypointsMedian);
         x["query_ms_per_reference_median"] = num(v.queryMsPerReferenceMedian);
         ordered_json pr = ordered_json::array();
-        for (const auto& p : v.pr.points) pr.push_back({p.threshold, p.precision, p.recall});
+        for (const auto& p : v.pr.points)
+            pr.push_back({p.threshold, p.precision, p.recall});
         x["pr_curve"] = pr;
         variants[v.name] = x;
         for (const auto& s : v.scenes) {
@@ -260,32 +329,41 @@ std::string evaluationToJson(const EvaluationResult& r) {
 std::string evaluationToMarkdown(const EvaluationResult& r) {
     std::ostringstream out;
     auto f = [](double x, int d) {
-        if (std::isnan(x)) return std::string("n/a");
+        if (std::isnan(x))
+            return std::string("n/a");
         char b[32];
         std::snprintf(b, sizeof b, "%.*f", d, x);
         return std::string(b);
     };
     out << "### " << r.dataset << " (N_iter = " << r.iterations << ")\n\n";
-    out << "| variant | P_acc (%) | P_rej (%) | P_overall (%) | N_pos | N_neg | AUC (AP) | recall @ 100 % precision | keypoints (median) | query ms / reference |\n";
+    out << "| variant | P_acc (%) | P_rej (%) | P_overall (%) | N_pos | N_neg | AUC (AP) | recall "
+           "@ 100 % precision | keypoints (median) | query ms / reference |\n";
     out << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& v : r.variants)
-        out << "| " << v.name << " | " << f(v.pAcc, 2) << " | " << f(v.pRej, 2) << " | " << f(v.pOverall, 2) << " | "
-            << v.nPos << " | " << v.nNeg << " | " << f(v.pr.averagePrecision, 3) << " | "
-            << f(v.pr.recallAt100Precision, 3) << " | " << f(v.keypointsMedian, 0) << " | "
-            << f(v.queryMsPerReferenceMedian, 3) << " |\n";
+        out << "| " << v.name << " | " << f(v.pAcc, 2) << " | " << f(v.pRej, 2) << " | "
+            << f(v.pOverall, 2) << " | " << v.nPos << " | " << v.nNeg << " | "
+            << f(v.pr.averagePrecision, 3) << " | " << f(v.pr.recallAt100Precision, 3) << " | "
+            << f(v.keypointsMedian, 0) << " | " << f(v.queryMsPerReferenceMedian, 3) << " |\n";
     out << "\nEncoding: median " << f(r.encodeMsMedian, 0) << " ms per scene.\n\n";
     for (const auto& v : r.variants) {
-        if (v.name != "srs") continue;
-        out << "Per-scene outcomes (srs): accepted runs / " << r.iterations << ", correct runs, matched reference, median G_cand, median D_t\n\n";
-        out << "| test | expect | accepted | correct | matched | G_cand | D_t |\n|---|---|---|---|---|---|---|\n";
+        if (v.name != "srs")
+            continue;
+        out << "Per-scene outcomes (srs): accepted runs / " << r.iterations
+            << ", correct runs, matched reference, median G_cand, median D_t\n\n";
+        out << "| test | expect | accepted | correct | matched | G_cand | D_t "
+               "|\n|---|---|---|---|---|---|---|\n";
         for (const auto& s : v.scenes) {
             std::string expect = s.expect.empty() ? "— (negative)" : "";
-            for (std::size_t i = 0; i < s.expect.size() && i < 3; ++i) expect += (i ? ", " : "") + s.expect[i];
-            if (s.expect.size() > 3) expect += ", …";
+            for (std::size_t i = 0; i < s.expect.size() && i < 3; ++i)
+                expect += (i ? ", " : "") + s.expect[i];
+            if (s.expect.size() > 3)
+                expect += ", …";
             std::string matched;
-            for (const auto& [id, n] : s.matched) matched += (matched.empty() ? "" : ", ") + id + " ×" + std::to_string(n);
-            out << "| " << s.id << " | " << expect << " | " << s.accepted << " | " << s.correct << " | "
-                << (matched.empty() ? "—" : matched) << " | " << f(s.gCandMedian, 3) << " | " << f(s.dTMedian, 3) << " |\n";
+            for (const auto& [id, n] : s.matched)
+                matched += (matched.empty() ? "" : ", ") + id + " ×" + std::to_string(n);
+            out << "| " << s.id << " | " << expect << " | " << s.accepted << " | " << s.correct
+                << " | " << (matched.empty() ? "—" : matched) << " | " << f(s.gCandMedian, 3)
+                << " | " << f(s.dTMedian, 3) << " |\n";
         }
     }
     return out.str();

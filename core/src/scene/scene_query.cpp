@@ -23,15 +23,18 @@ std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
 }  // namespace
 
 SceneComparison compareScenes(const SceneCell& test, const ReferenceScene& reference,
-                              const Parameters& parameters, const Variant& variant, std::uint64_t seed) {
+                              const Parameters& parameters, const Variant& variant,
+                              std::uint64_t seed) {
     SceneComparison out;
     const auto& fp = parameters.features;
     for (int c = 0; c < 3; ++c) {
         const auto cu = static_cast<std::size_t>(c);
-        if (!variant.channels[cu]) continue;
+        if (!variant.channels[cu])
+            continue;
         const auto& a = test.channels[cu];
         const auto& b = reference.cell.channels[cu];
-        if (a.size() == 0 || b.size() == 0) continue;
+        if (a.size() == 0 || b.size() == 0)
+            continue;
         out.matches[cu] = matchDescriptors(a.descriptors, b.descriptors, fp.dRatio);
         std::vector<cv::Point2f> p1, p2;
         for (const auto& m : out.matches[cu].matches) {
@@ -40,20 +43,38 @@ SceneComparison compareScenes(const SceneCell& test, const ReferenceScene& refer
             p1.emplace_back(k1.x, k1.y);
             p2.emplace_back(k2.x, k2.y);
         }
-        out.epipolar[cu] = verifyEpipolar(p1, p2, fp, mixSeed(seed, static_cast<std::uint64_t>(c), 0));
+        out.epipolar[cu] =
+            verifyEpipolar(p1, p2, fp, mixSeed(seed, static_cast<std::uint64_t>(c), 0));
         for (std::size_t i = 0; i < out.matches[cu].matches.size(); ++i) {
-            if (!out.epipolar[cu].inliers[i]) continue;
+            if (!out.epipolar[cu].inliers[i])
+                continue;
             const auto& m = out.matches[cu].matches[i];
             const auto& k1 = a.keypoints[static_cast<std::size_t>(m.index1)];
             const auto& k2 = b.keypoints[static_cast<std::size_t>(m.index2)];
-            out.matching.rows.push_back({k1.x, k1.y, k1.dProx, k2.x, k2.y, k2.dProx, static_cast<Channel>(c)});
+            out.matching.rows.push_back(
+                {k1.x, k1.y, k1.dProx, k2.x, k2.y, k2.dProx, static_cast<Channel>(c)});
         }
     }
-    const DimensionMask available{true, true, test.hasDepth && reference.cell.hasDepth};
-    out.row = globalConfigurationCoefficient(out.matching, test.keypointCount(variant.channels), available,
-                                             parameters.decision, reference.id);
-    out.row.place = reference.place.empty() ? reference.id : reference.place;
+    out.row = statisticRow(out.matching, test, reference, parameters, variant.channels);
     return out;
+}
+
+MatchStatisticRow statisticRow(const MatchingMatrix& matching, const SceneCell& test,
+                               const ReferenceScene& reference, const Parameters& parameters,
+                               const ChannelMask& channels) {
+    // The rows of the other channels are left out: each channel is matched and
+    // verified on its own (its own RANSAC seed), so what remains is exactly what
+    // matching these channels alone gives.
+    MatchingMatrix kept;
+    kept.rows.reserve(matching.rows.size());
+    for (const auto& r : matching.rows)
+        if (channels[static_cast<std::size_t>(r.channel)])
+            kept.rows.push_back(r);
+    const DimensionMask available{true, true, test.hasDepth && reference.cell.hasDepth};
+    MatchStatisticRow row = globalConfigurationCoefficient(
+        kept, test.keypointCount(channels), available, parameters.decision, reference.id);
+    row.place = reference.place.empty() ? reference.id : reference.place;
+    return row;
 }
 
 QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>& references,
@@ -62,23 +83,28 @@ QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>&
     const auto start = std::chrono::steady_clock::now();
     QueryResult result;
     result.comparisons.resize(references.size());
-    const int workers = std::max(1, std::min<int>(resolveThreadCount(threads), static_cast<int>(references.size())));
+    const int workers = std::max(
+        1, std::min<int>(resolveThreadCount(threads), static_cast<int>(references.size())));
     std::atomic<std::size_t> next{0};
     auto work = [&] {
         for (std::size_t k = next++; k < references.size(); k = next++)
-            result.comparisons[k] = compareScenes(test, references[k], parameters, variant, mixSeed(seed, k, 1));
+            result.comparisons[k] =
+                compareScenes(test, references[k], parameters, variant, mixSeed(seed, k, 1));
     };
     if (workers <= 1) {
         work();
     } else {
         std::vector<std::jthread> pool;
-        for (int t = 0; t < workers; ++t) pool.emplace_back(work);
+        for (int t = 0; t < workers; ++t)
+            pool.emplace_back(work);
     }
     std::vector<MatchStatisticRow> pi;
     pi.reserve(references.size());
-    for (const auto& c : result.comparisons) pi.push_back(c.row);
+    for (const auto& c : result.comparisons)
+        pi.push_back(c.row);
     Variant decisionVariant = variant;
-    if (decisionVariant.rule == DecisionRule::BagOfWords) decisionVariant.rule = DecisionRule::Srs;
+    if (decisionVariant.rule == DecisionRule::BagOfWords)
+        decisionVariant.rule = DecisionRule::Srs;
     result.trace = decideScene(std::move(pi), parameters.decision, decisionVariant);
     result.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -15,22 +15,27 @@
 #include "../../support/synthetic_world.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/evaluator.hpp"
+#include "srs/scene/scene_encoder.hpp"
+#include "srs/scene/scene_query.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-cv::Mat world(std::uint64_t seed) { return srs::testing::syntheticWorld(seed, 900, 300, 90); }
+cv::Mat world(std::uint64_t seed) {
+    return srs::testing::syntheticWorld(seed, 900, 300, 90);
+}
 
 class Dataset {
-public:
+  public:
     Dataset() : dir_(fs::temp_directory_path() / ("srs-eval-" + std::to_string(::getpid()))) {
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         const cv::Mat a = world(1), b = world(2), c = world(3);
         auto pair = [&](const cv::Mat& w, int x, const std::string& name) {
             cv::imwrite((dir_ / (name + "_1.png")).string(), w(cv::Rect(x, 30, 320, 240)));
-            cv::imwrite((dir_ / (name + "_2.png")).string(), w(cv::Rect(x + 6, 30, 320, 240)));  // camera moved right
+            cv::imwrite((dir_ / (name + "_2.png")).string(),
+                        w(cv::Rect(x + 6, 30, 320, 240)));  // camera moved right
         };
         pair(a, 40, "refA");
         pair(b, 40, "refB");
@@ -45,12 +50,13 @@ public:
           "references": [{"id": "A", "frames": ["refA_1.png", "refA_2.png"]}, {"id": "B", "frames": ["refB_1.png", "refB_2.png"]}],
           "tests": [{"id": "pA", "frames": ["posA_1.png", "posA_2.png"], "expect": "A"},
                     {"id": "pB", "frames": ["posB_1.png", "posB_2.png"], "expect": "B"},
-                    {"id": "n", "frames": ["neg_1.png", "neg_2.png"], "expect": null})" << extra << "]}";
+                    {"id": "n", "frames": ["neg_1.png", "neg_2.png"], "expect": null})"
+                         << extra << "]}";
         return p;
     }
     fs::path file(const std::string& name) const { return dir_ / name; }
 
-private:
+  private:
     fs::path dir_;
 };
 
@@ -61,7 +67,8 @@ TEST(Evaluator, RatesFollowEquations71And72FromTheOutcomes) {
     srs::EvaluationOptions options;
     options.variants = srs::variantsFromList("srs,simp5,dis_z,bow");
     options.iterations = 3;
-    const auto result = srs::evaluateRecognition(srs::readRecognitionManifest(data.manifest()), srs::Parameters{}, options);
+    const auto result = srs::evaluateRecognition(srs::readRecognitionManifest(data.manifest()),
+                                                 srs::Parameters{}, options);
     ASSERT_EQ(result.variants.size(), 4u);
     for (const auto& v : result.variants) {
         EXPECT_EQ(v.nPos, 2);
@@ -84,7 +91,8 @@ TEST(Evaluator, RatesFollowEquations71And72FromTheOutcomes) {
     EXPECT_GT(result.encodeMsMedian, 0.0);
     // the JSON has the documented keys
     const auto j = nlohmann::json::parse(srs::evaluationToJson(result));
-    for (const char* k : {"P_acc", "P_rej", "P_overall", "N_pos", "N_neg", "auc", "recall_at_100_precision"})
+    for (const char* k :
+         {"P_acc", "P_rej", "P_overall", "N_pos", "N_neg", "auc", "recall_at_100_precision"})
         EXPECT_TRUE(j["variants"]["srs"].contains(k)) << k;
     EXPECT_TRUE(j["timing"].contains("encode_ms_median"));
     EXPECT_TRUE(j["timing"].contains("query_ms_per_reference_median"));
@@ -123,4 +131,59 @@ TEST(Evaluator, FramesOfDifferentSizesNameTheScene) {
         EXPECT_NE(std::string(e.what()).find("\"odd\""), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("different sizes"), std::string::npos) << e.what();
     }
+}
+
+// The evaluator matches each (test, run) once per encoding and decides every
+// variant of that encoding from it. Reference: each variant queried on its
+// own with queryScene, as a user would (its channel mask in the matching).
+TEST(Evaluator, VariantsDecidedFromOneMatchingEqualTheirOwnQueries) {
+    Dataset data;
+    const auto manifest = srs::readRecognitionManifest(data.manifest());
+    srs::EvaluationOptions options;
+    options.variants = srs::variantsFromList("srs,dis_hue,en_sat,dis_z,simp10");
+    options.iterations = 2;
+    options.threads = 2;
+    const auto result = srs::evaluateRecognition(manifest, srs::Parameters{}, options);
+
+    srs::Parameters single;
+    single.features.threads = 1;
+    const auto encode = [&](const srs::ManifestScene& s) {
+        return srs::encodeScene(srs::loadSceneCapture(s.frames[0], s.frames[1]), single).cell;
+    };
+    std::vector<srs::ReferenceScene> refs;
+    for (const auto& r : manifest.references)
+        refs.push_back({r.id, r.place, encode(r)});
+    std::vector<srs::SceneCell> tests;
+    for (const auto& t : manifest.tests)
+        tests.push_back(encode(t));
+    ASSERT_EQ(result.variants.size(), options.variants.size());
+    int acceptedRuns = 0;
+    for (std::size_t v = 0; v < options.variants.size(); ++v) {
+        const auto& variant = options.variants[v];
+        for (std::size_t t = 0; t < tests.size(); ++t) {
+            int accepted = 0;
+            std::map<std::string, int> matched;
+            std::vector<double> scores;  // the candidate's score per run, as the evaluator keeps it
+            for (int k = 0; k < options.iterations; ++k) {
+                const auto q = srs::queryScene(tests[t], refs, srs::Parameters{}, variant,
+                                               static_cast<std::uint64_t>(k), 1);
+                accepted += q.trace.accepted() ? 1 : 0;
+                if (const auto* m = q.trace.match())
+                    ++matched[m->referenceId];
+                if (q.trace.candidate)
+                    scores.push_back(variant.rule == srs::DecisionRule::Simple
+                                         ? q.trace.pi[*q.trace.candidate].nPercent
+                                         : q.trace.gCand);
+            }
+            std::sort(scores.begin(), scores.end());
+            const auto& outcome = result.variants[v].scenes[t];
+            EXPECT_EQ(outcome.accepted, accepted) << variant.name << ", " << outcome.id;
+            EXPECT_EQ(outcome.matched, matched) << variant.name << ", " << outcome.id;
+            ASSERT_EQ(scores.size(), 2u) << "every run has a candidate";
+            EXPECT_EQ(outcome.gCandMedian, 0.5 * (scores[0] + scores[1]))
+                << variant.name << ", " << outcome.id;
+            acceptedRuns += accepted;
+        }
+    }
+    EXPECT_GT(acceptedRuns, 0);  // the comparison is not between empty decisions
 }

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "srs/decision/decision_trace.hpp"
-#include "srs/decision/matching_matrix.hpp"
 #include "srs/decision/match_statistics.hpp"
+#include "srs/decision/matching_matrix.hpp"
 #include "srs/features/descriptor_matcher.hpp"
 #include "srs/features/epipolar_verification.hpp"
 #include "srs/parameters.hpp"
@@ -40,6 +40,16 @@ struct SceneComparison {
                                             const Parameters& parameters, const Variant& variant,
                                             std::uint64_t seed);
 
+/// The Π_s row (eq 6.8) of a test/reference matching for the channels on in
+/// `channels`: the verified matches of those channels and N_1d over them. A
+/// channel's matches do not depend on the others, so for a matching of all
+/// channels this equals compareScenes with that channel mask (what the
+/// evaluator uses to decide the channel variants from one matching).
+[[nodiscard]] MatchStatisticRow statisticRow(const MatchingMatrix& matching, const SceneCell& test,
+                                             const ReferenceScene& reference,
+                                             const Parameters& parameters,
+                                             const ChannelMask& channels);
+
 struct QueryResult {
     std::vector<SceneComparison> comparisons;  ///< one per reference, in order
     DecisionTrace trace;                       ///< Π_s, Δ_s, Ξ_s, D_t, D_f
@@ -49,7 +59,8 @@ struct QueryResult {
 /// The test scene against every reference, `threads` workers (0: all) over the
 /// references; the same result for any thread count. Reference k's RANSAC is
 /// seeded from (seed, k), so run k of N_iter uses seed k (sec 7.2).
-[[nodiscard]] QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>& references,
+[[nodiscard]] QueryResult queryScene(const SceneCell& test,
+                                     const std::vector<ReferenceScene>& references,
                                      const Parameters& parameters, const Variant& variant,
                                      std::uint64_t seed, int threads = 0);
 
