@@ -23,6 +23,7 @@
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
 #include "srs/scene/scene_encoder.hpp"
+#include "srs/variant.hpp"
 
 namespace srs::cli {
 namespace {
@@ -150,6 +151,9 @@ struct PairResult {
     double truthMin = 0, truthMax = 0, frameTruthMin = 0, frameTruthMax = 0;
     std::optional<double> rho, rhoAfterAhc, sgbmRho, flowsRho;
     std::vector<std::string> warnings;
+    /// Every scored keypoint, for inspecting what a ρ is made of: channel, position and
+    /// scale, flow (u, v), d_prox before and after AHC, the truth and SGBM at its pixel.
+    ordered_json salient = ordered_json::array();
 };
 
 PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const DepthOptions& o,
@@ -215,6 +219,17 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
                 sgbmProx.push_back(s);
                 sgbmTruth.push_back(*t);
             }
+            const cv::Point2f uv = e.depth->flows[static_cast<std::size_t>(j)];
+            r.salient.push_back({{"channel", std::string(channelName(static_cast<Channel>(c)))},
+                                 {"x", k.x},
+                                 {"y", k.y},
+                                 {"scale", k.scale},
+                                 {"u", uv.x},
+                                 {"v", uv.y},
+                                 {"d_prox", before.back()},
+                                 {"d_prox_after_ahc", k.dProx},
+                                 {"true_disparity", *t},
+                                 {"sgbm_disparity", s >= 0 ? ordered_json(s) : ordered_json()}});
         }
     }
     r.scored = static_cast<int>(before.size());
@@ -345,7 +360,8 @@ void runDepth(const DepthOptions& o) {
                          {"true_disparity_range", {r.truthMin, r.truthMax}},
                          {"frame_true_disparity_range", {r.frameTruthMin, r.frameTruthMax}},
                          {"flows_outliers", jsonValue(r.flowsOutliers)},
-                         {"warnings", r.warnings}});
+                         {"warnings", r.warnings},
+                         {"salient_keypoints", r.salient}});
     ordered_json j;
     j["pairs"] = pairs;
     j["mean_spearman"] = jsonValue(meanBefore);

@@ -9,6 +9,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
 #include "cli_runner.hpp"
 
 namespace {
@@ -50,6 +55,80 @@ private slots:
         const auto single = srs({QStringLiteral("encode"), sample("left.jpg"), QStringLiteral("--json")});
         QCOMPARE(single.exitCode, 0);
         QCOMPARE(QJsonDocument::fromJson(single.out).object().value(QStringLiteral("has_depth")).toBool(), false);
+    }
+
+    // `srs depth` on Debian's aloe with its true disparity (aloeGT.png, × 1, 0 unknown): the
+    // issue's ρ ≥ 0.85, and the per-keypoint rows of the JSON are what that ρ is made of --
+    // the test recomputes ρ and the outlier fraction from them.
+    void depthReportsTheKeypointsBehindItsRho() {
+        if (!haveSamples() || !QFile::exists(sample("aloeGT.png")))
+            QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QString manifest = dir.filePath(QStringLiteral("manifest.json"));
+        {
+            QFile f(manifest);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            const QJsonObject pair{
+                {QStringLiteral("id"), QStringLiteral("aloe")},
+                {QStringLiteral("frames"), QJsonArray{sample("aloeL.jpg"), sample("aloeR.jpg")}},
+                {QStringLiteral("disparity"), sample("aloeGT.png")},
+                {QStringLiteral("disparity_scale"), 1},
+                {QStringLiteral("invalid_value"), 0}};
+            f.write(QJsonDocument(QJsonObject{{QStringLiteral("name"), QStringLiteral("aloe")},
+                                              {QStringLiteral("kind"), QStringLiteral("depth")},
+                                              {QStringLiteral("pairs"), QJsonArray{pair}}})
+                        .toJson());
+        }
+        const QString out = dir.filePath(QStringLiteral("depth.json"));
+        const auto r = srs({QStringLiteral("depth"), manifest, QStringLiteral("--json"), out});
+        QCOMPARE(r.exitCode, 0);
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const auto pairs = QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("pairs")).toArray();
+        QCOMPARE(pairs.size(), 1);
+        const auto p = pairs[0].toObject();
+        const int n = p.value(QStringLiteral("keypoints")).toInt();
+        QVERIFY2(n >= 100, qPrintable(QString::number(n)));
+        const double rho = p.value(QStringLiteral("spearman")).toDouble();
+        QVERIFY2(rho >= 0.85, qPrintable(QString::number(rho)));
+        const auto rows = p.value(QStringLiteral("salient_keypoints")).toArray();
+        QCOMPARE(rows.size(), n);
+        std::vector<double> prox, truth;
+        int wrong = 0;
+        for (const auto& v : rows) {
+            const auto k = v.toObject();
+            prox.push_back(k.value(QStringLiteral("d_prox")).toDouble());
+            truth.push_back(k.value(QStringLiteral("true_disparity")).toDouble());
+            wrong += std::abs(k.value(QStringLiteral("u")).toDouble() - truth.back()) > 1.0 ? 1 : 0;
+        }
+        // Spearman ρ by hand: Pearson correlation of average ranks.
+        const auto ranks = [](const std::vector<double>& x) {
+            std::vector<std::size_t> order(x.size());
+            for (std::size_t i = 0; i < order.size(); ++i)
+                order[i] = i;
+            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+            std::vector<double> rank(x.size());
+            for (std::size_t i = 0; i < order.size();) {
+                std::size_t j = i;
+                while (j + 1 < order.size() && x[order[j + 1]] == x[order[i]])
+                    ++j;
+                for (std::size_t k = i; k <= j; ++k)
+                    rank[order[k]] = 0.5 * static_cast<double>(i + j);
+                i = j + 1;
+            }
+            return rank;
+        };
+        const auto a = ranks(prox), b = ranks(truth);
+        const double ma = std::accumulate(a.begin(), a.end(), 0.0) / n;
+        const double mb = std::accumulate(b.begin(), b.end(), 0.0) / n;
+        double sab = 0, saa = 0, sbb = 0;
+        for (int i = 0; i < n; ++i) {
+            sab += (a[i] - ma) * (b[i] - mb);
+            saa += (a[i] - ma) * (a[i] - ma);
+            sbb += (b[i] - mb) * (b[i] - mb);
+        }
+        QVERIFY(std::abs(sab / std::sqrt(saa * sbb) - rho) < 1e-9);
+        QVERIFY(std::abs(p.value(QStringLiteral("outliers")).toDouble() - double(wrong) / n) < 1e-12);
     }
 
     void databaseCurationAndQuery() {
