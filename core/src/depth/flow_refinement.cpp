@@ -8,10 +8,13 @@ namespace srs {
 
 namespace {
 
-/// Zero-mean, unit-norm copy of a patch; false when it is flat.
-bool normalise(cv::Mat& patch) {
+/// Zero-mean, unit-norm copy of a patch; false when it is flat. `centred`, when
+/// given, receives the zero-mean patch before the scaling.
+bool normalise(cv::Mat& patch, cv::Mat* centred = nullptr) {
     const cv::Scalar mean = cv::mean(patch);
     patch -= mean[0];
+    if (centred)
+        patch.copyTo(*centred);
     const double norm = cv::norm(patch);
     if (norm < 1e-6)
         return false;
@@ -110,7 +113,8 @@ RefinedFlows refineFlows(const cv::Mat& grey1, const cv::Mat& grey2,
                x + static_cast<float>(halfWidth) + 1.f < static_cast<float>(grey1.cols) &&
                y + static_cast<float>(r) + 1.f < static_cast<float>(grey1.rows);
     };
-    cv::Mat patch, strip;
+    cv::Mat patch, strip, centred;  // centred: the f1 patch with zero mean, for the alignment
+    const bool align = parameters.iterations > 0;
     const int side = 2 * r + 1;
     const double count = static_cast<double>(side * side);
     std::vector<double> score(static_cast<std::size_t>(2 * s + 1));
@@ -119,7 +123,7 @@ RefinedFlows refineFlows(const cv::Mat& grey1, const cv::Mat& grey2,
         if (!inside(f.x1, f.y1, r) || !inside(f.x2, f.y2, r + s))
             continue;
         cv::getRectSubPix(grey1, patchSize, cv::Point2f(f.x1, f.y1), patch, CV_32F);
-        if (!normalise(patch))
+        if (!normalise(patch, align ? &centred : nullptr))
             continue;
         // f2 around the match, at the same sub-pixel phase, one strip for all
         // offsets. The patch has zero mean and unit norm, so the ZNCC with a
@@ -158,15 +162,12 @@ RefinedFlows refineFlows(const cv::Mat& grey1, const cv::Mat& grey2,
         }
         double x2 = f.x2 + offset;
         double y2 = f.y2;
-        if (out.accepted[i] && parameters.iterations > 0) {
+        if (out.accepted[i] && align) {
             // From the ZNCC peak, x and y together: a y2 off by its SURF
             // localisation shifts the best x of an oblique texture (aperture).
-            cv::Mat t;
-            cv::getRectSubPix(grey1, patchSize, cv::Point2f(f.x1, f.y1), t, CV_32F);
-            t -= cv::mean(t)[0];
             double x = x2, y = y2;
-            if (alignSubPixel(grey2, t, r, parameters.iterations, x, y) && std::abs(x - x2) < 0.5 &&
-                std::abs(y - y2) < 1.0) {
+            if (alignSubPixel(grey2, centred, r, parameters.iterations, x, y) &&
+                std::abs(x - x2) < 0.5 && std::abs(y - y2) < 1.0) {
                 x2 = x;
                 y2 = y;
             }

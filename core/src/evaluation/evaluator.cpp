@@ -143,15 +143,20 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         if (const auto it = matchings.find(key); it != matchings.end())
             return it->second;
         std::vector<Matched> matched(nRuns);
-        const Variant everyChannel;  // the rule does not matter for the matching
+        const Variant everyChannel;  // its rule does not matter for the matching
         std::atomic<std::size_t> done{0};
         parallelFor(nRuns, options.threads, [&](std::size_t i) {
             const std::size_t t = i / static_cast<std::size_t>(nIter);
             const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
-            auto q = queryScene(enc[nRef + t].cell, refs, parameters, everyChannel, k, 1);
-            for (auto& c : q.comparisons)
+            const auto start = std::chrono::steady_clock::now();
+            auto comparisons =
+                compareWithReferences(enc[nRef + t].cell, refs, parameters, everyChannel, k, 1);
+            const double ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count();
+            for (auto& c : comparisons)
                 matched[i].perReference.push_back(std::move(c.matching));
-            matched[i].msPerRef = nRef ? q.milliseconds / static_cast<double>(nRef) : kNaN;
+            matched[i].msPerRef = nRef ? ms / static_cast<double>(nRef) : kNaN;
             ++done;
         });
         progress("matching (" + key + ")", done, nRuns);

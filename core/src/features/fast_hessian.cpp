@@ -4,16 +4,11 @@
 #include <array>
 #include <cmath>
 
+#include "cpu_features.hpp"
 #include "srs/parallel_for.hpp"
 
 #if defined(__SSE2__)
 #include <xmmintrin.h>
-#endif
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define SRS_RESPONSES_AVX2 1
-#else
-#define SRS_RESPONSES_AVX2 0
 #endif
 
 namespace srs {
@@ -198,7 +193,7 @@ void responseRowsByStep(const IntegralImage& integral, int size, int step, int r
                         determinant);
 }
 
-#if SRS_RESPONSES_AVX2
+#if SRS_X86_DISPATCH
 // ...and for AVX2 (eight lanes instead of four), chosen at run time where the
 // CPU has it. AVX2 without FMA: each lane does exactly the baseline's integer
 // and float operations, so both give the same bits.
@@ -252,9 +247,8 @@ bool sameLayerMaximumAmongFour(const float* values, int cols, float threshold) n
 // offsets hoisted out of the loop and float arithmetic on exact integer sums.
 void computeResponseRows(const IntegralImage& integral, int size, int step, int rowBegin,
                          int rowEnd, int colBegin, int colEnd, int cols, float* determinant) {
-#if SRS_RESPONSES_AVX2
-    static const bool avx2 = __builtin_cpu_supports("avx2") != 0;
-    if (avx2) {
+#if SRS_X86_DISPATCH
+    if (cpuHasAvx2()) {
         responseRowsByStepAvx2(integral, size, step, rowBegin, rowEnd, colBegin, colEnd, cols,
                                determinant);
         return;

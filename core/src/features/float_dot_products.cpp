@@ -6,11 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define SRS_DOT_AVX2 1
+#include "cpu_features.hpp"
+
+#if SRS_X86_DISPATCH
 #include <immintrin.h>
-#else
-#define SRS_DOT_AVX2 0
 #endif
 
 namespace srs::detail {
@@ -18,17 +17,7 @@ namespace {
 
 constexpr int kPanel = 16;  // columns of the product per panel (two AVX registers)
 
-bool cpuHasAvx2Fma() noexcept {
-#if SRS_DOT_AVX2
-    static const bool has =
-        __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
-    return has;
-#else
-    return false;
-#endif
-}
-
-#if SRS_DOT_AVX2
+#if SRS_X86_DISPATCH
 // kRows rows of A against one panel: kRows x 16 dot products in 2 kRows
 // registers, one FMA per register and k.
 template <int kRows>
@@ -91,11 +80,12 @@ FloatDotProducts::FloatDotProducts(const float* b, int n2, int dims) : b_(b), n2
     const int panelCount = (n2 + kPanel - 1) / kPanel;
     // 8 spare floats: the panels start at the first 32-byte boundary.
     panels_.assign(static_cast<std::size_t>(panelCount) * dims * kPanel + 8, 0.0F);
+    float* panels = panels_.data() + offset();
     for (int j = 0; j < n2; ++j) {
         const int p = j / kPanel;
         const int t = j % kPanel;
         for (int k = 0; k < dims; ++k) {
-            panels_[offset() + (static_cast<std::size_t>(p) * dims + k) * kPanel + t] =
+            panels[(static_cast<std::size_t>(p) * dims + k) * kPanel + t] =
                 b[static_cast<std::size_t>(j) * dims + k];
         }
     }
@@ -110,7 +100,7 @@ void FloatDotProducts::compute(const float* a, int rows, float* out) const {
     if (rows == 0 || n2_ == 0) {
         return;
     }
-#if SRS_DOT_AVX2
+#if SRS_X86_DISPATCH
     if (!panels_.empty()) {
         computeAvx2(a, rows, dims_, panels_.data() + offset(), n2_, out);
         return;

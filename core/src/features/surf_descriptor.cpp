@@ -311,12 +311,10 @@ std::array<float, kSurfDescriptorSize> surfDescriptor(const IntegralImage& integ
                     const int px = roundToInt(x + tCos[i] - tSin[j]);
                     const int py = roundToInt(y + tSin[i] + tCos[j]);
                     const HaarResponse h = haarSample(integral, px, py, half);
-                    const double hx = h.dx;
-                    const double hy = h.dy;
                     const double w = weights[j * kDescriptorSamples + i];
                     // Responses expressed along the keypoint's axes.
-                    const double ru = w * (hx * cosT + hy * sinT);
-                    const double rv = w * (-hx * sinT + hy * cosT);
+                    const double ru = w * (h.dx * cosT + h.dy * sinT);
+                    const double rv = w * (-h.dx * sinT + h.dy * cosT);
                     su += ru;
                     sv += rv;
                     au += std::abs(ru);

@@ -77,18 +77,18 @@ MatchStatisticRow statisticRow(const MatchingMatrix& matching, const SceneCell& 
     return row;
 }
 
-QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>& references,
-                       const Parameters& parameters, const Variant& variant, std::uint64_t seed,
-                       int threads) {
-    const auto start = std::chrono::steady_clock::now();
-    QueryResult result;
-    result.comparisons.resize(references.size());
+std::vector<SceneComparison> compareWithReferences(const SceneCell& test,
+                                                   const std::vector<ReferenceScene>& references,
+                                                   const Parameters& parameters,
+                                                   const Variant& variant, std::uint64_t seed,
+                                                   int threads) {
+    std::vector<SceneComparison> comparisons(references.size());
     const int workers = std::max(
         1, std::min<int>(resolveThreadCount(threads), static_cast<int>(references.size())));
     std::atomic<std::size_t> next{0};
     auto work = [&] {
         for (std::size_t k = next++; k < references.size(); k = next++)
-            result.comparisons[k] =
+            comparisons[k] =
                 compareScenes(test, references[k], parameters, variant, mixSeed(seed, k, 1));
     };
     if (workers <= 1) {
@@ -98,6 +98,16 @@ QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>&
         for (int t = 0; t < workers; ++t)
             pool.emplace_back(work);
     }
+    return comparisons;
+}
+
+QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>& references,
+                       const Parameters& parameters, const Variant& variant, std::uint64_t seed,
+                       int threads) {
+    const auto start = std::chrono::steady_clock::now();
+    QueryResult result;
+    result.comparisons =
+        compareWithReferences(test, references, parameters, variant, seed, threads);
     std::vector<MatchStatisticRow> pi;
     pi.reserve(references.size());
     for (const auto& c : result.comparisons)

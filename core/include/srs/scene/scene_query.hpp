@@ -50,6 +50,13 @@ struct SceneComparison {
                                              const Parameters& parameters,
                                              const ChannelMask& channels);
 
+/// compareScenes against every reference, `threads` workers (0: all) over the
+/// references; reference k's RANSAC is seeded from (seed, k). The matching half
+/// of queryScene, for callers that decide from it themselves.
+[[nodiscard]] std::vector<SceneComparison> compareWithReferences(
+    const SceneCell& test, const std::vector<ReferenceScene>& references,
+    const Parameters& parameters, const Variant& variant, std::uint64_t seed, int threads = 0);
+
 struct QueryResult {
     std::vector<SceneComparison> comparisons;  ///< one per reference, in order
     DecisionTrace trace;                       ///< Π_s, Δ_s, Ξ_s, D_t, D_f
