@@ -49,7 +49,7 @@ std::vector<unsigned char> consistentFlows(std::span<const FlowCorrespondence> f
 }
 
 float neighbourhoodFlow(float x, float y, std::span<const FlowCorrespondence> support,
-                        const FlowConsistencyParameters& parameters) {
+                        const FlowConsistencyParameters& parameters, FlowComponent component) {
     const auto exclude2 =
         static_cast<float>(parameters.excludeRadiusPx * parameters.excludeRadiusPx);
     std::vector<std::pair<float, float>> nearest;
@@ -58,7 +58,8 @@ float neighbourhoodFlow(float x, float y, std::span<const FlowCorrespondence> su
         const float dx = s.x1 - x, dy = s.y1 - y;
         const float d2 = dx * dx + dy * dy;
         if (d2 >= exclude2)
-            nearest.emplace_back(d2, s.x1 - s.x2);
+            nearest.emplace_back(
+                d2, component == FlowComponent::Horizontal ? s.x1 - s.x2 : s.y1 - s.y2);
     }
     if (nearest.empty() || parameters.neighbours <= 0)
         return std::numeric_limits<float>::quiet_NaN();

@@ -26,10 +26,11 @@ bool normalise(cv::Mat& patch, cv::Mat* centred = nullptr) {
 /// patch `t` (zero mean) against f2 around (x, y): minimises
 /// Σ (t − a W(x + δx, y + δy) − b)² for δ, the gain a from the covariance, W
 /// sampled bilinearly with central-difference gradients; up to `iterations`
-/// steps, each below one pixel. False when the patch is flat, anticorrelated,
-/// the system is singular, a step diverges or the window leaves the frame.
-bool alignSubPixel(const cv::Mat& grey2, const cv::Mat& t, int r, int iterations, double& x,
-                   double& y) {
+/// steps, each below one pixel; with `fixedRow` in x only (the same sums).
+/// False when the patch is flat, anticorrelated, the system is singular, a step
+/// diverges or the window leaves the frame.
+bool alignSubPixel(const cv::Mat& grey2, const cv::Mat& t, int r, int iterations, bool fixedRow,
+                   double& x, double& y) {
     const int side = 2 * r + 1;
     const double count = static_cast<double>(side * side);
     const cv::Size wideSize(side + 2, side + 2);
@@ -77,11 +78,18 @@ bool alignSubPixel(const cv::Mat& grey2, const cv::Mat& t, int r, int iterations
                      cxy = sxy - sx * sy / count;
         const double bx = stx / gain - (sxw - sx * sw / count);
         const double by = sty / gain - (syw - sy * sw / count);
-        const double det = cxx * cyy - cxy * cxy;
-        if (!(det > 1e-9 * (cxx + cyy) * (cxx + cyy)))
-            return false;
-        const double dx = (cyy * bx - cxy * by) / det;
-        const double dy = (cxx * by - cxy * bx) / det;
+        double dx = 0.0, dy = 0.0;
+        if (fixedRow) {
+            if (!(cxx > 1e-9))
+                return false;
+            dx = bx / cxx;
+        } else {
+            const double det = cxx * cyy - cxy * cxy;
+            if (!(det > 1e-9 * (cxx + cyy) * (cxx + cyy)))
+                return false;
+            dx = (cyy * bx - cxy * by) / det;
+            dy = (cxx * by - cxy * bx) / det;
+        }
         if (!(std::abs(dx) < 1.0 && std::abs(dy) < 1.0))
             return false;
         x += dx;
@@ -166,7 +174,8 @@ RefinedFlows refineFlows(const cv::Mat& grey1, const cv::Mat& grey2,
             // From the ZNCC peak, x and y together: a y2 off by its SURF
             // localisation shifts the best x of an oblique texture (aperture).
             double x = x2, y = y2;
-            if (alignSubPixel(grey2, centred, r, parameters.iterations, x, y) &&
+            if (alignSubPixel(grey2, centred, r, parameters.iterations, parameters.fixedRow, x,
+                              y) &&
                 std::abs(x - x2) < 0.5 && std::abs(y - y2) < 1.0) {
                 x2 = x;
                 y2 = y;

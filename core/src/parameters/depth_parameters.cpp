@@ -36,6 +36,9 @@ void describe(DepthParameters& p, FieldVisitor& v) {
     v.field("refine_iterations", p.refineIterations, 0, 50,
             "flow refinement: Gauss-Newton steps aligning the patch in x and y from the ZNCC "
             "peak (sub-pixel; docs/depth.md); 0: the parabola through the peak only");
+    v.field("refine_row_neighbours", p.refineRowNeighbours, 0, 10000,
+            "flow refinement of the salient flows: y2 from the median vertical flow of this "
+            "many nearest pass-(a) flows, aligned in x only; 0: y2 from SURF, aligned in x and y");
     v.field("consistency_neighbours", p.consistencyNeighbours, 0, 1000,
             "flow consistency (project addition): nearest pass-(a) flows a flow is checked "
             "against; 0 turns the check off");

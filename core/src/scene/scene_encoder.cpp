@@ -129,7 +129,7 @@ void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<in
             ++flow.poorlyCorrelated;
             continue;
         }
-        p2[i].x = refined.flows[i].x2;
+        p2[i] = cv::Point2f(refined.flows[i].x2, refined.flows[i].y2);
         const auto& m = flow.matches.matches[i];
         flow.correspondenceOf[static_cast<std::size_t>(m.index1)] =
             static_cast<int>(correspondences.size());
@@ -173,8 +173,8 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
                        std::span<const FlowCorrespondence> consistencySupport,
                        const FlowConsistencyParameters& consistency, const cv::Mat& grey1,
                        const cv::Mat& grey2, const FlowRefinementParameters& refinement,
-                       bool replaceInconsistent, bool keepWithoutDepth, ChannelFlow& flow,
-                       std::vector<FlowCorrespondence>& correspondences,
+                       bool replaceInconsistent, bool keepWithoutDepth, int rowFromNeighbours,
+                       ChannelFlow& flow, std::vector<FlowCorrespondence>& correspondences,
                        std::vector<Channel>& channels, std::vector<std::string>& warnings) {
     flow.correspondenceOf.assign(k1.keypoints.size(), -1);
     if (rows1.empty() || k2.keypoints.empty())
@@ -243,7 +243,22 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
     std::vector<FlowCorrespondence> candidates;
     for (std::size_t i = 0; i < kept.size(); ++i)
         candidates.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, kept[i].index1});
-    const RefinedFlows refined = refineFlows(grey1, grey2, candidates, refinement);
+    FlowRefinementParameters salientRefinement = refinement;
+    if (rowFromNeighbours > 0) {
+        // y2 from the vertical flow of the pass-(a) flows around it: SURF's y2
+        // of one keypoint is less precise, and on a near-horizontal edge a
+        // y error becomes an x error in the alignment.
+        FlowConsistencyParameters rowNeighbours = consistency;
+        rowNeighbours.neighbours = rowFromNeighbours;
+        for (auto& c : candidates) {
+            const float v = neighbourhoodFlow(c.x1, c.y1, consistencySupport, rowNeighbours,
+                                              FlowComponent::Vertical);
+            if (!std::isnan(v))
+                c.y2 = c.y1 - v;
+        }
+        salientRefinement.fixedRow = true;
+    }
+    const RefinedFlows refined = refineFlows(grey1, grey2, candidates, salientRefinement);
     const auto consistent = consistentFlows(refined.flows, consistencySupport, consistency);
     for (std::size_t i = 0; i < kept.size(); ++i) {
         if (!flow.epipolar.inliers[i])
@@ -269,7 +284,7 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
             ++flow.replaced;
             p2[i].x = p1[i].x - u;
         } else {
-            p2[i].x = refined.flows[i].x2;
+            p2[i] = cv::Point2f(refined.flows[i].x2, refined.flows[i].y2);
         }
         flow.correspondenceOf[static_cast<std::size_t>(kept[i].index1)] =
             static_cast<int>(correspondences.size());
@@ -478,13 +493,13 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
             const auto cu = static_cast<std::size_t>(c);
             if (!e.keypoints1.computed[cu])
                 return;
-            matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu],
-                              static_cast<Channel>(c), fp, channelSeed(options.seed, c + 3),
-                              e.proximityFlows[cu], passA[cu].correspondences,
-                              e.proximityCorrespondences, consistency, grey1, grey2, refinement,
-                              parameters.depth.replaceInconsistentFlows,
-                              parameters.depth.keepUnreliableWithoutDepth, e.flows[cu],
-                              passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);
+            matchSalientFlows(
+                e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu],
+                static_cast<Channel>(c), fp, channelSeed(options.seed, c + 3), e.proximityFlows[cu],
+                passA[cu].correspondences, e.proximityCorrespondences, consistency, grey1, grey2,
+                refinement, parameters.depth.replaceInconsistentFlows,
+                parameters.depth.keepUnreliableWithoutDepth, parameters.depth.refineRowNeighbours,
+                e.flows[cu], passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);
         });
         for (std::size_t c = 0; c < 3; ++c)
             mergeChannel(passB[c], e.flows[c], e.correspondences, &e.correspondenceChannel,

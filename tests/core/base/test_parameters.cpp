@@ -129,8 +129,10 @@ TEST(Parameters, PreciseDepthProfile) {
     EXPECT_EQ(defaults.depth.refineRadius, 0);  // off by default
     EXPECT_EQ(defaults.depth.consistencyNeighbours, 0);
     EXPECT_EQ(p.depth.refineRadius, 5);
-    EXPECT_EQ(p.depth.refineIterations, 3);         // the 2-D sub-pixel alignment
-    EXPECT_EQ(defaults.depth.refineIterations, 0);  // parabola only, as before it existed
+    EXPECT_EQ(p.depth.refineIterations, 3);            // the 2-D sub-pixel alignment
+    EXPECT_EQ(defaults.depth.refineIterations, 0);     // parabola only, as before it existed
+    EXPECT_EQ(p.depth.refineRowNeighbours, 8);         // y2 from the neighbouring flows' v
+    EXPECT_EQ(defaults.depth.refineRowNeighbours, 0);  // y2 from SURF
     EXPECT_EQ(p.depth.consistencyNeighbours, 8);
     EXPECT_EQ(p.depth.consistencySupport, 3);
     EXPECT_TRUE(p.depth.keepUnreliableWithoutDepth);  // keeps the keypoints for the decision

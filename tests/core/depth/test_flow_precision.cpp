@@ -91,6 +91,52 @@ TEST(FlowRefinement, TwoDimensionalAlignmentRemovesTheApertureError) {
     EXPECT_LT(alignedY, 0.05);
 }
 
+// Baby2's case (docs/depth.md "The row of f2"): near a nearly horizontal edge a y2 that is
+// off by its SURF localisation moves the best x along the edge by (y error) / slope, far more
+// than the aperture error of texture, and the 2-D alignment can slide along the edge instead
+// of removing it. Given the right row (as refine_row_neighbours takes it from the
+// neighbouring flows) and aligned in x only, the shift comes out exact.
+TEST(FlowRefinement, OnTheRightRowANearlyHorizontalEdgeGivesTheRightShift) {
+    // A bright half-plane below the line y = 60 + 0.2 x (slope 1:5), blurred, with faint
+    // texture: the patch is dominated by the edge.
+    cv::Mat f1(120, 240, CV_32F);
+    for (int y = 0; y < f1.rows; ++y)
+        for (int x = 0; x < f1.cols; ++x)
+            f1.at<float>(y, x) = y > 60 + 0.2 * x ? 200.f : 60.f;
+    cv::GaussianBlur(f1, f1, cv::Size(0, 0), 1.2);
+    f1 += 0.05 * texture(f1.size(), 21);
+    const double shift = 2.4;
+    const cv::Mat f2 = shifted(f1, shift);
+    std::vector<srs::FlowCorrespondence> offRow, onRow;
+    for (float x = 60; x < 200; x += 10) {
+        const float y = 60.f + 0.2f * x;                  // on the edge
+        offRow.push_back({x, y, x - 2.0f, y + 0.6f, 0});  // SURF's y2 0.6 px off
+        onRow.push_back({x, y, x - 2.0f, y, 0});          // the row from elsewhere
+    }
+    srs::FlowRefinementParameters p{5, 3, 0.5};
+    p.iterations = 5;
+    const auto twoD = srs::refineFlows(f1, f2, offRow, p);
+    p.fixedRow = true;
+    const auto fixedOffRow = srs::refineFlows(f1, f2, offRow, p);
+    const auto fixedOnRow = srs::refineFlows(f1, f2, onRow, p);
+    double errorTwoD = 0, errorFixedOffRow = 0, errorFixedOnRow = 0;
+    for (std::size_t i = 0; i < onRow.size(); ++i) {
+        errorTwoD += std::abs(twoD.flows[i].x1 - twoD.flows[i].x2 - shift);
+        errorFixedOffRow += std::abs(fixedOffRow.flows[i].x1 - fixedOffRow.flows[i].x2 - shift);
+        errorFixedOnRow += std::abs(fixedOnRow.flows[i].x1 - fixedOnRow.flows[i].x2 - shift);
+        EXPECT_EQ(fixedOnRow.flows[i].y2, onRow[i].y2);  // the row is kept
+        EXPECT_TRUE(fixedOnRow.accepted[i]);
+    }
+    const auto n = static_cast<double>(onRow.size());
+    std::printf(
+        "mean |u error| with y2 0.6 px off: 2-D %.3f px, x only %.3f px; on the row, x "
+        "only: %.4f px\n",
+        errorTwoD / n, errorFixedOffRow / n, errorFixedOnRow / n);
+    EXPECT_GT(errorFixedOffRow / n, 1.0);  // 0.6 px / 0.2: the row error becomes 3 px of x
+    EXPECT_GT(errorTwoD / n, 1.0);         // and the 2-D alignment does not undo it
+    EXPECT_LT(errorFixedOnRow / n, 0.05);
+}
+
 TEST(FlowRefinement, RejectsMismatchesAndLeavesWhatItCannotCheck) {
     const cv::Mat f1 = texture({200, 120}, 8);
     const cv::Mat f2 = shifted(f1, 4.0);
@@ -186,4 +232,14 @@ TEST(FlowConsistency, NeighbourhoodFlowIsTheMedianOfTheNearest) {
     // within the 1.5 px exclusion of (11, 11) are all three near ones: only u = 90 is left
     EXPECT_FLOAT_EQ(srs::neighbourhoodFlow(11, 11, support, {3, 1, 0.5}), 90.0f);
     EXPECT_TRUE(std::isnan(srs::neighbourhoodFlow(11, 11, {}, {3, 1, 0.5})));
+}
+
+TEST(FlowConsistency, NeighbourhoodVerticalFlowIsTheMedianOfTheNearest) {
+    std::vector<srs::FlowCorrespondence> support{
+        {10, 10, 5, 10.5f, 0}, {12, 10, 6, 9, 0}, {10, 12, 3, 12.25f, 0}, {90, 90, 0, 80, 0}};
+    // the 3 nearest of (11, 14): v = y1 − y2 = −0.5, 1, −0.25 → −0.25; the far one (v = 10)
+    // is not among them, and u (5, 6, 7) is not what is asked for
+    EXPECT_FLOAT_EQ(
+        srs::neighbourhoodFlow(11, 14, support, {3, 1, 0.5}, srs::FlowComponent::Vertical), -0.25f);
+    EXPECT_FLOAT_EQ(srs::neighbourhoodFlow(11, 14, support, {3, 1, 0.5}), 6.0f);
 }

@@ -35,9 +35,13 @@ struct FlowConsistencyParameters {
     std::span<const FlowCorrespondence> flows, std::span<const FlowCorrespondence> support,
     const FlowConsistencyParameters& parameters);
 
-/// The median horizontal flow of the `neighbours` nearest support flows of
+/// Which component of a flow: u = x1 − x2 or v = y1 − y2.
+enum class FlowComponent { Horizontal, Vertical };
+
+/// The median flow component of the `neighbours` nearest support flows of
 /// (x, y) (support within excludeRadiusPx skipped); NaN without support.
 [[nodiscard]] float neighbourhoodFlow(float x, float y, std::span<const FlowCorrespondence> support,
-                                      const FlowConsistencyParameters& parameters);
+                                      const FlowConsistencyParameters& parameters,
+                                      FlowComponent component = FlowComponent::Horizontal);
 
 }  // namespace srs

@@ -26,6 +26,9 @@ struct FlowRefinementParameters {
     /// Gauss-Newton steps of a 2-D sub-pixel alignment (x2 and y2, with gain
     /// and offset) from the ZNCC peak; 0: the parabola through the peak only.
     int iterations = 0;
+    /// The given y2 is trusted (the caller took it from elsewhere, e.g. the
+    /// neighbouring flows): the alignment moves x2 only.
+    bool fixedRow = false;
 };
 
 struct RefinedFlows {

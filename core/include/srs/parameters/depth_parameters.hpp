@@ -31,6 +31,10 @@ struct DepthParameters {
     int refineSearchPx = 3;
     double refineMinCorrelation = 0.9;
     int refineIterations = 0;  ///< Gauss-Newton steps of the 2-D sub-pixel alignment; 0: parabola
+    /// > 0: a salient flow's y2 is y1 minus the median vertical flow of this
+    /// many nearest pass-(a) flows instead of SURF's f2 keypoint's y, and the
+    /// alignment moves x2 only (docs/depth.md "The row of f2"); 0: off.
+    int refineRowNeighbours = 0;
     // The flow-consistency check (project addition, docs/depth.md): a flow needs
     // consistency_support of its consistency_neighbours nearest pass-(a) flows
     // within consistency_tolerance_px + consistency_gradient × distance of its
