@@ -313,12 +313,9 @@ bool StepperView::openManifest(const QString& path) {
 }
 
 std::string StepperView::matchingKey() const {
-    const Variant v = variant();
-    std::string key = v.encodingKey() + "|" + std::to_string(dRatio_->value()) + "|" +
-                      std::to_string(iterations_->value()) + "|";
-    for (const bool c : v.channels)
-        key += c ? '1' : '0';
-    return key;
+    // Not the channels: every channel is matched, each mask decided from that.
+    return variant().encodingKey() + "|" + std::to_string(dRatio_->value()) + "|" +
+           std::to_string(iterations_->value());
 }
 
 std::vector<std::string> StepperView::cachedEncodings() const {
@@ -455,8 +452,20 @@ void StepperView::startJob() {
                                                               .arg(k + 1)
                                                               .arg(runs)))
                         return;
-                    s.runs.push_back(
-                        queryScene(*cell, references, parameters, v, std::uint64_t(k)).trace.pi);
+                    // All channels matched once (its rule does not matter for the
+                    // matching); every channel mask's Π_s from it, as the evaluator does.
+                    const auto comparisons = compareWithReferences(*cell, references, parameters,
+                                                                   Variant{}, std::uint64_t(k));
+                    for (std::size_t mask = 1; mask < s.runsByChannels.size(); ++mask) {
+                        const ChannelMask channels{(mask & 1) != 0, (mask & 2) != 0,
+                                                   (mask & 4) != 0};
+                        std::vector<MatchStatisticRow> pi;
+                        pi.reserve(references.size());
+                        for (std::size_t r = 0; r < references.size(); ++r)
+                            pi.push_back(statisticRow(comparisons[r].matching, *cell, references[r],
+                                                      parameters, channels));
+                        s.runsByChannels[mask].push_back(std::move(pi));
+                    }
                 }
             }
             result->tests.push_back(std::move(s));
@@ -555,19 +564,22 @@ void StepperView::decideAll() {
     const DecisionParameters parameters = decisionParameters();
     const Variant v = variant();
     const int shown = shownRun();
+    const std::size_t mask =
+        (v.channels[0] ? 1U : 0U) | (v.channels[1] ? 2U : 0U) | (v.channels[2] ? 4U : 0U);
     for (auto& t : tests_) {
+        t.runs = t.runsByChannels[mask];
         t.traces.clear();
         t.correctRuns = 0;
         for (const auto& pi : t.runs) {
             t.trace = decideScene(pi, parameters, v);
-            t.pi = pi;
+            t.pi = t.trace.pi;  // G_c over the variant's dimensions (eq 6.3)
             t.correctRuns += decisionIsCorrect(t) ? 1 : 0;
             t.traces.push_back(t.trace);
         }
         if (!t.runs.empty()) {
             const auto r = std::size_t(std::min(shown, int(t.runs.size()) - 1));
-            t.pi = t.runs[r];
             t.trace = t.traces[r];
+            t.pi = t.trace.pi;
         }
         t.correct = t.error.isEmpty() && t.correctRuns == int(t.runs.size());
     }

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // The decision stepper over a test manifest. Three caches, three costs:
 //  - the Scene cells of the tests (and, for the no_roi / no_depth_weight
 //    ablations, of the references re-encoded from their frames), per encoding
@@ -44,7 +45,10 @@ struct SteppedTest {
     std::string id;
     std::vector<std::string> expect;  ///< acceptable references; empty: a negative
     std::vector<std::string> expectedPlaces;
-    std::vector<std::vector<MatchStatisticRow>> runs;  ///< cached Π_s of each run
+    /// Π_s of each run for every channel mask (index: H 1 + S 2 + V 4; 0
+    /// unused), all from one matching of every channel per run.
+    std::array<std::vector<std::vector<MatchStatisticRow>>, 8> runsByChannels;
+    std::vector<std::vector<MatchStatisticRow>> runs;  ///< Π_s of each run, the variant's channels
     std::vector<DecisionTrace> traces;                 ///< each run's decision
     int correctRuns = 0;                               ///< runs decided correctly
     QString error;                                     ///< the test could not be encoded
@@ -86,8 +90,9 @@ class StepperView : public StudioView {
     void redecide();
     void setDecisionParameters(const DecisionParameters& p);
     [[nodiscard]] DecisionParameters decisionParameters() const;
-    /// Any variant but bow: decision-only ones decide again at once, the
-    /// channel variants re-match, no_roi / no_depth_weight re-encode.
+    /// Any variant but bow: decision-only ones and the channel variants decide
+    /// again at once (the channels from the cached matching of all channels),
+    /// no_roi / no_depth_weight re-encode.
     bool setVariant(const QString& name);
     [[nodiscard]] Variant variant() const;
     /// d_ratio of the test-reference matching (features.d_ratio; the

@@ -364,9 +364,10 @@ class StudioViewsTest : public QObject {
               wrongAfter);
     }
 
-    /// d_ratio, N_iter and the channel variants re-match from the cached
-    /// encodings; no_roi re-encodes tests and references; every Π_s equals the
-    /// core's on the same input, and P over the runs is counted by hand.
+    /// d_ratio and N_iter re-match from the cached encodings; the channel
+    /// variants are decided from the cached matching at once; no_roi re-encodes
+    /// tests and references; every Π_s equals the core's on the same input, and
+    /// P over the runs is counted by hand.
     void stepperRematchesAndReencodes() {
         MainWindow window;
         window.setHeadless(true);
@@ -440,13 +441,19 @@ class StudioViewsTest : public QObject {
         QVERIFY(samePi(stepper->tests()[0].pi, stepper->tests()[0].runs[2]));
         stepper->setIterations(1);
         QVERIFY(window.waitUntilIdle(120000));
-        // a channel variant: hue only, re-matched from the same encodings
-        QVERIFY(stepper->setVariant(QStringLiteral("en_hue")));
-        QVERIFY(window.waitUntilIdle(120000));
-        QCOMPARE(stepper->encodingJobs(), 1);
-        const auto enHue = srs::variantFromName("en_hue");
-        for (std::size_t i = 0; i < manifest.tests.size(); ++i)
-            QVERIFY(samePi(stepper->tests()[i].pi, corePi(i, refs, enHue, 0.6, 0)));
+        // channel variants: decided at once from the cached matching of every channel
+        // (no job), each equal to the core matching those channels alone
+        const int matchingJobsBefore = stepper->matchingJobs();
+        for (const char* name : {"en_hue", "dis_gs", "en_sat"}) {
+            QVERIFY(stepper->setVariant(QString::fromLatin1(name)));
+            QVERIFY(!stepper->busy());
+            QCOMPARE(stepper->encodingJobs(), 1);
+            QCOMPARE(stepper->matchingJobs(), matchingJobsBefore);
+            const auto channelVariant = srs::variantFromName(name);
+            for (std::size_t i = 0; i < manifest.tests.size(); ++i)
+                QVERIFY2(samePi(stepper->tests()[i].pi, corePi(i, refs, channelVariant, 0.6, 0)),
+                         name);
+        }
         // no_roi: tests and references re-encoded over the whole frame
         QVERIFY(stepper->setVariant(QStringLiteral("no_roi")));
         QVERIFY(stepper->busy());
