@@ -1,13 +1,13 @@
 #include "srs/scene/scene_query.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <thread>
 
 #include "srs/decision/global_configuration_coefficient.hpp"
 #include "srs/decision/scene_decision.hpp"
+#include "srs/error.hpp"
 #include "srs/features/surf.hpp"
+#include "srs/parallel_for.hpp"
 
 namespace srs {
 
@@ -83,21 +83,16 @@ std::vector<SceneComparison> compareWithReferences(const SceneCell& test,
                                                    const Variant& variant, std::uint64_t seed,
                                                    int threads) {
     std::vector<SceneComparison> comparisons(references.size());
-    const int workers = std::max(
-        1, std::min<int>(resolveThreadCount(threads), static_cast<int>(references.size())));
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t k = next++; k < references.size(); k = next++)
+    // The shared worker pool; an error is rethrown here (the lowest
+    // reference's), naming the reference.
+    detail::parallelFor(references.size(), resolveThreadCount(threads), [&](std::size_t k) {
+        try {
             comparisons[k] =
                 compareScenes(test, references[k], parameters, variant, mixSeed(seed, k, 1));
-    };
-    if (workers <= 1) {
-        work();
-    } else {
-        std::vector<std::jthread> pool;
-        for (int t = 0; t < workers; ++t)
-            pool.emplace_back(work);
-    }
+        } catch (const Error& e) {
+            throw Error(e.kind(), "reference \"" + references[k].id + "\": " + e.what());
+        }
+    });
     return comparisons;
 }
 
