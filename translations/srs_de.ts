@@ -869,6 +869,10 @@
         <source>%1: no test &quot;%2&quot;</source>
         <translation>%1: kein Test „%2“</translation>
     </message>
+    <message>
+        <source>Reading %1 again…</source>
+        <translation>%1 wird erneut gelesen…</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::QueryView</name>

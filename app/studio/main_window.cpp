@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 
 #include <QAction>
 #include <QActionGroup>
@@ -404,6 +405,8 @@ MainWindow::~MainWindow() {
         demoWatcher_->cancel();
         demoWatcher_->waitForFinished();
     }
+    if (reloadWatcher_)
+        reloadWatcher_->waitForFinished();
 }
 
 void MainWindow::setStatus(const QString& message) {
@@ -537,14 +540,41 @@ bool MainWindow::createDatabase(const QString& path, bool interactive) {
 bool MainWindow::reloadDatabase() {
     if (!database_)
         return false;
-    try {
-        database_ = loadStudioDatabase(database_->path);
-    } catch (const std::exception& e) {
-        reportError(QString::fromStdString(e.what()), isVisible() && !headless_);
-        return false;
+    if (reloadWatcher_) {
+        reloadAgain_ = true;  // read it once more when this read ends
+        return true;
     }
-    setViewsDatabase();
-    setStatus(tr("%1: %2 reference scenes").arg(database_->path).arg(database_->scenes.size()));
+    const QString path = database_->path;
+    setStatus(tr("Reading %1 again…").arg(path));
+    reloadWatcher_ = std::make_unique<QFutureWatcher<Reloaded>>();
+    connect(reloadWatcher_.get(), &QFutureWatcher<Reloaded>::finished, this, [this, path] {
+        const Reloaded r = reloadWatcher_->result();
+        reloadWatcher_.release()->deleteLater();
+        if (database_ && database_->path == path) {  // not replaced by another database meanwhile
+            if (r.database) {
+                database_ = r.database;
+                setViewsDatabase();
+                setStatus(tr("%1: %2 reference scenes")
+                              .arg(database_->path)
+                              .arg(database_->scenes.size()));
+            } else {
+                reportError(r.error, isVisible() && !headless_);
+            }
+        }
+        if (std::exchange(reloadAgain_, false))
+            (void)reloadDatabase();
+    });
+    reloadWatcher_->setFuture(QtConcurrent::run([path] {
+        Reloaded r;
+        try {
+            r.database = loadStudioDatabase(path);
+        } catch (const std::exception& e) {
+            r.error = QString::fromStdString(e.what());
+            if (!r.error.contains(path))
+                r.error = path + QStringLiteral(": ") + r.error;
+        }
+        return r;
+    }));
     return true;
 }
 
@@ -642,7 +672,7 @@ bool MainWindow::showView(const QString& name) {
 
 bool MainWindow::busy() const {
     const auto all = views();
-    return demoWatcher_ != nullptr ||
+    return demoWatcher_ != nullptr || reloadWatcher_ != nullptr || reloadAgain_ ||
            std::any_of(all.begin(), all.end(), [](const StudioView* v) { return v->busy(); });
 }
 

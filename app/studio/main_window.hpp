@@ -65,7 +65,9 @@ class MainWindow : public QMainWindow {
     /// Creates a new, empty database at `path` (a file there is never
     /// overwritten) and opens it in the curation view.
     bool createDatabase(const QString& path, bool interactive = true);
-    /// Reads the open database again after an edit and hands it to every view.
+    /// Reads the open database again after an edit, in the background (the
+    /// views keep the previous one meanwhile; busy() until it is read), and
+    /// hands it to every view. A reload asked for while one runs follows it.
     bool reloadDatabase();
     /// Opens the demo database at `path` (default: AppDataLocation/demo.srsdb),
     /// building it first in the background when it does not exist.
@@ -152,6 +154,12 @@ class MainWindow : public QMainWindow {
     QString titleFile_;  ///< the open database's file name in the window title
     std::shared_ptr<const StudioDatabase> database_;
     std::unique_ptr<QFutureWatcher<QString>> demoWatcher_;
+    struct Reloaded {
+        std::shared_ptr<const StudioDatabase> database;
+        QString error;
+    };
+    std::unique_ptr<QFutureWatcher<Reloaded>> reloadWatcher_;
+    bool reloadAgain_ = false;  ///< an edit came while a reload was running
     QString demoPath_;
     bool headless_ = false;
     bool viewChosen_ = false;  ///< a view was asked for: opening the demo does not switch tabs

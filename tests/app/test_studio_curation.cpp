@@ -211,28 +211,36 @@ class StudioCurationTest : public QObject {
 
         // rename, undo, redo — in the database and in the view
         QVERIFY(curation->renameScene(box, QStringLiteral("box_on_floor")));
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QVERIFY(db().findScene("box_on_floor").has_value());
         QVERIFY(curation->model()->rowOf(box) >= 0);
         QCOMPARE(curation->model()->entries()[std::size_t(curation->model()->rowOf(box))].name,
                  QStringLiteral("box_on_floor"));
         QVERIFY(!curation->renameScene(box, QStringLiteral("aloe")));  // taken: refused, named
+        QVERIFY(window.waitUntilIdle(60000));                          // the views re-read it
         QVERIFY(curation->lastError().contains(QStringLiteral("aloe")));
         curation->setLibraryLayout(CurationView::Layout::List);
         QVERIFY(curation->listView()->isVisible());
         saveShot(window, QStringLiteral("curation_renamed.png"));
         stack->undo();
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QVERIFY(db().findScene("box").has_value());
         QVERIFY(!db().findScene("box_on_floor").has_value());
         saveShot(window, QStringLiteral("curation_undone.png"));
         stack->redo();
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QVERIFY(db().findScene("box_on_floor").has_value());
         stack->undo();
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
 
         // tags, notes, place; the search and the tag filter
         QVERIFY(curation->setSceneTags(box, QStringLiteral("indoor, toy, indoor")));
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QCOMPARE(db().scene(box).summary.tags, (std::vector<std::string>{"indoor", "toy"}));
         QVERIFY(curation->setSceneNotes(box, QStringLiteral("on the floor")));
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QVERIFY(curation->setScenePlace(box, QStringLiteral("lab")));
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QCOMPARE(db().scene(box).summary.place, std::string("lab"));
         curation->setTagFilter(QStringLiteral("toy"));
         QCOMPARE(curation->visibleCount(), 1);
@@ -243,8 +251,10 @@ class StudioCurationTest : public QObject {
         QCOMPARE(curation->visibleCount(), 1);
         curation->setSearchText(QString());
         QCOMPARE(curation->visibleCount(), 3);
-        stack->undo();  // place
-        stack->undo();  // notes
+        stack->undo();                         // place
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
+        stack->undo();                         // notes
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QCOMPARE(db().scene(box).summary.place, std::string("box"));
         QCOMPARE(db().scene(box).summary.notes, std::string());
         QCOMPARE(db().scene(box).summary.tags.size(), std::size_t(2));
@@ -253,16 +263,21 @@ class StudioCurationTest : public QObject {
         std::int64_t aloe = idOf(db(), "aloe");
         const auto before = db().scene(aloe);
         QVERIFY(curation->renameScene(aloe, QStringLiteral("aloe_vera")));
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QVERIFY(curation->removeScenes({aloe}));
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QCOMPARE(int(db().sceneCount()), 2);
         QCOMPARE(curation->model()->rowCount(), 2);
         // a new scene may now take the freed id; the undo must not touch it
         curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
         QVERIFY(curation->importFiles({samples_ + QStringLiteral("/graf1.png")}));
         QVERIFY(window.waitUntilIdle(120000));
-        stack->undo();  // the graf1 import
-        stack->undo();  // the removal
-        stack->undo();  // the rename
+        stack->undo();                         // the graf1 import
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
+        stack->undo();                         // the removal
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
+        stack->undo();                         // the rename
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QCOMPARE(int(db().sceneCount()), 3);
         QVERIFY(!db().findScene("graf1").has_value());
         aloe = idOf(db(), "aloe");
@@ -275,14 +290,58 @@ class StudioCurationTest : public QObject {
         QCOMPARE(after.parametersJson, before.parametersJson);
         // redo all three, then undo the import and the removal again
         stack->redo();
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         stack->redo();
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QVERIFY(!db().findScene("aloe_vera").has_value());
         stack->redo();
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QVERIFY(db().findScene("graf1").has_value());
         stack->undo();
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         stack->undo();
+        QVERIFY(window.waitUntilIdle(60000));  // the views re-read it
         QVERIFY(db().findScene("aloe_vera").has_value());
         QVERIFY(!db().findScene("graf1").has_value());
+    }
+
+    /// After an edit the database is read again in the background: the views
+    /// keep the previous one until it is read, and a reload asked for while one
+    /// runs follows it, so the views end on the latest edit.
+    void reloadRunsInTheBackgroundAndFollowsTheLatestEdit() {
+        const QString path = dir_.filePath(QStringLiteral("reload.srsdb"));
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.createDatabase(path, false));
+        auto* curation = window.curation();
+        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/box.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        const auto before = window.database();
+        QCOMPARE(int(before->scenes.size()), 1);
+        const std::int64_t box = before->scenes.front().id;
+        // two edits from outside the window, a reload asked after each
+        srs::ReferenceDatabase::open(path.toStdString()).renameScene(box, "first");
+        QVERIFY(window.reloadDatabase());
+        QVERIFY(window.busy());
+        QCOMPARE(window.database(), before);  // not replaced until it has been read
+        QCOMPARE(curation->model()->entries().front().name, QStringLiteral("box"));
+        srs::ReferenceDatabase::open(path.toStdString()).renameScene(box, "second");
+        QVERIFY(window.reloadDatabase());
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY(!window.busy());
+        QCOMPARE(window.database()->scenes.front().name, std::string("second"));
+        QCOMPARE(curation->model()->entries().front().name, QStringLiteral("second"));
+        QCOMPARE(int(window.database()->references.size()), 1);
+        QCOMPARE(window.database()->references.front().id, std::string("second"));
+        // a database that can no longer be read: a message naming it, the previous one kept
+        const auto last = window.database();
+        QFile::remove(path);
+        QVERIFY(window.reloadDatabase());
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(window.database(), last);
+        QVERIFY2(window.lastError().contains(path), qPrintable(window.lastError()));
     }
 
     void reencodingTheSelectionIsTheCoresAndUndoable() {
