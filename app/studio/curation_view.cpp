@@ -5,6 +5,8 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -17,6 +19,7 @@
 #include <QLineEdit>
 #include <QListView>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -25,6 +28,7 @@
 #include <QTableView>
 #include <QTableWidget>
 #include <QToolButton>
+#include <QUrl>
 #include <QVBoxLayout>
 #include <QtConcurrent>
 #include <iterator>
@@ -85,6 +89,7 @@ CurationView::CurationView(QWidget* parent)
       reviewMatch_(new srs::widgets::ImageView(this)),
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(this)) {
+    setAcceptDrops(true);  // images, a folder or a manifest dropped: an import
     setObjectName(QStringLiteral("curationView"));
     proxy_->setSourceModel(model_);
     proxy_->setDynamicSortFilter(true);
@@ -689,6 +694,51 @@ bool CurationView::importFolder(const QString& folder, const FramePattern& patte
         fail(QString::fromStdString(e.what()));
         return false;
     }
+}
+
+bool CurationView::importDropped(const QStringList& paths) {
+    try {
+        startExamine(importItemsFromDrop(paths));
+        return true;
+    } catch (const std::exception& e) {
+        fail(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+namespace {
+
+/// The local files of a drag, or none when anything in it is not one.
+QStringList localPaths(const QMimeData* mime) {
+    QStringList paths;
+    if (mime == nullptr || !mime->hasUrls())
+        return paths;
+    for (const QUrl& url : mime->urls()) {
+        if (!url.isLocalFile())
+            return {};
+        paths << url.toLocalFile();
+    }
+    return paths;
+}
+
+}  // namespace
+
+void CurationView::dragEnterEvent(QDragEnterEvent* event) {
+    // Files are accepted while no import runs and a database is open.
+    if (!busy_ && session_ && !localPaths(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+    else
+        event->ignore();
+}
+
+void CurationView::dropEvent(QDropEvent* event) {
+    const QStringList paths = localPaths(event->mimeData());
+    if (busy_ || !session_ || paths.isEmpty()) {
+        event->ignore();
+        return;
+    }
+    event->acceptProposedAction();
+    (void)importDropped(paths);
 }
 
 bool CurationView::importManifest(const QString& manifest) {

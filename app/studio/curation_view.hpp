@@ -60,6 +60,9 @@ class CurationView : public StudioView {
     bool importFiles(const QStringList& files);
     bool importFolder(const QString& folder, const FramePattern& pattern);
     bool importManifest(const QString& manifest);
+    /// Local paths dropped onto the view: a folder, a manifest or images
+    /// (importItemsFromDrop says which import each makes).
+    bool importDropped(const QStringList& paths);
     void setImportPolicy(ImportPolicy policy) { policy_ = policy; }
     /// The review: the examined candidates and the user's choices.
     [[nodiscard]] const std::vector<ImportCandidate>& reviewCandidates() const {
@@ -108,6 +111,8 @@ class CurationView : public StudioView {
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
     void retranslate();
     void changeEvent(QEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
     [[nodiscard]] QString libraryTitle() const;
     void updateDetailsTitle();
     struct Job;

@@ -35,6 +35,45 @@ ImportItems importItemsFromFolder(const QString& folder, const FramePattern& pat
     return out;
 }
 
+ImportItems importItemsFromDrop(const QStringList& paths) {
+    if (paths.isEmpty())
+        throwBadInput("import: nothing was dropped");
+    for (const QString& p : paths)
+        if (!QFileInfo::exists(p))
+            throwBadInput(p.toStdString() + ": no such file or folder");
+    if (paths.size() == 1 && QFileInfo(paths[0]).isDir()) {
+        // the folder dialog's pair patterns in its order, then single frames
+        const FramePattern pairs[] = {
+            {"*_left.*", "*_right.*"}, {"*/view1.*", "*/view5.*"}, {"*L.*", "*R.*"}};
+        for (const auto& pattern : pairs)
+            if (!findPatternScenes(paths[0].toStdString(), pattern).scenes.empty())
+                return importItemsFromFolder(paths[0], pattern);
+        return importItemsFromFolder(paths[0], {"*.*", ""});
+    }
+    if (paths.size() == 1 && QFileInfo(paths[0]).suffix().toLower() == QStringLiteral("json"))
+        return importItemsFromManifest(paths[0]);
+    for (const QString& p : paths) {
+        if (QFileInfo(p).isDir())
+            throwBadInput(p.toStdString() +
+                          ": a folder dropped with other things; drop one folder on its own");
+        if (!isImageFile(p.toStdString()))
+            throwBadInput(p.toStdString() +
+                          ": not an image (drop images, one folder or one manifest .json)");
+    }
+    QStringList sorted = paths;
+    sorted.sort();
+    if (sorted.size() <= 2)
+        return importItemsFromFiles(sorted);
+    ImportItems out;
+    for (const QString& p : sorted) {
+        ImportItem item;
+        item.name = QFileInfo(p).completeBaseName().toStdString();
+        item.frames.emplace_back(p.toStdString());
+        out.items.push_back(std::move(item));
+    }
+    return out;
+}
+
 ImportItems importItemsFromManifest(const QString& manifest) {
     const RecognitionManifest m = readRecognitionManifest(manifest.toStdString());
     ImportItems out;

@@ -44,6 +44,18 @@ struct ImportItems {
 /// The references of a recognition manifest (id, place, frames).
 [[nodiscard]] ImportItems importItemsFromManifest(const QString& manifest);
 
+/// What was dropped onto the library (local paths), as the import it asks for:
+/// - one folder: its scenes by the first of the folder dialog's patterns
+///   (*_left / *_right, */view1 / */view5, *L / *R) that finds a pair, else one
+///   single-frame scene per image (*.*);
+/// - one .json file: a manifest's references;
+/// - one or two images: as importItemsFromFiles, the two in name order (f1
+///   first: aloeL before aloeR, view1 before view5);
+/// - three or more images: one single-frame scene each.
+/// Throws srs::Error(BadInput) naming the path for anything else (a mix of
+/// folders and files, a file that is not an image, a path that does not exist).
+[[nodiscard]] ImportItems importItemsFromDrop(const QStringList& paths);
+
 struct ImportCandidate {
     ImportItem item;
     std::string name;              ///< unique in the database (item.name, or name-2, ...)

@@ -5,8 +5,11 @@
 // back bit for bit; re-encoding the selection equal to the core's encoding
 // and undone; and a kill of the studio in the middle of an import that loses
 // no committed scene and leaves none half written.
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QLabel>
 #include <QListView>
+#include <QMimeData>
 #include <QProcess>
 #include <QSettings>
 #include <QStandardPaths>
@@ -19,7 +22,9 @@
 #include "curation_view.hpp"
 #include "demo_database.hpp"
 #include "main_window.hpp"
+#include "scene_import_job.hpp"
 #include "srs/database/reference_database.hpp"
+#include "srs/error.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
@@ -342,6 +347,111 @@ class StudioCurationTest : public QObject {
         QVERIFY(window.waitUntilIdle(60000));
         QCOMPARE(window.database(), last);
         QVERIFY2(window.lastError().contains(path), qPrintable(window.lastError()));
+    }
+
+    /// Dropping onto the library imports: drag events carrying local files are
+    /// accepted (others not); images, a folder (its pattern found) and a
+    /// manifest each make their import; anything else is refused, named.
+    void dropImportsImagesAFolderOrAManifest() {
+        using srs::studio::importItemsFromDrop;
+        // what each drop asks for (no window needed)
+        {
+            const QString left = pairs_ + QStringLiteral("/aloe_left.jpg");
+            const QString right = pairs_ + QStringLiteral("/aloe_right.jpg");
+            const auto pair = importItemsFromDrop({right, left});  // dropped in either order
+            QCOMPARE(int(pair.items.size()), 1);
+            QCOMPARE(pair.items[0].name, std::string("aloe_left"));
+            QCOMPARE(pair.items[0].frames.size(), std::size_t(2));
+            QCOMPARE(QString::fromStdString(pair.items[0].frames[0].string()), left);  // f1
+            const auto three = importItemsFromDrop({samples_ + QStringLiteral("/graf3.png"),
+                                                    samples_ + QStringLiteral("/box.png"),
+                                                    samples_ + QStringLiteral("/graf1.png")});
+            QCOMPARE(int(three.items.size()), 3);  // one single-frame scene each, by name
+            QCOMPARE(three.items[0].name, std::string("box"));
+            QCOMPARE(three.items[2].name, std::string("graf3"));
+            for (const auto& item : three.items)
+                QCOMPARE(item.frames.size(), std::size_t(1));
+            const auto folder = importItemsFromDrop({pairs_});  // *_left / *_right found
+            QCOMPARE(int(folder.items.size()), 2);
+            QCOMPARE(folder.items[0].name, std::string("aloe"));
+            QCOMPARE(folder.items[1].name, std::string("books"));
+            QVERIFY(folder.skipped.join(QLatin1Char(' ')).contains(QStringLiteral("lonely")));
+            const QString manifest = dir_.filePath(QStringLiteral("drop_manifest.json"));
+            QFile m(manifest);
+            QVERIFY(m.open(QIODevice::WriteOnly));
+            m.write(QStringLiteral(R"({"name": "drop", "kind": "recognition",
+                "references": [{"id": "boxref", "place": "lab", "frames": ["%1/box.png"]}],
+                "tests": [{"id": "t", "frames": ["%1/graf1.png"], "expect": null}]})")
+                        .arg(samples_)
+                        .toUtf8());
+            m.close();
+            const auto references = importItemsFromDrop({manifest});  // its references
+            QCOMPARE(int(references.items.size()), 1);
+            QCOMPARE(references.items[0].name, std::string("boxref"));
+            QCOMPARE(references.items[0].place, std::string("lab"));
+            const QString notes = dir_.filePath(QStringLiteral("notes.txt"));
+            QFile f(notes);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("not an image");
+            f.close();
+            // (what is dropped, the path the error must name)
+            const std::vector<std::pair<QStringList, QString>> bad{
+                {{notes}, notes},
+                {{left, pairs_}, pairs_},  // a folder with a file
+                {{dir_.filePath(QStringLiteral("missing.png"))},
+                 dir_.filePath(QStringLiteral("missing.png"))}};
+            for (const auto& [paths, named] : bad) {
+                try {
+                    (void)importItemsFromDrop(paths);
+                    QFAIL(qPrintable(paths.join(QLatin1Char(' ')) + QStringLiteral(": accepted")));
+                } catch (const srs::Error& e) {
+                    QVERIFY2(QString::fromUtf8(e.what()).contains(named), e.what());
+                }
+            }
+        }
+        // through the window's drag-and-drop events
+        const QString path = dir_.filePath(QStringLiteral("drop.srsdb"));
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.createDatabase(path, false));
+        auto* curation = window.curation();
+        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
+        auto mime = [](const QList<QUrl>& urls) {
+            auto* m = new QMimeData;
+            m->setUrls(urls);
+            return m;
+        };
+        auto drop = [&](QMimeData* m) {
+            QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, m, Qt::LeftButton,
+                                  Qt::NoModifier);
+            QCoreApplication::sendEvent(curation, &enter);
+            const bool accepted = enter.isAccepted();
+            if (accepted) {
+                QDropEvent event(QPointF(10, 10), Qt::CopyAction, m, Qt::LeftButton,
+                                 Qt::NoModifier);
+                QCoreApplication::sendEvent(curation, &event);
+            }
+            delete m;
+            return accepted;
+        };
+        QVERIFY(!drop(mime({QUrl(QStringLiteral("https://example.org/box.png"))})));
+        QVERIFY(drop(mime({QUrl::fromLocalFile(samples_ + QStringLiteral("/box.png"))})));
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(drop(mime({QUrl::fromLocalFile(pairs_)})));
+        QVERIFY(window.waitUntilIdle(120000));
+        const auto db = srs::ReferenceDatabase::open(path.toStdString());
+        QCOMPARE(int(db.sceneCount()), 3);
+        QVERIFY(db.findScene("box").has_value());
+        QCOMPARE(db.scene(idOf(db, "aloe")).summary.framePaths.size(), std::size_t(2));
+        QVERIFY(db.findScene("books").has_value());
+        QCOMPARE(int(window.database()->scenes.size()), 3);
+        // a refused drop: named, nothing added
+        QVERIFY(drop(mime({QUrl::fromLocalFile(dir_.filePath(QStringLiteral("notes.txt")))})));
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY2(curation->lastError().contains(QStringLiteral("notes.txt")),
+                 qPrintable(curation->lastError()));
+        QCOMPARE(int(srs::ReferenceDatabase::open(path.toStdString()).sceneCount()), 3);
     }
 
     void reencodingTheSelectionIsTheCoresAndUndoable() {

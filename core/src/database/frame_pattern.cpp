@@ -36,6 +36,8 @@ bool matchFrom(std::string_view p, std::size_t pi, std::string_view t, std::size
     return ti == t.size();
 }
 
+}  // namespace
+
 bool isImageFile(const std::filesystem::path& p) {
     std::string ext = p.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
@@ -43,8 +45,6 @@ bool isImageFile(const std::filesystem::path& p) {
                                           ".bmp", ".tif", ".tiff", ".webp"};
     return std::any_of(std::begin(kImages), std::end(kImages), [&](const char* e) { return ext == e; });
 }
-
-}  // namespace
 
 std::optional<std::string> globMatch(std::string_view pattern, std::string_view text) {
     std::string first;

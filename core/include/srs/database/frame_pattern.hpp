@@ -33,6 +33,10 @@ struct PatternScenes {
     std::vector<std::string> skipped;  ///< "path: why" (no partner, a second file for one name)
 };
 
+/// An image file by its extension (png, jpg, jpeg, ppm, pgm, pnm, bmp, tif,
+/// tiff, webp; any case): what a folder import looks at.
+[[nodiscard]] bool isImageFile(const std::filesystem::path& p);
+
 /// Matches `text` against the glob `pattern`; on success returns what the
 /// first `*` matched (empty when the pattern has none), shortest first.
 [[nodiscard]] std::optional<std::string> globMatch(std::string_view pattern, std::string_view text);
