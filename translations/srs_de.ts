@@ -384,13 +384,6 @@
         <source>yes — the SRS rejects every reference (G_cand %1)</source>
         <translation>ja — die SRS lehnt jede Referenz ab (G_cand %1)</translation>
     </message>
-    <message numerus="yes">
-        <source>%n scene(s) examined: %1 match a reference already in the database, %2 cannot be encoded. Check what to add.</source>
-        <translation>
-            <numerusform>%n Szene untersucht: %1 entspricht einer Referenz, die schon in der Datenbank ist, %2 kann nicht kodiert werden. Markieren Sie, was hinzukommt.</numerusform>
-            <numerusform>%n Szenen untersucht: %1 entsprechen einer Referenz, die schon in der Datenbank ist, %2 können nicht kodiert werden. Markieren Sie, was hinzukommt.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Skipped files: %1</source>
         <translation>Übersprungene Dateien: %1</translation>
@@ -508,6 +501,17 @@
         <translation>
             <numerusform>%n Szene aus der Datenbank löschen? („Rückgängig“ holt sie zurück.)</numerusform>
             <numerusform>%n Szenen aus der Datenbank löschen? („Rückgängig“ holt sie zurück.)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>no — the SRS accepts “%1”, imported above (G_cand %2, D_t %3, D_min %4%5)</source>
+        <translation>nein — die SRS akzeptiert „%1“, weiter oben importiert (G_cand %2, D_t %3, D_min %4%5)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n scene(s) examined: %1 match a reference already in the database, %2 a scene imported before them, %3 cannot be encoded. Check what to add.</source>
+        <translation>
+            <numerusform>%n Szene untersucht: %1 entspricht einer Referenz, die schon in der Datenbank ist, %2 einer zuvor importierten Szene, %3 kann nicht kodiert werden. Markieren Sie, was hinzukommt.</numerusform>
+            <numerusform>%n Szenen untersucht: %1 entsprechen einer Referenz, die schon in der Datenbank ist, %2 einer zuvor importierten Szene, %3 können nicht kodiert werden. Markieren Sie, was hinzukommt.</numerusform>
         </translation>
     </message>
 </context>

@@ -825,10 +825,11 @@ void CurationView::reportStreamedImport() {
         if (!c.error.isEmpty())
             qWarning("srs-studio: import: %s", qPrintable(c.error));
         else if (c.matchesExisting)
-            qWarning(
-                "srs-studio: import: %s looks like the reference \"%s\" (G_cand %.3f, D_t %.3f)%s",
-                c.name.c_str(), c.matchedReference.c_str(), c.trace.gCand, c.trace.dT,
-                c.add ? "; added anyway" : "; skipped");
+            qWarning("srs-studio: import: %s looks like the %s \"%s\" (G_cand %.3f, D_t %.3f)%s",
+                     c.name.c_str(),
+                     c.matchedCandidate >= 0 ? "scene imported before it" : "reference",
+                     c.matchedReference.c_str(), c.trace.gCand, c.trace.dT,
+                     c.add ? "; added anyway" : "; skipped");
     }
 }
 
@@ -839,7 +840,7 @@ bool CurationView::reviewing() const {
 void CurationView::showReview() {
     const QSignalBlocker block(reviewTable_);
     reviewTable_->setRowCount(int(candidates_.size()));
-    int matches = 0, errors = 0;
+    int matches = 0, importMatches = 0, errors = 0;
     for (int r = 0; r < int(candidates_.size()); ++r) {
         const auto& c = candidates_[std::size_t(r)];
         auto* add = new QTableWidgetItem;
@@ -861,14 +862,17 @@ void CurationView::showReview() {
             colour = QColor(250, 200, 200);
             ++errors;
         } else if (c.matchesExisting) {
-            verdict = tr("no — the SRS accepts “%1” (G_cand %2, D_t %3, D_min %4%5)")
+            verdict = (c.matchedCandidate >= 0
+                           ? tr("no — the SRS accepts “%1”, imported above (G_cand %2, D_t %3, "
+                                "D_min %4%5)")
+                           : tr("no — the SRS accepts “%1” (G_cand %2, D_t %3, D_min %4%5)"))
                           .arg(QString::fromStdString(c.matchedReference))
                           .arg(c.trace.gCand, 0, 'f', 3)
                           .arg(c.trace.dT, 0, 'f', 3)
                           .arg(c.trace.dMinUsed, 0, 'f', 3)
                           .arg(c.trace.ambiguous ? tr(", Δ_s empty: ambiguous") : QString());
             colour = QColor(255, 236, 110);
-            ++matches;
+            ++(c.matchedCandidate >= 0 ? importMatches : matches);
         } else {
             verdict = c.trace.pi.empty() ? tr("yes — the database is empty")
                                          : tr("yes — the SRS rejects every reference (G_cand %1)")
@@ -883,10 +887,11 @@ void CurationView::showReview() {
     }
     reviewTable_->resizeColumnsToContents();
     reviewTitle_->setText(
-        tr("%n scene(s) examined: %1 match a reference already in the database, %2 cannot be "
-           "encoded. Check what to add.",
+        tr("%n scene(s) examined: %1 match a reference already in the database, %2 a scene "
+           "imported before them, %3 cannot be encoded. Check what to add.",
            nullptr, int(candidates_.size()))
             .arg(matches)
+            .arg(importMatches)
             .arg(errors) +
         (skipped_.isEmpty()
              ? QString()
@@ -901,7 +906,7 @@ void CurationView::showReview() {
     reviewTable_->selectRow(first < 0 ? 0 : first);
     showReviewMatch(first < 0 ? 0 : first);
     emit finished(tr("Import examined: %1 of %2 match an existing reference")
-                      .arg(matches)
+                      .arg(matches + importMatches)
                       .arg(candidates_.size()));
 }
 
@@ -911,14 +916,23 @@ void CurationView::showReviewMatch(int row) {
     const auto& c = candidates_[std::size_t(row)];
     try {
         const cv::Mat test = readImage(c.item.frames.front()).bgr;
-        if (!c.matchesExisting || !c.comparison || c.matchedIndex < 0) {
+        const bool ofDatabase = c.matchedIndex >= 0;
+        const bool ofImport = c.matchedCandidate >= 0 && c.matchedCandidate < row;
+        if (!c.matchesExisting || !c.comparison || (!ofDatabase && !ofImport)) {
             reviewMatch_->setImage(srs::widgets::matToImage(test));
             return;
         }
-        const auto& paths = database_->scenes[std::size_t(c.matchedIndex)].framePaths;
-        const cv::Mat reference = paths.empty()
-                                      ? cv::Mat(test.size(), test.type(), cv::Scalar::all(0))
-                                      : readImage(paths.front()).bgr;
+        // the matched reference's f1: a database scene, or an import above this one
+        std::filesystem::path f1;
+        if (ofDatabase) {
+            const auto& paths = database_->scenes[std::size_t(c.matchedIndex)].framePaths;
+            if (!paths.empty())
+                f1 = paths.front();
+        } else {
+            f1 = candidates_[std::size_t(c.matchedCandidate)].item.frames.front();
+        }
+        const cv::Mat reference =
+            f1.empty() ? cv::Mat(test.size(), test.type(), cv::Scalar::all(0)) : readImage(f1).bgr;
         std::vector<cv::Point2f> p1, p2;
         for (const auto& m : c.comparison->matching.rows) {
             p1.emplace_back(float(m.x1), float(m.y1));

@@ -93,6 +93,12 @@ std::vector<ImportCandidate> examineImports(
         for (const auto& s : database->scenes)
             taken.insert(s.name);
     std::vector<ImportCandidate> out;
+    // The database's references, then the candidates to be added so far.
+    std::vector<ReferenceScene> references;
+    if (database != nullptr)
+        references = database->references;
+    const std::size_t databaseReferences = references.size();
+    std::vector<int> candidateOfReference;  // per added candidate reference: its index in out
     const int total = int(items.size());
     for (int i = 0; i < total; ++i) {
         const ImportItem& item = items[std::size_t(i)];
@@ -115,21 +121,31 @@ std::vector<ImportCandidate> examineImports(
             out.push_back(std::move(c));
             continue;
         }
-        if (database != nullptr && !database->references.empty()) {
-            QueryResult q =
-                queryScene(c.scene.cell, database->references, parameters, Variant{}, 0);
+        if (!references.empty()) {
+            QueryResult q = queryScene(c.scene.cell, references, parameters, Variant{}, 0);
             if (const auto* m = q.trace.match()) {
                 c.matchesExisting = true;
                 c.matchedReference = m->referenceId;
-                c.matchedIndex = database->indexOf(QString::fromStdString(m->referenceId));
-                if (c.matchedIndex >= 0)
-                    c.comparison = std::move(q.comparisons[std::size_t(c.matchedIndex)]);
+                std::size_t k = 0;  // the matched reference's position in `references`
+                while (k < references.size() && references[k].id != m->referenceId)
+                    ++k;
+                if (k < databaseReferences) {
+                    c.matchedIndex = database->indexOf(QString::fromStdString(m->referenceId));
+                } else if (k < references.size()) {
+                    c.matchedCandidate = candidateOfReference[k - databaseReferences];
+                }
+                if (k < references.size())
+                    c.comparison = std::move(q.comparisons[k]);
                 c.add = false;  // the user decides
             }
             c.trace = std::move(q.trace);
         }
         if (each)
             each(c);
+        if (c.add && c.error.isEmpty()) {  // the later items are compared with it too
+            references.push_back({c.name, c.scene.place, c.scene.cell});
+            candidateOfReference.push_back(int(out.size()));
+        }
         out.push_back(std::move(c));
     }
     if (step)

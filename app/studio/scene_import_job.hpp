@@ -58,20 +58,26 @@ struct ImportItems {
 
 struct ImportCandidate {
     ImportItem item;
-    std::string name;              ///< unique in the database (item.name, or name-2, ...)
-    NewScene scene;                ///< encoded, with its thumbnail
-    QString error;                 ///< could not be encoded (then never added)
-    DecisionTrace trace;           ///< the query against the database
-    bool matchesExisting = false;  ///< the SRS accepted an existing reference
+    std::string name;     ///< unique in the database (item.name, or name-2, ...)
+    NewScene scene;       ///< encoded, with its thumbnail
+    QString error;        ///< could not be encoded (then never added)
+    DecisionTrace trace;  ///< the query against the database
+    /// The SRS accepted a reference: one of the database's, or a scene of
+    /// this import examined before it and to be added (matchedCandidate).
+    bool matchesExisting = false;
     std::string matchedReference;  ///< its name
-    int matchedIndex = -1;         ///< its index in the database's scenes
+    int matchedIndex = -1;         ///< its index in the database's scenes (-1: an import)
+    int matchedCandidate = -1;     ///< or the index of the earlier candidate it matches
     std::optional<SceneComparison> comparison;  ///< with the matched reference (for drawing)
     bool add = true;                            ///< to be added (default: encoded and a new place)
 };
 
-/// Step 1. `step(done, total, name)` before each item; false stops (returns
-/// what was examined so far). `each` sees every candidate as soon as it is
-/// examined (an import without review commits it there: steps 1-3 streamed).
+/// Step 1. Each item is queried against the database's references and the
+/// items before it that are to be added (after `each`), so two photos of one
+/// new place in one import are caught too. `step(done, total, name)` before
+/// each item; false stops (returns what was examined so far). `each` sees
+/// every candidate as soon as it is examined (an import without review
+/// commits it there: steps 1-3 streamed).
 [[nodiscard]] std::vector<ImportCandidate> examineImports(
     const std::vector<ImportItem>& items, const StudioDatabase* database,
     const Parameters& parameters, const std::function<bool(int, int, const QString&)>& step,

@@ -454,6 +454,64 @@ class StudioCurationTest : public QObject {
         QCOMPARE(int(srs::ReferenceDatabase::open(path.toStdString()).sceneCount()), 3);
     }
 
+    /// One import holding two photos of a place the database does not have:
+    /// the second is compared with the first too (the SRS accepts graf1 for
+    /// graf3, as importReviewsEveryNewPlace shows with graf1 in the database),
+    /// so it is unchecked and shown beside it; the core says the same.
+    void importsAreComparedWithEachOther() {
+        const QString path = dir_.filePath(QStringLiteral("together.srsdb"));
+        MainWindow window;
+        window.setHeadless(true);
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(window.createDatabase(path, false));
+        auto* curation = window.curation();
+        curation->setImportPolicy(CurationView::ImportPolicy::Review);
+        QVERIFY(curation->importDropped({samples_ + QStringLiteral("/graf1.png"),
+                                         samples_ + QStringLiteral("/box.png"),
+                                         samples_ + QStringLiteral("/graf3.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(curation->reviewing());
+        const auto& c = curation->reviewCandidates();
+        QCOMPARE(int(c.size()), 3);  // by name: box, graf1, graf3
+        QCOMPARE(c[0].name, std::string("box"));
+        QVERIFY(c[0].add && c[1].add);  // new places
+        QCOMPARE(c[1].name, std::string("graf1"));
+        QVERIFY(!c[1].matchesExisting);  // box is not graf1's place
+        QCOMPARE(c[2].name, std::string("graf3"));
+        QVERIFY(c[2].matchesExisting);
+        QCOMPARE(c[2].matchedCandidate, 1);
+        QCOMPARE(c[2].matchedIndex, -1);
+        QCOMPARE(QString::fromStdString(c[2].matchedReference), QStringLiteral("graf1"));
+        QVERIFY(!c[2].add);
+        // the core: graf3 against box and graf1 encoded the same way
+        const srs::Parameters parameters;
+        auto encode = [&](const char* name) {
+            return srs::encodeScene(
+                       srs::loadSceneCapture(
+                           (samples_ + QLatin1Char('/') + QLatin1String(name)).toStdString()),
+                       parameters)
+                .cell;
+        };
+        const std::vector<srs::ReferenceScene> refs{{"box", "box", encode("box.png")},
+                                                    {"graf1", "graf1", encode("graf1.png")}};
+        const auto core = srs::queryScene(encode("graf3.png"), refs, parameters, {}, 0);
+        QVERIFY(core.trace.accepted());
+        QCOMPARE(QString::fromStdString(core.trace.match()->referenceId), QStringLiteral("graf1"));
+        QCOMPARE(c[2].trace.dT, core.trace.dT);
+        QVERIFY(curation->reviewTable()->item(2, 4)->text().contains(QStringLiteral("above")));
+        QCOMPARE(curation->reviewTable()->item(2, 0)->checkState(), Qt::Unchecked);
+        // shown first (the first match), beside graf1 with its correspondences
+        const QImage match = curation->reviewMatchView()->image();
+        QVERIFY(match.width() > 1000);
+        QVERIFY2(cyanPixels(match) > 50, "no correspondences drawn");
+        curation->commitReview();
+        QVERIFY(window.waitUntilIdle(120000));
+        const auto db = srs::ReferenceDatabase::open(path.toStdString());
+        QCOMPARE(int(db.sceneCount()), 2);
+        QVERIFY(!db.findScene("graf3").has_value());
+    }
+
     void reencodingTheSelectionIsTheCoresAndUndoable() {
         const QString path = dir_.filePath(QStringLiteral("reencode.srsdb"));
         MainWindow window;
