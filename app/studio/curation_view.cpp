@@ -676,34 +676,26 @@ void CurationView::cancel() {
     watcher_.cancel();  // the job stops at its next step; a commit keeps what it committed
 }
 
-bool CurationView::importFiles(const QStringList& files) {
+bool CurationView::examine(const std::function<ImportItems()>& items) {
     try {
-        startExamine(importItemsFromFiles(files));
+        startExamine(items());
         return true;
     } catch (const std::exception& e) {
         fail(QString::fromStdString(e.what()));
         return false;
     }
+}
+
+bool CurationView::importFiles(const QStringList& files) {
+    return examine([&] { return importItemsFromFiles(files); });
 }
 
 bool CurationView::importFolder(const QString& folder, const FramePattern& pattern) {
-    try {
-        startExamine(importItemsFromFolder(folder, pattern));
-        return true;
-    } catch (const std::exception& e) {
-        fail(QString::fromStdString(e.what()));
-        return false;
-    }
+    return examine([&] { return importItemsFromFolder(folder, pattern); });
 }
 
 bool CurationView::importDropped(const QStringList& paths) {
-    try {
-        startExamine(importItemsFromDrop(paths));
-        return true;
-    } catch (const std::exception& e) {
-        fail(QString::fromStdString(e.what()));
-        return false;
-    }
+    return examine([&] { return importItemsFromDrop(paths); });
 }
 
 namespace {

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 // Hand curation of the open reference database: the scenes as thumbnails in
 // a grid or as a list with their columns, search and tag filter; import (one
 // or two images, a folder of pairs by a naming pattern, the references of a
@@ -121,6 +122,8 @@ class CurationView : public StudioView {
     void showDetails();
     void applyDetails();
     void startExamine(ImportItems items);
+    /// startExamine(items()); an error from items() or from starting: false, reported.
+    bool examine(const std::function<ImportItems()>& items);
     void examined();
     void reportStreamedImport();
     void committedAll();

@@ -50,6 +50,28 @@ class StudioCurationTest : public QObject {
     QString samples_;
     QString pairs_;  ///< a folder of *_left / *_right pairs
 
+    /// A headless 1280×820 window on a new database `name`, imports under `policy`.
+    std::unique_ptr<MainWindow> windowOnNewDatabase(const QString& name,
+                                                    CurationView::ImportPolicy policy) {
+        auto window = std::make_unique<MainWindow>();
+        window->setHeadless(true);
+        window->resize(1280, 820);
+        window->show();
+        if (!window->createDatabase(dir_.filePath(name), false))
+            return nullptr;
+        window->curation()->setImportPolicy(policy);
+        return window;
+    }
+
+    /// The same, holding box.png, added as it is.
+    std::unique_ptr<MainWindow> windowWithBox(const QString& name) {
+        auto window = windowOnNewDatabase(name, CurationView::ImportPolicy::AddAll);
+        if (!window || !window->curation()->importFiles({samples_ + QStringLiteral("/box.png")}) ||
+            !window->waitUntilIdle(120000) || window->database()->scenes.size() != 1)
+            return nullptr;
+        return window;
+    }
+
     QString copySample(const QString& from, const QString& to) {
         const QString target = dir_.filePath(to);
         QDir().mkpath(QFileInfo(target).absolutePath());
@@ -196,13 +218,11 @@ class StudioCurationTest : public QObject {
 
     void everyEditIsUndoable() {
         const QString path = dir_.filePath(QStringLiteral("edits.srsdb"));
-        MainWindow window;
-        window.setHeadless(true);
-        window.resize(1280, 820);
-        window.show();
-        QVERIFY(window.createDatabase(path, false));
+        const auto owned =
+            windowOnNewDatabase(QStringLiteral("edits.srsdb"), CurationView::ImportPolicy::AddAll);
+        QVERIFY(owned);
+        MainWindow& window = *owned;
         auto* curation = window.curation();
-        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
         QVERIFY(curation->importFolder(pairs_, {"*_left.*", "*_right.*"}));
         QVERIFY(window.waitUntilIdle(120000));
         QVERIFY(curation->importFiles({samples_ + QStringLiteral("/box.png")}));
@@ -315,14 +335,10 @@ class StudioCurationTest : public QObject {
     /// runs follows it, so the views end on the latest edit.
     void reloadRunsInTheBackgroundAndFollowsTheLatestEdit() {
         const QString path = dir_.filePath(QStringLiteral("reload.srsdb"));
-        MainWindow window;
-        window.setHeadless(true);
-        window.show();
-        QVERIFY(window.createDatabase(path, false));
+        const auto owned = windowWithBox(QStringLiteral("reload.srsdb"));
+        QVERIFY(owned);
+        MainWindow& window = *owned;
         auto* curation = window.curation();
-        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
-        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/box.png")}));
-        QVERIFY(window.waitUntilIdle(120000));
         const auto before = window.database();
         QCOMPARE(int(before->scenes.size()), 1);
         const std::int64_t box = before->scenes.front().id;
@@ -411,12 +427,11 @@ class StudioCurationTest : public QObject {
         }
         // through the window's drag-and-drop events
         const QString path = dir_.filePath(QStringLiteral("drop.srsdb"));
-        MainWindow window;
-        window.setHeadless(true);
-        window.show();
-        QVERIFY(window.createDatabase(path, false));
+        const auto owned =
+            windowOnNewDatabase(QStringLiteral("drop.srsdb"), CurationView::ImportPolicy::AddAll);
+        QVERIFY(owned);
+        MainWindow& window = *owned;
         auto* curation = window.curation();
-        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
         auto mime = [](const QList<QUrl>& urls) {
             auto* m = new QMimeData;
             m->setUrls(urls);
@@ -460,13 +475,11 @@ class StudioCurationTest : public QObject {
     /// so it is unchecked and shown beside it; the core says the same.
     void importsAreComparedWithEachOther() {
         const QString path = dir_.filePath(QStringLiteral("together.srsdb"));
-        MainWindow window;
-        window.setHeadless(true);
-        window.resize(1280, 820);
-        window.show();
-        QVERIFY(window.createDatabase(path, false));
+        const auto owned = windowOnNewDatabase(QStringLiteral("together.srsdb"),
+                                               CurationView::ImportPolicy::Review);
+        QVERIFY(owned);
+        MainWindow& window = *owned;
         auto* curation = window.curation();
-        curation->setImportPolicy(CurationView::ImportPolicy::Review);
         QVERIFY(curation->importDropped({samples_ + QStringLiteral("/graf1.png"),
                                          samples_ + QStringLiteral("/box.png"),
                                          samples_ + QStringLiteral("/graf3.png")}));
@@ -514,14 +527,10 @@ class StudioCurationTest : public QObject {
 
     void reencodingTheSelectionIsTheCoresAndUndoable() {
         const QString path = dir_.filePath(QStringLiteral("reencode.srsdb"));
-        MainWindow window;
-        window.setHeadless(true);
-        window.show();
-        QVERIFY(window.createDatabase(path, false));
+        const auto owned = windowWithBox(QStringLiteral("reencode.srsdb"));
+        QVERIFY(owned);
+        MainWindow& window = *owned;
         auto* curation = window.curation();
-        curation->setImportPolicy(CurationView::ImportPolicy::AddAll);
-        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/box.png")}));
-        QVERIFY(window.waitUntilIdle(120000));
         const std::int64_t box = window.database()->scenes.front().id;
         const auto original = srs::ReferenceDatabase::open(path.toStdString()).scene(box);
         srs::Parameters stricter;
