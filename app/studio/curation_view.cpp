@@ -1070,10 +1070,10 @@ void CurationView::chooseAndImportFolder() {
     auto* second = new QComboBox(&dialog);
     first->setEditable(true);
     second->setEditable(true);
-    first->addItems({QStringLiteral("*_left.*"), QStringLiteral("*/view1.*"),
-                     QStringLiteral("*L.*"), QStringLiteral("*.*")});
-    second->addItems({QStringLiteral("*_right.*"), QStringLiteral("*/view5.*"),
-                      QStringLiteral("*R.*"), QString()});
+    for (const auto& preset : folderPatternPresets()) {
+        first->addItem(QString::fromStdString(preset.first));
+        second->addItem(QString::fromStdString(preset.second));
+    }
     connect(first, &QComboBox::currentIndexChanged, second, &QComboBox::setCurrentIndex);
     form->addRow(
         new QLabel(tr("Globs over the paths inside the folder: * matches any run of characters "

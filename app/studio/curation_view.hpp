@@ -1,5 +1,4 @@
 #pragma once
-#include <functional>
 // Hand curation of the open reference database: the scenes as thumbnails in
 // a grid or as a list with their columns, search and tag filter; import (one
 // or two images, a folder of pairs by a naming pattern, the references of a
@@ -9,6 +8,7 @@
 #include <QFutureWatcher>
 #include <QWidget>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 

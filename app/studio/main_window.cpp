@@ -81,6 +81,13 @@ QByteArray readResource(const QString& path) {
         return {};
     return f.readAll();
 }
+
+/// The error of reading the database at `path`, naming it.
+QString databaseError(const QString& path, const std::exception& e) {
+    const QString message = QString::fromStdString(e.what());
+    return message.contains(path) ? message : path + QStringLiteral(": ") + message;
+}
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -495,10 +502,7 @@ bool MainWindow::openDatabase(const QString& path, bool interactive) {
     try {
         database_ = loadStudioDatabase(path);
     } catch (const std::exception& e) {
-        QString message = QString::fromStdString(e.what());
-        if (!message.contains(path))
-            message = path + QStringLiteral(": ") + message;
-        reportError(message, interactive);
+        reportError(databaseError(path, e), interactive);
         return false;
     }
     lastError_.clear();
@@ -569,9 +573,7 @@ bool MainWindow::reloadDatabase() {
         try {
             r.database = loadStudioDatabase(path);
         } catch (const std::exception& e) {
-            r.error = QString::fromStdString(e.what());
-            if (!r.error.contains(path))
-                r.error = path + QStringLiteral(": ") + r.error;
+            r.error = databaseError(path, e);
         }
         return r;
     }));

@@ -22,6 +22,12 @@ ImportItems importItemsFromFiles(const QStringList& files) {
     return {{item}, {}};
 }
 
+const std::vector<FramePattern>& folderPatternPresets() {
+    static const std::vector<FramePattern> presets = {
+        {"*_left.*", "*_right.*"}, {"*/view1.*", "*/view5.*"}, {"*L.*", "*R.*"}, {"*.*", ""}};
+    return presets;
+}
+
 ImportItems importItemsFromFolder(const QString& folder, const FramePattern& pattern) {
     const PatternScenes found = findPatternScenes(folder.toStdString(), pattern);
     ImportItems out;
@@ -42,13 +48,11 @@ ImportItems importItemsFromDrop(const QStringList& paths) {
         if (!QFileInfo::exists(p))
             throwBadInput(p.toStdString() + ": no such file or folder");
     if (paths.size() == 1 && QFileInfo(paths[0]).isDir()) {
-        // the folder dialog's pair patterns in its order, then single frames
-        const FramePattern pairs[] = {
-            {"*_left.*", "*_right.*"}, {"*/view1.*", "*/view5.*"}, {"*L.*", "*R.*"}};
-        for (const auto& pattern : pairs)
+        const auto& presets = folderPatternPresets();
+        for (const auto& pattern : presets)
             if (!findPatternScenes(paths[0].toStdString(), pattern).scenes.empty())
                 return importItemsFromFolder(paths[0], pattern);
-        return importItemsFromFolder(paths[0], {"*.*", ""});
+        return importItemsFromFolder(paths[0], presets.back());  // names the folder: no scene
     }
     if (paths.size() == 1 && QFileInfo(paths[0]).suffix().toLower() == QStringLiteral("json"))
         return importItemsFromManifest(paths[0]);
@@ -64,13 +68,9 @@ ImportItems importItemsFromDrop(const QStringList& paths) {
     sorted.sort();
     if (sorted.size() <= 2)
         return importItemsFromFiles(sorted);
-    ImportItems out;
-    for (const QString& p : sorted) {
-        ImportItem item;
-        item.name = QFileInfo(p).completeBaseName().toStdString();
-        item.frames.emplace_back(p.toStdString());
-        out.items.push_back(std::move(item));
-    }
+    ImportItems out;  // one single-frame scene per image
+    for (const QString& p : sorted)
+        out.items.push_back(importItemsFromFiles({p}).items.front());
     return out;
 }
 
@@ -126,16 +126,14 @@ std::vector<ImportCandidate> examineImports(
             if (const auto* m = q.trace.match()) {
                 c.matchesExisting = true;
                 c.matchedReference = m->referenceId;
-                std::size_t k = 0;  // the matched reference's position in `references`
-                while (k < references.size() && references[k].id != m->referenceId)
-                    ++k;
-                if (k < databaseReferences) {
-                    c.matchedIndex = database->indexOf(QString::fromStdString(m->referenceId));
-                } else if (k < references.size()) {
+                // Π_s is in the order of `references`: the database's scenes, then
+                // the candidates added so far
+                const std::size_t k = *q.trace.candidate;
+                if (k < databaseReferences)
+                    c.matchedIndex = int(k);
+                else
                     c.matchedCandidate = candidateOfReference[k - databaseReferences];
-                }
-                if (k < references.size())
-                    c.comparison = std::move(q.comparisons[k]);
+                c.comparison = std::move(q.comparisons[k]);
                 c.add = false;  // the user decides
             }
             c.trace = std::move(q.trace);

@@ -39,15 +39,17 @@ struct ImportItems {
 /// One image: a single-frame scene; two: a sideways pair (the first is f1).
 /// The name is f1's base name. Throws srs::Error(BadInput) for 0 or > 2 files.
 [[nodiscard]] ImportItems importItemsFromFiles(const QStringList& files);
+/// The folder import's naming patterns to offer, in order: f1 / f2 side by
+/// side, one folder per scene (Middlebury), L / R suffixes, single frames.
+[[nodiscard]] const std::vector<FramePattern>& folderPatternPresets();
 /// A folder of scenes by a pattern (srs::findPatternScenes).
 [[nodiscard]] ImportItems importItemsFromFolder(const QString& folder, const FramePattern& pattern);
 /// The references of a recognition manifest (id, place, frames).
 [[nodiscard]] ImportItems importItemsFromManifest(const QString& manifest);
 
 /// What was dropped onto the library (local paths), as the import it asks for:
-/// - one folder: its scenes by the first of the folder dialog's patterns
-///   (*_left / *_right, */view1 / */view5, *L / *R) that finds a pair, else one
-///   single-frame scene per image (*.*);
+/// - one folder: its scenes by the first of folderPatternPresets() that finds
+///   a scene (the pair patterns first, so single frames only when no pair);
 /// - one .json file: a manifest's references;
 /// - one or two images: as importItemsFromFiles, the two in name order (f1
 ///   first: aloeL before aloeR, view1 before view5);

@@ -1,19 +1,20 @@
 #pragma once
-#include <array>
 // The decision stepper over a test manifest. Three caches, three costs:
 //  - the Scene cells of the tests (and, for the no_roi / no_depth_weight
 //    ablations, of the references re-encoded from their frames), per encoding
 //    key: built in the background only when the variant needs an encoding not
 //    yet made;
 //  - Π_s of every test for each of the N_iter runs (run k seeds RANSAC with
-//    k, sec 7.2): re-matched in the background when d_ratio, N_iter or the
-//    variant's channel mask change;
+//    k, sec 7.2), for every channel mask from one matching of all channels:
+//    re-matched in the background when d_ratio or N_iter change;
 //  - the decisions: taken again at once from the cached Π_s when t_%, N_top,
-//    D_min, D*_min or a decision-only variant change (srs::decideScene).
+//    D_min, D*_min, a decision-only or a channel variant change
+//    (srs::decideScene).
 // Next/previous, right or wrong against `expect`, the running P_acc / P_rej /
 // P_overall over all runs (eq 7.1, 7.2), a filter to the wrong decisions.
 #include <QFutureWatcher>
 #include <QWidget>
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
