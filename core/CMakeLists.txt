@@ -60,7 +60,7 @@ endif()
 file(GLOB SRS_SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
 srs_core_stage(scene SOURCES ${SRS_SCENE_SOURCES}
   PUBLIC_DEPS srs_base srs_decision srs_features srs_saliency srs_depth opencv_core
-  PRIVATE_DEPS Eigen3::Eigen)
+  PRIVATE_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 srs_core_stage(database SOURCES src/database/reference_database.cpp
           src/database/scene_import.cpp src/database/frame_pattern.cpp

@@ -9,6 +9,7 @@
 #include "srs/database/reference_database.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
+#include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_cell_file.hpp"
 
 namespace srs::cli {
@@ -175,6 +176,31 @@ void setupDb(CLI::App& app) {
         auto d = ReferenceDatabase::open(o->db);
         d.setTags(sceneId(d, o->target), o->tags);
         std::cout << "tagged " << o->target << '\n';
+    });
+
+    auto* calibrateCmd = db->add_subcommand(
+        "calibrate",
+        "Calibrate the decision's floors (t_%, D_min, D*_min) on the database's own "
+        "cross-place comparisons and store the calibration (docs/real_photos.md).");
+    dbArg(calibrateCmd);
+    calibrateCmd->add_option("--params", o->params, "parameters JSON (its decision.* rate)");
+    calibrateCmd->add_flag("--json", o->json, "the calibration as JSON");
+    calibrateCmd->callback([o] {
+        Parameters parameters = parametersFromOption(o->params);
+        auto d = ReferenceDatabase::open(o->db);
+        const auto references = loadReferences(d);
+        std::vector<std::string> notes;
+        auto c = databaseCalibration(d, references, parameters, true, 0, &notes);
+        setCalibratedFloors(c, parameters.decision.calibrationFalseAcceptRate,
+                            static_cast<std::size_t>(parameters.decision.calibrationMinPairs));
+        for (const auto& n : notes) std::cerr << "srs db calibrate: " << n << '\n';
+        if (o->json) {
+            std::cout << nlohmann::ordered_json::parse(calibrationToJson(c)).dump(2) << '\n';
+            return;
+        }
+        std::cout << c.comparisons.size() << " comparisons (" << c.crossPlace << " cross-place, "
+                  << c.samePlace << " same-place; " << c.reused << " reused)\n";
+        for (const auto& n : calibrationNotes(c)) std::cout << n << '\n';
     });
 
     auto* exportCmd = db->add_subcommand("export", "Write every scene's Scene cell (.srsc) and scenes.json into DIR.");

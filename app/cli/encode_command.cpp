@@ -29,6 +29,7 @@ const char* const kChannels[3] = {"H", "S", "V"};
 nlohmann::ordered_json summary(const SceneEncoding& e) {
     nlohmann::ordered_json j;
     j["frame_size"] = {e.cell.frameSize.width, e.cell.frameSize.height};
+    j["working_size"] = {e.cell.workingSize.width, e.cell.workingSize.height};
     j["has_depth"] = e.cell.hasDepth;
     j["greyscale"] = e.cell.greyscale;
     nlohmann::ordered_json channels;

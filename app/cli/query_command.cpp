@@ -14,7 +14,9 @@
 #include "srs/error.hpp"
 #include "srs/features/feature_drawing.hpp"
 #include "srs/image/image_io.hpp"
+#include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_encoder.hpp"
+#include <optional>
 
 namespace srs::cli {
 namespace {
@@ -88,12 +90,30 @@ void runQuery(const QueryOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const Variant variant = variantFromName(o.variant);
     if (variant.rule == DecisionRule::BagOfWords) throwBadInput("srs query: the bow variant runs in srs evaluate");
-    const auto db = ReferenceDatabase::open(o.db);
+    auto db = ReferenceDatabase::open(o.db);
     const auto references = loadReferences(db);
     const SceneCapture capture = loadSceneCapture(o.f1, o.f2);
     EncodingOptions encoding = EncodingOptions::fromVariant(variant);
     const auto encoded = encodeScene(capture, parameters, encoding);
-    const auto q = queryScene(encoded.cell, references, parameters, variant, o.seed, o.threads);
+    QueryResult q;
+    std::optional<DecisionCalibration> calibration;
+    if (parameters.decision.calibrated) {
+        // decision.calibrated: the floors from the database's own cross-place comparisons,
+        // brought up to date and stored back (a read-only database is calibrated in memory).
+        std::vector<std::string> notes;
+        try {
+            calibration = databaseCalibration(db, references, parameters, true, o.threads, &notes);
+        } catch (const Error& e) {
+            if (e.kind() != ErrorKind::Io) throw;
+            notes.push_back(std::string("the calibration could not be stored: ") + e.what());
+            calibration = databaseCalibration(db, references, parameters, false, o.threads);
+        }
+        for (const auto& n : notes) std::cerr << "srs query: " << n << '\n';
+        q = queryCalibrated(encoded.cell, references, parameters, variant, o.seed, *calibration,
+                            o.threads);
+    } else {
+        q = queryScene(encoded.cell, references, parameters, variant, o.seed, o.threads);
+    }
     if (!o.draw.empty() && q.trace.candidate) {
         const std::size_t k = *q.trace.candidate;
         const auto& ref = db.scene(*db.findScene(references[k].id));
@@ -127,6 +147,8 @@ void runQuery(const QueryOptions& o) {
         j["test_has_depth"] = encoded.cell.hasDepth;
         j["query_ms"] = q.milliseconds;
         j["warnings"] = encoded.warnings;
+        j["working_size"] = {encoded.cell.workingSize.width, encoded.cell.workingSize.height};
+        if (calibration) j["calibration"] = nlohmann::ordered_json::parse(calibrationToJson(*calibration));
         j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
         std::cout << j.dump(2) << '\n';
         return;

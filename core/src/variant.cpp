@@ -14,11 +14,45 @@ std::string Variant::encodingKey() const {
     return "srs";  // channel masks select among the channels of the full encoding
 }
 
+// The values were chosen on the four dev sets together (docs/real_photos.md, "Sweep").
+std::string_view workingResolutionOverlay() {
+    return R"({"features": {"working_long_side": 640}})";
+}
+std::string_view keypointBudgetOverlay() {
+    return R"({"features": {"keypoint_budget_min": 60, "keypoint_budget_max": 150,)"
+           R"( "ransac_min_points": 12, "ransac_points_per_trial": 8}})";
+}
+std::string_view calibratedDecisionOverlay() {
+    return R"({"decision": {"calibrated": true, "calibration_false_accept_rate": 0.01}})";
+}
+
+std::string realPhotoProfileJson() {
+    return R"({
+  "features": {
+    "working_long_side": 640,
+    "keypoint_budget_min": 60,
+    "keypoint_budget_max": 150,
+    "ransac_min_points": 12,
+    "ransac_points_per_trial": 8
+  },
+  "decision": {
+    "calibrated": true,
+    "calibration_false_accept_rate": 0.01
+  }
+}
+)";
+}
+
 const std::vector<std::string>& allVariantNames() {
     static const std::vector<std::string> names = {
         "srs",    "simp10",  "simp5",   "dis_x",  "dis_y",  "dis_z",
         "en_x",   "en_y",    "en_z",    "dis_gs", "dis_sat", "dis_hue",
         "en_gs",  "en_sat",  "en_hue",  "bow",    "no_roi", "no_depth_weight"};
+    return names;
+}
+
+const std::vector<std::string>& realPhotoVariantNames() {
+    static const std::vector<std::string> names = {"srs_cal", "srs_wr", "srs_kb", "srs_dc"};
     return names;
 }
 
@@ -31,6 +65,22 @@ Variant variantFromName(std::string_view name) {
     };
     auto dimIndex = [](char c) { return c == 'x' ? 0 : c == 'y' ? 1 : 2; };
     if (name == "srs") return v;
+    if (name == "srs_wr") {
+        v.parametersOverlay = workingResolutionOverlay();
+        return v;
+    }
+    if (name == "srs_kb") {
+        v.parametersOverlay = keypointBudgetOverlay();
+        return v;
+    }
+    if (name == "srs_dc") {
+        v.parametersOverlay = calibratedDecisionOverlay();
+        return v;
+    }
+    if (name == "srs_cal") {
+        v.parametersOverlay = realPhotoProfileJson();
+        return v;
+    }
     if (name == "simp10" || name == "simp5") {
         v.rule = DecisionRule::Simple;
         v.simplePercent = name == "simp10" ? 10.0 : 5.0;
@@ -68,6 +118,7 @@ Variant variantFromName(std::string_view name) {
     }
     std::string known;
     for (const auto& n : allVariantNames()) known += (known.empty() ? "" : " ") + n;
+    for (const auto& n : realPhotoVariantNames()) known += " " + n;
     throwBadInput("unknown variant \"" + std::string(name) + "\"; variants: " + known);
 }
 

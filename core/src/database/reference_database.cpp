@@ -17,6 +17,7 @@ constexpr int kApplicationId = 0x53525344;  // "SRSD"
 
 // Schema history. Each entry migrates version i to i + 1 inside one transaction.
 // v1: scenes, tags. v2: places (several snapshots per place, sec 7.1.4).
+// v3: decision calibrations (decision_calibration.hpp), one per calibrationHash.
 const char* const kMigrations[] = {
     // 0 -> 1
     "CREATE TABLE scenes ("
@@ -38,6 +39,11 @@ const char* const kMigrations[] = {
     // 1 -> 2
     "ALTER TABLE scenes ADD COLUMN place TEXT NOT NULL DEFAULT '';"
     "UPDATE scenes SET place = name WHERE place = '';",
+    // 2 -> 3
+    "CREATE TABLE calibrations ("
+    "  parameters_hash TEXT PRIMARY KEY,"
+    "  made TEXT NOT NULL,"
+    "  json TEXT NOT NULL);",
 };
 static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kDatabaseSchemaVersion);
 
@@ -398,6 +404,22 @@ SceneRecord ReferenceDatabase::scene(std::int64_t id) const {
     r.parametersJson = b.text(1);
     r.cell = deserialiseSceneCell(b.blob(2), path_.string() + " scene " + std::to_string(id));
     return r;
+}
+
+std::optional<std::string> ReferenceDatabase::calibration(std::uint64_t parametersHash) const {
+    Statement s(db_.get(), path_, "SELECT json FROM calibrations WHERE parameters_hash = ?");
+    s.bind(1, hashHex(parametersHash));
+    if (!s.step()) return std::nullopt;
+    return s.text(0);
+}
+
+void ReferenceDatabase::storeCalibration(std::uint64_t parametersHash, const std::string& json) {
+    Transaction t(db_.get(), path_);
+    Statement s(db_.get(), path_,
+                "INSERT OR REPLACE INTO calibrations(parameters_hash, made, json) VALUES (?,?,?)");
+    s.bind(1, hashHex(parametersHash)).bind(2, nowIso8601()).bind(3, json);
+    s.step();
+    t.commit();
 }
 
 std::size_t ReferenceDatabase::sceneCount() const {

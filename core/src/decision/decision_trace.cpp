@@ -48,6 +48,7 @@ const MatchStatisticRow* DecisionTrace::match() const {
 std::string DecisionTrace::explanation() const {
     std::ostringstream out;
     const auto& p = parameters;
+    for (const auto& n : notes) out << n << '\n';
     if (pi.empty()) {
         out << "The reference database is empty (Π_s has no rows): nothing can match, REJECT.";
         return out.str();
@@ -164,6 +165,7 @@ std::string DecisionTrace::toJson(int indent) const {
     j["match"] = match() ? ordered_json(match()->referenceId) : ordered_json(nullptr);
     if (match() && !match()->place.empty()) j["match_place"] = match()->place;
     j["explanation"] = explanation();
+    if (!notes.empty()) j["notes"] = notes;
     return j.dump(indent);
 }
 

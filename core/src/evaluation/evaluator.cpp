@@ -17,6 +17,7 @@
 #include "srs/error.hpp"
 #include "srs/evaluation/bag_of_words.hpp"
 #include "srs/features/surf.hpp"
+#include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/scene/scene_query.hpp"
 
@@ -104,26 +105,51 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         scenes.push_back(&t);
     const std::size_t nRef = manifest.references.size();
 
+    // A variant's parameters: the run's, with its overlay (srs_cal & co) laid over them.
+    const auto parametersOf = [&](const Variant& v) {
+        if (v.parametersOverlay.empty())
+            return parameters;
+        Parameters p = parametersFromJson(v.parametersOverlay, "variant " + v.name, parameters);
+        validate(p);
+        return p;
+    };
+    // The encoding a variant needs: its encoding setting under its parameters' encoding hash.
+    const auto encodingOf = [&](const Variant& v) {
+        if (v.rule == DecisionRule::BagOfWords)
+            return std::string("srs");
+        const std::string key = v.encodingKey();
+        if (v.parametersOverlay.empty())
+            return key;
+        const Parameters p = parametersOf(v);
+        return encodingHash(p) == encodingHash(parameters) ? key
+                                                           : key + "@" + encodingHashHex(p);
+    };
     // One encoding per encoding setting, reused across iterations and variants.
     std::map<std::string, std::vector<EncodedScene>> encodings;
+    std::map<std::string, double> encodeMsByKey;
     std::vector<double> encodeMs;
     for (const auto& v : options.variants) {
-        const std::string key =
-            v.rule == DecisionRule::BagOfWords ? std::string("srs") : v.encodingKey();
+        const std::string key = encodingOf(v);
         if (encodings.count(key))
             continue;
         progress("encoding (" + key + ")", 0, scenes.size());
         EncodingOptions eo;
-        eo.useRoi = key != "no_roi";
-        eo.useDepthWeight = key != "no_depth_weight";
-        encodings[key] = encodeAll(scenes, parameters, eo, options.threads, [&](std::size_t d) {
-            progress("encoding (" + key + ")", d, scenes.size());
-        });
+        eo.useRoi = v.rule == DecisionRule::BagOfWords || v.useRoi;
+        eo.useDepthWeight = v.rule == DecisionRule::BagOfWords || v.useDepthWeight;
+        encodings[key] =
+            encodeAll(scenes, v.rule == DecisionRule::BagOfWords ? parameters : parametersOf(v),
+                      eo, options.threads,
+                      [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); });
+        std::vector<double> ms;
+        for (const auto& e : encodings[key])
+            ms.push_back(e.ms);
+        encodeMsByKey[key] = median(ms);
         if (key == "srs" || encodeMs.empty())
-            for (const auto& e : encodings[key])
-                encodeMs.push_back(e.ms);
+            encodeMs = ms;
     }
     result.encodeMsMedian = median(encodeMs);
+    // Calibrations of the decision, per encoding (references only, never the tests).
+    std::map<std::string, DecisionCalibration> calibrations;
 
     const int nIter = options.iterations;
     const std::size_t nTests = manifest.tests.size();
@@ -139,7 +165,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
     std::map<std::string, std::vector<Matched>> matchings;
     const auto matchingFor =
         [&](const std::string& key, const std::vector<EncodedScene>& enc,
-            const std::vector<ReferenceScene>& refs) -> const std::vector<Matched>& {
+            const std::vector<ReferenceScene>& refs,
+            const Parameters& matchParameters) -> const std::vector<Matched>& {
         if (const auto it = matchings.find(key); it != matchings.end())
             return it->second;
         std::vector<Matched> matched(nRuns);
@@ -150,7 +177,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
             const auto start = std::chrono::steady_clock::now();
             auto comparisons =
-                compareWithReferences(enc[nRef + t].cell, refs, parameters, everyChannel, k, 1);
+                compareWithReferences(enc[nRef + t].cell, refs, matchParameters, everyChannel, k, 1);
             const double ms =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
@@ -165,9 +192,10 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
     for (const auto& variant : options.variants) {
         VariantSummary summary;
         summary.name = variant.name;
-        const auto& enc =
-            encodings[variant.rule == DecisionRule::BagOfWords ? std::string("srs")
-                                                               : variant.encodingKey()];
+        const std::string encodingKey = encodingOf(variant);
+        const auto& enc = encodings[encodingKey];
+        const Parameters variantParameters = parametersOf(variant);
+        summary.encodeMsMedian = encodeMsByKey[encodingKey];
         std::vector<ReferenceScene> refs;
         for (std::size_t r = 0; r < nRef; ++r)
             refs.push_back({manifest.references[r].id, manifest.references[r].place, enc[r].cell});
@@ -198,7 +226,25 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                         run;  // deterministic
             }
         } else {
-            const std::vector<Matched>& matched = matchingFor(variant.encodingKey(), enc, refs);
+            const std::vector<Matched>& matched =
+                matchingFor(encodingKey, enc, refs, variantParameters);
+            DecisionParameters decisionParameters = variantParameters.decision;
+            if (variantParameters.decision.calibrated) {
+                auto it = calibrations.find(encodingKey);
+                if (it == calibrations.end()) {
+                    progress("calibrating (" + encodingKey + ")", 0, 1);
+                    it = calibrations
+                             .emplace(encodingKey,
+                                      calibrateDecision(refs, variantParameters, options.threads))
+                             .first;
+                }
+                DecisionCalibration calibration = it->second;
+                setCalibratedFloors(
+                    calibration, variantParameters.decision.calibrationFalseAcceptRate,
+                    static_cast<std::size_t>(variantParameters.decision.calibrationMinPairs));
+                decisionParameters = calibratedDecisionParameters(decisionParameters, calibration);
+                summary.notes = calibrationNotes(calibration);
+            }
             std::atomic<std::size_t> done{0};
             const std::size_t total = runs.size();
             parallelFor(total, options.threads, [&](std::size_t i) {
@@ -207,10 +253,10 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                 std::vector<MatchStatisticRow> pi;
                 pi.reserve(nRef);
                 for (std::size_t r = 0; r < nRef; ++r)
-                    pi.push_back(statisticRow(matched[i].perReference[r], test, refs[r], parameters,
-                                              variant.channels));
+                    pi.push_back(statisticRow(matched[i].perReference[r], test, refs[r],
+                                              variantParameters, variant.channels));
                 const DecisionTrace trace =
-                    decideScene(std::move(pi), parameters.decision, variant);
+                    decideScene(std::move(pi), decisionParameters, variant);
                 Run run;
                 run.accepted = trace.accepted();
                 if (const auto* m = trace.match())
@@ -302,6 +348,9 @@ std::string evaluationToJson(const EvaluationResult& r) {
         x["recall_at_100_precision"] = v.pr.recallAt100Precision;
         x["keypoints_median"] = num(v.keypointsMedian);
         x["query_ms_per_reference_median"] = num(v.queryMsPerReferenceMedian);
+        x["encode_ms_median"] = num(v.encodeMsMedian);
+        if (!v.notes.empty())
+            x["notes"] = v.notes;
         ordered_json pr = ordered_json::array();
         for (const auto& p : v.pr.points)
             pr.push_back({p.threshold, p.precision, p.recall});
@@ -350,6 +399,10 @@ std::string evaluationToMarkdown(const EvaluationResult& r) {
             << f(v.pr.averagePrecision, 3) << " | " << f(v.pr.recallAt100Precision, 3) << " | "
             << f(v.keypointsMedian, 0) << " | " << f(v.queryMsPerReferenceMedian, 3) << " |\n";
     out << "\nEncoding: median " << f(r.encodeMsMedian, 0) << " ms per scene.\n\n";
+    for (const auto& v : r.variants)
+        for (const auto& n : v.notes)
+            out << "* " << v.name << ": " << n << "\n";
+    out << "\n";
     for (const auto& v : r.variants) {
         if (v.name != "srs")
             continue;

@@ -65,12 +65,40 @@ SurfResult detectAndDescribe(const cv::Mat& image, const FeatureParameters& para
     // (A reference, so that the worker threads below use this thread's table.)
     IntegralImage& integral = callerIntegralImage();
     integral.assign(image);
+    // surf_min_keypoints: detect down to the lower threshold, then keep those
+    // above the threshold or, if they are too few, the strongest up to the minimum.
+    const bool makeUp = params.surfMinKeypoints > 0 &&
+                        params.surfMinThreshold < params.surfHessianThreshold;
+    FeatureParameters detectParams = params;
+    if (makeUp)
+        detectParams.surfHessianThreshold = params.surfMinThreshold;
     detail::FastHessianDetections detections =
-        detail::detectFastHessian(integral, params, mask, result.threadsUsed);
+        detail::detectFastHessian(integral, detectParams, mask, result.threadsUsed);
     result.candidates = detections.candidates;
     result.rejectedByInterpolation = detections.rejectedByInterpolation;
     result.rejectedByMask = detections.rejectedByMask;
     std::vector<SurfKeypoint>& keypoints = detections.keypoints;
+    if (makeUp) {
+        std::vector<int> order(keypoints.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+            return keypoints[a].response > keypoints[b].response;
+        });
+        const auto above = static_cast<std::size_t>(
+            std::count_if(keypoints.begin(), keypoints.end(), [&](const SurfKeypoint& k) {
+                return k.response > params.surfHessianThreshold;
+            }));
+        const std::size_t keep = std::min(
+            keypoints.size(), std::max(above, static_cast<std::size_t>(params.surfMinKeypoints)));
+        order.resize(keep);
+        std::sort(order.begin(), order.end());
+        std::vector<SurfKeypoint> kept;
+        kept.reserve(order.size());
+        for (const int i : order)
+            kept.push_back(keypoints[static_cast<std::size_t>(i)]);
+        result.addedBelowThreshold = static_cast<int>(keep - above);
+        keypoints = std::move(kept);
+    }
 
     // Cap by response: the strongest survive (ties: earlier detection first),
     // and keep their detection order.

@@ -14,6 +14,15 @@ void describe(DecisionParameters& p, FieldVisitor& v) {
                 "min_of_families: the prose of eq 6.16");
     v.field("min_matches_for_correlation", p.minMatchesForCorrelation, 2, 1000000,
             "below this many matches a rank correlation is undefined and counts 0");
+    v.field("calibrated", p.calibrated,
+            "t_%, D_min and D*_min calibrated on the database's cross-place comparisons (not the "
+            "thesis; docs/real_photos.md)");
+    v.field("calibration_false_accept_rate", p.calibrationFalseAcceptRate, 0.0, 0.5,
+            "calibrated floors: share of cross-place comparisons of the database above them");
+    v.field("calibration_max_pairs", p.calibrationMaxPairs, 1, 10000000,
+            "calibration: cross-place comparisons sampled at most (deterministic sample)");
+    v.field("calibration_min_pairs", p.calibrationMinPairs, 1, 10000000,
+            "calibration: fewer cross-place comparisons than this fall back to the fixed floors");
 }
 
 }  // namespace srs

@@ -12,7 +12,20 @@ void describe(FeatureParameters& p, FieldVisitor& v) {
     v.field("surf_upright", p.surfUpright, "U-SURF: no orientation");
     v.field("surf_max_keypoints", p.surfMaxKeypoints, 0, 10000000,
             "keep at most this many keypoints by response (0: all)");
+    v.field("surf_min_keypoints", p.surfMinKeypoints, 0, 10000000,
+            "0: none; else fewer keypoints above the threshold are made up to this many by the "
+            "strongest above surf_min_threshold");
+    v.field("surf_min_threshold", p.surfMinThreshold, 0.0, 1e12,
+            "the lowest det(H) threshold surf_min_keypoints may reach");
     v.field("threads", p.threads, 0, 256, "worker threads (0: all)");
+    v.field("working_long_side", p.workingLongSide, 0, 8192,
+            "resample every frame to this long side before saliency and SURF (0: as given, the "
+            "thesis; docs/real_photos.md)");
+    v.field("keypoint_budget_min", p.keypointBudgetMin, 0, 100000,
+            "per channel, at least this many salient keypoints when the frame has them (0: no "
+            "budget, the thesis)");
+    v.field("keypoint_budget_max", p.keypointBudgetMax, 0, 100000,
+            "per channel, at most this many salient keypoints, the strongest (0: no cap)");
     v.field("hue_min_saturation", p.hueMinSaturation, 0.0, 1.0,
             "no hue keypoints where saturation is below this (sec 5.1.1)");
     v.field(

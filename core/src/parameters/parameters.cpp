@@ -295,6 +295,12 @@ void validate(const Parameters& p) {
     if (p.features.ransacPointsPerTrial > p.features.ransacMinPoints)
         throwBadInput("parameters: features.ransac_points_per_trial must not exceed "
                       "features.ransac_min_points");
+    if (p.features.keypointBudgetMin > 0 && p.features.keypointBudgetMax > 0 &&
+        p.features.keypointBudgetMin > p.features.keypointBudgetMax)
+        throwBadInput("parameters: features.keypoint_budget_min (" +
+                      std::to_string(p.features.keypointBudgetMin) +
+                      ") must not exceed features.keypoint_budget_max (" +
+                      std::to_string(p.features.keypointBudgetMax) + ")");
     if (p.depth.consistencyNeighbours > 0 && p.depth.consistencySupport > p.depth.consistencyNeighbours)
         throwBadInput("parameters: depth.consistency_support (" + std::to_string(p.depth.consistencySupport) +
                       ") must not exceed depth.consistency_neighbours (" +

@@ -97,6 +97,8 @@ std::string serialiseSceneCell(const SceneCell& cell) {
     w.put<std::uint8_t>(static_cast<std::uint8_t>((cell.hasDepth ? 1 : 0) | (cell.greyscale ? 2 : 0)));
     w.put<std::int32_t>(cell.frameSize.width);
     w.put<std::int32_t>(cell.frameSize.height);
+    w.put<std::int32_t>(cell.workingSize.width);  // since version 2
+    w.put<std::int32_t>(cell.workingSize.height);
     for (std::uint8_t c = 0; c < 3; ++c) {
         const auto& m = cell.channels[c];
         if (!m.descriptors.empty() &&
@@ -135,7 +137,7 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
     char magic[8];
     r.copy(magic, sizeof magic, "magic");
     const auto version = r.get<std::uint32_t>("format version");
-    if (version != kSceneCellFormatVersion)
+    if (version != kSceneCellFormatVersion && version != 1)
         r.fail("format version " + std::to_string(version) + " is not supported (this srs reads " +
                std::to_string(kSceneCellFormatVersion) + ")");
     if (bytes.size() < r.position() + 8) r.fail("truncated: no room for the checksum");
@@ -155,6 +157,14 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
     cell.frameSize.width = r.get<std::int32_t>("frame width");
     cell.frameSize.height = r.get<std::int32_t>("frame height");
     if (cell.frameSize.width < 0 || cell.frameSize.height < 0) r.fail("negative frame size");
+    if (version >= 2) {
+        cell.workingSize.width = r.get<std::int32_t>("working width");
+        cell.workingSize.height = r.get<std::int32_t>("working height");
+        if (cell.workingSize.width < 0 || cell.workingSize.height < 0)
+            r.fail("negative working size");
+    } else {
+        cell.workingSize = cell.frameSize;  // version 1: encoded as given
+    }
     constexpr std::size_t kRowBytes = 6 * sizeof(float) + 1 + kDescriptorLength * sizeof(float);
     for (std::uint8_t c = 0; c < 3; ++c) {
         if (r.get<std::uint8_t>("channel id") != c) r.fail("channels out of order");

@@ -316,23 +316,158 @@ void mergeChannel(ChannelOutput& out, ChannelFlow& flow,
     warnings.insert(warnings.end(), out.warnings.begin(), out.warnings.end());
 }
 
+/// The keypoint budget (features.keypoint_budget_min/max) on the salient
+/// keypoints of each channel: fewer than min in the ROIs are made up by the
+/// keypoints outside them with the largest S_dm (then response); more than max
+/// keep the max strongest. Both in detection order afterwards.
+void applyKeypointBudget(SceneEncoding& e, const FeatureParameters& fp, bool useRoi,
+                         std::array<std::vector<int>, 3>& salient) {
+    if (fp.keypointBudgetMin <= 0 && fp.keypointBudgetMax <= 0)
+        return;
+    const cv::Mat& sdm = e.saliency.depthWeightedFrame;
+    for (std::size_t c = 0; c < 3; ++c) {
+        const auto& k1 = e.keypoints1.channels[c].keypoints;
+        auto& rows = salient[c];
+        const auto minimum = static_cast<std::size_t>(std::max(0, fp.keypointBudgetMin));
+        if (useRoi && rows.size() < minimum && rows.size() < k1.size()) {
+            std::vector<char> inRoi(k1.size(), 0);
+            for (const int i : rows)
+                inRoi[static_cast<std::size_t>(i)] = 1;
+            std::vector<std::pair<float, int>> outside;  // (S_dm, index)
+            for (std::size_t i = 0; i < k1.size(); ++i) {
+                if (inRoi[i])
+                    continue;
+                float value = 0.0f;
+                if (!sdm.empty()) {
+                    const int x = std::clamp(static_cast<int>(std::lround(k1[i].x)), 0, sdm.cols - 1);
+                    const int y = std::clamp(static_cast<int>(std::lround(k1[i].y)), 0, sdm.rows - 1);
+                    value = sdm.at<float>(y, x);
+                }
+                outside.emplace_back(value, static_cast<int>(i));
+            }
+            std::stable_sort(outside.begin(), outside.end(), [&](const auto& a, const auto& b) {
+                if (a.first != b.first)
+                    return a.first > b.first;
+                return k1[static_cast<std::size_t>(a.second)].response >
+                       k1[static_cast<std::size_t>(b.second)].response;
+            });
+            const std::size_t add = std::min(outside.size(), minimum - rows.size());
+            for (std::size_t j = 0; j < add; ++j)
+                rows.push_back(outside[j].second);
+            std::sort(rows.begin(), rows.end());
+            e.budgetAddedOutsideRois[c] = static_cast<int>(add);
+        }
+        const auto maximum = static_cast<std::size_t>(std::max(0, fp.keypointBudgetMax));
+        if (maximum > 0 && rows.size() > maximum) {
+            std::stable_sort(rows.begin(), rows.end(), [&](int a, int b) {
+                return k1[static_cast<std::size_t>(a)].response >
+                       k1[static_cast<std::size_t>(b)].response;
+            });
+            e.budgetDroppedByMax[c] = static_cast<int>(rows.size() - maximum);
+            rows.resize(maximum);
+            std::sort(rows.begin(), rows.end());
+        }
+    }
+}
+
+/// A working-pixel position (pixel centres at integers) in original pixels.
+float toOriginal(float v, double scale) {
+    return static_cast<float>((static_cast<double>(v) + 0.5) * scale - 0.5);
+}
+
+/// Everything drawn over f1 or f2 goes back to the original frame's pixels:
+/// keypoints, correspondences, ROIs, L_m and the frame-resolution maps.
+void mapToOriginalPixels(SceneEncoding& e, cv::Size original) {
+    const double sx = static_cast<double>(original.width) / e.workingSize.width;
+    const double sy = static_cast<double>(original.height) / e.workingSize.height;
+    const double ss = std::sqrt(sx * sy);
+    e.toOriginalScale = {sx, sy};
+    for (ChannelKeypoints* k : {&e.keypoints1, &e.keypoints2})
+        for (auto& channel : k->channels)
+            for (auto& kp : channel.keypoints) {
+                kp.x = toOriginal(kp.x, sx);
+                kp.y = toOriginal(kp.y, sy);
+                kp.scale = static_cast<float>(kp.scale * ss);
+            }
+    for (auto* list : {&e.correspondences, &e.proximityCorrespondences})
+        for (auto& f : *list) {
+            f.x1 = toOriginal(f.x1, sx);
+            f.y1 = toOriginal(f.y1, sy);
+            f.x2 = toOriginal(f.x2, sx);
+            f.y2 = toOriginal(f.y2, sy);
+        }
+    for (auto& m : e.cell.channels)
+        for (auto& kp : m.keypoints) {
+            kp.x = toOriginal(kp.x, sx);
+            kp.y = toOriginal(kp.y, sy);
+            kp.scale = static_cast<float>(kp.scale * ss);
+        }
+    e.cell.frameSize = original;
+    auto resized = [&](cv::Mat& m, int interpolation) {
+        if (!m.empty() && m.size() == e.workingSize)
+            cv::resize(cv::Mat(m), m, original, 0, 0, interpolation);
+    };
+    for (auto& roi : e.rois.rois) {
+        const int x0 = static_cast<int>(std::floor(roi.box.x * sx));
+        const int y0 = static_cast<int>(std::floor(roi.box.y * sy));
+        const int x1 = static_cast<int>(std::ceil((roi.box.x + roi.box.width) * sx));
+        const int y1 = static_cast<int>(std::ceil((roi.box.y + roi.box.height) * sy));
+        roi.box = cv::Rect(x0, y0, x1 - x0, y1 - y0) & cv::Rect(0, 0, original.width, original.height);
+        roi.area = static_cast<int>(std::lround(roi.area * sx * sy));
+    }
+    resized(e.rois.labels, cv::INTER_NEAREST);
+    resized(e.rois.filledFrame, cv::INTER_NEAREST);
+    resized(e.rois.perimeters, cv::INTER_NEAREST);
+    resized(e.saliency.saliencyFrame, cv::INTER_LINEAR);
+    resized(e.saliency.depthWeightedFrame, cv::INTER_LINEAR);
+    e.saliency.frameSize = original;
+    for (auto* depth : {&e.depth, &e.proximityDepth})
+        if (depth->has_value()) {
+            resized((*depth)->denseProximity, cv::INTER_LINEAR);
+            resized((*depth)->sparseProximity, cv::INTER_NEAREST);
+        }
+}
+
 }  // namespace
 
-SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& parameters,
+cv::Size workingSizeFor(cv::Size frame, int longSide) {
+    const int current = std::max(frame.width, frame.height);
+    if (longSide <= 0 || current <= 0 || current == longSide)
+        return frame;
+    const double scale = static_cast<double>(longSide) / current;
+    return {std::max(1, static_cast<int>(std::lround(frame.width * scale))),
+            std::max(1, static_cast<int>(std::lround(frame.height * scale)))};
+}
+
+SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameters,
                           const EncodingOptions& options) {
-    if (capture.f1.empty())
+    if (input.f1.empty())
         throwBadInput("encode: the first frame is empty");
-    if (capture.f1.type() != CV_8UC3)
+    if (input.f1.type() != CV_8UC3)
         throwBadInput("encode: frames must be 8-bit BGR");
-    if (capture.isPair() && capture.f2.size() != capture.f1.size())
-        throwBadInput("encode: frames of different sizes (" + capture.f1Path.string() + ", " +
-                      capture.f2Path.string() + ")");
+    if (input.isPair() && input.f2.size() != input.f1.size())
+        throwBadInput("encode: frames of different sizes (" + input.f1Path.string() + ", " +
+                      input.f2Path.string() + ")");
     SceneEncoding e;
     e.options = options;
     StageTimer timer(e.timingMs);
-    const cv::Size frameSize = capture.f1.size();
     const auto& fp = parameters.features;
     const int workers = resolveThreadCount(fp.threads);
+    // The working resolution (features.working_long_side; 0: the frame as given).
+    const cv::Size originalSize = input.f1.size();
+    e.workingSize = workingSizeFor(originalSize, fp.workingLongSide);
+    SceneCapture resampled;
+    if (e.workingSize != originalSize) {
+        resampled = input;
+        const int interpolation = e.workingSize.area() < originalSize.area() ? cv::INTER_AREA
+                                                                             : cv::INTER_LINEAR;
+        cv::resize(input.f1, resampled.f1, e.workingSize, 0, 0, interpolation);
+        if (input.isPair())
+            cv::resize(input.f2, resampled.f2, e.workingSize, 0, 0, interpolation);
+        timer.lap("working_resolution");
+    }
+    const SceneCapture& capture = e.workingSize != originalSize ? resampled : input;
+    const cv::Size frameSize = capture.f1.size();
 
     // Whole-frame SURF per channel of f1 (and f2), detected once for both
     // passes; S_m of f1, which needs nothing else; pass (a) of each channel
@@ -387,6 +522,9 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
             }
     FeatureParameters taskFeatures = fp;  // the threads left over go inside each SURF task
     taskFeatures.threads = std::max(1, (workers + concurrentTasks - 1) / concurrentTasks);
+    if (fp.keypointBudgetMin > 0)  // the budget: enough whole-frame keypoints for the ROIs
+        taskFeatures.surfMinKeypoints = std::max(
+            fp.surfMinKeypoints, kWholeFrameBudgetFactor * fp.keypointBudgetMin);
     std::array<ChannelKeypoints*, 2> frameKeypoints{&e.keypoints1, &e.keypoints2};
     std::array<ChannelOutput, 3> passA;
     std::vector<double> taskMs(tasks.size(), 0.0);
@@ -481,6 +619,7 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
             salient[static_cast<std::size_t>(c)].push_back(static_cast<int>(i));
         }
     }
+    applyKeypointBudget(e, fp, options.useRoi, salient);
     bool hasDepth = false;
     FlowConsistencyParameters consistency;
     consistency.neighbours = parameters.depth.consistencyNeighbours;
@@ -520,6 +659,7 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
     cell.hasDepth = hasDepth;
     cell.greyscale = e.keypoints1.greyscale;
     cell.frameSize = frameSize;
+    cell.workingSize = frameSize;
     cell.parametersHash = encodingHash(parameters);
     cell.parametersJson = toJson(parameters, -1);
     for (int c = 0; c < 3; ++c) {
@@ -556,6 +696,10 @@ SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& paramet
                                 static_cast<int>(matrix.keypoints.size())};
     }
     timer.lap("scene_matrix");
+    if (e.workingSize != originalSize) {
+        mapToOriginalPixels(e, originalSize);
+        timer.lap("to_original_pixels");
+    }
     if (cell.keypointCount() == 0)
         e.warnings.push_back("the Scene cell has no keypoints");
     cell.warnings = e.warnings;

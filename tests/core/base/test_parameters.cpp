@@ -7,6 +7,7 @@
 
 #include "srs/error.hpp"
 #include "srs/parameters.hpp"
+#include "srs/variant.hpp"
 
 namespace {
 std::string errorOf(const std::string& json) {
@@ -148,4 +149,38 @@ TEST(Parameters, PreciseDepthProfile) {
     } catch (const srs::Error& e) {
         EXPECT_NE(std::string(e.what()).find("consistency_support"), std::string::npos);
     }
+}
+
+// Issue 15: the real-photo profile in resources/ is srs_cal's overlay, each
+// ablation is one part of it, and the defaults stay the thesis's (every part off).
+TEST(Parameters, RealPhotoProfileIsTheOverlayOfSrsCal) {
+    std::ifstream in(SRS_SOURCE_DIR "/resources/params/real_photos.json");
+    ASSERT_TRUE(in) << "resources/params/real_photos.json missing";
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto file = srs::parametersFromJson(json, "real_photos.json");
+    const auto overlay =
+        srs::parametersFromJson(srs::variantFromName("srs_cal").parametersOverlay, "srs_cal");
+    EXPECT_EQ(srs::toJson(file), srs::toJson(overlay));
+    EXPECT_EQ(file.features.workingLongSide, 640);
+    EXPECT_GT(file.features.keypointBudgetMin, 0);
+    EXPECT_TRUE(file.decision.calibrated);
+    const srs::Parameters thesis;
+    EXPECT_EQ(thesis.features.workingLongSide, 0);
+    EXPECT_EQ(thesis.features.keypointBudgetMin, 0);
+    EXPECT_EQ(thesis.features.keypointBudgetMax, 0);
+    EXPECT_FALSE(thesis.decision.calibrated);
+    const auto wr = srs::parametersFromJson(srs::variantFromName("srs_wr").parametersOverlay, "wr");
+    EXPECT_EQ(wr.features.workingLongSide, 640);
+    EXPECT_EQ(wr.features.keypointBudgetMin, 0);
+    EXPECT_FALSE(wr.decision.calibrated);
+    const auto kb = srs::parametersFromJson(srs::variantFromName("srs_kb").parametersOverlay, "kb");
+    EXPECT_EQ(kb.features.workingLongSide, 0);
+    EXPECT_EQ(kb.features.keypointBudgetMax, file.features.keypointBudgetMax);
+    const auto dc = srs::parametersFromJson(srs::variantFromName("srs_dc").parametersOverlay, "dc");
+    EXPECT_TRUE(dc.decision.calibrated);
+    EXPECT_EQ(srs::encodingHash(dc), srs::encodingHash(thesis));  // the decision alone
+    srs::Parameters bad;
+    bad.features.keypointBudgetMin = 200;
+    bad.features.keypointBudgetMax = 100;
+    EXPECT_THROW(srs::validate(bad), srs::Error);
 }

@@ -232,11 +232,18 @@ TEST(ReferenceDatabase, SchemaOneIsMigrated) {
     sqlite3_close(raw);
 
     auto db = srs::ReferenceDatabase::open(path);
-    EXPECT_EQ(db.schemaVersion(), 2);
+    EXPECT_EQ(db.schemaVersion(), srs::kDatabaseSchemaVersion);  // 1 -> 2 -> 3
     const auto list = db.listScenes();
     ASSERT_EQ(list.size(), 1u);
     EXPECT_EQ(list[0].place, "Old");  // the migration gives every scene its own place
     EXPECT_EQ(db.scene(list[0].id).cell.keypointCount(), 6u);
+    // v3: the calibrations table, empty, one row per parameters hash
+    EXPECT_FALSE(db.calibration(7).has_value());
+    db.storeCalibration(7, "{\"a\": 1}");
+    db.storeCalibration(7, "{\"a\": 2}");
+    db.storeCalibration(8, "{\"b\": 1}");
+    EXPECT_EQ(db.calibration(7).value(), "{\"a\": 2}");
+    EXPECT_EQ(db.calibration(8).value(), "{\"b\": 1}");
 }
 
 // A child process imports scenes, one transaction each; the parent kills it

@@ -18,7 +18,7 @@ struct sqlite3;
 
 namespace srs {
 
-inline constexpr int kDatabaseSchemaVersion = 2;
+inline constexpr int kDatabaseSchemaVersion = 3;
 
 /// What a new reference scene brings.
 struct NewScene {
@@ -89,6 +89,12 @@ public:
     [[nodiscard]] std::optional<std::int64_t> findScene(const std::string& name) const;
     [[nodiscard]] SceneRecord scene(std::int64_t id) const;
     [[nodiscard]] std::size_t sceneCount() const;
+
+    /// The stored decision calibration (JSON of decision_calibration.hpp) made with
+    /// `parametersHash` (calibrationHash), if any.
+    [[nodiscard]] std::optional<std::string> calibration(std::uint64_t parametersHash) const;
+    /// Stores or replaces it, in one transaction.
+    void storeCalibration(std::uint64_t parametersHash, const std::string& json);
 
 private:
     ReferenceDatabase(std::filesystem::path path, sqlite3* db);

@@ -7,6 +7,7 @@
 
 #include "srs/database/reference_database.hpp"
 #include "srs/parameters.hpp"
+#include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/scene/scene_query.hpp"
 
@@ -29,5 +30,15 @@ namespace srs {
 
 /// Every scene of a database as query references.
 [[nodiscard]] std::vector<ReferenceScene> loadReferences(const ReferenceDatabase& db);
+
+/// The database's decision calibration for `parameters`: the stored one, brought
+/// up to date (comparisons of unchanged scenes reused, new scenes compared) and
+/// stored again when it changed and `store` is set. A stored calibration that
+/// cannot be read is recomputed (named in `notes` if given).
+[[nodiscard]] DecisionCalibration databaseCalibration(ReferenceDatabase& db,
+                                                      const std::vector<ReferenceScene>& references,
+                                                      const Parameters& parameters, bool store,
+                                                      int threads = 0,
+                                                      std::vector<std::string>* notes = nullptr);
 
 }  // namespace srs

@@ -49,6 +49,10 @@ struct DecisionTrace {
     double dT = 0.0;                         ///< D_t (eq 6.12); G_cand when ambiguous
     double dMinUsed = 0.0;                   ///< D_min, or D*_min when ambiguous
     SceneDecision decision = SceneDecision::Reject;  ///< D_f (eq 6.18)
+    /// Where the decision parameters came from when not the fixed ones (e.g. the
+    /// database calibration: "D*_min = 0.008: 1 of 132 cross-place comparisons ...");
+    /// printed before the explanation.
+    std::vector<std::string> notes;
 
     /// t_rank as the thesis reports it: the smaller of the two thresholds.
     [[nodiscard]] double tRank() const { return tRankRho < tRankTau ? tRankRho : tRankTau; }

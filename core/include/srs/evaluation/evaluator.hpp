@@ -43,6 +43,8 @@ struct VariantSummary {
     std::vector<SceneOutcome> scenes;
     double keypointsMedian = 0;              ///< test scenes' N_1d
     double queryMsPerReferenceMedian = 0;
+    double encodeMsMedian = 0;       ///< of this variant's encoding
+    std::vector<std::string> notes;  ///< e.g. the calibrated floors and their source
 };
 
 struct EvaluationResult {

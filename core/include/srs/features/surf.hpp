@@ -35,6 +35,7 @@ struct SurfResult {
     int rejectedByInterpolation = 0;  ///< quadratic fit offset beyond one sample
     int rejectedByMask = 0;           ///< interpolated position outside the mask
     int droppedByCap = 0;             ///< removed by surf_max_keypoints
+    int addedBelowThreshold = 0;      ///< kept below the threshold by surf_min_keypoints
     double detectMilliseconds = 0;
     double describeMilliseconds = 0;
     int threadsUsed = 1;

@@ -23,6 +23,13 @@ struct DecisionParameters {
     double dMinAmbiguous = 0.05;  ///< D*_min, used instead of D_min when Δ_s is empty (sec 6.2.4)
     TRankRule tRankRule = TRankRule::PerFamily;
     int minMatchesForCorrelation = 3;  ///< fewer matches: the correlations carry no information
+    // Beyond the thesis (docs/real_photos.md): floors calibrated on the database itself.
+    /// true: t_%, D_min and D*_min come from the database's cross-place comparisons
+    /// (decision_calibration.hpp) at the false-accept rate below; false: the fixed values above.
+    bool calibrated = false;
+    double calibrationFalseAcceptRate = 0.01;  ///< share of cross-place comparisons let through
+    int calibrationMaxPairs = 4000;            ///< cross-place comparisons sampled at most
+    int calibrationMinPairs = 6;  ///< fewer: the calibration falls back to the fixed floors
 };
 
 void describe(DecisionParameters& p, FieldVisitor& v);

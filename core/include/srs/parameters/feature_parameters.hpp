@@ -14,7 +14,21 @@ struct FeatureParameters {
     double surfHessianThreshold = 10;
     bool surfUpright = false;          ///< U-SURF: no orientation assignment
     int surfMaxKeypoints = 0;          ///< 0: no cap; else keep the strongest by response
+    /// 0: none; else, when fewer keypoints are above surf_hessian_threshold, the strongest
+    /// above surf_min_threshold make up this many (a detection at the lower threshold).
+    int surfMinKeypoints = 0;
+    double surfMinThreshold = 1.0;  ///< the lowest threshold surf_min_keypoints may reach
     int threads = 0;                   ///< 0: all hardware threads
+    // Beyond the thesis (docs/real_photos.md); the defaults are the thesis's behaviour.
+    /// Every frame is resampled so that its long side has this many pixels
+    /// before saliency and SURF (up or down); 0: the frame as given (the thesis).
+    int workingLongSide = 0;
+    /// Per channel, aim for [min, max] salient keypoints (0: no budget, the thesis): SURF
+    /// keeps at least 4 min keypoints per frame (surf_min_keypoints, down to
+    /// surf_min_threshold), keypoints outside the ROIs are added by saliency if the ROIs
+    /// still hold fewer than min, and only the max strongest salient ones are kept.
+    int keypointBudgetMin = 0;
+    int keypointBudgetMax = 0;
     // Colour channels (sec 5.1.1)
     double hueMinSaturation = 0.1;  ///< hue is masked where saturation (0..1) is below this
     int hueWrapMargin = 3;          ///< no hue keypoints within this many pixels of the red wrap

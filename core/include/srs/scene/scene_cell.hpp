@@ -40,7 +40,8 @@ struct SceneCell {
     std::array<SceneMatrix, 3> channels;  ///< indexed by Channel: H, S, V
     bool hasDepth = true;                 ///< false for a single-frame scene: z unavailable
     bool greyscale = false;               ///< only V was encoded (H and S are empty)
-    cv::Size frameSize;                   ///< f1's size in pixels
+    cv::Size frameSize;                   ///< f1's size in pixels (keypoints are in these)
+    cv::Size workingSize;                 ///< the size it was encoded at (working_long_side)
     std::uint64_t parametersHash = 0;     ///< encodingHash of the parameters used
     std::string parametersJson;           ///< the parameters used (toJson)
     std::vector<std::string> warnings;    ///< encoder warnings (identical frames, ...)

@@ -107,6 +107,15 @@ struct SceneEncoding {
     /// after the epipolar/depth filter (= in the Scene matrix).
     std::array<std::array<int, 3>, 3> keypointCounts{};
     std::vector<std::string> warnings;
+    /// The size every stage ran at (features.working_long_side); the frame's own size when 0.
+    /// Keypoints, correspondences, ROIs, L_m and the frame-resolution maps are mapped back to
+    /// the original frame's pixels; the other maps and depth's flows stay in working pixels.
+    cv::Size workingSize;
+    std::array<double, 2> toOriginalScale{1.0, 1.0};  ///< original / working, x and y
+    /// The keypoint budget per channel: keypoints outside the ROIs added to reach
+    /// keypoint_budget_min, and salient keypoints dropped by keypoint_budget_max.
+    std::array<int, 3> budgetAddedOutsideRois{};
+    std::array<int, 3> budgetDroppedByMax{};
     std::map<std::string, double>
         timingMs;  ///< per stage, wall clock (their sum: the whole encoding)
     /// Time inside the tasks of the concurrent stage "surf_saliency_map_pass_a",
@@ -115,6 +124,14 @@ struct SceneEncoding {
     std::map<std::string, double> taskMs;
     EncodingOptions options;
 };
+
+/// Whole-frame keypoints SURF keeps at least per channel under the keypoint
+/// budget: this many times keypoint_budget_min (the ROIs hold about a fifth).
+inline constexpr int kWholeFrameBudgetFactor = 4;
+
+/// The working size of a frame for features.working_long_side: its long side
+/// becomes `longSide` pixels, the aspect ratio kept (rounded); 0: the frame's size.
+[[nodiscard]] cv::Size workingSizeFor(cv::Size frame, int longSide);
 
 /// Encodes one scene. Never throws on the content of the frames (no
 /// keypoints, identical frames, a pair moved the wrong way, too few matches

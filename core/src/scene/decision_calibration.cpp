@@ -1,0 +1,372 @@
+#include "srs/scene/decision_calibration.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "srs/decision/scene_decision.hpp"
+#include "srs/error.hpp"
+#include "srs/features/surf.hpp"
+#include "srs/parallel_for.hpp"
+
+namespace srs {
+
+namespace {
+
+class Fnv {
+  public:
+    void bytes(const void* data, std::size_t n) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i) {
+            h_ ^= p[i];
+            h_ *= 1099511628211ULL;
+        }
+    }
+    void text(std::string_view s) {
+        const auto n = static_cast<std::uint64_t>(s.size());
+        bytes(&n, sizeof n);
+        bytes(s.data(), s.size());
+    }
+    template <class T>
+    void value(T v) {
+        bytes(&v, sizeof v);
+    }
+    [[nodiscard]] std::uint64_t get() const { return h_; }
+
+  private:
+    std::uint64_t h_ = 14695981039346656037ULL;
+};
+
+std::uint64_t pairKey(std::uint64_t a, std::uint64_t b) {
+    std::uint64_t h = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL);
+    h ^= h >> 31;
+    h *= 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 29;
+    return h;
+}
+
+std::string fixed(double v, int digits) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*f", digits, v);
+    return b;
+}
+
+std::string percentOf(std::size_t k, std::size_t n) {
+    return n ? fixed(100.0 * static_cast<double>(k) / static_cast<double>(n), 1) + " %" : "n/a";
+}
+
+}  // namespace
+
+std::uint64_t calibrationHash(const Parameters& parameters) {
+    Fnv h;
+    h.value(encodingHash(parameters));
+    h.value(parameters.decision.minMatchesForCorrelation);
+    return h.get();
+}
+
+std::uint64_t sceneFingerprint(const ReferenceScene& reference) {
+    Fnv h;
+    h.text(reference.id);
+    h.text(reference.place.empty() ? reference.id : reference.place);
+    const SceneCell& cell = reference.cell;
+    h.value(cell.hasDepth);
+    h.value(cell.parametersHash);
+    for (const auto& m : cell.channels) {
+        h.value(static_cast<std::uint64_t>(m.keypoints.size()));
+        for (const auto& k : m.keypoints) {
+            h.value(k.x);
+            h.value(k.y);
+            h.value(k.dProx);
+        }
+        if (!m.descriptors.empty())
+            h.bytes(m.descriptors.data, m.descriptors.total() * m.descriptors.elemSize());
+    }
+    return h.get();
+}
+
+void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimumPairs) {
+    c.falseAcceptRate = rate;
+    std::vector<double> gc, np, same;
+    for (const auto& x : c.comparisons)
+        (x.samePlace ? same : gc).push_back(x.gc);
+    for (const auto& x : c.comparisons)
+        if (!x.samePlace)
+            np.push_back(x.nPercent);
+    c.crossPlace = gc.size();
+    c.samePlace = same.size();
+    c.usable = false;
+    c.crossAtOrAboveDMin = c.crossAboveTPercent = c.sameAtOrAboveDMin = 0;
+    if (c.places < 2) {
+        c.fallbackReason = "the database holds " + std::to_string(c.places) +
+                           " place(s): no cross-place comparison is possible";
+        return;
+    }
+    if (gc.size() < minimumPairs) {
+        c.fallbackReason =
+            std::to_string(gc.size()) +
+            " cross-place comparisons, fewer than decision.calibration_min_pairs = " +
+            std::to_string(minimumPairs);
+        return;
+    }
+    c.usable = true;
+    c.fallbackReason.clear();
+    std::sort(gc.begin(), gc.end(), std::greater<>());
+    std::sort(np.begin(), np.end(), std::greater<>());
+    // The conformal quantile: the floor lies above the ⌈(n + 1)(1 − rate)⌉-th
+    // smallest of the n scores, so a new cross-place comparison, exchangeable with
+    // these, reaches it with probability at most `rate`; k = n − that rank of them
+    // lie above it (0 when n is too small for the rate: the floor is above the largest).
+    const double n = static_cast<double>(gc.size());
+    const double rank = std::ceil((n + 1.0) * (1.0 - rate) - 1e-9);
+    const auto k = rank >= n ? std::size_t{0} : static_cast<std::size_t>(n - rank);
+    const double gK = gc[std::min(k, gc.size() - 1)];
+    c.dMin = c.dMinAmbiguous = std::nextafter(gK, 1.0);  // G_cand >= floor accepts
+    c.tPercent = np[std::min(k, np.size() - 1)];         // N% > t_% enters Δ_s
+    for (const double g : gc)
+        c.crossAtOrAboveDMin += g >= c.dMin ? 1 : 0;
+    for (const double percent : np)
+        c.crossAboveTPercent += percent > c.tPercent ? 1 : 0;
+    for (const double g : same)
+        c.sameAtOrAboveDMin += g >= c.dMin ? 1 : 0;
+}
+
+DecisionCalibration calibrateDecision(
+    const std::vector<ReferenceScene>& references, const Parameters& parameters, int threads,
+    const DecisionCalibration* previous,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
+    DecisionCalibration c;
+    c.parametersHash = calibrationHash(parameters);
+    c.references = references.size();
+    std::vector<std::uint64_t> fingerprints;
+    std::set<std::string> places;
+    for (const auto& r : references) {
+        fingerprints.push_back(sceneFingerprint(r));
+        places.insert(r.place.empty() ? r.id : r.place);
+    }
+    c.places = places.size();
+    auto placeOf = [&](std::size_t i) {
+        return references[i].place.empty() ? references[i].id : references[i].place;
+    };
+    // Every ordered pair, cross-place ones sampled by a hash of their fingerprints.
+    struct Pair {
+        std::size_t a, b;
+        std::uint64_t key;
+        bool same;
+    };
+    std::vector<Pair> cross, same;
+    for (std::size_t a = 0; a < references.size(); ++a)
+        for (std::size_t b = 0; b < references.size(); ++b) {
+            if (a == b)
+                continue;
+            const bool s = placeOf(a) == placeOf(b);
+            (s ? same : cross).push_back({a, b, pairKey(fingerprints[a], fingerprints[b]), s});
+        }
+    const auto limit =
+        static_cast<std::size_t>(std::max(1, parameters.decision.calibrationMaxPairs));
+    for (auto* list : {&cross, &same})
+        if (list->size() > limit) {
+            std::stable_sort(list->begin(), list->end(),
+                             [](const Pair& x, const Pair& y) { return x.key < y.key; });
+            list->resize(limit);
+        }
+    std::vector<Pair> pairs = cross;
+    pairs.insert(pairs.end(), same.begin(), same.end());
+
+    std::map<std::pair<std::uint64_t, std::uint64_t>, const CalibrationComparison*> known;
+    if (previous && previous->parametersHash == c.parametersHash)
+        for (const auto& x : previous->comparisons)
+            known[{x.testFingerprint, x.referenceFingerprint}] = &x;
+    c.comparisons.resize(pairs.size());
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const auto& p = pairs[i];
+        auto& x = c.comparisons[i];
+        x.test = references[p.a].id;
+        x.reference = references[p.b].id;
+        x.testFingerprint = fingerprints[p.a];
+        x.referenceFingerprint = fingerprints[p.b];
+        x.samePlace = p.same;
+        if (const auto it = known.find({x.testFingerprint, x.referenceFingerprint});
+            it != known.end()) {
+            x.gc = it->second->gc;
+            x.nPercent = it->second->nPercent;
+            ++c.reused;
+        } else {
+            todo.push_back(i);
+        }
+    }
+    const Variant everyChannel;
+    detail::parallelFor(todo.size(), resolveThreadCount(threads), [&](std::size_t t) {
+        const std::size_t i = todo[t];
+        const auto& p = pairs[i];
+        try {
+            const SceneComparison cmp = compareScenes(references[p.a].cell, references[p.b],
+                                                      parameters, everyChannel, pairs[i].key);
+            c.comparisons[i].gc = cmp.row.gc;
+            c.comparisons[i].nPercent = cmp.row.nPercent;
+        } catch (const Error& e) {
+            throw Error(e.kind(), "calibration: \"" + references[p.a].id + "\" against \"" +
+                                      references[p.b].id + "\": " + e.what());
+        }
+    });
+    if (progress)
+        progress(todo.size(), todo.size());
+    setCalibratedFloors(
+        c, parameters.decision.calibrationFalseAcceptRate,
+        static_cast<std::size_t>(std::max(1, parameters.decision.calibrationMinPairs)));
+    return c;
+}
+
+DecisionParameters calibratedDecisionParameters(const DecisionParameters& base,
+                                                const DecisionCalibration& c) {
+    DecisionParameters p = base;
+    if (!c.usable)
+        return p;
+    p.tPercent = c.tPercent;
+    p.dMin = c.dMin;
+    p.dMinAmbiguous = c.dMinAmbiguous;
+    return p;
+}
+
+std::vector<std::string> calibrationNotes(const DecisionCalibration& c) {
+    std::vector<std::string> notes;
+    if (!c.usable) {
+        notes.push_back("Calibration unavailable (" + c.fallbackReason +
+                        "): the fixed floors t_%, D_min and D*_min are used.");
+        return notes;
+    }
+    const std::string of =
+        " of " + std::to_string(c.crossPlace) + " cross-place comparisons of this database (" +
+        std::to_string(c.references) + " references, " + std::to_string(c.places) + " places)";
+    notes.push_back("D_min = D*_min = " + fixed(c.dMin, 4) +
+                    " (calibrated): " + std::to_string(c.crossAtOrAboveDMin) + of + " reach it (" +
+                    percentOf(c.crossAtOrAboveDMin, c.crossPlace) + ", target " +
+                    fixed(100.0 * c.falseAcceptRate, 1) + " %)" +
+                    (c.samePlace
+                         ? "; " + std::to_string(c.sameAtOrAboveDMin) + " of " +
+                               std::to_string(c.samePlace) + " same-place comparisons reach it"
+                         : std::string("; the database has no two snapshots of a place")) +
+                    ".");
+    notes.push_back("t_% = " + fixed(c.tPercent, 2) + " (calibrated): " +
+                    std::to_string(c.crossAboveTPercent) + of + " have N% above it.");
+    return notes;
+}
+
+std::string calibrationToJson(const DecisionCalibration& c) {
+    using nlohmann::ordered_json;
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(c.parametersHash));
+    ordered_json j;
+    j["version"] = 1;
+    j["parameters_hash"] = hash;
+    j["false_accept_rate"] = c.falseAcceptRate;
+    j["references"] = c.references;
+    j["places"] = c.places;
+    j["usable"] = c.usable;
+    if (!c.usable)
+        j["fallback_reason"] = c.fallbackReason;
+    j["t_percent"] = c.tPercent;
+    j["d_min"] = c.dMin;
+    j["d_min_ambiguous"] = c.dMinAmbiguous;
+    j["cross_place"] = c.crossPlace;
+    j["same_place"] = c.samePlace;
+    j["cross_at_or_above_d_min"] = c.crossAtOrAboveDMin;
+    j["same_at_or_above_d_min"] = c.sameAtOrAboveDMin;
+    j["reused"] = c.reused;
+    ordered_json rows = ordered_json::array();
+    for (const auto& x : c.comparisons) {
+        char fa[17], fb[17];
+        std::snprintf(fa, sizeof fa, "%016llx", static_cast<unsigned long long>(x.testFingerprint));
+        std::snprintf(fb, sizeof fb, "%016llx",
+                      static_cast<unsigned long long>(x.referenceFingerprint));
+        rows.push_back({x.test, x.reference, fa, fb, x.samePlace, x.gc, x.nPercent});
+    }
+    j["comparisons"] = rows;
+    return j.dump();
+}
+
+DecisionCalibration calibrationFromJson(std::string_view json, std::string_view source) {
+    auto fail = [&](const std::string& what) -> DecisionCalibration {
+        throw Error(ErrorKind::Corrupt, std::string(source) + ": calibration: " + what);
+    };
+    const auto j = nlohmann::json::parse(json, nullptr, false);
+    if (j.is_discarded() || !j.is_object())
+        return fail("not a JSON object");
+    auto hex = [&](const nlohmann::json& v, const char* what) -> std::uint64_t {
+        if (!v.is_string() || v.get<std::string>().size() != 16)
+            fail(std::string(what) + " is not 16 hex digits");
+        const std::string s = v.get<std::string>();
+        if (s.find_first_not_of("0123456789abcdef") != std::string::npos)
+            fail(std::string(what) + " is not 16 hex digits");
+        return std::stoull(s, nullptr, 16);
+    };
+    try {
+        if (j.value("version", 0) != 1)
+            return fail("unknown version");
+        DecisionCalibration c;
+        c.parametersHash = hex(j.at("parameters_hash"), "parameters_hash");
+        c.falseAcceptRate = j.at("false_accept_rate").get<double>();
+        c.references = j.at("references").get<std::size_t>();
+        c.places = j.at("places").get<std::size_t>();
+        c.reused = j.value("reused", std::size_t{0});
+        for (const auto& r : j.at("comparisons")) {
+            if (!r.is_array() || r.size() != 7)
+                return fail("a comparison is not [test, reference, fp, fp, same, G_c, N%]");
+            CalibrationComparison x;
+            x.test = r[0].get<std::string>();
+            x.reference = r[1].get<std::string>();
+            x.testFingerprint = hex(r[2], "a fingerprint");
+            x.referenceFingerprint = hex(r[3], "a fingerprint");
+            x.samePlace = r[4].get<bool>();
+            x.gc = r[5].get<double>();
+            x.nPercent = r[6].get<double>();
+            if (!std::isfinite(x.gc) || !std::isfinite(x.nPercent))
+                return fail("a comparison's score is not finite");
+            c.comparisons.push_back(std::move(x));
+        }
+        // the floors follow from the comparisons: recomputed, not read
+        setCalibratedFloors(c, c.falseAcceptRate, 1);
+        return c;
+    } catch (const nlohmann::json::exception& e) {
+        return fail(std::string("malformed (") + e.what() + ")");
+    }
+}
+
+QueryResult queryCalibrated(const SceneCell& test, const std::vector<ReferenceScene>& references,
+                            const Parameters& parameters, const Variant& variant,
+                            std::uint64_t seed, const DecisionCalibration& calibration,
+                            int threads) {
+    if (!parameters.decision.calibrated)
+        return queryScene(test, references, parameters, variant, seed, threads);
+    if (calibration.parametersHash != calibrationHash(parameters))
+        throwBadInput(
+            "the decision calibration was made with other parameters than the query's; "
+            "recompute it (srs db calibrate) or query without decision.calibrated");
+    const auto start = std::chrono::steady_clock::now();
+    QueryResult result;
+    result.comparisons =
+        compareWithReferences(test, references, parameters, variant, seed, threads);
+    std::vector<MatchStatisticRow> pi;
+    pi.reserve(references.size());
+    for (const auto& c : result.comparisons)
+        pi.push_back(c.row);
+    Variant decisionVariant = variant;
+    if (decisionVariant.rule == DecisionRule::BagOfWords)
+        decisionVariant.rule = DecisionRule::Srs;
+    DecisionCalibration floors = calibration;  // the query's rate and minimum
+    setCalibratedFloors(floors, parameters.decision.calibrationFalseAcceptRate,
+                        static_cast<std::size_t>(parameters.decision.calibrationMinPairs));
+    result.trace = decideScene(
+        std::move(pi), calibratedDecisionParameters(parameters.decision, floors), decisionVariant);
+    result.trace.notes = calibrationNotes(floors);
+    result.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace srs

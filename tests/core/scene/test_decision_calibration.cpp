@@ -1,0 +1,192 @@
+// Beyond the thesis (issue 15): the decision's floors calibrated on the
+// database's own cross-place comparisons.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "srs/decision/scene_decision.hpp"
+#include "srs/error.hpp"
+#include "srs/scene/decision_calibration.hpp"
+#include "srs/scene/scene_encoder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+srs::DecisionCalibration handMade(const std::vector<double>& crossGc,
+                                  const std::vector<double>& crossN,
+                                  const std::vector<double>& sameGc, std::size_t places) {
+    srs::DecisionCalibration c;
+    c.places = places;
+    c.references = places;
+    for (std::size_t i = 0; i < crossGc.size(); ++i)
+        c.comparisons.push_back({"a", "b", 1, 2, false, crossGc[i], crossN[i]});
+    for (const double g : sameGc)
+        c.comparisons.push_back({"a", "a2", 1, 3, true, g, 50.0});
+    return c;
+}
+
+// Ten cross-place comparisons, G_c 0.001 .. 0.010 and N% 1 .. 10, by hand:
+// at a 20 % rate the conformal rank is ⌈11 · 0.8⌉ = 9, so D*_min lies just
+// above the 9th smallest G_c (0.009): only 0.010 reaches it; t_% is the 9th
+// smallest N% (9): only 10 is above it. At 10 % the rank is ⌈9.9⌉ = 10 and at
+// 1 % ⌈10.89⌉ = 11 > 10: the floor lies above the largest.
+TEST(DecisionCalibration, FloorsByHandOnTenComparisons) {
+    std::vector<double> gc, n;
+    for (int i = 1; i <= 10; ++i) {
+        gc.push_back(0.001 * i);
+        n.push_back(1.0 * i);
+    }
+    auto c = handMade(gc, n, {0.02, 0.0095, 0.005}, 3);
+    srs::setCalibratedFloors(c, 0.20, 6);
+    ASSERT_TRUE(c.usable) << c.fallbackReason;
+    EXPECT_GT(c.dMinAmbiguous, 0.009);
+    EXPECT_LT(c.dMinAmbiguous, 0.009 + 1e-12);
+    EXPECT_EQ(c.dMin, c.dMinAmbiguous);
+    EXPECT_DOUBLE_EQ(c.tPercent, 9.0);
+    EXPECT_EQ(c.crossPlace, 10u);
+    EXPECT_EQ(c.crossAtOrAboveDMin, 1u);
+    EXPECT_EQ(c.crossAboveTPercent, 1u);
+    EXPECT_EQ(c.samePlace, 3u);
+    EXPECT_EQ(c.sameAtOrAboveDMin, 2u);  // 0.02 and 0.0095
+    srs::setCalibratedFloors(c, 0.10, 6);
+    EXPECT_GT(c.dMinAmbiguous, 0.010);
+    EXPECT_EQ(c.crossAtOrAboveDMin, 0u);
+    // 1 %: the floor lies just above the largest
+    srs::setCalibratedFloors(c, 0.01, 6);
+    EXPECT_GT(c.dMinAmbiguous, 0.010);
+    EXPECT_LT(c.dMinAmbiguous, 0.010 + 1e-12);
+    EXPECT_EQ(c.crossAtOrAboveDMin, 0u);
+    EXPECT_DOUBLE_EQ(c.tPercent, 10.0);
+    // the decision uses them: an ambiguous test (Δ_s empty) with G_cand 0.0095
+    // is rejected at 1 % and accepted at 10 %
+    srs::MatchStatisticRow row;
+    row.referenceId = "r";
+    row.nPercent = 5.0;
+    row.rho = {0.38, 0.38, 0.0};
+    row.tau = {0.38, 0.38, 0.0};
+    row.available = {true, true, false};
+    const double g = srs::configurationScore(row.nPercent, row.rho, row.tau, row.available);
+    ASSERT_NEAR(g, 0.019, 1e-12);  // 5/200 · (0.38 + 0.38)
+    srs::DecisionParameters thesis;
+    EXPECT_FALSE(srs::decideScene({row}, thesis, srs::Variant{}).accepted());  // < D*_min 0.05
+    const auto at10 = srs::calibratedDecisionParameters(thesis, c);            // c is at 1 % now
+    EXPECT_TRUE(srs::decideScene({row}, at10, srs::Variant{})
+                    .accepted());  // t_% 10: ambiguous, 0.019 >= 0.010+
+    const auto notes = srs::calibrationNotes(c);
+    ASSERT_EQ(notes.size(), 2u);
+    EXPECT_NE(notes[0].find("0 of 10 cross-place comparisons"), std::string::npos) << notes[0];
+    EXPECT_NE(notes[0].find("1 of 3 same-place"), std::string::npos) << notes[0];  // 0.02 only
+}
+
+TEST(DecisionCalibration, FallsBackWithOnePlaceOrTooFewComparisons) {
+    auto one = handMade({}, {}, {0.1}, 1);
+    srs::setCalibratedFloors(one, 0.01, 6);
+    EXPECT_FALSE(one.usable);
+    EXPECT_NE(one.fallbackReason.find("1 place"), std::string::npos);
+    const srs::DecisionParameters thesis;
+    const auto p = srs::calibratedDecisionParameters(thesis, one);
+    EXPECT_EQ(p.dMinAmbiguous, thesis.dMinAmbiguous);
+    EXPECT_EQ(p.tPercent, thesis.tPercent);
+    EXPECT_NE(srs::calibrationNotes(one)[0].find("fixed floors"), std::string::npos);
+    auto few = handMade({0.01, 0.02}, {1, 2}, {}, 2);
+    srs::setCalibratedFloors(few, 0.01, 6);
+    EXPECT_FALSE(few.usable);
+    EXPECT_NE(few.fallbackReason.find("2 cross-place comparisons"), std::string::npos);
+}
+
+srs::ReferenceScene encoded(const char* file, const std::string& id, const std::string& place,
+                            const srs::Parameters& p) {
+    const auto capture = srs::loadSceneCapture(fs::path(SRS_OPENCV_SAMPLES) / file);
+    return {id, place, srs::encodeScene(capture, p).cell};
+}
+
+// Four real photos, graf1 and graf3 of one place: 10 cross-place and 2
+// same-place comparisons, each equal to compareScenes of that pair with the
+// pair's own seed; reordering the references or adding one changes none of
+// them, and the added scene's pairs are the only new comparisons.
+TEST(DecisionCalibration, RealPhotosComparisonsAreThePairsOwnAndReused) {
+    for (const char* f : {"graf1.png", "graf3.png", "box.png", "home.jpg", "building.jpg"})
+        if (!fs::exists(fs::path(SRS_OPENCV_SAMPLES) / f))
+            GTEST_SKIP() << f << " not installed (opencv-doc)";
+    srs::Parameters p;
+    p.features.threads = 1;
+    std::vector<srs::ReferenceScene> refs = {
+        encoded("graf1.png", "graf1", "graf", p), encoded("graf3.png", "graf3", "graf", p),
+        encoded("box.png", "box", "box", p), encoded("home.jpg", "home", "home", p)};
+    const auto c = srs::calibrateDecision(refs, p, 2);
+    EXPECT_EQ(c.places, 3u);
+    EXPECT_EQ(c.crossPlace, 10u);  // 4·3 ordered pairs minus the 2 within graf
+    EXPECT_EQ(c.samePlace, 2u);
+    EXPECT_EQ(c.reused, 0u);
+    const srs::Variant all;
+    for (const auto& x : c.comparisons) {
+        const auto a =
+            std::find_if(refs.begin(), refs.end(), [&](auto& r) { return r.id == x.test; });
+        const auto b =
+            std::find_if(refs.begin(), refs.end(), [&](auto& r) { return r.id == x.reference; });
+        ASSERT_NE(a, refs.end());
+        ASSERT_NE(b, refs.end());
+        EXPECT_EQ(x.samePlace, a->place == b->place);
+        double best = -1;
+        // the seed is the pair's: of the comparison repeated with any seed, one equals it
+        const auto again = srs::calibrateDecision({*a, *b}, p, 1);
+        for (const auto& y : again.comparisons)
+            if (y.test == x.test && y.reference == x.reference)
+                best = y.gc;
+        EXPECT_EQ(best, x.gc) << x.test << " vs " << x.reference;
+    }
+    // graf3 is a view of graf1: it scores above every cross-place comparison
+    double graf = 0, cross = 0;
+    for (const auto& x : c.comparisons)
+        (x.samePlace ? graf : cross) = std::max(x.samePlace ? graf : cross, x.gc);
+    EXPECT_GT(graf, cross);
+    // reordered: the same comparisons
+    std::vector<srs::ReferenceScene> reversed(refs.rbegin(), refs.rend());
+    const auto r = srs::calibrateDecision(reversed, p, 1);
+    for (const auto& x : c.comparisons) {
+        const auto y = std::find_if(r.comparisons.begin(), r.comparisons.end(), [&](auto& z) {
+            return z.test == x.test && z.reference == x.reference;
+        });
+        ASSERT_NE(y, r.comparisons.end());
+        EXPECT_EQ(y->gc, x.gc);
+    }
+    // one scene added: only its 8 pairs are new, through a JSON round trip
+    const auto stored = srs::calibrationFromJson(srs::calibrationToJson(c), "mem");
+    refs.push_back(encoded("building.jpg", "building", "building", p));
+    const auto grown = srs::calibrateDecision(refs, p, 2, &stored);
+    EXPECT_EQ(grown.comparisons.size(), 20u);
+    EXPECT_EQ(grown.reused, 12u);
+    // other parameters: nothing is reused
+    srs::Parameters other = p;
+    other.features.dRatio = 0.7;
+    const auto fresh = srs::calibrateDecision(refs, other, 2, &stored);
+    EXPECT_EQ(fresh.reused, 0u);
+    // a query with parameters other than the calibration's is refused
+    EXPECT_THROW((void)srs::queryCalibrated(
+                     refs[0].cell, refs,
+                     [&] {
+                         auto q = other;
+                         q.decision.calibrated = true;
+                         return q;
+                     }(),
+                     all, 0, c),
+                 srs::Error);
+}
+
+TEST(DecisionCalibration, MalformedJsonIsNamed) {
+    try {
+        (void)srs::calibrationFromJson("{\"version\": 1, \"parameters_hash\": \"zz\"}", "db.srsdb");
+        FAIL() << "accepted";
+    } catch (const srs::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("db.srsdb"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("parameters_hash"), std::string::npos);
+    }
+    EXPECT_THROW((void)srs::calibrationFromJson("[1,2]", "x"), srs::Error);
+    EXPECT_THROW((void)srs::calibrationFromJson("not json", "x"), srs::Error);
+}
+
+}  // namespace
