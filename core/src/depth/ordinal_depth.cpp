@@ -85,8 +85,32 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
 
     const std::size_t n = correspondences.size();
     const double f = parameters.focalLengthPx;
-    const double motionSign = parameters.cameraMovesRight ? 1.0 : -1.0;
     OrdinalDepthResult r;
+    r.motion = parameters.cameraMovesRight;
+    std::size_t towardsRight = 0, towardsLeft = 0, finiteFlows = 0;
+    if (r.motion == SidewaysMotion::Auto) {
+        // u = x1 - x2 > 0 for a camera moving right (eq 5.4): the moving flows vote,
+        // if most flows move at all (else there is no sideways motion to read).
+        for (const FlowCorrespondence& c : correspondences) {
+            const double parallax = static_cast<double>(c.x1) - c.x2 - parameters.omegaY * f;
+            if (!std::isfinite(parallax))
+                continue;
+            ++finiteFlows;
+            if (std::abs(parallax) <= parameters.minFlowPx)
+                continue;
+            ++(parallax > 0 ? towardsRight : towardsLeft);
+        }
+        const std::size_t moving = 2 * (towardsRight + towardsLeft) > finiteFlows
+                                       ? towardsRight + towardsLeft
+                                       : 0;
+        const double needed = parameters.directionAgreement * static_cast<double>(moving);
+        if (moving > 0 && static_cast<double>(towardsRight) >= needed && towardsRight > towardsLeft)
+            r.motion = SidewaysMotion::Right;
+        else if (moving > 0 && static_cast<double>(towardsLeft) >= needed && towardsLeft > towardsRight)
+            r.motion = SidewaysMotion::Left;
+    }
+    const bool ambiguous = r.motion == SidewaysMotion::Auto;
+    const double motionSign = r.motion == SidewaysMotion::Left ? -1.0 : 1.0;
     r.frameSize = frameSize;
     r.maxFlowPx = parameters.maxFlowFraction * frameSize.width;
     r.flows.resize(n);
@@ -120,7 +144,9 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
         absV.push_back(std::abs(v));
         const double parallax = motionSign * (u - parameters.omegaY * f);
         r.parallax[i] = parallax;
-        if (std::hypot(u, v) > r.maxFlowPx) {
+        if (ambiguous) {
+            r.status[i] = FlowStatus::NoDisplacement;  // no direction, no depth
+        } else if (std::hypot(u, v) > r.maxFlowPx) {
             r.status[i] = FlowStatus::FlowAboveMaximum;
         } else if (parallax < -parameters.minFlowPx) {
             r.status[i] = FlowStatus::WrongDirection;
@@ -158,15 +184,30 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
     const std::size_t above = tally[static_cast<int>(FlowStatus::FlowAboveMaximum)];
     const std::size_t wrong = tally[static_cast<int>(FlowStatus::WrongDirection)];
     const std::size_t still = tally[static_cast<int>(FlowStatus::NoDisplacement)];
+    std::size_t stillFlows = 0;  // without a direction every flow is NoDisplacement; these truly are
+    for (std::size_t i = 0; i < n; ++i)
+        if (r.status[i] != FlowStatus::InvalidCoordinates && std::abs(r.parallax[i]) <= parameters.minFlowPx)
+            ++stillFlows;
     const std::size_t forward = r.kept.size() + tally[static_cast<int>(FlowStatus::BeyondZMax)];
     const std::size_t valid = n - invalid;
     if (n == 0)
         r.warnings.push_back("no correspondences: no depth");
+    if (ambiguous && n > 0)
+        r.warnings.push_back(
+            "the sideways direction cannot be told from the flows (" + std::to_string(towardsRight) +
+            " point right, " + std::to_string(towardsLeft) + " left, of " + std::to_string(n) +
+            "; a majority must move and depth.direction_agreement = " +
+            std::to_string(parameters.directionAgreement) + " of those one way): no depth");
+    else if (parameters.cameraMovesRight == SidewaysMotion::Auto && r.motion == SidewaysMotion::Left)
+        r.warnings.push_back("frames in the other order: the flows say the camera moved left (" +
+                             std::to_string(towardsLeft) + " of " +
+                             std::to_string(towardsRight + towardsLeft) +
+                             " moving flows), so frame 2 is taken as left of frame 1");
     if (invalid > 0)
         r.warnings.push_back(count(invalid, n) +
                              " correspondences have non-finite coordinates or lie outside the "
                              "frame: dropped");
-    if (valid > 0 && 2 * still > valid)
+    if (valid > 0 && 2 * (ambiguous ? stillFlows : still) > valid)
         r.warnings.push_back("no horizontal displacement for " + count(still, valid) +
                              " correspondences: identical frames, or no sideways camera motion?");
     if (wrong > 0 && wrong > forward && 2 * wrong > valid - still)

@@ -243,7 +243,9 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                     calibration, variantParameters.decision.calibrationFalseAcceptRate,
                     static_cast<std::size_t>(variantParameters.decision.calibrationMinPairs));
                 decisionParameters = calibratedDecisionParameters(decisionParameters, calibration);
-                summary.notes = calibrationNotes(calibration);
+                summary.notes = calibrationNotes(
+                    calibration, variantParameters.decision.calibrationFloors ==
+                                     DecisionParameters::CalibratedFloors::DMinAndTPercent);
             }
             std::atomic<std::size_t> done{0};
             const std::size_t total = runs.size();

@@ -21,6 +21,8 @@ void describe(DecisionParameters& p, FieldVisitor& v) {
             "calibrated floors: share of cross-place comparisons of the database above them");
     v.field("calibration_max_pairs", p.calibrationMaxPairs, 1, 10000000,
             "calibration: cross-place comparisons sampled at most (deterministic sample)");
+    visitChoice(v, "calibration_floors", p.calibrationFloors, {"d_min", "d_min_and_t_percent"},
+                "calibrated floors: D_min and D*_min (t_% fixed), or t_% too");
     v.field("calibration_min_pairs", p.calibrationMinPairs, 1, 10000000,
             "calibration: fewer cross-place comparisons than this fall back to the fixed floors");
 }

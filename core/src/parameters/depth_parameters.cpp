@@ -8,8 +8,11 @@ void describe(DepthParameters& p, FieldVisitor& v) {
     v.field(
         "flow_keypoints_per_channel", p.flowKeypointsPerChannel, 8, 1000000,
         "encoder pass (a): the strongest SURF keypoints per channel whose f1-f2 flow gives D_prox");
-    v.field("camera_moves_right", p.cameraMovesRight,
-            "frame 2 was taken with the camera moved to the right of frame 1");
+    visitChoice(v, "camera_moves_right", p.cameraMovesRight, {"false", "true", "auto"},
+                "frame 2 taken with the camera moved right of frame 1 (true, the thesis), left "
+                "(false), or auto: the sign of the median horizontal flow decides");
+    v.field("direction_agreement", p.directionAgreement, 0.5, 1.0,
+            "camera_moves_right auto: share of the moving flows that must point one way");
     v.field("z_max", p.zMax, 1.0, 1e6,
             "Z_max: depths are normalised to [1, Z_max] (nearest = 1), farther ones dropped");
     v.field("max_flow_fraction", p.maxFlowFraction, 1e-4, 10.0,

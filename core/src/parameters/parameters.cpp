@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "srs/parameters.hpp"
 
 #include <cmath>
@@ -42,7 +43,11 @@ public:
     }
     void choice(std::string_view key, int& index, std::initializer_list<std::string_view> names,
                 std::string_view) override {
-        out_[std::string(key)] = std::string(*(names.begin() + index));
+        const std::string name(*(names.begin() + index));
+        if (name == "true" || name == "false")  // a choice that extends a former flag
+            out_[std::string(key)] = name == "true";
+        else
+            out_[std::string(key)] = name;
     }
 
 private:
@@ -87,8 +92,11 @@ public:
         if (j == nullptr) return;
         std::string allowed;
         for (auto n : names) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
-        if (!j->is_string()) fail(key, "must be one of: " + allowed);
-        const auto s = j->get<std::string>();
+        // a choice that extends a former flag takes true and false as JSON booleans too
+        const bool flagLike = std::find(names.begin(), names.end(), "true") != names.end();
+        if (!j->is_string() && !(flagLike && j->is_boolean())) fail(key, "must be one of: " + allowed);
+        const auto s = j->is_boolean() ? std::string(j->get<bool>() ? "true" : "false")
+                                       : j->get<std::string>();
         int i = 0;
         for (auto n : names) {
             if (n == s) {

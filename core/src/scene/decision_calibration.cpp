@@ -227,13 +227,14 @@ DecisionParameters calibratedDecisionParameters(const DecisionParameters& base,
     DecisionParameters p = base;
     if (!c.usable)
         return p;
-    p.tPercent = c.tPercent;
+    if (base.calibrationFloors == DecisionParameters::CalibratedFloors::DMinAndTPercent)
+        p.tPercent = c.tPercent;
     p.dMin = c.dMin;
     p.dMinAmbiguous = c.dMinAmbiguous;
     return p;
 }
 
-std::vector<std::string> calibrationNotes(const DecisionCalibration& c) {
+std::vector<std::string> calibrationNotes(const DecisionCalibration& c, bool tPercentToo) {
     std::vector<std::string> notes;
     if (!c.usable) {
         notes.push_back("Calibration unavailable (" + c.fallbackReason +
@@ -252,8 +253,13 @@ std::vector<std::string> calibrationNotes(const DecisionCalibration& c) {
                                std::to_string(c.samePlace) + " same-place comparisons reach it"
                          : std::string("; the database has no two snapshots of a place")) +
                     ".");
-    notes.push_back("t_% = " + fixed(c.tPercent, 2) + " (calibrated): " +
-                    std::to_string(c.crossAboveTPercent) + of + " have N% above it.");
+    if (tPercentToo)
+        notes.push_back("t_% = " + fixed(c.tPercent, 2) + " (calibrated): " +
+                        std::to_string(c.crossAboveTPercent) + of + " have N% above it.");
+    else
+        notes.push_back("t_% keeps its fixed value (decision.calibration_floors = d_min); " +
+                        std::to_string(c.crossAboveTPercent) + of + " have N% above " +
+                        fixed(c.tPercent, 2) + ".");
     return notes;
 }
 
@@ -363,7 +369,9 @@ QueryResult queryCalibrated(const SceneCell& test, const std::vector<ReferenceSc
                         static_cast<std::size_t>(parameters.decision.calibrationMinPairs));
     result.trace = decideScene(
         std::move(pi), calibratedDecisionParameters(parameters.decision, floors), decisionVariant);
-    result.trace.notes = calibrationNotes(floors);
+    result.trace.notes = calibrationNotes(
+        floors, parameters.decision.calibrationFloors ==
+                    DecisionParameters::CalibratedFloors::DMinAndTPercent);
     result.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return result;

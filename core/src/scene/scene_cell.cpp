@@ -72,7 +72,7 @@ bool sameBits(const std::vector<SceneKeypoint>& a, const std::vector<SceneKeypoi
 
 bool identical(const SceneCell& a, const SceneCell& b) {
     if (a.hasDepth != b.hasDepth || a.greyscale != b.greyscale || a.frameSize != b.frameSize ||
-        a.workingSize != b.workingSize ||
+        a.workingSize != b.workingSize || a.motion != b.motion ||
         a.parametersHash != b.parametersHash || a.parametersJson != b.parametersJson ||
         a.warnings != b.warnings)
         return false;

@@ -99,6 +99,7 @@ std::string serialiseSceneCell(const SceneCell& cell) {
     w.put<std::int32_t>(cell.frameSize.height);
     w.put<std::int32_t>(cell.workingSize.width);  // since version 2
     w.put<std::int32_t>(cell.workingSize.height);
+    w.put<std::uint8_t>(static_cast<std::uint8_t>(cell.motion));  // since version 2
     for (std::uint8_t c = 0; c < 3; ++c) {
         const auto& m = cell.channels[c];
         if (!m.descriptors.empty() &&
@@ -162,8 +163,12 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
         cell.workingSize.height = r.get<std::int32_t>("working height");
         if (cell.workingSize.width < 0 || cell.workingSize.height < 0)
             r.fail("negative working size");
+        const auto motion = r.get<std::uint8_t>("sideways motion");
+        if (motion > 2) r.fail("unknown sideways motion " + std::to_string(motion));
+        cell.motion = static_cast<SidewaysMotion>(motion);
     } else {
-        cell.workingSize = cell.frameSize;  // version 1: encoded as given
+        cell.workingSize = cell.frameSize;  // version 1: encoded as given, f1 then f2 moved right
+        cell.motion = cell.hasDepth ? SidewaysMotion::Right : SidewaysMotion::Auto;
     }
     constexpr std::size_t kRowBytes = 6 * sizeof(float) + 1 + kDescriptorLength * sizeof(float);
     for (std::uint8_t c = 0; c < 3; ++c) {

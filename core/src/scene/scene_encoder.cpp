@@ -572,6 +572,8 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     timer.lap("surf_saliency_map_pass_a");
 
     bool proximityAvailable = false;
+    bool pairUsable = capture.isPair();
+    DepthParameters salientDepth = parameters.depth;  // pass (b): pass (a)'s direction
     if (capture.isPair()) {
         // the channels' flows merged in channel order
         std::vector<std::string> passWarnings;
@@ -586,8 +588,15 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
         for (const auto& w : e.proximityDepth->warnings)
             e.warnings.push_back("depth (D̂_prox): " + w);
         proximityAvailable = e.proximityDepth->hasDepth();
-        if (!proximityAvailable)
+        salientDepth.cameraMovesRight = e.proximityDepth->motion;
+        if (e.proximityDepth->motion == SidewaysMotion::Auto) {
+            pairUsable = false;  // no direction: the scene is f1 alone
+            e.warnings.push_back(
+                "the sideways direction of the pair is ambiguous: encoded as a single frame (f1 "
+                "alone), without depth");
+        } else if (!proximityAvailable) {
             e.warnings.push_back("no usable f1→f2 flow: no D̂_prox, S_dm = S_m");
+        }
     }
 
     // S_dm = D̂_prox × S_m (eq 4.5) and the ROIs L_m.
@@ -626,7 +635,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     consistency.minSupport = parameters.depth.consistencySupport;
     consistency.tolerancePx = parameters.depth.consistencyTolerancePx;
     consistency.gradient = parameters.depth.consistencyGradient;
-    if (capture.isPair()) {
+    if (pairUsable) {
         std::array<ChannelOutput, 3> passB;
         detail::parallelFor(3, workers, [&](int c) {
             const auto cu = static_cast<std::size_t>(c);
@@ -644,7 +653,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
             mergeChannel(passB[c], e.flows[c], e.correspondences, &e.correspondenceChannel,
                          e.warnings);
         timer.lap("match_pass_b");
-        e.depth = estimateOrdinalDepth(e.correspondences, frameSize, parameters.depth);
+        e.depth = estimateOrdinalDepth(e.correspondences, frameSize, salientDepth);
         timer.lap("depth_pass_b");
         for (const auto& w : e.depth->warnings)
             e.warnings.push_back("depth: " + w);
@@ -660,6 +669,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     cell.greyscale = e.keypoints1.greyscale;
     cell.frameSize = frameSize;
     cell.workingSize = frameSize;
+    cell.motion = hasDepth ? e.depth->motion : SidewaysMotion::Auto;
     cell.parametersHash = encodingHash(parameters);
     cell.parametersJson = toJson(parameters, -1);
     for (int c = 0; c < 3; ++c) {

@@ -20,6 +20,28 @@ std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
     h ^= h >> 32;
     return h;
 }
+/// What a reference is, not where it sits: FNV-1a over its Scene cell's keypoint
+/// positions and strengths (a few KB; renaming, reordering, adding or removing
+/// other references leave it unchanged, re-encoding changes it).
+std::uint64_t contentKey(const SceneCell& cell) {
+    std::uint64_t h = 14695981039346656037ULL;
+    auto mix = [&](const void* data, std::size_t n) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i) {
+            h ^= p[i];
+            h *= 1099511628211ULL;
+        }
+    };
+    for (const auto& m : cell.channels) {
+        const auto rows = static_cast<std::uint64_t>(m.keypoints.size());
+        mix(&rows, sizeof rows);
+        for (const auto& k : m.keypoints) {
+            const float v[3] = {k.x, k.y, k.strength};
+            mix(v, sizeof v);
+        }
+    }
+    return h;
+}
 }  // namespace
 
 SceneComparison compareScenes(const SceneCell& test, const ReferenceScene& reference,
@@ -88,7 +110,8 @@ std::vector<SceneComparison> compareWithReferences(const SceneCell& test,
     detail::parallelFor(references.size(), resolveThreadCount(threads), [&](std::size_t k) {
         try {
             comparisons[k] =
-                compareScenes(test, references[k], parameters, variant, mixSeed(seed, k, 1));
+                compareScenes(test, references[k], parameters, variant,
+                              mixSeed(seed, contentKey(references[k].cell), 1));
         } catch (const Error& e) {
             throw Error(e.kind(), "reference \"" + references[k].id + "\": " + e.what());
         }

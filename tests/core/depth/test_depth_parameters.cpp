@@ -14,7 +14,15 @@ TEST(DepthParameters, ReadFromJsonWithDefaults) {
         R"({"depth": {"linkage": "ward", "z_max": 50, "camera_moves_right": false}})", "test");
     EXPECT_EQ(p.depth.linkage, AhcLinkage::Ward);
     EXPECT_EQ(p.depth.zMax, 50);
-    EXPECT_FALSE(p.depth.cameraMovesRight);
+    EXPECT_EQ(p.depth.cameraMovesRight, SidewaysMotion::Left);  // the former flag's false
+    EXPECT_EQ(Parameters{}.depth.cameraMovesRight, SidewaysMotion::Auto);
+    EXPECT_EQ(parametersFromJson(R"({"depth": {"camera_moves_right": "auto"}})", "t")
+                  .depth.cameraMovesRight,
+              SidewaysMotion::Auto);
+    EXPECT_EQ(parametersFromJson(R"({"depth": {"camera_moves_right": true}})", "t")
+                  .depth.cameraMovesRight,
+              SidewaysMotion::Right);
+    EXPECT_NE(toJson(Parameters{}).find("\"camera_moves_right\": \"auto\""), std::string::npos);
     EXPECT_EQ(p.depth.clusterFraction, 0.2);  // thesis: 20-25%
     EXPECT_EQ(p.depth.omegaY, 0.0);           // App. B
     const std::string json = toJson(p);

@@ -73,7 +73,7 @@ TEST(OrdinalDepth, RotationTermAndFocalLength) {
 
 TEST(OrdinalDepth, CameraMovingLeftFlipsTheSign) {
     DepthParameters p;
-    p.cameraMovesRight = false;
+    p.cameraMovesRight = SidewaysMotion::Left;
     const std::vector<FlowCorrespondence> c = {moved(100, 50, -10), moved(200, 60, -5)};
     const OrdinalDepthResult r = estimateOrdinalDepth(c, kFrame, p);
     ASSERT_EQ(r.kept.size(), 2u);
@@ -137,15 +137,47 @@ TEST(OrdinalDepth, SwappedFramesWarn) {
     for (int i = 0; i < 40; ++i)
         c.push_back(moved(100.0f + 10 * i, 100, -(5.0f + i % 7)));
     c.push_back(moved(50, 50, 8));  // one stray the right way
-    const OrdinalDepthResult r = estimateOrdinalDepth(c, kFrame, DepthParameters{});
+    DepthParameters right;  // the thesis: the camera moved right
+    right.cameraMovesRight = SidewaysMotion::Right;
+    const OrdinalDepthResult r = estimateOrdinalDepth(c, kFrame, right);
     EXPECT_TRUE(hasWarning(r, "most flows point the other way"));
     EXPECT_EQ(r.kept.size(), 1u);
+    EXPECT_EQ(r.motion, SidewaysMotion::Right);
     // The same pair with the motion declared the other way is fine.
     DepthParameters left;
-    left.cameraMovesRight = false;
+    left.cameraMovesRight = SidewaysMotion::Left;
     const OrdinalDepthResult fixed = estimateOrdinalDepth(c, kFrame, left);
     EXPECT_FALSE(hasWarning(fixed, "other way"));
     EXPECT_EQ(fixed.kept.size(), 40u);
+    // auto (the default): 40 of the 41 moving flows point left, so the camera moved left,
+    // and the depths are those of the declared left motion
+    const OrdinalDepthResult automatic = estimateOrdinalDepth(c, kFrame, DepthParameters{});
+    EXPECT_EQ(automatic.motion, SidewaysMotion::Left);
+    EXPECT_TRUE(hasWarning(automatic, "frames in the other order"));
+    EXPECT_EQ(automatic.kept, fixed.kept);
+    for (const std::size_t i : fixed.kept)
+        EXPECT_EQ(automatic.proximityAfterAhc[i], fixed.proximityAfterAhc[i]);
+}
+
+TEST(OrdinalDepth, AutoDirectionWithoutAMajorityGivesNoDepth) {
+    // 20 flows each way: neither reaches depth.direction_agreement (60 %)
+    std::vector<FlowCorrespondence> c;
+    for (int i = 0; i < 20; ++i) {
+        c.push_back(moved(100.0f + 10 * i, 100, 6.0f + i % 5));
+        c.push_back(moved(100.0f + 10 * i, 200, -(6.0f + i % 5)));
+    }
+    const OrdinalDepthResult r = estimateOrdinalDepth(c, kFrame, DepthParameters{});
+    EXPECT_EQ(r.motion, SidewaysMotion::Auto);
+    EXPECT_FALSE(r.hasDepth());
+    EXPECT_TRUE(hasWarning(r, "sideways direction cannot be told"));
+    EXPECT_TRUE(hasWarning(r, "20 point right, 20 left"));
+    // 27 of 40 right (67.5 %) is a majority: right
+    std::vector<FlowCorrespondence> d;
+    for (int i = 0; i < 40; ++i)
+        d.push_back(moved(100.0f + 10 * i, 100, (i < 27 ? 1.0f : -1.0f) * (6.0f + i % 5)));
+    const OrdinalDepthResult m = estimateOrdinalDepth(d, kFrame, DepthParameters{});
+    EXPECT_EQ(m.motion, SidewaysMotion::Right);
+    EXPECT_EQ(m.kept.size(), 27u);
 }
 
 TEST(OrdinalDepth, VerticalMotionWarns) {

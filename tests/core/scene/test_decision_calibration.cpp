@@ -76,6 +76,14 @@ TEST(DecisionCalibration, FloorsByHandOnTenComparisons) {
     const auto at10 = srs::calibratedDecisionParameters(thesis, c);            // c is at 1 % now
     EXPECT_TRUE(srs::decideScene({row}, at10, srs::Variant{})
                     .accepted());  // t_% 10: ambiguous, 0.019 >= 0.010+
+    // t_% is calibrated only when decision.calibration_floors asks for it
+    srs::DecisionParameters both = thesis;
+    both.calibrationFloors = srs::DecisionParameters::CalibratedFloors::DMinAndTPercent;
+    srs::setCalibratedFloors(c, 0.20, 6);
+    EXPECT_DOUBLE_EQ(srs::calibratedDecisionParameters(both, c).tPercent, 9.0);
+    EXPECT_DOUBLE_EQ(srs::calibratedDecisionParameters(thesis, c).tPercent, thesis.tPercent);
+    EXPECT_EQ(srs::calibratedDecisionParameters(thesis, c).dMin, c.dMin);
+    srs::setCalibratedFloors(c, 0.01, 6);
     const auto notes = srs::calibrationNotes(c);
     ASSERT_EQ(notes.size(), 2u);
     EXPECT_NE(notes[0].find("0 of 10 cross-place comparisons"), std::string::npos) << notes[0];

@@ -383,8 +383,16 @@ TEST(SceneEncoder, IdenticalFramesGiveNoDepthAndSaySo) {
 TEST(SceneEncoder, PairMovedTheOtherWayWarns) {
     const LayeredScene s = layeredScene(4, 12);
     // f2 taken to the left of f1: every flow points the wrong way.
-    const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f2, s.f1), singleThreaded());
+    // The thesis's fixed direction (camera_moves_right = true) says so;
+    srs::Parameters thesis = singleThreaded();
+    thesis.depth.cameraMovesRight = srs::SidewaysMotion::Right;
+    const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f2, s.f1), thesis);
     EXPECT_TRUE(anyWarningContains(e.warnings, "other way")) << joined(e.warnings);
+    // auto (the default) takes the frames in the other order and has the depth.
+    const srs::SceneEncoding a = srs::encodeScene(captureOf(s.f2, s.f1), singleThreaded());
+    EXPECT_TRUE(anyWarningContains(a.warnings, "frames in the other order")) << joined(a.warnings);
+    EXPECT_TRUE(a.cell.hasDepth);
+    EXPECT_EQ(a.cell.motion, srs::SidewaysMotion::Left);
 }
 
 TEST(SceneEncoder, VerticalMoveWarns) {

@@ -53,6 +53,10 @@ struct OrdinalDepthResult {
     int clusterCount = 0;     ///< N_clust actually used
     double nearestDepth = 0;  ///< smallest Z_ord among the usable flows (normalisation unit)
     double maxFlowPx = 0;     ///< the flow ceiling used, pixels
+    /// The camera's sideways motion used: the parameter's, or with camera_moves_right = auto
+    /// the sign of the median horizontal flow; Auto when that was ambiguous (then no flow is
+    /// kept: no depth).
+    SidewaysMotion motion = SidewaysMotion::Right;
     cv::Mat sparseProximity;  ///< D_prox, CV_32F frameSize, 0 where no keypoint
     cv::Mat denseProximity;   ///< D̂_prox, CV_32F frameSize, in (0, 1], nearer = larger
     std::vector<std::string> warnings;

@@ -30,6 +30,9 @@ struct DecisionParameters {
     double calibrationFalseAcceptRate = 0.01;  ///< share of cross-place comparisons let through
     int calibrationMaxPairs = 4000;            ///< cross-place comparisons sampled at most
     int calibrationMinPairs = 6;  ///< fewer: the calibration falls back to the fixed floors
+    /// Which floors the calibration sets: D_min and D*_min only (t_% stays), or t_% too.
+    enum class CalibratedFloors { DMin = 0, DMinAndTPercent = 1 };
+    CalibratedFloors calibrationFloors = CalibratedFloors::DMin;
 };
 
 void describe(DecisionParameters& p, FieldVisitor& v);

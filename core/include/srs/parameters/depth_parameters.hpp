@@ -9,12 +9,24 @@ namespace srs {
 /// says only "distance based"). Enumerator order is the JSON choice order.
 enum class AhcLinkage { Single, Average, Ward };
 
+/// Which way the camera moved between frames[0] and frames[1] (depth.camera_moves_right).
+enum class SidewaysMotion {
+    Left = 0,   ///< "false": frames[1] was taken to the left of frames[0]
+    Right = 1,  ///< "true": to the right (the thesis's convention)
+    Auto = 2,   ///< "auto": the sign of the median horizontal flow decides (issue 16)
+};
+
 struct DepthParameters {
     double focalLengthPx = 700.0;  ///< f in eq 5.5 (cancels in the normalised depth when ω_y = 0)
     double omegaY = 0.0;           ///< ω_y in eq 5.5, radians per frame pair (App. B: 0)
     int flowKeypointsPerChannel =
         1500;  ///< encoder pass (a): strongest keypoints per channel for D̂_prox
-    bool cameraMovesRight = true;   ///< frames[1] taken with the camera to the right of frames[0]
+    /// frames[1] taken with the camera to the right of frames[0] (true, the thesis), to the
+    /// left (false), or decided from the flows (auto, the default: frames in either order).
+    SidewaysMotion cameraMovesRight = SidewaysMotion::Auto;
+    /// auto: at least this share of the moving flows must point one way, else the direction
+    /// is ambiguous and the pair has no depth.
+    double directionAgreement = 0.6;
     double zMax = 100.0;            ///< Z_max: normalised depths lie in [1, Z_max]; farther dropped
     double maxFlowFraction = 0.25;  ///< flows longer than this x frame width are dropped (5.2.2)
     double minFlowPx = 0.5;         ///< |horizontal flow| at or below this: no displacement

@@ -72,11 +72,13 @@ struct DecisionCalibration {
 /// The floors recomputed from the stored comparisons for `rate` (no new matching).
 void setCalibratedFloors(DecisionCalibration& calibration, double rate, std::size_t minimumPairs);
 
-/// `base` with t_%, D_min and D*_min of a usable calibration (else `base`).
+/// `base` with D_min and D*_min (and t_% when base.calibration_floors says so) of a
+/// usable calibration (else `base`).
 [[nodiscard]] DecisionParameters calibratedDecisionParameters(const DecisionParameters& base,
                                                               const DecisionCalibration& c);
 /// One sentence per floor naming its value and where it came from (or the fallback).
-[[nodiscard]] std::vector<std::string> calibrationNotes(const DecisionCalibration& c);
+[[nodiscard]] std::vector<std::string> calibrationNotes(const DecisionCalibration& c,
+                                                        bool tPercentToo = true);
 
 [[nodiscard]] std::string calibrationToJson(const DecisionCalibration& c);
 /// Throws Error(Corrupt) naming `source` for a malformed calibration.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "srs/features/channel_keypoints.hpp"
+#include "srs/parameters/depth_parameters.hpp"
 #include "srs/variant.hpp"
 
 namespace srs {
@@ -42,6 +43,9 @@ struct SceneCell {
     bool greyscale = false;               ///< only V was encoded (H and S are empty)
     cv::Size frameSize;                   ///< f1's size in pixels (keypoints are in these)
     cv::Size workingSize;                 ///< the size it was encoded at (working_long_side)
+    /// The camera's sideways motion the depth was measured with (Right: the thesis's f1, f2
+    /// order; Left: frames in the other order); Auto when the cell has no depth.
+    SidewaysMotion motion = SidewaysMotion::Auto;
     std::uint64_t parametersHash = 0;     ///< encodingHash of the parameters used
     std::string parametersJson;           ///< the parameters used (toJson)
     std::vector<std::string> warnings;    ///< encoder warnings (identical frames, ...)

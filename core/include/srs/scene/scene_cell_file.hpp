@@ -3,8 +3,9 @@
 //
 // Layout (little-endian): magic "SRSC\r\n\x1a\n"; u32 format version; u64
 // parameters hash; u32 length + the parameters JSON; u8 flags (1 depth,
-// 2 greyscale); i32 width, height; i32 working width, height (version 2;
-// version 1 files, without them, are read as encoded at the frame size); per channel H, S, V: u8 channel, u32 rows,
+// 2 greyscale); i32 width, height; i32 working width, height, u8 sideways motion
+// (0 left, 1 right, 2 none; version 2: version 1 files, without them, are read as
+// encoded at the frame size, moved right); per channel H, S, V: u8 channel, u32 rows,
 // u32 descriptor length (64), rows x (6 f32 + i8) localisation, rows x 64 f32
 // descriptors; u32 warning count + (u32 length + bytes) each; u64 FNV-1a of
 // every byte before it. Any truncation or changed byte is detected.

@@ -51,7 +51,9 @@ struct SceneComparison {
                                              const ChannelMask& channels);
 
 /// compareScenes against every reference, `threads` workers (0: all) over the
-/// references; reference k's RANSAC is seeded from (seed, k). The matching half
+/// references; each reference's RANSAC is seeded from (seed, the reference's
+/// content: its keypoints), never from its row, so adding, removing or
+/// reordering other references leaves its Π_s row unchanged. The matching half
 /// of queryScene, for callers that decide from it themselves.
 [[nodiscard]] std::vector<SceneComparison> compareWithReferences(
     const SceneCell& test, const std::vector<ReferenceScene>& references,
@@ -64,8 +66,8 @@ struct QueryResult {
 };
 
 /// The test scene against every reference, `threads` workers (0: all) over the
-/// references; the same result for any thread count. Reference k's RANSAC is
-/// seeded from (seed, k), so run k of N_iter uses seed k (sec 7.2).
+/// references; the same result for any thread count. Each reference's RANSAC is
+/// seeded from (seed, its content), and run k of N_iter uses seed k (sec 7.2).
 [[nodiscard]] QueryResult queryScene(const SceneCell& test,
                                      const std::vector<ReferenceScene>& references,
                                      const Parameters& parameters, const Variant& variant,
