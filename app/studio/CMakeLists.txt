@@ -36,5 +36,6 @@ set_property(GLOBAL PROPERTY SRS_TS_FILES ${SRS_TS_FILES})
 
 add_executable(srs-studio main.cpp)
 target_link_libraries(srs-studio PRIVATE srs_studio_lib)
+target_compile_definitions(srs-studio PRIVATE SRS_VERSION="${PROJECT_VERSION}")
 srs_set_warnings(srs-studio)
 install(TARGETS srs-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QTimer>
 #include <cstdio>
+#include <string_view>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -14,7 +15,35 @@
 #include "main_window.hpp"
 #include "srs/widgets/scene_cloud_view.hpp"
 
+namespace {
+
+/// Without a display Qt's default platform aborts ("could not connect to display")
+/// before the command line is read. What needs no window (--help, --version) or
+/// renders off screen (--screenshot) gets the offscreen platform; anything else is
+/// refused with a message and exit code 2 instead of an abort.
+bool chooseOffscreenWithoutDisplay(int argc, char** argv) {
+    if (qEnvironmentVariableIsSet("QT_QPA_PLATFORM") || qEnvironmentVariableIsSet("DISPLAY") ||
+        qEnvironmentVariableIsSet("WAYLAND_DISPLAY"))
+        return true;
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view a = argv[i];
+        if (a == "--help" || a == "-h" || a == "-?" || a == "--help-all" || a == "--version" ||
+            a == "-v" || a == "--screenshot" || a.rfind("--screenshot=", 0) == 0) {
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+            return true;
+        }
+    }
+    std::fprintf(stderr,
+                 "srs-studio: no display (DISPLAY, WAYLAND_DISPLAY and QT_QPA_PLATFORM are "
+                 "unset): run it on a desktop, under xvfb-run, or with --screenshot FILE\n");
+    return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+    if (!chooseOffscreenWithoutDisplay(argc, argv))
+        return 2;
 #if defined(__GLIBC__)
     // Keep freed maps in the process (see app/cli/main.cpp and docs/saliency.md).
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
@@ -24,11 +53,13 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("srs-studio"));
     QApplication::setOrganizationName(QStringLiteral("srs"));
+    QApplication::setApplicationVersion(QStringLiteral(SRS_VERSION));
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "The Scene Recognition Strategy workbench. Without arguments it opens the demo "
         "database (built at first start from the opencv-doc photos)."));
     parser.addHelpOption();
+    parser.addVersionOption();
     const QCommandLineOption demo(QStringLiteral("demo"),
                                   QStringLiteral("Show a built-in decision: c1, c2, c31, c32."),
                                   QStringLiteral("case"), QStringLiteral("c1"));

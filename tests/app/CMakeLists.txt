@@ -32,3 +32,25 @@ add_test(NAME app_translations_complete
          COMMAND ${CMAKE_COMMAND} -DINPUTS=${CMAKE_CURRENT_BINARY_DIR}/translation_check_inputs.cmake
                  -P ${PROJECT_SOURCE_DIR}/translations/check_translations.cmake)
 set_tests_properties(app_translations_complete PROPERTIES TIMEOUT 120 LABELS app)
+
+# Issue 19: without any display the studio prints its help and takes screenshots
+# (offscreen, chosen by itself) instead of aborting, and refuses a window by name.
+set(srs_no_display env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg)
+add_test(NAME app_studio_help_without_display COMMAND ${srs_no_display} $<TARGET_FILE:srs-studio> --help)
+set_tests_properties(app_studio_help_without_display PROPERTIES TIMEOUT 60 LABELS app
+  PASS_REGULAR_EXPRESSION "Usage: .*srs-studio.*--screenshot")
+add_test(NAME app_studio_version_without_display COMMAND ${srs_no_display} $<TARGET_FILE:srs-studio> --version)
+set_tests_properties(app_studio_version_without_display PROPERTIES TIMEOUT 60 LABELS app
+  PASS_REGULAR_EXPRESSION "srs-studio ${PROJECT_VERSION}")
+add_test(NAME app_studio_screenshot_without_display
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=QT_QPA_PLATFORM
+                 XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg
+                 $<TARGET_FILE:srs-studio> --demo c1 --view decision
+                 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/no_display_decision.png)
+set_tests_properties(app_studio_screenshot_without_display PROPERTIES TIMEOUT 120 LABELS app)
+add_test(NAME app_studio_window_without_display COMMAND ${srs_no_display} $<TARGET_FILE:srs-studio> --demo c1)
+set_tests_properties(app_studio_window_without_display PROPERTIES TIMEOUT 60 LABELS app WILL_FAIL TRUE)
+add_test(NAME app_studio_window_without_display_says_why COMMAND ${srs_no_display} $<TARGET_FILE:srs-studio> --demo c1)
+set_tests_properties(app_studio_window_without_display_says_why PROPERTIES TIMEOUT 60 LABELS app
+  PASS_REGULAR_EXPRESSION "no display .*xvfb-run")
+

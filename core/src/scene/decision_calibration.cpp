@@ -125,6 +125,7 @@ void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimu
     const double rank = std::ceil((n + 1.0) * (1.0 - rate) - 1e-9);
     const auto k = rank >= n ? std::size_t{0} : static_cast<std::size_t>(n - rank);
     const double gK = gc[std::min(k, gc.size() - 1)];
+    c.dMinAbove = gK;
     c.dMin = c.dMinAmbiguous = std::nextafter(gK, 1.0);  // G_cand >= floor accepts
     c.tPercent = np[std::min(k, np.size() - 1)];         // N% > t_% enters Δ_s
     for (const double g : gc)
@@ -244,7 +245,7 @@ std::vector<std::string> calibrationNotes(const DecisionCalibration& c, bool tPe
     const std::string of =
         " of " + std::to_string(c.crossPlace) + " cross-place comparisons of this database (" +
         std::to_string(c.references) + " references, " + std::to_string(c.places) + " places)";
-    notes.push_back("D_min = D*_min = " + fixed(c.dMin, 4) +
+    notes.push_back("D_min = D*_min = just above " + fixed(c.dMinAbove, 4) +
                     " (calibrated): " + std::to_string(c.crossAtOrAboveDMin) + of + " reach it (" +
                     percentOf(c.crossAtOrAboveDMin, c.crossPlace) + ", target " +
                     fixed(100.0 * c.falseAcceptRate, 1) + " %)" +

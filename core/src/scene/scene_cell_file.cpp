@@ -202,18 +202,48 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
 }
 
 void writeSceneCell(const std::filesystem::path& file, const SceneCell& cell) {
+    namespace fs = std::filesystem;
     const std::string bytes = serialiseSceneCell(cell);
-    std::filesystem::path tmp = file;
-    tmp += ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    // A symlink is followed (its target is written); anything but a regular file
+    // (a device, a FIFO, a folder) is refused rather than replaced; a file with
+    // other hard links is written in place so that every name keeps seeing it.
+    std::error_code ec;
+    fs::path target = file;
+    if (fs::is_symlink(fs::symlink_status(file, ec))) {
+        target = fs::weakly_canonical(file, ec);
+        if (ec || target.empty())
+            throw Error(ErrorKind::Io, file.string() + ": cannot resolve the symbolic link");
+    }
+    const auto status = fs::status(target, ec);
+    const bool exists = fs::exists(status);
+    if (exists && !fs::is_regular_file(status))
+        throw Error(ErrorKind::BadInput,
+                    file.string() + ": not a regular file (" +
+                        (fs::is_directory(status)       ? std::string("a folder")
+                         : fs::is_character_file(status) ? std::string("a character device")
+                         : fs::is_block_file(status)     ? std::string("a block device")
+                         : fs::is_fifo(status)           ? std::string("a FIFO")
+                         : fs::is_socket(status)         ? std::string("a socket")
+                                                         : std::string("not a file")) +
+                        "): refusing to replace it");
+    auto writeTo = [&](const fs::path& path) {
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
         if (!out) throw Error(ErrorKind::Io, file.string() + ": cannot open for writing");
         out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         if (!out) throw Error(ErrorKind::Io, file.string() + ": write failed");
+    };
+    if (exists && fs::hard_link_count(target, ec) > 1 && !ec) {
+        writeTo(target);
+        return;
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) throw Error(ErrorKind::Io, file.string() + ": cannot replace (" + ec.message() + ")");
+    fs::path tmp = target;
+    tmp += ".tmp";
+    writeTo(tmp);
+    fs::rename(tmp, target, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw Error(ErrorKind::Io, file.string() + ": cannot replace (" + ec.message() + ")");
+    }
 }
 
 SceneCell readSceneCell(const std::filesystem::path& file) {

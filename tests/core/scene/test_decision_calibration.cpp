@@ -87,6 +87,7 @@ TEST(DecisionCalibration, FloorsByHandOnTenComparisons) {
     const auto notes = srs::calibrationNotes(c);
     ASSERT_EQ(notes.size(), 2u);
     EXPECT_NE(notes[0].find("0 of 10 cross-place comparisons"), std::string::npos) << notes[0];
+    EXPECT_NE(notes[0].find("just above 0.0100"), std::string::npos) << notes[0];
     EXPECT_NE(notes[0].find("1 of 3 same-place"), std::string::npos) << notes[0];  // 0.02 only
 }
 

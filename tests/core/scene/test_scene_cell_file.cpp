@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <random>
@@ -122,4 +123,45 @@ TEST(SceneCellFile, ForeignAndNewerFilesSayWhatTheyAre) {
     bytes[bytes.size() / 2] ^= 0x10;
     EXPECT_NE(errorOf(bytes).find("checksum"), std::string::npos);
     EXPECT_THROW((void)srs::readSceneCell("/nonexistent/x.srsc"), srs::Error);
+}
+
+// Issue 19: -o FILE never replaces what is not a regular file, writes through a
+// symlink to its target, and keeps hard links linked.
+TEST(SceneCellFile, WritingRefusesSpecialFilesFollowsSymlinksKeepsHardLinks) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "srs_test_write_targets";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const auto cell = sampleCell(3, 5);
+    // a FIFO (mkfifo; a device node behaves the same) and a folder: refused by name, left alone
+    const fs::path fifo = dir / "pipe";
+    ASSERT_EQ(std::system(("mkfifo '" + fifo.string() + "'").c_str()), 0);
+    try {
+        srs::writeSceneCell(fifo, cell);
+        ADD_FAILURE() << "a FIFO was written";
+    } catch (const srs::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("pipe: not a regular file (a FIFO)"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
+    EXPECT_THROW(srs::writeSceneCell(dir, cell), srs::Error);
+    EXPECT_TRUE(fs::is_directory(dir));
+    // /dev/null as root would otherwise be replaced by a regular file
+    EXPECT_THROW(srs::writeSceneCell("/dev/null", cell), srs::Error);
+    EXPECT_TRUE(fs::is_character_file(fs::status("/dev/null")));
+    // a symlink: the link stays, its target gets the cell
+    const fs::path real = dir / "real.srsc", link = dir / "link.srsc";
+    srs::writeSceneCell(real, sampleCell(4, 2));
+    fs::create_symlink(real, link);
+    srs::writeSceneCell(link, cell);
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+    EXPECT_TRUE(srs::identical(srs::readSceneCell(real), cell));
+    // a hard link: both names see the new cell
+    const fs::path other = dir / "other.srsc";
+    fs::create_hard_link(real, other);
+    const auto next = sampleCell(5, 3);
+    srs::writeSceneCell(other, next);
+    EXPECT_EQ(fs::hard_link_count(real), 2u);
+    EXPECT_TRUE(srs::identical(srs::readSceneCell(real), next));
+    fs::remove_all(dir);
 }
