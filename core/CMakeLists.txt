@@ -36,6 +36,7 @@ srs_core_stage(decision
           src/decision/decision_trace.cpp
           src/decision/match_statistics_csv.cpp
           src/decision/decision_tables.cpp
+          src/decision/counterfactuals.cpp
   PUBLIC_DEPS srs_base PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 file(GLOB SRS_FEATURE_SOURCES CONFIGURE_DEPENDS src/features/*.cpp src/image/*.cpp)

@@ -15,6 +15,7 @@
 #include "srs/features/feature_drawing.hpp"
 #include "srs/image/image_io.hpp"
 #include "srs/scene/decision_calibration.hpp"
+#include "srs/scene/explanation.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include <optional>
 
@@ -26,6 +27,7 @@ struct QueryOptions {
     std::uint64_t seed = 0;
     int threads = 0;
     bool json = false;
+    bool quiet = false;
 };
 
 void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef, std::ostream& out) {
@@ -137,8 +139,14 @@ void runQuery(const QueryOptions& o) {
         context["seed"] = o.seed;
         (void)writeDecisionTables(q.trace, o.tables, toJson(parameters), context.dump());
     }
+    const Explanation explanation =
+        explainQuery(encoded.cell, &encoded, references, &q.comparisons, q.trace, parameters);
     if (o.json) {
         auto j = nlohmann::ordered_json::parse(q.trace.toJson());
+        const auto e = nlohmann::ordered_json::parse(explanationToJson(explanation));
+        j["findings"] = e["findings"];
+        j["counterfactuals"] = e["counterfactuals"];
+        j["cause"] = e["cause"];
         j["test"] = {o.f1};
         if (!o.f2.empty()) j["test"].push_back(o.f2);
         j["database"] = o.db;
@@ -154,7 +162,11 @@ void runQuery(const QueryOptions& o) {
         return;
     }
     printAppendixD(q, parameters, references.size(), std::cout);
-    for (const auto& w : encoded.warnings) std::cout << "warning (test scene): " << w << '\n';
+    if (o.quiet) {
+        for (const auto& w : encoded.warnings) std::cout << "warning (test scene): " << w << '\n';
+        return;
+    }
+    std::cout << '\n' << explanationToText(explanation);
     std::cout << "\nParameters (encoding hash " << encodingHashHex(parameters) << ", seed " << o.seed << "):\n"
               << toJson(parameters, -1) << '\n';
 }
@@ -173,7 +185,8 @@ void setupQuery(CLI::App& app) {
     sub->add_option("--draw", o->draw, "PNG: the candidate reference beside the test, cyan correspondences");
     sub->add_option("--tables", o->tables,
                     "directory: Π_s, Δ_s, Ξ_s as pi.csv, delta.csv, xi.csv and decision.json");
-    sub->add_flag("--json", o->json, "the decision trace as JSON");
+    sub->add_flag("--json", o->json, "the decision trace as JSON, with findings and counterfactuals");
+    sub->add_flag("--quiet", o->quiet, "only the Appendix D report and its explanation");
     sub->callback([o] { runQuery(*o); });
 }
 

@@ -190,6 +190,90 @@ private slots:
         QCOMPARE(QJsonDocument::fromJson(list.out).array().size(), 1);
     }
 
+    // Issue 16: the swapped aloe pair. With the thesis's fixed direction the root cause
+    // is the test's 11 keypoints; the counterfactual re-run with --params reproduces its
+    // decision; with auto (the default) the pair is accepted as aloe. Issue 15: the
+    // calibration is stored, reused and named in the explanation.
+    void queryExplainsItsCauseAndCounterfactuals() {
+        if (!haveSamples()) QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("refs.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("aloeL.jpg"), sample("aloeR.jpg"),
+                      QStringLiteral("--name"), QStringLiteral("aloe")}).exitCode, 0);
+        for (const char* f : {"graf1.png", "box.png"})
+            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample(f), QStringLiteral("--name"),
+                          QLatin1String(f)}).exitCode, 0);
+        auto writeParams = [&](const QString& name, const QByteArray& json) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(json);
+        };
+        writeParams(QStringLiteral("thesis.json"), R"({"depth": {"camera_moves_right": true}})");
+        const auto q = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"), QStringLiteral("--params"),
+                            dir.filePath(QStringLiteral("thesis.json")), QStringLiteral("--json")});
+        QCOMPARE(q.exitCode, 0);
+        const auto j = QJsonDocument::fromJson(q.out).object();
+        QCOMPARE(j.value(QStringLiteral("decision")).toString(), QStringLiteral("REJECT"));
+        QCOMPARE(j.value(QStringLiteral("cause")).toString(), QStringLiteral("encoding.too_few_keypoints"));
+        bool otherWay = false;
+        for (const auto& f : j.value(QStringLiteral("findings")).toArray()) {
+            const auto o = f.toObject();
+            for (const char* key : {"stage", "code", "severity", "message", "data"})
+                QVERIFY2(o.contains(QLatin1String(key)), key);
+            otherWay = otherWay || o.value(QStringLiteral("message")).toString().contains(QStringLiteral("other way"));
+        }
+        QVERIFY(otherWay);
+        double flip = -1;
+        for (const auto& c : j.value(QStringLiteral("counterfactuals")).toArray()) {
+            const auto o = c.toObject();
+            if (o.value(QStringLiteral("parameter")).toString() == QStringLiteral("decision.d_min_ambiguous")) {
+                QCOMPARE(o.value(QStringLiteral("decision_after")).toString(), QStringLiteral("ACCEPT"));
+                flip = o.value(QStringLiteral("flip_at")).toDouble();
+            }
+        }
+        QVERIFY(flip >= 0);
+        writeParams(QStringLiteral("flip.json"),
+                    QByteArray(R"({"depth": {"camera_moves_right": true}, "decision": {"d_min_ambiguous": )") +
+                        QByteArray::number(flip, 'g', 17) + "}}");
+        const auto flipped = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
+                                  QStringLiteral("--params"), dir.filePath(QStringLiteral("flip.json")), QStringLiteral("--json")});
+        QCOMPARE(QJsonDocument::fromJson(flipped.out).object().value(QStringLiteral("decision")).toString(),
+                 QStringLiteral("ACCEPT"));
+        // the default (camera_moves_right auto) takes the frames in the other order
+        const auto automatic = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"), QStringLiteral("--json")});
+        const auto a = QJsonDocument::fromJson(automatic.out).object();
+        QCOMPARE(a.value(QStringLiteral("decision")).toString(), QStringLiteral("ACCEPT"));
+        QCOMPARE(a.value(QStringLiteral("match")).toString(), QStringLiteral("aloe"));
+        QVERIFY(QString::fromUtf8(automatic.out).contains(QStringLiteral("encoding.frames_reversed")));
+        // the text report lists the findings and the cause
+        const auto text = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"), QStringLiteral("--params"),
+                               dir.filePath(QStringLiteral("thesis.json"))});
+        QVERIFY(text.out.contains("Cause: encoding.too_few_keypoints."));
+        QVERIFY(text.out.contains("Counterfactuals"));
+        QVERIFY(!srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"), QStringLiteral("--quiet")})
+                     .out.contains("Findings:"));
+        // the calibration: stored by db calibrate, reused by the query, named in its notes
+        const QString profile = QStringLiteral(SRS_SOURCE_DIR "/resources/params/real_photos.json");
+        const QString calDb = dir.filePath(QStringLiteral("profile.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), calDb}).exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), calDb, sample("aloeL.jpg"), sample("aloeR.jpg"),
+                      QStringLiteral("--name"), QStringLiteral("aloe"), QStringLiteral("--params"), profile}).exitCode, 0);
+        for (const char* f : {"graf1.png", "box.png"})
+            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), calDb, sample(f), QStringLiteral("--name"),
+                          QLatin1String(f), QStringLiteral("--params"), profile}).exitCode, 0);
+        const auto cal = srs({QStringLiteral("db"), QStringLiteral("calibrate"), calDb, QStringLiteral("--params"), profile});
+        QCOMPARE(cal.exitCode, 0);
+        QVERIFY(cal.out.contains("6 comparisons (6 cross-place, 0 same-place; 0 reused)"));
+        const auto calq = srs({QStringLiteral("query"), calDb, sample("graf3.png"), QStringLiteral("--params"), profile,
+                               QStringLiteral("--json")});
+        QCOMPARE(calq.exitCode, 0);
+        const auto c = QJsonDocument::fromJson(calq.out).object();
+        QVERIFY(c.value(QStringLiteral("notes")).toArray().first().toString().contains(QStringLiteral("cross-place comparisons")));
+        QCOMPARE(c.value(QStringLiteral("calibration")).toObject().value(QStringLiteral("reused")).toInt(), 6);
+        QCOMPARE(c.value(QStringLiteral("match")).toString(), QStringLiteral("graf1.png"));
+    }
+
     void badInputExitsTwoAndWritesNothing() {
         QTemporaryDir dir;
         // a damaged database is refused and left as it was

@@ -18,6 +18,7 @@
 #include "srs/evaluation/bag_of_words.hpp"
 #include "srs/features/surf.hpp"
 #include "srs/scene/decision_calibration.hpp"
+#include "srs/scene/explanation.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/scene/scene_query.hpp"
 
@@ -203,6 +204,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             bool accepted = false;
             std::string matchId, candidatePlace;
             double score = kNaN, dT = kNaN, msPerRef = kNaN;
+            std::string cause;  ///< run 0's first finding of severity cause
         };
         std::vector<Run> runs(nTests * static_cast<std::size_t>(nIter));
         if (variant.rule == DecisionRule::BagOfWords) {
@@ -270,6 +272,12 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                 }
                 run.dT = trace.dT;
                 run.msPerRef = matched[i].msPerRef;
+                if (i % static_cast<std::size_t>(nIter) == 0) {  // run 0's root cause
+                    const Explanation why =
+                        explainQuery(test, nullptr, refs, nullptr, trace, variantParameters);
+                    if (const auto* c = why.cause())
+                        run.cause = c->code;
+                }
                 runs[i] = run;
                 ++done;
             });
@@ -286,6 +294,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             o.positive = !test.expect.empty();
             o.expect = test.expect;
             o.keypoints = enc[nRef + t].cell.keypointCount(variant.channels);
+            o.warnings = enc[nRef + t].cell.warnings;
+            o.cause = runs[t * static_cast<std::size_t>(nIter)].cause;
             keypoints.push_back(static_cast<double>(o.keypoints));
             std::vector<double> scores, dts;
             for (int k = 0; k < nIter; ++k) {
@@ -322,6 +332,11 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         summary.queryMsPerReferenceMedian = median(msPerRef);
         result.variants.push_back(std::move(summary));
     }
+    for (const auto& [key, enc] : encodings)
+        for (std::size_t i = 0; i < enc.size(); ++i)
+            for (const auto& w : enc[i].cell.warnings)
+                result.warnings.push_back((i < nRef ? "reference \"" : "test \"") + scenes[i]->id +
+                                          "\" (" + key + "): " + w);
     for (const auto& v : result.variants)
         if (v.name == "srs")
             result.queryMsPerReferenceMedian = v.queryMsPerReferenceMedian;
@@ -370,6 +385,8 @@ std::string evaluationToJson(const EvaluationResult& r) {
             o["G_cand_median"] = num(s.gCandMedian);
             o["D_t_median"] = num(s.dTMedian);
             o["keypoints"] = s.keypoints;
+            o["cause"] = s.cause.empty() ? ordered_json(nullptr) : ordered_json(s.cause);
+            o["warnings"] = s.warnings;
             scenes.push_back(o);
         }
     }
@@ -410,8 +427,8 @@ std::string evaluationToMarkdown(const EvaluationResult& r) {
             continue;
         out << "Per-scene outcomes (srs): accepted runs / " << r.iterations
             << ", correct runs, matched reference, median G_cand, median D_t\n\n";
-        out << "| test | expect | accepted | correct | matched | G_cand | D_t "
-               "|\n|---|---|---|---|---|---|---|\n";
+        out << "| test | expect | accepted | correct | matched | G_cand | D_t | keypoints | cause (run 0) "
+               "|\n|---|---|---|---|---|---|---|---|---|\n";
         for (const auto& s : v.scenes) {
             std::string expect = s.expect.empty() ? "— (negative)" : "";
             for (std::size_t i = 0; i < s.expect.size() && i < 3; ++i)
@@ -423,7 +440,8 @@ std::string evaluationToMarkdown(const EvaluationResult& r) {
                 matched += (matched.empty() ? "" : ", ") + id + " ×" + std::to_string(n);
             out << "| " << s.id << " | " << expect << " | " << s.accepted << " | " << s.correct
                 << " | " << (matched.empty() ? "—" : matched) << " | " << f(s.gCandMedian, 3)
-                << " | " << f(s.dTMedian, 3) << " |\n";
+                << " | " << f(s.dTMedian, 3) << " | " << s.keypoints << " | "
+                << (s.cause.empty() ? "—" : s.cause) << " |\n";
         }
     }
     return out.str();

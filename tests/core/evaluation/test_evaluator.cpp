@@ -3,6 +3,8 @@
 // negative comes from another world. Checks eq 7.1/7.2 against the per-scene
 // outcomes, determinism, and bad input.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <filesystem>
@@ -216,4 +218,41 @@ TEST(SceneQuery, AReferenceThatCannotBeComparedIsNamed) {
             EXPECT_EQ(e.kind(), srs::ErrorKind::BadInput);
         }
     }
+}
+
+// Issue 16: a test whose frames are swapped keeps its encoder's warning in the
+// JSON (per scene and named at the top), and every rejected scene has a cause;
+// issue 15: srs_dc and srs_cal run beside srs, with their calibration named.
+TEST(Evaluator, WarningsAndCausesReachTheReport) {
+    Dataset data;
+    srs::EvaluationOptions options;
+    options.variants = srs::variantsFromList("srs,srs_dc,srs_cal");
+    options.iterations = 2;
+    const auto manifest = srs::readRecognitionManifest(data.manifest(
+        R"(, {"id": "swapped", "frames": ["posA_2.png", "posA_1.png"], "expect": "A"})"));
+    const auto result = srs::evaluateRecognition(manifest, srs::Parameters{}, options);
+    ASSERT_EQ(result.variants.size(), 3u);
+    const auto& srsVariant = result.variants[0];
+    const auto swapped = std::find_if(srsVariant.scenes.begin(), srsVariant.scenes.end(),
+                                      [](const auto& s) { return s.id == "swapped"; });
+    ASSERT_NE(swapped, srsVariant.scenes.end());
+    EXPECT_TRUE(std::any_of(swapped->warnings.begin(), swapped->warnings.end(), [](const auto& w) {
+        return w.find("frames in the other order") != std::string::npos;
+    }));
+    EXPECT_TRUE(std::any_of(result.warnings.begin(), result.warnings.end(), [](const auto& w) {
+        return w.find("test \"swapped\"") != std::string::npos;
+    }));
+    for (const auto& v : result.variants)
+        for (const auto& s : v.scenes)
+            if (s.accepted == 0) {
+                EXPECT_FALSE(s.cause.empty()) << v.name << " " << s.id;
+            }
+    EXPECT_TRUE(result.variants[0].notes.empty());  // the thesis's fixed floors
+    ASSERT_FALSE(result.variants[1].notes.empty());
+    EXPECT_NE(result.variants[1].notes[0].find("2 cross-place comparisons"), std::string::npos)
+        << result.variants[1].notes[0];  // 2 references, 2 places: too few, fixed floors
+    const auto j = nlohmann::json::parse(srs::evaluationToJson(result));
+    EXPECT_TRUE(j["scenes"][0].contains("cause"));
+    EXPECT_TRUE(j["scenes"][0].contains("warnings"));
+    EXPECT_TRUE(j["variants"]["srs_dc"].contains("notes"));
 }

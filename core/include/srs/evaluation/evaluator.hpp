@@ -33,6 +33,8 @@ struct SceneOutcome {
     double gCandMedian = 0;               ///< median candidate score (G_cand, N%cand or cosine)
     double dTMedian = 0;                  ///< median D_t (NaN for SimpSRS and BoW)
     std::size_t keypoints = 0;            ///< N_1d of the test scene
+    std::vector<std::string> warnings;    ///< the test encoder's warnings
+    std::string cause;                    ///< run 0's root cause (explanation.hpp), empty: none
 };
 
 struct VariantSummary {
@@ -54,7 +56,7 @@ struct EvaluationResult {
     double encodeMsMedian = 0;
     double queryMsPerReferenceMedian = 0;  ///< of the srs variant (or the first one)
     std::string parametersJson;
-    std::vector<std::string> warnings;
+    std::vector<std::string> warnings;  ///< every scene's encoder warnings, named
 };
 
 /// Runs the evaluation. Throws Error(BadInput) naming the entry for a scene
