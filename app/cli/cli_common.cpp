@@ -13,6 +13,17 @@ Parameters parametersFromOption(const std::string& paramsFile) {
     return loadParameters(paramsFile);
 }
 
+CLI::Validator seedValidator() {
+    return CLI::Validator(
+        [](std::string& text) {
+            if (!text.empty() && text.size() <= 20 &&
+                text.find_first_not_of("0123456789") == std::string::npos)
+                return std::string();
+            return "a seed is a non-negative integer, not \"" + text + "\"";
+        },
+        "UINT");
+}
+
 std::string hexOf(std::uint64_t value) {
     char b[17];
     std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(value));

@@ -5,12 +5,17 @@
 #include <ostream>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "srs/parameters.hpp"
 
 namespace srs::cli {
 
 /// The thesis defaults, overridden by --params FILE when given.
 [[nodiscard]] Parameters parametersFromOption(const std::string& paramsFile);
+
+/// A validator for --seed: a non-negative integer (digits only), named in the message.
+[[nodiscard]] CLI::Validator seedValidator();
 
 /// 16 hex digits.
 [[nodiscard]] std::string hexOf(std::uint64_t value);

@@ -389,7 +389,8 @@ void setupDepth(CLI::App& app) {
     auto* json = sub->add_option("--json", o->json, "write JSON to this file (no file: to stdout)")
                      ->expected(0, 1);
     sub->add_option("--params", o->params, "parameters JSON (see `srs params`)");
-    sub->add_option("--seed", o->seed, "seed of the f1→f2 RANSAC (default 0)");
+    sub->add_option("--seed", o->seed, "seed of the f1→f2 RANSAC (default 0)")
+        ->check(seedValidator());
     sub->add_option("--min-keypoints", o->minKeypoints,
                     "fewest scored keypoints for a ρ (default 10; fewer: no ρ for the pair)")
         ->check(CLI::Range(2, 1000000));

@@ -182,7 +182,8 @@ void setupEncode(CLI::App& app) {
     sub->add_option("f2", o->f2, "second frame, camera moved sideways (optional)");
     sub->add_option("-o,--output", o->output, "write the Scene cell (.srsc)");
     sub->add_option("--params", o->params, "parameters JSON");
-    sub->add_option("--seed", o->seed, "seed of the f1→f2 RANSAC (default 0)");
+    sub->add_option("--seed", o->seed, "seed of the f1→f2 RANSAC (default 0)")
+        ->check(seedValidator());
     sub->add_option("--dump", o->dump, "write every intermediate as PNG plus index.json into DIR");
     sub->add_flag("--json", o->json, "print the summary as JSON");
     sub->callback([o] { runEncode(*o); });

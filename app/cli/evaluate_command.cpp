@@ -93,12 +93,13 @@ void setupEvaluate(CLI::App& app) {
         "AUC and recall at 100% precision per variant. Variants: srs simp10 simp5 dis_x dis_y dis_z en_x en_y "
         "en_z dis_gs dis_sat dis_hue en_gs en_sat en_hue bow no_roi no_depth_weight, or all.");
     sub->add_option("manifest", o->manifest, "recognition manifest (manifest.json)")->required();
-    sub->add_option("--iterations", o->iterations, "N_iter (default: evaluation.iterations = 20)");
+    sub->add_option("--iterations", o->iterations, "N_iter (default: evaluation.iterations = 20)")
+        ->check(CLI::Range(1, 100000));
     sub->add_option("--variants", o->variants, "comma-separated variant names, or all (default srs)");
     sub->add_option("--json", o->json, "write the full result as JSON");
     sub->add_option("--markdown", o->markdown, "write the tables as Markdown");
     sub->add_option("--plot", o->plot, "write the precision-recall curves as PNG");
-    sub->add_option("--threads", o->threads, "worker threads (0: all)");
+    sub->add_option("--threads", o->threads, "worker threads (0: all)")->check(CLI::Range(0, 256));
     sub->add_option("--params", o->params, "parameters JSON (the manifest's own parameters apply on top)");
     sub->callback([o] { runEvaluate(*o); });
 }

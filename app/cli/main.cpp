@@ -51,6 +51,18 @@ int main(int argc, char** argv) {
     for (const auto& c : commands) c.setup(app);
     try {
         app.parse(argc, argv);
+    } catch (const CLI::RequiredError& e) {
+        // `srs` alone or `srs frobnicate`: name the commands instead of CLI11's bare sentence
+        if (app.get_subcommands().empty()) {
+            std::string names;
+            for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.name;
+            const std::string given = argc > 1 ? std::string(argv[1]) : std::string();
+            std::cerr << "srs: error: " << (given.empty() ? "no command given" : "unknown command \"" + given + "\"")
+                      << "; the commands are " << names << " (srs --help)\n";
+            return kExitBadInput;
+        }
+        const int code = app.exit(e);
+        return code == 0 ? 0 : kExitBadInput;
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? 0 : kExitBadInput;

@@ -147,7 +147,7 @@ void setupMatch(CLI::App& app) {
         sub->add_option("--json", options->json, "write JSON to this file (no file: to stdout)")
             ->expected(0, 1);
     sub->add_option("--draw", options->draw, "write the correspondence drawing here");
-    sub->add_option("--seed", options->seed, "RANSAC seed (default 0)");
+    sub->add_option("--seed", options->seed, "RANSAC seed (default 0)")->check(seedValidator());
     sub->add_option("--params", options->params, "parameters JSON (see `srs params`)");
     sub->callback([options, json] {
         options->jsonGiven = json->count() > 0;

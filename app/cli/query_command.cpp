@@ -178,9 +178,11 @@ void setupQuery(CLI::App& app) {
     sub->add_option("db", o->db, "reference database (.srsdb)")->required();
     sub->add_option("f1", o->f1, "test frame 1")->required();
     sub->add_option("f2", o->f2, "test frame 2 (camera moved sideways; optional)");
-    sub->add_option("--seed", o->seed, "RANSAC seed (run k of N_iter uses seed k)");
+    sub->add_option("--seed", o->seed, "RANSAC seed (run k of N_iter uses seed k)")
+        ->check(seedValidator());
     sub->add_option("--variant", o->variant, "srs, simp10, simp5, dis_x, ..., en_hue (see srs evaluate)");
-    sub->add_option("--threads", o->threads, "worker threads over the references (0: all)");
+    sub->add_option("--threads", o->threads, "worker threads over the references (0: all)")
+        ->check(CLI::Range(0, 256));
     sub->add_option("--params", o->params, "parameters JSON");
     sub->add_option("--draw", o->draw, "PNG: the candidate reference beside the test, cyan correspondences");
     sub->add_option("--tables", o->tables,

@@ -1,6 +1,7 @@
 // srs repeatability <manifest.json> [--json [out.json]] [--surf-threshold T] [--params p.json]:
 // detector repeatability and matching score under known homographies
 // (Mikolajczyk et al. 2005) for srs SURF and, in the same run, OpenCV's SIFT and AKAZE.
+#include <cmath>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -288,7 +289,17 @@ void setupRepeatability(CLI::App& app) {
         sub->add_option("--json", options->json, "write JSON to this file (no file: to stdout)")
             ->expected(0, 1);
     sub->add_option("--surf-threshold", options->surfThreshold,
-                    "override features.surf_hessian_threshold for this run");
+                    "override features.surf_hessian_threshold for this run")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                try {
+                    const double v = std::stod(text);
+                    if (std::isfinite(v) && v >= 0.0 && v <= 1e12) return std::string();
+                } catch (const std::exception&) {
+                }
+                return "--surf-threshold must be a number in [0, 1e12], not \"" + text + "\"";
+            },
+            "NUMBER in [0, 1e12]"));
     sub->add_option("--params", options->params, "parameters JSON (see `srs params`)");
     sub->callback([options, json] {
         options->jsonGiven = json->count() > 0;

@@ -293,7 +293,7 @@ void setupSaliency(CLI::App& app) {
     sub->add_option("--png-width", options->pngWidth,
                     "shrink every PNG wider than this (thumbnails for documents; index.json "
                     "keeps frame coordinates); 0 = full size")
-        ->check(CLI::NonNegativeNumber);
+        ->check(seedValidator());
     sub->callback([options] { runSaliency(*options); });
 }
 

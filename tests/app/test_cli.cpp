@@ -136,6 +136,35 @@ private slots:
         QVERIFY(r.err.contains("[0, 1]"));
     }
 
+    // Issue 19: options out of range and unknown commands are refused, named.
+    void badOptionsAndCommandsAreNamed() {
+        struct Case {
+            QStringList args;
+            QByteArray expected;
+        };
+        const QList<Case> cases = {
+            {{QStringLiteral("frobnicate")}, "unknown command \"frobnicate\"; the commands are db, decide"},
+            {{}, "no command given"},
+            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--iterations"), QStringLiteral("0")},
+             "--iterations: Value 0 not in range 1 to 100000"},
+            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--iterations"), QStringLiteral("-5")},
+             "--iterations"},
+            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--threads"), QStringLiteral("-3")},
+             "--threads"},
+            {{QStringLiteral("query"), QStringLiteral("d"), QStringLiteral("f"), QStringLiteral("--seed"), QStringLiteral("-1")},
+             "a seed is a non-negative integer, not \"-1\""},
+            {{QStringLiteral("repeatability"), QStringLiteral("m.json"), QStringLiteral("--surf-threshold"), QStringLiteral("nan")},
+             "--surf-threshold must be a number in [0, 1e12], not \"nan\""},
+            {{QStringLiteral("features"), QString()}, "an empty path is not an image"},
+        };
+        for (const auto& c : cases) {
+            const auto r = srs(c.args);
+            QVERIFY2(r.exitCode == 2, qPrintable(c.args.join(QLatin1Char(' '))));
+            QVERIFY2(r.err.contains(c.expected), r.err.constData());
+            QVERIFY2(!r.err.contains("internal"), r.err.constData());
+        }
+    }
+
     void paramsCommand() {
         const auto r = srs({QStringLiteral("params")});
         QCOMPARE(r.exitCode, 0);

@@ -21,7 +21,7 @@ json parseFile(const std::filesystem::path& file) {
     s << in.rdbuf();
     try {
         return json::parse(s.str());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e99999)
         throwBadInput(file.string() + ": not valid JSON: " + e.what());
     }
 }
@@ -104,7 +104,7 @@ std::vector<std::string> RecognitionManifest::expectedPlaces(const ManifestScene
     return places;
 }
 
-RecognitionManifest readRecognitionManifest(const std::filesystem::path& file) {
+static RecognitionManifest readRecognitionManifestUnchecked(const std::filesystem::path& file) {
     const json j = parseFile(file);
     const std::string src = file.string();
     checkKeys(j, {"name", "kind", "description", "source", "references", "tests", "parameters"},
@@ -168,7 +168,7 @@ RecognitionManifest readRecognitionManifest(const std::filesystem::path& file) {
     return m;
 }
 
-DepthManifest readDepthManifest(const std::filesystem::path& file) {
+static DepthManifest readDepthManifestUnchecked(const std::filesystem::path& file) {
     const json j = parseFile(file);
     const std::string src = file.string();
     checkKeys(j, {"name", "kind", "description", "source", "pairs"}, src);
@@ -201,6 +201,23 @@ DepthManifest readDepthManifest(const std::filesystem::path& file) {
         m.pairs.push_back(std::move(d));
     }
     return m;
+}
+
+// A value of the wrong type (a string where a number belongs, ...) is named with the file.
+RecognitionManifest readRecognitionManifest(const std::filesystem::path& file) {
+    try {
+        return readRecognitionManifestUnchecked(file);
+    } catch (const json::exception& e) {
+        throwBadInput(file.string() + ": " + e.what());
+    }
+}
+
+DepthManifest readDepthManifest(const std::filesystem::path& file) {
+    try {
+        return readDepthManifestUnchecked(file);
+    } catch (const json::exception& e) {
+        throwBadInput(file.string() + ": " + e.what());
+    }
 }
 
 }  // namespace srs

@@ -1,6 +1,8 @@
 #include "srs/image/image_io.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <vector>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -9,23 +11,100 @@
 namespace srs {
 
 namespace {
+
 bool channelsEqual(const cv::Mat& bgr) {
     std::vector<cv::Mat> planes;
     cv::split(bgr, planes);
     return cv::countNonZero(planes[0] != planes[1]) == 0 &&
            cv::countNonZero(planes[1] != planes[2]) == 0;
 }
+
+std::vector<unsigned char> readPrefix(const std::filesystem::path& path, std::size_t n) {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<unsigned char> bytes(n);
+    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(n));
+    bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+    return bytes;
+}
+
+unsigned bigEndian(const std::vector<unsigned char>& b, std::size_t at, int bytes) {
+    unsigned v = 0;
+    for (int i = 0; i < bytes; ++i) v = (v << 8) | b[at + static_cast<std::size_t>(i)];
+    return v;
+}
+
+bool isJpeg(const std::vector<unsigned char>& b) {
+    return b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF;
+}
+
 }  // namespace
 
-LoadedImage readImage(const std::filesystem::path& path) {
+cv::Size imageHeaderSize(const std::filesystem::path& path) {
+    const auto b = readPrefix(path, 1 << 20);
+    static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (b.size() >= 24 && std::equal(png, png + 8, b.begin()) && b[12] == 'I' && b[13] == 'H' &&
+        b[14] == 'D' && b[15] == 'R')
+        return {static_cast<int>(std::min<unsigned>(bigEndian(b, 16, 4), 1u << 30)),
+                static_cast<int>(std::min<unsigned>(bigEndian(b, 20, 4), 1u << 30))};
+    if (!isJpeg(b)) return {};
+    // walk the JPEG segments to the first start-of-frame marker (SOF0-15 but DHT, JPG, DAC)
+    std::size_t i = 2;
+    while (i + 4 <= b.size()) {
+        if (b[i] != 0xFF) return {};
+        const unsigned marker = b[i + 1];
+        if (marker == 0xFF) { ++i; continue; }
+        if (marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) { i += 2; continue; }
+        const unsigned length = bigEndian(b, i + 2, 2);
+        if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+            if (i + 9 > b.size()) return {};
+            return {static_cast<int>(bigEndian(b, i + 7, 2)), static_cast<int>(bigEndian(b, i + 5, 2))};
+        }
+        if (length < 2) return {};
+        i += 2 + length;
+    }
+    return {};
+}
+
+LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limits) {
     std::error_code ec;
+    if (path.empty()) throw Error(ErrorKind::Io, "an empty path is not an image");
     if (!std::filesystem::exists(path, ec))
         throw Error(ErrorKind::Io, path.string() + ": no such file");
     if (std::filesystem::is_directory(path, ec))
         throw Error(ErrorKind::Io, path.string() + ": is a directory, not an image");
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(ErrorKind::Io, path.string() +
+                                       ": not a regular file (a FIFO, a device or a socket), "
+                                       "not read");
     {
         std::ifstream probe(path, std::ios::binary);
         if (!probe) throw Error(ErrorKind::Io, path.string() + ": cannot be opened for reading");
+    }
+    // Check the size the header claims before decoding anything.
+    const cv::Size claimed = imageHeaderSize(path);
+    const std::int64_t pixels = static_cast<std::int64_t>(claimed.width) * claimed.height;
+    if (pixels > limits.maxPixels)
+        throw Error(ErrorKind::BadInput,
+                    path.string() + ": " + std::to_string(claimed.width) + "x" +
+                        std::to_string(claimed.height) + " is " + std::to_string(pixels / 1000000) +
+                        " megapixels, more than the " + std::to_string(limits.maxPixels / 1000000) +
+                        " this reads; resize it first");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size >= 4) {
+        const auto head = readPrefix(path, 3);
+        if (isJpeg(head)) {
+            // a truncated JPEG decodes to a half-grey frame with only a libjpeg note on stderr
+            std::ifstream in(path, std::ios::binary);
+            std::vector<unsigned char> tail(std::min<std::uintmax_t>(size, 4096));
+            in.seekg(static_cast<std::streamoff>(size - tail.size()));
+            in.read(reinterpret_cast<char*>(tail.data()), static_cast<std::streamsize>(tail.size()));
+            bool end = false;
+            for (std::size_t k = 0; k + 1 < tail.size(); ++k)
+                end = end || (tail[k] == 0xFF && tail[k + 1] == 0xD9);
+            if (!end)
+                throw Error(ErrorKind::Corrupt,
+                            path.string() + ": a truncated JPEG (no end-of-image marker)");
+        }
     }
     cv::Mat raw;
     try {
@@ -37,7 +116,18 @@ LoadedImage readImage(const std::filesystem::path& path) {
         throw Error(ErrorKind::Corrupt,
                     path.string() + ": not a readable image (unknown format or damaged data)");
     // Apply EXIF orientation: IMREAD_COLOR does it, ANYCOLOR does not, so re-read colour files.
+    if (raw.cols < limits.minSide || raw.rows < limits.minSide)
+        throw Error(ErrorKind::BadInput, path.string() + ": " + std::to_string(raw.cols) + "x" +
+                                             std::to_string(raw.rows) + " is smaller than the " +
+                                             std::to_string(limits.minSide) + "x" +
+                                             std::to_string(limits.minSide) +
+                                             " pixels the pipeline needs");
     if (raw.depth() == CV_16U) raw.convertTo(raw, CV_8U, 1.0 / 257.0);
+    if (raw.depth() == CV_32F || raw.depth() == CV_64F) {
+        double lo = 0, hi = 0;
+        cv::minMaxLoc(raw.reshape(1), &lo, &hi);
+        raw.convertTo(raw, CV_8U, hi <= 1.0 && lo >= 0.0 ? 255.0 : 1.0);  // [0, 1] images
+    }
     if (raw.depth() != CV_8U) raw.convertTo(raw, CV_8U);
     LoadedImage out;
     out.path = path;

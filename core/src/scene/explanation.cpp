@@ -20,8 +20,8 @@ std::string fixed(double v, int digits) {
 Finding finding(FindingStage stage, std::string code, FindingSeverity severity, std::string message,
                 std::map<std::string, double> data = {}, std::string reference = {},
                 int channel = -1) {
-    return {stage, std::move(code), severity, std::move(message), std::move(data),
-            std::move(reference), channel};
+    return {stage,           std::move(code),      severity, std::move(message),
+            std::move(data), std::move(reference), channel};
 }
 
 bool contains(const std::vector<std::string>& warnings, const std::string& text) {
@@ -72,10 +72,10 @@ void encodingFindings(const SceneCell& test, const SceneEncoding* encoding,
             why = "none of its keypoints in the ROIs had a verified flow";
         else
             why = "no keypoint in its Scene matrix";
-        out.push_back(finding(S, "encoding.channel_empty", FindingSeverity::Warning,
-                              std::string("Channel ") + kChannel[c] + " of the test is empty: " +
-                                  why + ".",
-                              {}, {}, c));
+        out.push_back(
+            finding(S, "encoding.channel_empty", FindingSeverity::Warning,
+                    std::string("Channel ") + kChannel[c] + " of the test is empty: " + why + ".",
+                    {}, {}, c));
     }
     if (test.motion == SidewaysMotion::Left)
         out.push_back(finding(S, "encoding.frames_reversed", FindingSeverity::Info,
@@ -102,15 +102,16 @@ void encodingFindings(const SceneCell& test, const SceneEncoding* encoding,
         most = std::max(most, m.size());
     const auto minimum = static_cast<std::size_t>(parameters.features.ransacMinPoints);
     if (most < minimum)
-        out.push_back(finding(
-            S, "encoding.too_few_keypoints", FindingSeverity::Cause,
-            "The test has " + std::to_string(total) + " salient keypoints, at most " +
-                std::to_string(most) + " in one channel: fewer than RANSAC's minimum of " +
-                std::to_string(minimum) +
-                " matches (features.ransac_min_points), so no match of any channel can be verified.",
-            {{"keypoints", static_cast<double>(total)},
-             {"most_in_a_channel", static_cast<double>(most)},
-             {"ransac_min_points", static_cast<double>(minimum)}}));
+        out.push_back(finding(S, "encoding.too_few_keypoints", FindingSeverity::Cause,
+                              "The test has " + std::to_string(total) +
+                                  " salient keypoints, at most " + std::to_string(most) +
+                                  " in one channel: fewer than RANSAC's minimum of " +
+                                  std::to_string(minimum) +
+                                  " matches (features.ransac_min_points), so no match of any "
+                                  "channel can be verified.",
+                              {{"keypoints", static_cast<double>(total)},
+                               {"most_in_a_channel", static_cast<double>(most)},
+                               {"ransac_min_points", static_cast<double>(minimum)}}));
 }
 
 void matchingFindings(const std::vector<ReferenceScene>& references,
@@ -165,10 +166,10 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
                               id, c));
     }
     if (!trace.accepted() && verified == 0 && anyRan)
-        out.push_back(finding(S, "matching.candidate_unverified", FindingSeverity::Cause,
-                              "No match with the candidate " + id +
-                                  " was verified by RANSAC in any channel.",
-                              {}, id));
+        out.push_back(
+            finding(S, "matching.candidate_unverified", FindingSeverity::Cause,
+                    "No match with the candidate " + id + " was verified by RANSAC in any channel.",
+                    {}, id));
 }
 
 void decisionFindings(const DecisionTrace& t, std::vector<Finding>& out) {
@@ -185,8 +186,7 @@ void decisionFindings(const DecisionTrace& t, std::vector<Finding>& out) {
     out.push_back(finding(S, "decision.candidate", FindingSeverity::Info,
                           "The candidate is " + cand.referenceId + ": G_cand = " +
                               fixed(t.gCand, 4) + ", N% = " + fixed(cand.nPercent, 1) + ".",
-                          {{"G_cand", t.gCand}, {"N_percent", cand.nPercent}},
-                          cand.referenceId));
+                          {{"G_cand", t.gCand}, {"N_percent", cand.nPercent}}, cand.referenceId));
     // the best reference of another place
     std::optional<std::size_t> rival;
     const std::string place = cand.place.empty() ? cand.referenceId : cand.place;
@@ -219,7 +219,8 @@ void decisionFindings(const DecisionTrace& t, std::vector<Finding>& out) {
     else if (!t.candidateInDelta)
         out.push_back(finding(S, "decision.candidate_not_in_delta", FindingSeverity::Warning,
                               "The candidate is not in Δ_s (its N% is at most t_% = " +
-                                  fixed(t.parameters.tPercent, 2) + "): N%Ξ comes from other rows."));
+                                  fixed(t.parameters.tPercent, 2) +
+                                  "): N%Ξ comes from other rows."));
     const bool onlyCandidate = t.delta.empty() || (t.delta.size() == 1 && t.delta[0] == c);
     if (onlyCandidate)
         out.push_back(finding(S, "decision.threshold_did_not_discriminate", FindingSeverity::Info,
@@ -228,13 +229,12 @@ void decisionFindings(const DecisionTrace& t, std::vector<Finding>& out) {
                                   ", so D_t = G_cand: the adaptive threshold did not discriminate; "
                                   "only the floor D_min decides."));
     if (t.accepted()) {
-        out.push_back(finding(S, "decision.accepted", FindingSeverity::Info,
-                              "ACCEPT: G_cand = " + fixed(t.gCand, 4) + " >= D_t = " +
-                                  fixed(t.dT, 4) + " and >= " + (t.ambiguous ? "D*_min" : "D_min") +
-                                  " = " + fixed(t.dMinUsed, 4) + "; the test matches " +
-                                  cand.referenceId + ".",
-                              {{"G_cand", t.gCand}, {"D_t", t.dT}, {"D_min", t.dMinUsed}},
-                              cand.referenceId));
+        out.push_back(
+            finding(S, "decision.accepted", FindingSeverity::Info,
+                    "ACCEPT: G_cand = " + fixed(t.gCand, 4) + " >= D_t = " + fixed(t.dT, 4) +
+                        " and >= " + (t.ambiguous ? "D*_min" : "D_min") + " = " +
+                        fixed(t.dMinUsed, 4) + "; the test matches " + cand.referenceId + ".",
+                    {{"G_cand", t.gCand}, {"D_t", t.dT}, {"D_min", t.dMinUsed}}, cand.referenceId));
     } else if (t.gCand < t.dMinUsed) {
         out.push_back(finding(S, "decision.below_floor", FindingSeverity::Cause,
                               "REJECT: G_cand = " + fixed(t.gCand, 4) + " < " +
@@ -243,8 +243,8 @@ void decisionFindings(const DecisionTrace& t, std::vector<Finding>& out) {
                               {{"G_cand", t.gCand}, {"D_min", t.dMinUsed}}, cand.referenceId));
     } else {
         out.push_back(finding(S, "decision.below_dt", FindingSeverity::Cause,
-                              "REJECT: G_cand = " + fixed(t.gCand, 4) + " < D_t = " +
-                                  fixed(t.dT, 4) +
+                              "REJECT: G_cand = " + fixed(t.gCand, 4) +
+                                  " < D_t = " + fixed(t.dT, 4) +
                                   ": the candidate's rank correlations are weaker than those of "
                                   "the best few matches.",
                               {{"G_cand", t.gCand}, {"D_t", t.dT}}, cand.referenceId));
@@ -269,12 +269,12 @@ Explanation explainQuery(const SceneCell& test, const SceneEncoding* encoding,
     if (trace.candidate && *trace.candidate < references.size()) {
         const auto& ref = references[*trace.candidate];
         if (!ref.cell.hasDepth && test.hasDepth)
-            e.findings.push_back(finding(FindingStage::ReferenceEncoding, "reference.no_depth",
-                                         FindingSeverity::Info,
-                                         "The candidate " + ref.id +
-                                             " has no depth (a single frame or no usable flow): "
-                                             "z is unavailable in its row although the test has it.",
-                                         {}, ref.id));
+            e.findings.push_back(finding(
+                FindingStage::ReferenceEncoding, "reference.no_depth", FindingSeverity::Info,
+                "The candidate " + ref.id +
+                    " has no depth (a single frame or no usable flow): "
+                    "z is unavailable in its row although the test has it.",
+                {}, ref.id));
         for (int c = 0; c < 3; ++c)
             if (ref.cell.channels[static_cast<std::size_t>(c)].size() == 0 &&
                 test.channels[static_cast<std::size_t>(c)].size() > 0)
@@ -294,19 +294,26 @@ Explanation explainQuery(const SceneCell& test, const SceneEncoding* encoding,
 
 const char* toString(FindingStage s) {
     switch (s) {
-        case FindingStage::TestEncoding: return "test_encoding";
-        case FindingStage::ReferenceEncoding: return "reference_encoding";
-        case FindingStage::Matching: return "matching";
-        case FindingStage::Decision: return "decision";
+        case FindingStage::TestEncoding:
+            return "test_encoding";
+        case FindingStage::ReferenceEncoding:
+            return "reference_encoding";
+        case FindingStage::Matching:
+            return "matching";
+        case FindingStage::Decision:
+            return "decision";
     }
     return "?";
 }
 
 const char* toString(FindingSeverity s) {
     switch (s) {
-        case FindingSeverity::Info: return "info";
-        case FindingSeverity::Warning: return "warning";
-        case FindingSeverity::Cause: return "cause";
+        case FindingSeverity::Info:
+            return "info";
+        case FindingSeverity::Warning:
+            return "warning";
+        case FindingSeverity::Cause:
+            return "cause";
     }
     return "?";
 }
@@ -338,9 +345,10 @@ std::string explanationToJson(const Explanation& e) {
         x["parameter"] = c.parameter;
         x["current"] = c.current;
         x["flip_at"] = c.flipAt ? ordered_json(*c.flipAt) : ordered_json(nullptr);
-        x["decision_after"] = c.flipAt ? ordered_json(toString(c.decisionAfter)) : ordered_json(nullptr);
-        x["match_after"] = c.flipAt && !c.matchAfter.empty() ? ordered_json(c.matchAfter)
-                                                             : ordered_json(nullptr);
+        x["decision_after"] =
+            c.flipAt ? ordered_json(toString(c.decisionAfter)) : ordered_json(nullptr);
+        x["match_after"] =
+            c.flipAt && !c.matchAfter.empty() ? ordered_json(c.matchAfter) : ordered_json(nullptr);
         cf.push_back(x);
     }
     j["counterfactuals"] = cf;

@@ -26,36 +26,46 @@ void checkCounterfactuals(const srs::DecisionTrace& t, int* flips = nullptr) {
         if (!c.flipAt) {
             // none in range: a scan of the range finds none either
             const bool integer = c.parameter == "decision.n_top";
-            const double lo = c.parameter == "decision.t_percent" ? 0.0
+            const double lo = c.parameter == "decision.t_percent"    ? 0.0
                               : c.parameter == "decision.t_rank_cap" ? -1.0
-                              : integer ? 1.0 : 0.0;
+                              : integer                              ? 1.0
+                                                                     : 0.0;
             const double hi = c.parameter == "decision.t_percent" ? 100.0
-                              : integer ? static_cast<double>(t.pi.size()) + 2 : 1.0;
+                              : integer ? static_cast<double>(t.pi.size()) + 2
+                                        : 1.0;
             for (int k = 0; k <= 2000; ++k) {
                 double v = lo + (hi - lo) * k / 2000.0;
-                if (integer) v = std::round(v);
-                const auto again = srs::decideScene(t.pi, srs::withParameter(t.parameters, c.parameter, v), t.variant);
+                if (integer)
+                    v = std::round(v);
+                const auto again = srs::decideScene(
+                    t.pi, srs::withParameter(t.parameters, c.parameter, v), t.variant);
                 ASSERT_EQ(outcome(again), now) << c.parameter << " = " << v << " flips after all";
             }
             continue;
         }
-        if (flips) ++*flips;
+        if (flips)
+            ++*flips;
         const double f = *c.flipAt;
-        const auto at = srs::decideScene(t.pi, srs::withParameter(t.parameters, c.parameter, f), t.variant);
+        const auto at =
+            srs::decideScene(t.pi, srs::withParameter(t.parameters, c.parameter, f), t.variant);
         EXPECT_NE(outcome(at), now) << c.parameter << " at " << f;
         EXPECT_EQ(at.decision, c.decisionAfter);
         const bool integer = c.parameter == "decision.n_top";
-        const double before = integer ? f + (f > c.current ? -1.0 : 1.0)
-                                      : std::nextafter(f, c.current);
+        const double before =
+            integer ? f + (f > c.current ? -1.0 : 1.0) : std::nextafter(f, c.current);
         if ((before - c.current) * (f - c.current) > 0 || before == c.current) {
-            const auto b = srs::decideScene(t.pi, srs::withParameter(t.parameters, c.parameter, before), t.variant);
+            const auto b = srs::decideScene(
+                t.pi, srs::withParameter(t.parameters, c.parameter, before), t.variant);
             EXPECT_EQ(outcome(b), now) << c.parameter << " just before " << f;
         }
         for (int k = 1; k < 400; ++k) {
             double v = c.current + (f - c.current) * k / 400.0;
-            if (integer) v = std::trunc(v);
-            if (v == f) continue;
-            const auto b = srs::decideScene(t.pi, srs::withParameter(t.parameters, c.parameter, v), t.variant);
+            if (integer)
+                v = std::trunc(v);
+            if (v == f)
+                continue;
+            const auto b =
+                srs::decideScene(t.pi, srs::withParameter(t.parameters, c.parameter, v), t.variant);
             ASSERT_EQ(outcome(b), now) << c.parameter << " flips at " << v << ", nearer than " << f;
         }
     }
@@ -63,10 +73,12 @@ void checkCounterfactuals(const srs::DecisionTrace& t, int* flips = nullptr) {
 
 TEST(Counterfactuals, AppendixCTables) {
     const std::filesystem::path dir = SRS_SOURCE_DIR "/resources/demo";
-    for (const char* name : {"appendix_c1.csv", "appendix_c2.csv", "appendix_c31.csv", "appendix_c32.csv"}) {
+    for (const char* name :
+         {"appendix_c1.csv", "appendix_c2.csv", "appendix_c31.csv", "appendix_c32.csv"}) {
         const auto table = srs::readMatchStatisticsCsv(dir / name);
         srs::DecisionParameters p;
-        if (std::string(name) == "appendix_c32.csv") p.dMinAmbiguous = 0.03;
+        if (std::string(name) == "appendix_c32.csv")
+            p.dMinAmbiguous = 0.03;
         const auto t = srs::decideScene(table.rows, p, srs::Variant{});
         SCOPED_TRACE(name);
         checkCounterfactuals(t);
@@ -98,8 +110,10 @@ TEST(Counterfactuals, RandomTablesAgainstABruteForceScan) {
             r.nPercent = 30.0 * u(rng) * u(rng);
             for (int d = 0; d < 3; ++d) {
                 r.rho[static_cast<std::size_t>(d)] = 2.0 * u(rng) - 0.6;
-                r.tau[static_cast<std::size_t>(d)] = std::clamp(r.rho[static_cast<std::size_t>(d)] - 0.1, -1.0, 1.0);
-                r.rho[static_cast<std::size_t>(d)] = std::clamp(r.rho[static_cast<std::size_t>(d)], -1.0, 1.0);
+                r.tau[static_cast<std::size_t>(d)] =
+                    std::clamp(r.rho[static_cast<std::size_t>(d)] - 0.1, -1.0, 1.0);
+                r.rho[static_cast<std::size_t>(d)] =
+                    std::clamp(r.rho[static_cast<std::size_t>(d)], -1.0, 1.0);
             }
             r.available = {true, true, trial % 3 != 0};
             pi.push_back(r);

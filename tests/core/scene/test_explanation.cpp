@@ -26,13 +26,16 @@ TEST(Explanation, SwappedPairWithTheThesisDirectionNamesTheKeypointsAsTheCause) 
     srs::Parameters thesis;
     thesis.depth.cameraMovesRight = srs::SidewaysMotion::Right;
     std::vector<srs::ReferenceScene> refs;
-    refs.push_back({"aloe", "aloe",
-                    srs::encodeScene(srs::loadSceneCapture(d / "aloeL.jpg", d / "aloeR.jpg"), thesis).cell});
+    refs.push_back(
+        {"aloe", "aloe",
+         srs::encodeScene(srs::loadSceneCapture(d / "aloeL.jpg", d / "aloeR.jpg"), thesis).cell});
     for (const char* f : {"graf1.png", "box.png"})
         refs.push_back({f, f, srs::encodeScene(srs::loadSceneCapture(d / f), thesis).cell});
-    const auto encoding = srs::encodeScene(srs::loadSceneCapture(d / "aloeR.jpg", d / "aloeL.jpg"), thesis);
+    const auto encoding =
+        srs::encodeScene(srs::loadSceneCapture(d / "aloeR.jpg", d / "aloeL.jpg"), thesis);
     const auto q = srs::queryScene(encoding.cell, refs, thesis, srs::Variant{}, 0);
-    const auto e = srs::explainQuery(encoding.cell, &encoding, refs, &q.comparisons, q.trace, thesis);
+    const auto e =
+        srs::explainQuery(encoding.cell, &encoding, refs, &q.comparisons, q.trace, thesis);
     ASSERT_FALSE(q.trace.accepted());
     ASSERT_NE(e.cause(), nullptr);
     EXPECT_EQ(e.cause()->code, "encoding.too_few_keypoints");
@@ -42,11 +45,13 @@ TEST(Explanation, SwappedPairWithTheThesisDirectionNamesTheKeypointsAsTheCause) 
     EXPECT_NE(find(e, "decision.below_floor"), nullptr);
     const auto* keypoints = find(e, "encoding.keypoints");
     ASSERT_NE(keypoints, nullptr);
-    EXPECT_EQ(keypoints->data.at("V_scene_matrix"), static_cast<double>(encoding.cell.channels[2].size()));
+    EXPECT_EQ(keypoints->data.at("V_scene_matrix"),
+              static_cast<double>(encoding.cell.channels[2].size()));
     EXPECT_EQ(keypoints->data.at("V_whole_frame"), encoding.keypointCounts[2][0]);
     bool warned = false;
     for (const auto& f : e.findings)
-        warned = warned || (f.code == "encoding.warning" && f.message.find("other way") != std::string::npos);
+        warned = warned ||
+                 (f.code == "encoding.warning" && f.message.find("other way") != std::string::npos);
     EXPECT_TRUE(warned);
     // the counterfactual of D*_min flips it at G_cand
     bool found = false;

@@ -21,11 +21,11 @@
 namespace srs {
 
 struct Counterfactual {
-    std::string parameter;          ///< dotted key of `srs params --list`
+    std::string parameter;  ///< dotted key of `srs params --list`
     double current = 0.0;
-    std::optional<double> flipAt;   ///< nearest value that flips the decision; none in range
+    std::optional<double> flipAt;  ///< nearest value that flips the decision; none in range
     SceneDecision decisionAfter = SceneDecision::Reject;  ///< the decision at flipAt
-    std::string matchAfter;         ///< the accepted reference at flipAt (empty: none)
+    std::string matchAfter;  ///< the accepted reference at flipAt (empty: none)
 };
 
 /// The counterfactuals of `trace` (decided by decideScene with trace.parameters

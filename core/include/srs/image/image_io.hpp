@@ -1,5 +1,6 @@
 #pragma once
 // Reading frames from disk with errors that name the file and the problem.
+#include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
 
@@ -11,9 +12,24 @@ struct LoadedImage {
     std::filesystem::path path;
 };
 
-/// Reads an image; throws Error(Io) when the file is missing or unreadable and
-/// Error(Corrupt) when it is not a decodable image. 16-bit files are scaled to 8 bits.
-[[nodiscard]] LoadedImage readImage(const std::filesystem::path& path);
+/// What readImage accepts (docs/reliability.md).
+struct ImageLimits {
+    std::int64_t maxPixels = 50'000'000;  ///< larger images are refused before decoding
+    int minSide = 32;                     ///< frames narrower or lower than this are refused
+};
+
+/// The width and height a PNG or JPEG header claims, without decoding (0 x 0
+/// for other formats or a header it cannot read).
+[[nodiscard]] cv::Size imageHeaderSize(const std::filesystem::path& path);
+
+/// Reads an image; throws Error(Io) when the file is missing, unreadable or not a
+/// regular file (a FIFO, a device, a folder), Error(BadInput) when its header
+/// claims more than limits.maxPixels or a side below limits.minSide, and
+/// Error(Corrupt) when it is not a decodable image or a JPEG is truncated (no
+/// end-of-image marker). 16-bit files are scaled to 8 bits, floating-point ones
+/// in [0, 1] by 255.
+[[nodiscard]] LoadedImage readImage(const std::filesystem::path& path,
+                                    const ImageLimits& limits = {});
 
 /// Writes an image (format from the extension); throws Error(Io) on failure.
 void writeImage(const std::filesystem::path& path, const cv::Mat& image);

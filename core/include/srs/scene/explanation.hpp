@@ -24,10 +24,10 @@ struct Finding {
     FindingStage stage = FindingStage::Decision;
     std::string code;  ///< stable, e.g. "matching.ransac_skipped"
     FindingSeverity severity = FindingSeverity::Info;
-    std::string message;                  ///< one sentence
-    std::map<std::string, double> data;   ///< the numbers behind it
-    std::string reference;                ///< the reference it is about, if any
-    int channel = -1;                     ///< 0 H, 1 S, 2 V; -1: all
+    std::string message;                 ///< one sentence
+    std::map<std::string, double> data;  ///< the numbers behind it
+    std::string reference;               ///< the reference it is about, if any
+    int channel = -1;                    ///< 0 H, 1 S, 2 V; -1: all
 };
 
 struct Explanation {
