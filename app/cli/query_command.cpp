@@ -92,6 +92,13 @@ void runQuery(const QueryOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const Variant variant = variantFromName(o.variant);
     if (variant.rule == DecisionRule::BagOfWords) throwBadInput("srs query: the bow variant runs in srs evaluate");
+    // no_roi and no_depth_weight encode differently from the references of a database
+    // (which keep one encoding): never a silent mix (issue 16).
+    if (!variant.useRoi || !variant.useDepthWeight)
+        throwBadInput("srs query: variant " + variant.name + " encodes the test " +
+                      (variant.useRoi ? "without depth weighting" : "without ROIs") + ", but the references of " +
+                      o.db + " are encoded with them; compare like with like in srs evaluate --variants " +
+                      variant.name + " (which encodes the references that way too)");
     auto db = ReferenceDatabase::open(o.db);
     const auto references = loadReferences(db);
     const SceneCapture capture = loadSceneCapture(o.f1, o.f2);

@@ -156,6 +156,9 @@ private slots:
             {{QStringLiteral("repeatability"), QStringLiteral("m.json"), QStringLiteral("--surf-threshold"), QStringLiteral("nan")},
              "--surf-threshold must be a number in [0, 1e12], not \"nan\""},
             {{QStringLiteral("features"), QString()}, "an empty path is not an image"},
+            {{QStringLiteral("query"), QStringLiteral("refs.srsdb"), QStringLiteral("graf3.png"), QStringLiteral("--variant"),
+              QStringLiteral("no_roi")},
+             "variant no_roi encodes the test without ROIs, but the references of refs.srsdb are encoded with them"},
         };
         for (const auto& c : cases) {
             const auto r = srs(c.args);
