@@ -44,9 +44,28 @@ endif()
 
 add_subdirectory(app)
 
+# ---- formatting: `cmake --build <dir> --target format`; ctest format_check ----
+find_program(SRS_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(SRS_CLANG_FORMAT)
+  file(GLOB_RECURSE SRS_FORMAT_SOURCES CONFIGURE_DEPENDS
+       core/*.cpp core/*.hpp app/*.cpp app/*.hpp widgets/*.cpp widgets/*.hpp
+       tests/*.cpp tests/*.hpp)
+  add_custom_target(format COMMAND ${SRS_CLANG_FORMAT} -i ${SRS_FORMAT_SOURCES}
+                    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                    COMMENT "clang-format -i over the tree (.clang-format)")
+endif()
+
 if(SRS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(SRS_CLANG_FORMAT)
+    add_test(NAME format_check
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                     -DCLANG_FORMAT=${SRS_CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_format.cmake)
+    set_tests_properties(format_check PROPERTIES TIMEOUT 300 LABELS style)
+  else()
+    message(STATUS "clang-format not found: no format target, no format_check test")
+  endif()
 endif()
 
 # ---- install: libraries, headers, executables, CMake package srs::core ----

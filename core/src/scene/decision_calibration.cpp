@@ -354,27 +354,14 @@ QueryResult queryCalibrated(const SceneCell& test, const std::vector<ReferenceSc
         throwBadInput(
             "the decision calibration was made with other parameters than the query's; "
             "recompute it (srs db calibrate) or query without decision.calibrated");
-    const auto start = std::chrono::steady_clock::now();
-    QueryResult result;
-    result.comparisons =
-        compareWithReferences(test, references, parameters, variant, seed, threads);
-    std::vector<MatchStatisticRow> pi;
-    pi.reserve(references.size());
-    for (const auto& c : result.comparisons)
-        pi.push_back(c.row);
-    Variant decisionVariant = variant;
-    if (decisionVariant.rule == DecisionRule::BagOfWords)
-        decisionVariant.rule = DecisionRule::Srs;
     DecisionCalibration floors = calibration;  // the query's rate and minimum
     setCalibratedFloors(floors, parameters.decision.calibrationFalseAcceptRate,
                         static_cast<std::size_t>(parameters.decision.calibrationMinPairs));
-    result.trace = decideScene(
-        std::move(pi), calibratedDecisionParameters(parameters.decision, floors), decisionVariant);
-    result.trace.notes = calibrationNotes(
-        floors, parameters.decision.calibrationFloors ==
-                    DecisionParameters::CalibratedFloors::DMinAndTPercent);
-    result.milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    QueryResult result = queryScene(test, references, parameters, variant, seed, threads,
+                                    calibratedDecisionParameters(parameters.decision, floors));
+    result.trace.notes =
+        calibrationNotes(floors, parameters.decision.calibrationFloors ==
+                                     DecisionParameters::CalibratedFloors::DMinAndTPercent);
     return result;
 }
 

@@ -109,9 +109,8 @@ std::vector<SceneComparison> compareWithReferences(const SceneCell& test,
     // reference's), naming the reference.
     detail::parallelFor(references.size(), resolveThreadCount(threads), [&](std::size_t k) {
         try {
-            comparisons[k] =
-                compareScenes(test, references[k], parameters, variant,
-                              mixSeed(seed, contentKey(references[k].cell), 1));
+            comparisons[k] = compareScenes(test, references[k], parameters, variant,
+                                           mixSeed(seed, contentKey(references[k].cell), 1));
         } catch (const Error& e) {
             throw Error(e.kind(), "reference \"" + references[k].id + "\": " + e.what());
         }
@@ -122,6 +121,12 @@ std::vector<SceneComparison> compareWithReferences(const SceneCell& test,
 QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>& references,
                        const Parameters& parameters, const Variant& variant, std::uint64_t seed,
                        int threads) {
+    return queryScene(test, references, parameters, variant, seed, threads, parameters.decision);
+}
+
+QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>& references,
+                       const Parameters& parameters, const Variant& variant, std::uint64_t seed,
+                       int threads, const DecisionParameters& decision) {
     const auto start = std::chrono::steady_clock::now();
     QueryResult result;
     result.comparisons =
@@ -133,7 +138,7 @@ QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>&
     Variant decisionVariant = variant;
     if (decisionVariant.rule == DecisionRule::BagOfWords)
         decisionVariant.rule = DecisionRule::Srs;
-    result.trace = decideScene(std::move(pi), parameters.decision, decisionVariant);
+    result.trace = decideScene(std::move(pi), decision, decisionVariant);
     result.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return result;

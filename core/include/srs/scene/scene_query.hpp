@@ -72,5 +72,12 @@ struct QueryResult {
                                      const std::vector<ReferenceScene>& references,
                                      const Parameters& parameters, const Variant& variant,
                                      std::uint64_t seed, int threads = 0);
+/// The same, deciding with `decision` instead of parameters.decision (the
+/// calibrated floors of decision_calibration.hpp).
+[[nodiscard]] QueryResult queryScene(const SceneCell& test,
+                                     const std::vector<ReferenceScene>& references,
+                                     const Parameters& parameters, const Variant& variant,
+                                     std::uint64_t seed, int threads,
+                                     const DecisionParameters& decision);
 
 }  // namespace srs
