@@ -9,7 +9,8 @@
 namespace srs::cli {
 
 Parameters parametersFromOption(const std::string& paramsFile) {
-    if (paramsFile.empty()) return Parameters{};
+    if (paramsFile.empty())
+        return Parameters{};
     return loadParameters(paramsFile);
 }
 
@@ -32,9 +33,11 @@ std::string hexOf(std::uint64_t value) {
 
 void writeTextFile(const std::filesystem::path& file, const std::string& text) {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(ErrorKind::Io, file.string() + ": cannot open for writing");
+    if (!out)
+        throw Error(ErrorKind::Io, file.string() + ": cannot open for writing");
     out << text;
-    if (!out) throw Error(ErrorKind::Io, file.string() + ": write failed");
+    if (!out)
+        throw Error(ErrorKind::Io, file.string() + ": write failed");
 }
 
 void emitJson(const std::string& json, const std::string& file, std::ostream& report) {
@@ -55,7 +58,8 @@ void ProgressLine::update(std::size_t done) {
 }
 
 ProgressLine::~ProgressLine() {
-    if (shown_) std::cerr << '\n';
+    if (shown_)
+        std::cerr << '\n';
 }
 
 }  // namespace srs::cli

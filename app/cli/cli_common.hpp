@@ -29,14 +29,14 @@ void writeTextFile(const std::filesystem::path& file, const std::string& text);
 
 /// A progress line on stderr ("label: k/n"), rewritten in place.
 class ProgressLine {
-public:
+  public:
     explicit ProgressLine(std::string label, std::size_t total);
     void update(std::size_t done);
     ~ProgressLine();
     ProgressLine(const ProgressLine&) = delete;
     ProgressLine& operator=(const ProgressLine&) = delete;
 
-private:
+  private:
     std::string label_;
     std::size_t total_;
     bool shown_ = false;

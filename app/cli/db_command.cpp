@@ -5,8 +5,8 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
-#include "srs/database/scene_import.hpp"
 #include "srs/database/reference_database.hpp"
+#include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
 #include "srs/scene/decision_calibration.hpp"
@@ -22,7 +22,8 @@ struct DbOptions {
 };
 
 std::int64_t sceneId(const ReferenceDatabase& db, const std::string& nameOrId) {
-    if (const auto id = db.findScene(nameOrId)) return *id;
+    if (const auto id = db.findScene(nameOrId))
+        return *id;
     try {
         std::size_t used = 0;
         const auto id = std::stoll(nameOrId, &used);
@@ -36,9 +37,15 @@ std::int64_t sceneId(const ReferenceDatabase& db, const std::string& nameOrId) {
 }
 
 nlohmann::ordered_json summaryJson(const SceneSummary& s) {
-    return {{"id", s.id},         {"name", s.name},   {"place", s.place},
-            {"created", s.created}, {"frames", s.framePaths}, {"tags", s.tags},
-            {"notes", s.notes},   {"keypoints", s.keypoints}, {"has_depth", s.hasDepth},
+    return {{"id", s.id},
+            {"name", s.name},
+            {"place", s.place},
+            {"created", s.created},
+            {"frames", s.framePaths},
+            {"tags", s.tags},
+            {"notes", s.notes},
+            {"keypoints", s.keypoints},
+            {"has_depth", s.hasDepth},
             {"parameters_hash", hexOf(s.parametersHash)}};
 }
 
@@ -70,8 +77,10 @@ void add(const DbOptions& o) {
                   << " (parameters " << hash << ") -> " << o.db << '\n';
         return;
     }
-    if (o.frames.empty() || o.frames.size() > 2) throwBadInput("srs db add: give one or two frames, or --manifest");
-    if (o.name.empty()) throwBadInput("srs db add: --name is required with frames");
+    if (o.frames.empty() || o.frames.size() > 2)
+        throwBadInput("srs db add: give one or two frames, or --manifest");
+    if (o.name.empty())
+        throwBadInput("srs db add: --name is required with frames");
     std::vector<std::filesystem::path> frames(o.frames.begin(), o.frames.end());
     const auto id = db.addScene(encodeNewScene(o.name, o.place, frames, o.tags, parameters));
     const auto s = db.scene(id).summary;
@@ -84,18 +93,22 @@ void list(const DbOptions& o) {
     const auto scenes = db.listScenes();
     if (o.json) {
         nlohmann::ordered_json j = nlohmann::ordered_json::array();
-        for (const auto& s : scenes) j.push_back(summaryJson(s));
+        for (const auto& s : scenes)
+            j.push_back(summaryJson(s));
         std::cout << j.dump(2) << '\n';
         return;
     }
-    std::cout << scenes.size() << " scene" << (scenes.size() == 1 ? "" : "s") << " in " << o.db << '\n';
+    std::cout << scenes.size() << " scene" << (scenes.size() == 1 ? "" : "s") << " in " << o.db
+              << '\n';
     for (const auto& s : scenes) {
         std::cout << "  " << s.id << "  " << s.name;
-        if (s.place != s.name) std::cout << "  [place " << s.place << "]";
+        if (s.place != s.name)
+            std::cout << "  [place " << s.place << "]";
         std::cout << "  " << s.keypoints << " keypoints" << (s.hasDepth ? "" : ", no depth");
         if (!s.tags.empty()) {
             std::cout << "  tags:";
-            for (const auto& t : s.tags) std::cout << ' ' << t;
+            for (const auto& t : s.tags)
+                std::cout << ' ' << t;
         }
         std::cout << '\n';
     }
@@ -107,11 +120,13 @@ void show(const DbOptions& o) {
     auto j = summaryJson(r.summary);
     nlohmann::ordered_json channels;
     const char* names[3] = {"H", "S", "V"};
-    for (int c = 0; c < 3; ++c) channels[names[c]] = r.cell.channels[static_cast<std::size_t>(c)].size();
+    for (int c = 0; c < 3; ++c)
+        channels[names[c]] = r.cell.channels[static_cast<std::size_t>(c)].size();
     j["channels"] = channels;
     j["frame_size"] = {r.cell.frameSize.width, r.cell.frameSize.height};
     j["warnings"] = r.cell.warnings;
-    j["parameters"] = nlohmann::ordered_json::parse(r.parametersJson.empty() ? "{}" : r.parametersJson);
+    j["parameters"] =
+        nlohmann::ordered_json::parse(r.parametersJson.empty() ? "{}" : r.parametersJson);
     std::cout << j.dump(2) << '\n';
 }
 
@@ -119,7 +134,9 @@ void setupDb(CLI::App& app) {
     auto o = std::make_shared<DbOptions>();
     auto* db = app.add_subcommand("db", "Create and curate a reference database (.srsdb, SQLite).");
     db->require_subcommand(1);
-    auto dbArg = [&](CLI::App* sub) { sub->add_option("db", o->db, "the .srsdb file")->required(); };
+    auto dbArg = [&](CLI::App* sub) {
+        sub->add_option("db", o->db, "the .srsdb file")->required();
+    };
 
     auto* create = db->add_subcommand("create", "Create an empty database (never overwrites).");
     dbArg(create);
@@ -128,8 +145,9 @@ void setupDb(CLI::App& app) {
         std::cout << "created " << o->db << '\n';
     });
 
-    auto* addCmd = db->add_subcommand("add", "Encode and add one scene (one or two frames), or every "
-                                             "reference of a manifest (cached by parameters hash).");
+    auto* addCmd = db->add_subcommand("add",
+                                      "Encode and add one scene (one or two frames), or every "
+                                      "reference of a manifest (cached by parameters hash).");
     dbArg(addCmd);
     addCmd->add_option("frames", o->frames, "f1 [f2]");
     addCmd->add_option("--name", o->name, "scene name (unique)");
@@ -193,17 +211,20 @@ void setupDb(CLI::App& app) {
         auto c = databaseCalibration(d, references, parameters, true, 0, &notes);
         setCalibratedFloors(c, parameters.decision.calibrationFalseAcceptRate,
                             static_cast<std::size_t>(parameters.decision.calibrationMinPairs));
-        for (const auto& n : notes) std::cerr << "srs db calibrate: " << n << '\n';
+        for (const auto& n : notes)
+            std::cerr << "srs db calibrate: " << n << '\n';
         if (o->json) {
             std::cout << nlohmann::ordered_json::parse(calibrationToJson(c)).dump(2) << '\n';
             return;
         }
         std::cout << c.comparisons.size() << " comparisons (" << c.crossPlace << " cross-place, "
                   << c.samePlace << " same-place; " << c.reused << " reused)\n";
-        for (const auto& n : calibrationNotes(c)) std::cout << n << '\n';
+        for (const auto& n : calibrationNotes(c))
+            std::cout << n << '\n';
     });
 
-    auto* exportCmd = db->add_subcommand("export", "Write every scene's Scene cell (.srsc) and scenes.json into DIR.");
+    auto* exportCmd = db->add_subcommand(
+        "export", "Write every scene's Scene cell (.srsc) and scenes.json into DIR.");
     dbArg(exportCmd);
     exportCmd->add_option("dir", o->dir, "output folder")->required();
     exportCmd->callback([o] {

@@ -2,9 +2,9 @@
 // the scene decision of thesis chapter 6 on a Π_s table.
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
@@ -26,7 +26,8 @@ struct DecideOptions {
 };
 
 std::string cell(double x, int decimals) {
-    if (std::isnan(x)) return "n/a";
+    if (std::isnan(x))
+        return "n/a";
     char b[64];
     std::snprintf(b, sizeof b, "%.*f", decimals, x);
     return b;
@@ -44,8 +45,10 @@ void printReport(const DecisionTrace& t, std::ostream& out) {
         std::snprintf(line, sizeof line, "  %c%c   %-20.20s %6.1f", isCand ? '*' : ' ',
                       inDelta ? 'D' : ' ', r.referenceId.c_str(), r.nPercent);
         out << line;
-        for (int k = 0; k < 3; ++k) out << "  " << (r.available[k] ? cell(r.rho[k], 2) : " n/a");
-        for (int k = 0; k < 3; ++k) out << "  " << (r.available[k] ? cell(r.tau[k], 2) : " n/a");
+        for (int k = 0; k < 3; ++k)
+            out << "  " << (r.available[k] ? cell(r.rho[k], 2) : " n/a");
+        for (int k = 0; k < 3; ++k)
+            out << "  " << (r.available[k] ? cell(r.tau[k], 2) : " n/a");
         out << "  " << cell(r.gc, 3) << '\n';
     }
     out << "  (* candidate, D row of Δ_s)\n";
@@ -55,8 +58,10 @@ void printReport(const DecisionTrace& t, std::ostream& out) {
             out << (k ? ", " : "") << t.pi[t.delta[k]].referenceId;
         out << (t.delta.empty() ? "(empty)" : "") << '\n';
         out << "Ξ_s: [" << cell(t.xi.nPercent, 1);
-        for (int k = 0; k < 3; ++k) out << ' ' << cell(t.xi.rho[k], 2);
-        for (int k = 0; k < 3; ++k) out << ' ' << cell(t.xi.tau[k], 2);
+        for (int k = 0; k < 3; ++k)
+            out << ' ' << cell(t.xi.rho[k], 2);
+        for (int k = 0; k < 3; ++k)
+            out << ' ' << cell(t.xi.tau[k], 2);
         out << "]\n";
         out << "t_rank: " << cell(t.tRank(), 3) << "  (Spearman " << cell(t.tRankRho, 3)
             << ", Kendall " << cell(t.tRankTau, 3) << ")\n";

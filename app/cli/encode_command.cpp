@@ -48,7 +48,8 @@ nlohmann::ordered_json summary(const SceneEncoding& e) {
     }
     j["channels"] = channels;
     j["keypoints"] = e.cell.keypointCount();
-    if (e.proximityDepth) j["proximity_flows"] = e.proximityDepth->kept.size();
+    if (e.proximityDepth)
+        j["proximity_flows"] = e.proximityDepth->kept.size();
     j["rois"] = e.rois.rois.size();
     if (e.depth) {
         j["depth_kept"] = e.depth->kept.size();
@@ -59,19 +60,21 @@ nlohmann::ordered_json summary(const SceneEncoding& e) {
     return j;
 }
 
-void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture, const std::filesystem::path& dir,
-                       nlohmann::ordered_json& index) {
+void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture,
+                       const std::filesystem::path& dir, nlohmann::ordered_json& index) {
     std::filesystem::create_directories(dir);
     nlohmann::ordered_json maps;
     auto save = [&](const std::string& key, const cv::Mat& image) {
-        if (image.empty()) return;
+        if (image.empty())
+            return;
         const std::string file = key + ".png";
         writeImage(dir / file, image);
         maps[key] = file;
     };
     save("f1", capture.f1);
     save("f2", capture.f2);
-    for (const auto& f : e.saliency.features) save("C_" + f.key, mapToPicture(f.conspicuity, cv::COLORMAP_INFERNO));
+    for (const auto& f : e.saliency.features)
+        save("C_" + f.key, mapToPicture(f.conspicuity, cv::COLORMAP_INFERNO));
     save("S_m", mapToPicture(e.saliency.saliencyFrame, cv::COLORMAP_INFERNO));
     save("S_dm", mapToPicture(e.saliency.depthWeightedFrame, cv::COLORMAP_INFERNO));
     if (!e.rois.labels.empty()) {
@@ -80,7 +83,8 @@ void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture, cons
     }
     if (e.proximityDepth) {  // pass (a): the maps that weight S_dm
         cv::Mat sparse;
-        cv::dilate(e.proximityDepth->sparseProximity, sparse, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+        cv::dilate(e.proximityDepth->sparseProximity, sparse,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
         save("D_prox", mapToPicture(sparse, cv::COLORMAP_JET));
         save("D_hat_prox", mapToPicture(e.proximityDepth->denseProximity, cv::COLORMAP_JET));
         cv::Mat arrows = capture.f1.clone();
@@ -88,7 +92,8 @@ void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture, cons
             const auto& c = e.proximityCorrespondences[i];
             const bool kept = e.proximityDepth->status[i] == FlowStatus::Kept;
             cv::arrowedLine(arrows, {cvRound(c.x1), cvRound(c.y1)}, {cvRound(c.x2), cvRound(c.y2)},
-                            kept ? cv::Scalar(255, 255, 0) : cv::Scalar(0, 0, 255), 1, cv::LINE_AA, 0, 0.3);
+                            kept ? cv::Scalar(255, 255, 0) : cv::Scalar(0, 0, 255), 1, cv::LINE_AA,
+                            0, 0.3);
         }
         save("flow_pass_a", arrows);
     }
@@ -100,10 +105,13 @@ void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture, cons
             const auto& c = e.correspondences[i];
             const bool kept = e.depth->status[i] == FlowStatus::Kept;
             cv::arrowedLine(arrows, {cvRound(c.x1), cvRound(c.y1)}, {cvRound(c.x2), cvRound(c.y2)},
-                            kept ? cv::Scalar(255, 255, 0) : cv::Scalar(0, 0, 255), 1, cv::LINE_AA, 0, 0.3);
+                            kept ? cv::Scalar(255, 255, 0) : cv::Scalar(0, 0, 255), 1, cv::LINE_AA,
+                            0, 0.3);
             if (kept && n > 0) {
-                const double t = n > 1 ? static_cast<double>(e.depth->clusterLabels[i]) / (n - 1) : 1.0;
-                cv::circle(layers, {cvRound(c.x1), cvRound(c.y1)}, 4, rampColour(t), cv::FILLED, cv::LINE_AA);
+                const double t =
+                    n > 1 ? static_cast<double>(e.depth->clusterLabels[i]) / (n - 1) : 1.0;
+                cv::circle(layers, {cvRound(c.x1), cvRound(c.y1)}, 4, rampColour(t), cv::FILLED,
+                           cv::LINE_AA);
             }
         }
         save("flow", arrows);
@@ -117,7 +125,9 @@ void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture, cons
     index["t_edge"] = e.rois.tEdgeSequence();
     nlohmann::ordered_json rois = nlohmann::ordered_json::array();
     for (const auto& r : e.rois.rois)
-        rois.push_back({{"label", r.label}, {"box", {r.box.x, r.box.y, r.box.width, r.box.height}}, {"area", r.area}});
+        rois.push_back({{"label", r.label},
+                        {"box", {r.box.x, r.box.y, r.box.width, r.box.height}},
+                        {"area", r.area}});
     index["rois"] = rois;
 }
 
@@ -127,11 +137,14 @@ void runEncode(const EncodeOptions& o) {
     EncodingOptions options;
     options.seed = o.seed;
     const SceneEncoding e = encodeScene(capture, parameters, options);
-    if (!o.output.empty()) writeSceneCell(o.output, e.cell);
+    if (!o.output.empty())
+        writeSceneCell(o.output, e.cell);
     auto j = summary(e);
     j["f1"] = o.f1;
-    if (!o.f2.empty()) j["f2"] = o.f2;
-    if (!o.output.empty()) j["output"] = o.output;
+    if (!o.f2.empty())
+        j["f2"] = o.f2;
+    if (!o.output.empty())
+        j["output"] = o.output;
     j["seed"] = o.seed;
     if (!o.dump.empty()) {
         nlohmann::ordered_json index = j;
@@ -144,24 +157,30 @@ void runEncode(const EncodeOptions& o) {
         std::cout << j.dump(2) << '\n';
         return;
     }
-    std::cout << "Scene " << o.f1 << (o.f2.empty() ? " (single frame: no depth)" : " + " + o.f2) << "\n";
+    std::cout << "Scene " << o.f1 << (o.f2.empty() ? " (single frame: no depth)" : " + " + o.f2)
+              << "\n";
     for (int c = 0; c < 3; ++c) {
         const auto& k = e.keypointCounts[static_cast<std::size_t>(c)];
-        std::cout << "  " << kChannels[c] << ": " << k[0] << " SURF keypoints in f1, " << k[1] << " in ROIs, "
-                  << k[2] << " salient-SURF";
+        std::cout << "  " << kChannels[c] << ": " << k[0] << " SURF keypoints in f1, " << k[1]
+                  << " in ROIs, " << k[2] << " salient-SURF";
         const auto& f = e.flows[static_cast<std::size_t>(c)];
         if (capture.isPair())
-            std::cout << "  (f1→f2: " << f.matches.matches.size() << " matches, " << f.epipolar.inlierCount
-                      << " epipolar inliers)";
+            std::cout << "  (f1→f2: " << f.matches.matches.size() << " matches, "
+                      << f.epipolar.inlierCount << " epipolar inliers)";
         std::cout << '\n';
     }
-    std::cout << "  ROIs: " << e.rois.rois.size() << ", depth: " << (e.cell.hasDepth ? "yes" : "no");
-    if (e.depth) std::cout << " (" << e.depth->kept.size() << " flows, " << e.depth->clusterCount << " layers)";
+    std::cout << "  ROIs: " << e.rois.rois.size()
+              << ", depth: " << (e.cell.hasDepth ? "yes" : "no");
+    if (e.depth)
+        std::cout << " (" << e.depth->kept.size() << " flows, " << e.depth->clusterCount
+                  << " layers)";
     std::cout << "\n  Scene cell: " << e.cell.keypointCount() << " keypoints";
-    if (!o.output.empty()) std::cout << " -> " << o.output;
+    if (!o.output.empty())
+        std::cout << " -> " << o.output;
     std::cout << '\n';
     double total = 0;
-    for (const auto& [stage, ms] : e.timingMs) total += ms;
+    for (const auto& [stage, ms] : e.timingMs)
+        total += ms;
     std::cout << "  time: " << static_cast<int>(total) << " ms (";
     bool first = true;
     for (const auto& [stage, ms] : e.timingMs) {
@@ -169,7 +188,8 @@ void runEncode(const EncodeOptions& o) {
         first = false;
     }
     std::cout << ")\n";
-    for (const auto& w : e.warnings) std::cout << "  warning: " << w << '\n';
+    for (const auto& w : e.warnings)
+        std::cout << "  warning: " << w << '\n';
 }
 
 void setupEncode(CLI::App& app) {

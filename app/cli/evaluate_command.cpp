@@ -33,16 +33,21 @@ cv::Mat plotCurves(const EvaluationResult& r) {
         if (i % 2 == 0) {
             char b[8];
             std::snprintf(b, sizeof b, "%.1f", i / 10.0);
-            cv::putText(img, b, {x - 12, top + size + 22}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
-            cv::putText(img, b, {left - 38, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
+            cv::putText(img, b, {x - 12, top + size + 22}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                        cv::Scalar(0, 0, 0));
+            cv::putText(img, b, {left - 38, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                        cv::Scalar(0, 0, 0));
         }
     }
-    cv::putText(img, "recall", {left + size / 2 - 20, h - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
-    cv::putText(img, "precision", {8, top - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
+    cv::putText(img, "recall", {left + size / 2 - 20, h - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(0, 0, 0));
+    cv::putText(img, "precision", {8, top - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(0, 0, 0));
     cv::putText(img, "Precision-recall over the candidate score: " + r.dataset, {left, 24},
                 cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
-    const cv::Scalar palette[] = {{200, 60, 20}, {40, 40, 220}, {30, 150, 30}, {0, 140, 255}, {160, 40, 160},
-                                  {120, 120, 0}, {0, 0, 0},     {90, 90, 200}, {40, 180, 180}};
+    const cv::Scalar palette[] = {{200, 60, 20}, {40, 40, 220},  {30, 150, 30},
+                                  {0, 140, 255}, {160, 40, 160}, {120, 120, 0},
+                                  {0, 0, 0},     {90, 90, 200},  {40, 180, 180}};
     int legend = 0;
     for (std::size_t v = 0; v < r.variants.size(); ++v) {
         const auto& var = r.variants[v];
@@ -52,14 +57,17 @@ cv::Mat plotCurves(const EvaluationResult& r) {
         for (const auto& p : var.pr.points) {
             const cv::Point q(left + static_cast<int>(std::lround(p.recall * size)),
                               top + size - static_cast<int>(std::lround(p.precision * size)));
-            if (!first) cv::line(img, previous, q, colour, 2, cv::LINE_AA);
+            if (!first)
+                cv::line(img, previous, q, colour, 2, cv::LINE_AA);
             previous = q;
             first = false;
         }
         char b[96];
         std::snprintf(b, sizeof b, "%s  AP %.3f", var.name.c_str(), var.pr.averagePrecision);
-        cv::line(img, {left + size + 20, top + 14 + legend * 22}, {left + size + 45, top + 14 + legend * 22}, colour, 2);
-        cv::putText(img, b, {left + size + 52, top + 18 + legend * 22}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0));
+        cv::line(img, {left + size + 20, top + 14 + legend * 22},
+                 {left + size + 45, top + 14 + legend * 22}, colour, 2);
+        cv::putText(img, b, {left + size + 52, top + 18 + legend * 22}, cv::FONT_HERSHEY_SIMPLEX,
+                    0.45, cv::Scalar(0, 0, 0));
         ++legend;
     }
     return img;
@@ -73,14 +81,19 @@ void runEvaluate(const EvaluateOptions& o) {
     options.iterations = o.iterations > 0 ? o.iterations : base.evaluation.iterations;
     options.threads = o.threads;
     options.progress = [](const std::string& stage, std::size_t done, std::size_t total) {
-        std::cerr << "\rsrs evaluate: " << stage << " " << done << "/" << total << "      " << std::flush;
-        if (done == total) std::cerr << '\n';
+        std::cerr << "\rsrs evaluate: " << stage << " " << done << "/" << total << "      "
+                  << std::flush;
+        if (done == total)
+            std::cerr << '\n';
     };
     const auto result = evaluateRecognition(manifest, base, options);
     // everything computed: now write (a failure above writes nothing)
-    if (!o.json.empty()) writeTextFile(o.json, evaluationToJson(result) + "\n");
-    if (!o.markdown.empty()) writeTextFile(o.markdown, evaluationToMarkdown(result));
-    if (!o.plot.empty()) writeImage(o.plot, plotCurves(result));
+    if (!o.json.empty())
+        writeTextFile(o.json, evaluationToJson(result) + "\n");
+    if (!o.markdown.empty())
+        writeTextFile(o.markdown, evaluationToMarkdown(result));
+    if (!o.plot.empty())
+        writeImage(o.plot, plotCurves(result));
     std::cout << evaluationToMarkdown(result);
 }
 
@@ -88,19 +101,24 @@ void setupEvaluate(CLI::App& app) {
     auto o = std::make_shared<EvaluateOptions>();
     auto* sub = app.add_subcommand(
         "evaluate",
-        "The thesis's evaluation (chapter 7): build the reference database from a recognition manifest, "
-        "decide every test N_iter times (run k uses seed k), report P_acc, P_rej, P_overall (eq 7.1, 7.2), "
-        "AUC and recall at 100% precision per variant. Variants: srs simp10 simp5 dis_x dis_y dis_z en_x en_y "
+        "The thesis's evaluation (chapter 7): build the reference database from a recognition "
+        "manifest, "
+        "decide every test N_iter times (run k uses seed k), report P_acc, P_rej, P_overall (eq "
+        "7.1, 7.2), "
+        "AUC and recall at 100% precision per variant. Variants: srs simp10 simp5 dis_x dis_y "
+        "dis_z en_x en_y "
         "en_z dis_gs dis_sat dis_hue en_gs en_sat en_hue bow no_roi no_depth_weight, or all.");
     sub->add_option("manifest", o->manifest, "recognition manifest (manifest.json)")->required();
     sub->add_option("--iterations", o->iterations, "N_iter (default: evaluation.iterations = 20)")
         ->check(CLI::Range(1, 100000));
-    sub->add_option("--variants", o->variants, "comma-separated variant names, or all (default srs)");
+    sub->add_option("--variants", o->variants,
+                    "comma-separated variant names, or all (default srs)");
     sub->add_option("--json", o->json, "write the full result as JSON");
     sub->add_option("--markdown", o->markdown, "write the tables as Markdown");
     sub->add_option("--plot", o->plot, "write the precision-recall curves as PNG");
     sub->add_option("--threads", o->threads, "worker threads (0: all)")->check(CLI::Range(0, 256));
-    sub->add_option("--params", o->params, "parameters JSON (the manifest's own parameters apply on top)");
+    sub->add_option("--params", o->params,
+                    "parameters JSON (the manifest's own parameters apply on top)");
     sub->callback([o] { runEvaluate(*o); });
 }
 

@@ -48,16 +48,19 @@ int main(int argc, char** argv) {
     auto& commands = registeredCommands();
     std::sort(commands.begin(), commands.end(),
               [](const Command& a, const Command& b) { return a.name < b.name; });
-    for (const auto& c : commands) c.setup(app);
+    for (const auto& c : commands)
+        c.setup(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RequiredError& e) {
         // `srs` alone or `srs frobnicate`: name the commands instead of CLI11's bare sentence
         if (app.get_subcommands().empty()) {
             std::string names;
-            for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.name;
+            for (const auto& c : commands)
+                names += (names.empty() ? "" : ", ") + c.name;
             const std::string given = argc > 1 ? std::string(argv[1]) : std::string();
-            std::cerr << "srs: error: " << (given.empty() ? "no command given" : "unknown command \"" + given + "\"")
+            std::cerr << "srs: error: "
+                      << (given.empty() ? "no command given" : "unknown command \"" + given + "\"")
                       << "; the commands are " << names << " (srs --help)\n";
             return kExitBadInput;
         }

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <optional>
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "srs/database/scene_import.hpp"
@@ -17,7 +18,6 @@
 #include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/explanation.hpp"
 #include "srs/scene/scene_encoder.hpp"
-#include <optional>
 
 namespace srs::cli {
 namespace {
@@ -30,7 +30,8 @@ struct QueryOptions {
     bool quiet = false;
 };
 
-void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef, std::ostream& out) {
+void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef,
+                    std::ostream& out) {
     const auto& t = q.trace;
     const auto& fp = p.features;
     char line[256];
@@ -42,7 +43,8 @@ void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef,
     std::snprintf(line, sizeof line, "Threshold (adaptive) for decision metric: %.6g\n", t.dT);
     out << line;
     out << "Threshold for statistical significance: " << p.decision.tRankCap << "\n";
-    out << "Absolute min for decision metric: " << t.dMinUsed << (t.ambiguous ? " (D*_min: ambiguous)" : "") << "\n";
+    out << "Absolute min for decision metric: " << t.dMinUsed
+        << (t.ambiguous ? " (D*_min: ambiguous)" : "") << "\n";
     out << "Threshold for RANSAC tolerance: " << fp.ransacTolerance << "\n";
     out << "Number of RANSAC iterations performed: " << fp.ransacRuns << "\n";
     out << "Threshold for min RANSAC points: " << fp.ransacMinPoints
@@ -62,9 +64,12 @@ void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef,
             out << "Spearman's rho / Kendall's tau for depth: unavailable (single-frame scene)\n";
             continue;
         }
-        std::snprintf(line, sizeof line, "Spearman's rho for %s: %.6g%s\nKendall's tau for %s: %.6g%s\n", axis[i],
-                      c.rho[static_cast<std::size_t>(i)], c.rhoDefined[static_cast<std::size_t>(i)] ? "" : " (undefined)",
-                      axis[i], c.tau[static_cast<std::size_t>(i)], c.tauDefined[static_cast<std::size_t>(i)] ? "" : " (undefined)");
+        std::snprintf(line, sizeof line,
+                      "Spearman's rho for %s: %.6g%s\nKendall's tau for %s: %.6g%s\n", axis[i],
+                      c.rho[static_cast<std::size_t>(i)],
+                      c.rhoDefined[static_cast<std::size_t>(i)] ? "" : " (undefined)", axis[i],
+                      c.tau[static_cast<std::size_t>(i)],
+                      c.tauDefined[static_cast<std::size_t>(i)] ? "" : " (undefined)");
         out << line;
     }
     const int k = c.available[2] ? 3 : 2;
@@ -81,8 +86,8 @@ void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef,
     out << line;
     out << "***** Match Decision *****\n";
     if (const auto* m = t.match())
-        out << "Match is found with: " << m->referenceId << (m->place != m->referenceId ? " (place " + m->place + ")" : "")
-            << "\n";
+        out << "Match is found with: " << m->referenceId
+            << (m->place != m->referenceId ? " (place " + m->place + ")" : "") << "\n";
     else
         out << "No reliable matches were found in the database.\n";
     out << "\nWhy:\n" << t.explanation() << '\n';
@@ -91,13 +96,15 @@ void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef,
 void runQuery(const QueryOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const Variant variant = variantFromName(o.variant);
-    if (variant.rule == DecisionRule::BagOfWords) throwBadInput("srs query: the bow variant runs in srs evaluate");
+    if (variant.rule == DecisionRule::BagOfWords)
+        throwBadInput("srs query: the bow variant runs in srs evaluate");
     // no_roi and no_depth_weight encode differently from the references of a database
     // (which keep one encoding): never a silent mix (issue 16).
     if (!variant.useRoi || !variant.useDepthWeight)
         throwBadInput("srs query: variant " + variant.name + " encodes the test " +
-                      (variant.useRoi ? "without depth weighting" : "without ROIs") + ", but the references of " +
-                      o.db + " are encoded with them; compare like with like in srs evaluate --variants " +
+                      (variant.useRoi ? "without depth weighting" : "without ROIs") +
+                      ", but the references of " + o.db +
+                      " are encoded with them; compare like with like in srs evaluate --variants " +
                       variant.name + " (which encodes the references that way too)");
     auto db = ReferenceDatabase::open(o.db);
     const auto references = loadReferences(db);
@@ -113,11 +120,13 @@ void runQuery(const QueryOptions& o) {
         try {
             calibration = databaseCalibration(db, references, parameters, true, o.threads, &notes);
         } catch (const Error& e) {
-            if (e.kind() != ErrorKind::Io) throw;
+            if (e.kind() != ErrorKind::Io)
+                throw;
             notes.push_back(std::string("the calibration could not be stored: ") + e.what());
             calibration = databaseCalibration(db, references, parameters, false, o.threads);
         }
-        for (const auto& n : notes) std::cerr << "srs query: " << n << '\n';
+        for (const auto& n : notes)
+            std::cerr << "srs query: " << n << '\n';
         q = queryCalibrated(encoded.cell, references, parameters, variant, o.seed, *calibration,
                             o.threads);
     } else {
@@ -133,7 +142,8 @@ void runQuery(const QueryOptions& o) {
             refImage = cv::Mat(ref.cell.frameSize, CV_8UC3, cv::Scalar(40, 40, 40));
         std::vector<cv::Point2f> p1, p2;
         for (const auto& m : q.comparisons[k].matching.rows) {
-            p1.emplace_back(static_cast<float>(m.x2), static_cast<float>(m.y2));  // reference on the left (Fig D.1)
+            p1.emplace_back(static_cast<float>(m.x2),
+                            static_cast<float>(m.y2));  // reference on the left (Fig D.1)
             p2.emplace_back(static_cast<float>(m.x1), static_cast<float>(m.y1));
         }
         writeImage(o.draw, drawCorrespondences(refImage, capture.f1, p1, p2));
@@ -141,7 +151,8 @@ void runQuery(const QueryOptions& o) {
     if (!o.tables.empty()) {
         nlohmann::ordered_json context;
         context["test"] = {o.f1};
-        if (!o.f2.empty()) context["test"].push_back(o.f2);
+        if (!o.f2.empty())
+            context["test"].push_back(o.f2);
         context["database"] = o.db;
         context["seed"] = o.seed;
         (void)writeDecisionTables(q.trace, o.tables, toJson(parameters), context.dump());
@@ -155,7 +166,8 @@ void runQuery(const QueryOptions& o) {
         j["counterfactuals"] = e["counterfactuals"];
         j["cause"] = e["cause"];
         j["test"] = {o.f1};
-        if (!o.f2.empty()) j["test"].push_back(o.f2);
+        if (!o.f2.empty())
+            j["test"].push_back(o.f2);
         j["database"] = o.db;
         j["seed"] = o.seed;
         j["test_keypoints"] = encoded.cell.keypointCount(variant.channels);
@@ -163,38 +175,45 @@ void runQuery(const QueryOptions& o) {
         j["query_ms"] = q.milliseconds;
         j["warnings"] = encoded.warnings;
         j["working_size"] = {encoded.cell.workingSize.width, encoded.cell.workingSize.height};
-        if (calibration) j["calibration"] = nlohmann::ordered_json::parse(calibrationToJson(*calibration));
+        if (calibration)
+            j["calibration"] = nlohmann::ordered_json::parse(calibrationToJson(*calibration));
         j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
         std::cout << j.dump(2) << '\n';
         return;
     }
     printAppendixD(q, parameters, references.size(), std::cout);
     if (o.quiet) {
-        for (const auto& w : encoded.warnings) std::cout << "warning (test scene): " << w << '\n';
+        for (const auto& w : encoded.warnings)
+            std::cout << "warning (test scene): " << w << '\n';
         return;
     }
     std::cout << '\n' << explanationToText(explanation);
-    std::cout << "\nParameters (encoding hash " << encodingHashHex(parameters) << ", seed " << o.seed << "):\n"
+    std::cout << "\nParameters (encoding hash " << encodingHashHex(parameters) << ", seed "
+              << o.seed << "):\n"
               << toJson(parameters, -1) << '\n';
 }
 
 void setupQuery(CLI::App& app) {
     auto o = std::make_shared<QueryOptions>();
-    auto* sub = app.add_subcommand("query", "Recognise a test scene against a reference database: the "
-                                            "Appendix D report, the decision trace and its explanation.");
+    auto* sub = app.add_subcommand("query",
+                                   "Recognise a test scene against a reference database: the "
+                                   "Appendix D report, the decision trace and its explanation.");
     sub->add_option("db", o->db, "reference database (.srsdb)")->required();
     sub->add_option("f1", o->f1, "test frame 1")->required();
     sub->add_option("f2", o->f2, "test frame 2 (camera moved sideways; optional)");
     sub->add_option("--seed", o->seed, "RANSAC seed (run k of N_iter uses seed k)")
         ->check(seedValidator());
-    sub->add_option("--variant", o->variant, "srs, simp10, simp5, dis_x, ..., en_hue (see srs evaluate)");
+    sub->add_option("--variant", o->variant,
+                    "srs, simp10, simp5, dis_x, ..., en_hue (see srs evaluate)");
     sub->add_option("--threads", o->threads, "worker threads over the references (0: all)")
         ->check(CLI::Range(0, 256));
     sub->add_option("--params", o->params, "parameters JSON");
-    sub->add_option("--draw", o->draw, "PNG: the candidate reference beside the test, cyan correspondences");
+    sub->add_option("--draw", o->draw,
+                    "PNG: the candidate reference beside the test, cyan correspondences");
     sub->add_option("--tables", o->tables,
                     "directory: Π_s, Δ_s, Ξ_s as pi.csv, delta.csv, xi.csv and decision.json");
-    sub->add_flag("--json", o->json, "the decision trace as JSON, with findings and counterfactuals");
+    sub->add_flag("--json", o->json,
+                  "the decision trace as JSON, with findings and counterfactuals");
     sub->add_flag("--quiet", o->quiet, "only the Appendix D report and its explanation");
     sub->callback([o] { runQuery(*o); });
 }

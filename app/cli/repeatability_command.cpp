@@ -1,9 +1,9 @@
 // srs repeatability <manifest.json> [--json [out.json]] [--surf-threshold T] [--params p.json]:
 // detector repeatability and matching score under known homographies
 // (Mikolajczyk et al. 2005) for srs SURF and, in the same run, OpenCV's SIFT and AKAZE.
-#include <cmath>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -294,7 +294,8 @@ void setupRepeatability(CLI::App& app) {
             [](std::string& text) {
                 try {
                     const double v = std::stod(text);
-                    if (std::isfinite(v) && v >= 0.0 && v <= 1e12) return std::string();
+                    if (std::isfinite(v) && v >= 0.0 && v <= 1e12)
+                        return std::string();
                 } catch (const std::exception&) {
                 }
                 return "--surf-threshold must be a number in [0, 1e12], not \"" + text + "\"";

@@ -187,8 +187,10 @@ void runSaliency(const SaliencyOptions& o) {
         w.map("D_prox", s.proximity);
     w.map("S_dm", s.depthWeightedFrame);
     // Skyline steps and an overlay.
-    if (!s.skyline.textureMask.empty()) w.write("skyline_texture", s.skyline.textureMask);
-    if (!s.skyline.skyMask.empty()) w.write("skyline_sky", s.skyline.skyMask);
+    if (!s.skyline.textureMask.empty())
+        w.write("skyline_texture", s.skyline.textureMask);
+    if (!s.skyline.skyMask.empty())
+        w.write("skyline_sky", s.skyline.skyMask);
     {
         cv::Mat overlay = s.workingBgr.clone();
         const auto& line = s.skyline.polyline;

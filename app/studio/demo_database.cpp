@@ -105,7 +105,8 @@ bool buildDemoDatabase(const QString& databasePath,
             std::vector<std::filesystem::path> frames{sample(s.f1)};
             if (s.f2 != nullptr)
                 frames.emplace_back(sample(s.f2));
-            NewScene scene = encodeNewScene(s.name, s.name, frames, {"demo", "opencv-doc"}, parameters);
+            NewScene scene =
+                encodeNewScene(s.name, s.name, frames, {"demo", "opencv-doc"}, parameters);
             scene.notes = "Demo scene from the opencv-doc samples.";
             (void)db.addScene(scene);
             ++done;

@@ -9,8 +9,10 @@ bool Variant::changesEncoding() const {
 }
 
 std::string Variant::encodingKey() const {
-    if (!useRoi) return "no_roi";
-    if (!useDepthWeight) return "no_depth_weight";
+    if (!useRoi)
+        return "no_roi";
+    if (!useDepthWeight)
+        return "no_depth_weight";
     return "srs";  // channel masks select among the channels of the full encoding
 }
 
@@ -45,9 +47,9 @@ std::string realPhotoProfileJson() {
 
 const std::vector<std::string>& allVariantNames() {
     static const std::vector<std::string> names = {
-        "srs",    "simp10",  "simp5",   "dis_x",  "dis_y",  "dis_z",
-        "en_x",   "en_y",    "en_z",    "dis_gs", "dis_sat", "dis_hue",
-        "en_gs",  "en_sat",  "en_hue",  "bow",    "no_roi", "no_depth_weight"};
+        "srs",   "simp10", "simp5",  "dis_x",  "dis_y",   "dis_z",
+        "en_x",  "en_y",   "en_z",   "dis_gs", "dis_sat", "dis_hue",
+        "en_gs", "en_sat", "en_hue", "bow",    "no_roi",  "no_depth_weight"};
     return names;
 }
 
@@ -60,11 +62,10 @@ Variant variantFromName(std::string_view name) {
     Variant v;
     v.name = std::string(name);
     // Thesis short forms: gs = V (value, greyscale), sat = S, hue = H.
-    auto channelIndex = [](std::string_view c) {
-        return c == "hue" ? 0 : c == "sat" ? 1 : 2;
-    };
+    auto channelIndex = [](std::string_view c) { return c == "hue" ? 0 : c == "sat" ? 1 : 2; };
     auto dimIndex = [](char c) { return c == 'x' ? 0 : c == 'y' ? 1 : 2; };
-    if (name == "srs") return v;
+    if (name == "srs")
+        return v;
     if (name == "srs_wr") {
         v.parametersOverlay = workingResolutionOverlay();
         return v;
@@ -117,25 +118,30 @@ Variant variantFromName(std::string_view name) {
         return v;
     }
     std::string known;
-    for (const auto& n : allVariantNames()) known += (known.empty() ? "" : " ") + n;
-    for (const auto& n : realPhotoVariantNames()) known += " " + n;
+    for (const auto& n : allVariantNames())
+        known += (known.empty() ? "" : " ") + n;
+    for (const auto& n : realPhotoVariantNames())
+        known += " " + n;
     throwBadInput("unknown variant \"" + std::string(name) + "\"; variants: " + known);
 }
 
 std::vector<Variant> variantsFromList(std::string_view list) {
     std::vector<Variant> out;
     if (list == "all") {
-        for (const auto& n : allVariantNames()) out.push_back(variantFromName(n));
+        for (const auto& n : allVariantNames())
+            out.push_back(variantFromName(n));
         return out;
     }
     std::size_t start = 0;
     while (start <= list.size()) {
         const auto comma = list.find(',', start);
-        const auto item = list.substr(start, comma == std::string_view::npos ? list.npos
-                                                                              : comma - start);
-        if (item.empty()) throwBadInput("empty variant name in list \"" + std::string(list) + "\"");
+        const auto item =
+            list.substr(start, comma == std::string_view::npos ? list.npos : comma - start);
+        if (item.empty())
+            throwBadInput("empty variant name in list \"" + std::string(list) + "\"");
         out.push_back(variantFromName(item));
-        if (comma == std::string_view::npos) break;
+        if (comma == std::string_view::npos)
+            break;
         start = comma + 1;
     }
     return out;
@@ -143,18 +149,24 @@ std::vector<Variant> variantsFromList(std::string_view list) {
 
 std::string_view dimensionName(Dimension d) {
     switch (d) {
-        case Dimension::X: return "x";
-        case Dimension::Y: return "y";
-        case Dimension::Z: return "z";
+        case Dimension::X:
+            return "x";
+        case Dimension::Y:
+            return "y";
+        case Dimension::Z:
+            return "z";
     }
     return "?";
 }
 
 std::string_view channelName(Channel c) {
     switch (c) {
-        case Channel::H: return "H";
-        case Channel::S: return "S";
-        case Channel::V: return "V";
+        case Channel::H:
+            return "H";
+        case Channel::S:
+            return "S";
+        case Channel::V:
+            return "V";
     }
     return "?";
 }

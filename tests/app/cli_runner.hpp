@@ -12,7 +12,8 @@ struct CliRun {
 inline CliRun runSrs(const QStringList& args, int timeoutMs = 300000) {
     QProcess p;
     p.start(QStringLiteral(SRS_CLI_PATH), args);
-    if (!p.waitForFinished(timeoutMs)) return {};
+    if (!p.waitForFinished(timeoutMs))
+        return {};
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
             p.readAllStandardError()};
 }

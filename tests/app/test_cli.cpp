@@ -12,7 +12,9 @@
 namespace {
 
 using Run = CliRun;
-Run srs(const QStringList& args) { return runSrs(args); }
+Run srs(const QStringList& args) {
+    return runSrs(args);
+}
 
 QString demo(const char* name) {
     return QStringLiteral(SRS_SOURCE_DIR "/resources/demo/") + QLatin1String(name);
@@ -21,7 +23,8 @@ QString demo(const char* name) {
 QString writeFile(QTemporaryDir& dir, const QString& name, const QByteArray& content) {
     const QString path = dir.filePath(name);
     QFile f(path);
-    if (f.open(QIODevice::WriteOnly)) f.write(content);
+    if (f.open(QIODevice::WriteOnly))
+        f.write(content);
     return path;
 }
 
@@ -29,7 +32,7 @@ QString writeFile(QTemporaryDir& dir, const QString& name, const QByteArray& con
 
 class CliTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void helpDescribesEverything() {
         const auto top = srs(QStringList{QStringLiteral("--help")});
         QCOMPARE(top.exitCode, 0);
@@ -42,25 +45,29 @@ private slots:
     }
 
     void appendixC2AsJson() {
-        const auto r = srs({QStringLiteral("decide"), demo("appendix_c2.csv"), QStringLiteral("--json")});
+        const auto r =
+            srs({QStringLiteral("decide"), demo("appendix_c2.csv"), QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         const auto j = QJsonDocument::fromJson(r.out).object();
         const QJsonArray xi = j.value(QStringLiteral("xi")).toArray();
         const double expected[7] = {12.0, 0.57, 0.31, 0.60, 0.39, 0.25, 0.58};  // thesis App. C.2
         QCOMPARE(xi.size(), 7);
-        for (int i = 0; i < 7; ++i) QVERIFY(std::abs(xi[i].toDouble() - expected[i]) < 1e-9);
+        for (int i = 0; i < 7; ++i)
+            QVERIFY(std::abs(xi[i].toDouble() - expected[i]) < 1e-9);
         QVERIFY(std::abs(j.value(QStringLiteral("D_t")).toDouble() - 0.054) < 0.0005);
         QCOMPARE(j.value(QStringLiteral("decision")).toString(), QStringLiteral("REJECT"));
         QVERIFY(j.value(QStringLiteral("match")).isNull());
         QCOMPARE(j.value(QStringLiteral("delta")).toArray().size(), 2);
         QCOMPARE(j.value(QStringLiteral("ambiguous")).toBool(), false);
         QVERIFY(j.value(QStringLiteral("explanation")).toString().contains(QStringLiteral("D_t")));
-        QVERIFY(j.value(QStringLiteral("parameters")).toObject().contains(QStringLiteral("decision")));
+        QVERIFY(
+            j.value(QStringLiteral("parameters")).toObject().contains(QStringLiteral("decision")));
         QCOMPARE(j.value(QStringLiteral("pi")).toArray().size(), 2);
     }
 
     void appendixC1AcceptsAtDtOfPoint40() {
-        const auto r = srs({QStringLiteral("decide"), demo("appendix_c1.csv"), QStringLiteral("--json")});
+        const auto r =
+            srs({QStringLiteral("decide"), demo("appendix_c1.csv"), QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         const auto j = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(j.value(QStringLiteral("decision")).toString(), QStringLiteral("ACCEPT"));
@@ -69,7 +76,8 @@ private slots:
     }
 
     void appendixC3Ambiguous() {
-        auto r = srs({QStringLiteral("decide"), demo("appendix_c31.csv"), QStringLiteral("--json")});
+        auto r =
+            srs({QStringLiteral("decide"), demo("appendix_c31.csv"), QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         auto j = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(j.value(QStringLiteral("ambiguous")).toBool(), true);
@@ -95,14 +103,16 @@ private slots:
     }
 
     void variants() {
-        const auto r = srs({QStringLiteral("decide"), demo("appendix_c2.csv"), QStringLiteral("--variant"),
-                            QStringLiteral("simp10"), QStringLiteral("--json")});
+        const auto r =
+            srs({QStringLiteral("decide"), demo("appendix_c2.csv"), QStringLiteral("--variant"),
+                 QStringLiteral("simp10"), QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         // SimpSRS@10%: N%cand = 12 > 10 -> ACCEPT (the rank correlations are ignored)
-        QCOMPARE(QJsonDocument::fromJson(r.out).object().value(QStringLiteral("decision")).toString(),
-                 QStringLiteral("ACCEPT"));
-        const auto bad = srs({QStringLiteral("decide"), demo("appendix_c2.csv"), QStringLiteral("--variant"),
-                              QStringLiteral("dis_hue")});
+        QCOMPARE(
+            QJsonDocument::fromJson(r.out).object().value(QStringLiteral("decision")).toString(),
+            QStringLiteral("ACCEPT"));
+        const auto bad = srs({QStringLiteral("decide"), demo("appendix_c2.csv"),
+                              QStringLiteral("--variant"), QStringLiteral("dis_hue")});
         QCOMPARE(bad.exitCode, 2);
         QVERIFY(bad.err.contains("srs evaluate"));
     }
@@ -117,8 +127,10 @@ private slots:
         const QList<Case> cases = {
             {dir.filePath(QStringLiteral("missing.csv")), "missing.csv"},
             {writeFile(dir, QStringLiteral("header.csv"), "id,N,x\n1,2,3\n"), "header.csv:1"},
-            {writeFile(dir, QStringLiteral("word.csv"), header + "r,40,1,one,1,1,1,1\n"), "word.csv:2:4"},
-            {writeFile(dir, QStringLiteral("nan.csv"), header + "r,40,1,1,1,nan,1,1\n"), "nan.csv:2:6"},
+            {writeFile(dir, QStringLiteral("word.csv"), header + "r,40,1,one,1,1,1,1\n"),
+             "word.csv:2:4"},
+            {writeFile(dir, QStringLiteral("nan.csv"), header + "r,40,1,1,1,nan,1,1\n"),
+             "nan.csv:2:6"},
             {writeFile(dir, QStringLiteral("empty.csv"), header), "no rows"},
             {writeFile(dir, QStringLiteral("zero.csv"), ""), "zero.csv:1"},
             {writeFile(dir, QStringLiteral("short.csv"), header + "r,40,1\n"), "short.csv:2"},
@@ -129,8 +141,10 @@ private slots:
             QVERIFY2(r.err.contains(c.expected), r.err.constData());
             QVERIFY(r.out.isEmpty());
         }
-        const QString params = writeFile(dir, QStringLiteral("p.json"), R"({"decision": {"d_min": 7}})");
-        const auto r = srs({QStringLiteral("decide"), demo("appendix_c2.csv"), QStringLiteral("--params"), params});
+        const QString params =
+            writeFile(dir, QStringLiteral("p.json"), R"({"decision": {"d_min": 7}})");
+        const auto r = srs({QStringLiteral("decide"), demo("appendix_c2.csv"),
+                            QStringLiteral("--params"), params});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("decision.d_min"));
         QVERIFY(r.err.contains("[0, 1]"));
@@ -143,22 +157,29 @@ private slots:
             QByteArray expected;
         };
         const QList<Case> cases = {
-            {{QStringLiteral("frobnicate")}, "unknown command \"frobnicate\"; the commands are db, decide"},
+            {{QStringLiteral("frobnicate")},
+             "unknown command \"frobnicate\"; the commands are db, decide"},
             {{}, "no command given"},
-            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--iterations"), QStringLiteral("0")},
+            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--iterations"),
+              QStringLiteral("0")},
              "--iterations: Value 0 not in range 1 to 100000"},
-            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--iterations"), QStringLiteral("-5")},
+            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--iterations"),
+              QStringLiteral("-5")},
              "--iterations"},
-            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--threads"), QStringLiteral("-3")},
+            {{QStringLiteral("evaluate"), QStringLiteral("m.json"), QStringLiteral("--threads"),
+              QStringLiteral("-3")},
              "--threads"},
-            {{QStringLiteral("query"), QStringLiteral("d"), QStringLiteral("f"), QStringLiteral("--seed"), QStringLiteral("-1")},
+            {{QStringLiteral("query"), QStringLiteral("d"), QStringLiteral("f"),
+              QStringLiteral("--seed"), QStringLiteral("-1")},
              "a seed is a non-negative integer, not \"-1\""},
-            {{QStringLiteral("repeatability"), QStringLiteral("m.json"), QStringLiteral("--surf-threshold"), QStringLiteral("nan")},
+            {{QStringLiteral("repeatability"), QStringLiteral("m.json"),
+              QStringLiteral("--surf-threshold"), QStringLiteral("nan")},
              "--surf-threshold must be a number in [0, 1e12], not \"nan\""},
             {{QStringLiteral("features"), QString()}, "an empty path is not an image"},
-            {{QStringLiteral("query"), QStringLiteral("refs.srsdb"), QStringLiteral("graf3.png"), QStringLiteral("--variant"),
-              QStringLiteral("no_roi")},
-             "variant no_roi encodes the test without ROIs, but the references of refs.srsdb are encoded with them"},
+            {{QStringLiteral("query"), QStringLiteral("refs.srsdb"), QStringLiteral("graf3.png"),
+              QStringLiteral("--variant"), QStringLiteral("no_roi")},
+             "variant no_roi encodes the test without ROIs, but the references of refs.srsdb are "
+             "encoded with them"},
         };
         for (const auto& c : cases) {
             const auto r = srs(c.args);
@@ -172,7 +193,11 @@ private slots:
         const auto r = srs({QStringLiteral("params")});
         QCOMPARE(r.exitCode, 0);
         const auto j = QJsonDocument::fromJson(r.out).object();
-        QCOMPARE(j.value(QStringLiteral("decision")).toObject().value(QStringLiteral("t_percent")).toDouble(), 10.0);
+        QCOMPARE(j.value(QStringLiteral("decision"))
+                     .toObject()
+                     .value(QStringLiteral("t_percent"))
+                     .toDouble(),
+                 10.0);
         const auto list = srs({QStringLiteral("params"), QStringLiteral("--list")});
         QVERIFY(list.out.contains("decision.d_min_ambiguous"));
     }

@@ -19,24 +19,32 @@
 namespace {
 
 using Run = CliRun;
-Run srs(const QStringList& args) { return runSrs(args); }
+Run srs(const QStringList& args) {
+    return runSrs(args);
+}
 
-QString sample(const char* name) { return QStringLiteral(SRS_OPENCV_SAMPLES "/") + QLatin1String(name); }
+QString sample(const char* name) {
+    return QStringLiteral(SRS_OPENCV_SAMPLES "/") + QLatin1String(name);
+}
 
-bool haveSamples() { return QFile::exists(sample("aloeL.jpg")) && QFile::exists(sample("left.jpg")); }
+bool haveSamples() {
+    return QFile::exists(sample("aloeL.jpg")) && QFile::exists(sample("left.jpg"));
+}
 
 }  // namespace
 
 class CliPipelineTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void encodeWritesSceneCellAndDump() {
-        if (!haveSamples()) QSKIP("opencv-doc samples are not installed");
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
         QTemporaryDir dir;
         const QString cell = dir.filePath(QStringLiteral("aloe.srsc"));
         const QString dump = dir.filePath(QStringLiteral("dump"));
-        const auto r = srs({QStringLiteral("encode"), sample("aloeL.jpg"), sample("aloeR.jpg"), QStringLiteral("-o"), cell,
-                            QStringLiteral("--dump"), dump, QStringLiteral("--json")});
+        const auto r = srs({QStringLiteral("encode"), sample("aloeL.jpg"), sample("aloeR.jpg"),
+                            QStringLiteral("-o"), cell, QStringLiteral("--dump"), dump,
+                            QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(QFile::exists(cell));
         const auto j = QJsonDocument::fromJson(r.out).object();
@@ -47,14 +55,21 @@ private slots:
         QVERIFY(indexFile.open(QIODevice::ReadOnly));
         const auto index = QJsonDocument::fromJson(indexFile.readAll()).object();
         const auto maps = index.value(QStringLiteral("maps")).toObject();
-        for (const char* key : {"S_m", "S_dm", "L_m", "D_prox", "D_hat_prox", "flow", "depth_layers", "keypoints_V"}) {
+        for (const char* key : {"S_m", "S_dm", "L_m", "D_prox", "D_hat_prox", "flow",
+                                "depth_layers", "keypoints_V"}) {
             QVERIFY2(maps.contains(QLatin1String(key)), key);
-            QVERIFY(QFile::exists(dump + QLatin1Char('/') + maps.value(QLatin1String(key)).toString()));
+            QVERIFY(
+                QFile::exists(dump + QLatin1Char('/') + maps.value(QLatin1String(key)).toString()));
         }
         // a single frame: no depth, said so
-        const auto single = srs({QStringLiteral("encode"), sample("left.jpg"), QStringLiteral("--json")});
+        const auto single =
+            srs({QStringLiteral("encode"), sample("left.jpg"), QStringLiteral("--json")});
         QCOMPARE(single.exitCode, 0);
-        QCOMPARE(QJsonDocument::fromJson(single.out).object().value(QStringLiteral("has_depth")).toBool(), false);
+        QCOMPARE(QJsonDocument::fromJson(single.out)
+                     .object()
+                     .value(QStringLiteral("has_depth"))
+                     .toBool(),
+                 false);
     }
 
     // `srs depth` on Debian's aloe with its true disparity (aloeGT.png, × 1, 0 unknown): the
@@ -84,7 +99,8 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         QFile f(out);
         QVERIFY(f.open(QIODevice::ReadOnly));
-        const auto pairs = QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("pairs")).toArray();
+        const auto pairs =
+            QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("pairs")).toArray();
         QCOMPARE(pairs.size(), 1);
         const auto p = pairs[0].toObject();
         const int n = p.value(QStringLiteral("keypoints")).toInt();
@@ -106,7 +122,8 @@ private slots:
             std::vector<std::size_t> order(x.size());
             for (std::size_t i = 0; i < order.size(); ++i)
                 order[i] = i;
-            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+            std::sort(order.begin(), order.end(),
+                      [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
             std::vector<double> rank(x.size());
             for (std::size_t i = 0; i < order.size();) {
                 std::size_t j = i;
@@ -128,39 +145,61 @@ private slots:
             sbb += (b[i] - mb) * (b[i] - mb);
         }
         QVERIFY(std::abs(sab / std::sqrt(saa * sbb) - rho) < 1e-9);
-        QVERIFY(std::abs(p.value(QStringLiteral("outliers")).toDouble() - double(wrong) / n) < 1e-12);
+        QVERIFY(std::abs(p.value(QStringLiteral("outliers")).toDouble() - double(wrong) / n) <
+                1e-12);
     }
 
     void databaseCurationAndQuery() {
-        if (!haveSamples()) QSKIP("opencv-doc samples are not installed");
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
         QTemporaryDir dir;
         const QString db = dir.filePath(QStringLiteral("refs.srsdb"));
         QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 2);  // never overwrites
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("aloeL.jpg"), sample("aloeR.jpg"),
-                      QStringLiteral("--name"), QStringLiteral("aloe"), QStringLiteral("--tag"), QStringLiteral("plant")})
-                     .exitCode, 0);
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("left.jpg"), sample("right.jpg"),
-                      QStringLiteral("--name"), QStringLiteral("chessboard")}).exitCode, 0);
-        auto list = srs({QStringLiteral("db"), QStringLiteral("list"), db, QStringLiteral("--json")});
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode,
+                 2);  // never overwrites
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("aloeL.jpg"),
+                      sample("aloeR.jpg"), QStringLiteral("--name"), QStringLiteral("aloe"),
+                      QStringLiteral("--tag"), QStringLiteral("plant")})
+                     .exitCode,
+                 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("left.jpg"),
+                      sample("right.jpg"), QStringLiteral("--name"), QStringLiteral("chessboard")})
+                     .exitCode,
+                 0);
+        auto list =
+            srs({QStringLiteral("db"), QStringLiteral("list"), db, QStringLiteral("--json")});
         QCOMPARE(list.exitCode, 0);
         QJsonArray scenes = QJsonDocument::fromJson(list.out).array();
         QCOMPARE(scenes.size(), 2);
-        QCOMPARE(scenes[0].toObject().value(QStringLiteral("tags")).toArray().first().toString(), QStringLiteral("plant"));
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("rename"), db, QStringLiteral("chessboard"), QStringLiteral("board")})
-                     .exitCode, 0);
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("tag"), db, QStringLiteral("board"), QStringLiteral("indoor")})
-                     .exitCode, 0);
-        const auto show = srs({QStringLiteral("db"), QStringLiteral("show"), db, QStringLiteral("board")});
+        QCOMPARE(scenes[0].toObject().value(QStringLiteral("tags")).toArray().first().toString(),
+                 QStringLiteral("plant"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("rename"), db,
+                      QStringLiteral("chessboard"), QStringLiteral("board")})
+                     .exitCode,
+                 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("tag"), db, QStringLiteral("board"),
+                      QStringLiteral("indoor")})
+                     .exitCode,
+                 0);
+        const auto show =
+            srs({QStringLiteral("db"), QStringLiteral("show"), db, QStringLiteral("board")});
         QCOMPARE(show.exitCode, 0);
-        QCOMPARE(QJsonDocument::fromJson(show.out).object().value(QStringLiteral("tags")).toArray().first().toString(),
+        QCOMPARE(QJsonDocument::fromJson(show.out)
+                     .object()
+                     .value(QStringLiteral("tags"))
+                     .toArray()
+                     .first()
+                     .toString(),
                  QStringLiteral("indoor"));
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("show"), db, QStringLiteral("nothing")}).exitCode, 2);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("show"), db, QStringLiteral("nothing")})
+                     .exitCode,
+                 2);
 
         // the reference itself as a test is accepted and matched to it
         const QString draw = dir.filePath(QStringLiteral("match.png"));
-        const auto q = srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"), QStringLiteral("--seed"),
-                            QStringLiteral("3"), QStringLiteral("--json"), QStringLiteral("--draw"), draw});
+        const auto q = srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"),
+                            QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--json"),
+                            QStringLiteral("--draw"), draw});
         QCOMPARE(q.exitCode, 0);
         const auto j = QJsonDocument::fromJson(q.out).object();
         QCOMPARE(j.value(QStringLiteral("decision")).toString(), QStringLiteral("ACCEPT"));
@@ -169,8 +208,9 @@ private slots:
         QCOMPARE(j.value(QStringLiteral("seed")).toInt(), 3);
         QVERIFY(QFile::exists(draw));
         // the same seed gives the same decision, bit for bit
-        const auto again = srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"), QStringLiteral("--seed"),
-                                QStringLiteral("3"), QStringLiteral("--json")});
+        const auto again =
+            srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"),
+                 QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--json")});
         auto a = QJsonDocument::fromJson(again.out).object();
         auto b = j;
         a.remove(QStringLiteral("query_ms"));
@@ -178,14 +218,17 @@ private slots:
         QCOMPARE(a.value(QStringLiteral("pi")), b.value(QStringLiteral("pi")));
         QCOMPARE(a.value(QStringLiteral("D_t")), b.value(QStringLiteral("D_t")));
         // the human report follows Appendix D
-        const auto report = srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg")});
+        const auto report =
+            srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg")});
         QVERIFY(report.out.contains("Percentage of matches found"));
         QVERIFY(report.out.contains("Match is found with: aloe"));
 
         const QString out = dir.filePath(QStringLiteral("export"));
         QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("export"), db, out}).exitCode, 0);
         QVERIFY(QFile::exists(out + QStringLiteral("/scenes.json")));
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("remove"), db, QStringLiteral("board")}).exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("remove"), db, QStringLiteral("board")})
+                     .exitCode,
+                 0);
         list = srs({QStringLiteral("db"), QStringLiteral("list"), db, QStringLiteral("--json")});
         QCOMPARE(QJsonDocument::fromJson(list.out).array().size(), 1);
     }
@@ -195,82 +238,119 @@ private slots:
     // decision; with auto (the default) the pair is accepted as aloe. Issue 15: the
     // calibration is stored, reused and named in the explanation.
     void queryExplainsItsCauseAndCounterfactuals() {
-        if (!haveSamples()) QSKIP("opencv-doc samples are not installed");
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
         QTemporaryDir dir;
         const QString db = dir.filePath(QStringLiteral("refs.srsdb"));
         QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("aloeL.jpg"), sample("aloeR.jpg"),
-                      QStringLiteral("--name"), QStringLiteral("aloe")}).exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("aloeL.jpg"),
+                      sample("aloeR.jpg"), QStringLiteral("--name"), QStringLiteral("aloe")})
+                     .exitCode,
+                 0);
         for (const char* f : {"graf1.png", "box.png"})
-            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample(f), QStringLiteral("--name"),
-                          QLatin1String(f)}).exitCode, 0);
+            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample(f),
+                          QStringLiteral("--name"), QLatin1String(f)})
+                         .exitCode,
+                     0);
         auto writeParams = [&](const QString& name, const QByteArray& json) {
             QFile f(dir.filePath(name));
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write(json);
         };
         writeParams(QStringLiteral("thesis.json"), R"({"depth": {"camera_moves_right": true}})");
-        const auto q = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"), QStringLiteral("--params"),
-                            dir.filePath(QStringLiteral("thesis.json")), QStringLiteral("--json")});
+        const auto q = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
+                            QStringLiteral("--params"), dir.filePath(QStringLiteral("thesis.json")),
+                            QStringLiteral("--json")});
         QCOMPARE(q.exitCode, 0);
         const auto j = QJsonDocument::fromJson(q.out).object();
         QCOMPARE(j.value(QStringLiteral("decision")).toString(), QStringLiteral("REJECT"));
-        QCOMPARE(j.value(QStringLiteral("cause")).toString(), QStringLiteral("encoding.too_few_keypoints"));
+        QCOMPARE(j.value(QStringLiteral("cause")).toString(),
+                 QStringLiteral("encoding.too_few_keypoints"));
         bool otherWay = false;
         for (const auto& f : j.value(QStringLiteral("findings")).toArray()) {
             const auto o = f.toObject();
             for (const char* key : {"stage", "code", "severity", "message", "data"})
                 QVERIFY2(o.contains(QLatin1String(key)), key);
-            otherWay = otherWay || o.value(QStringLiteral("message")).toString().contains(QStringLiteral("other way"));
+            otherWay =
+                otherWay ||
+                o.value(QStringLiteral("message")).toString().contains(QStringLiteral("other way"));
         }
         QVERIFY(otherWay);
         double flip = -1;
         for (const auto& c : j.value(QStringLiteral("counterfactuals")).toArray()) {
             const auto o = c.toObject();
-            if (o.value(QStringLiteral("parameter")).toString() == QStringLiteral("decision.d_min_ambiguous")) {
-                QCOMPARE(o.value(QStringLiteral("decision_after")).toString(), QStringLiteral("ACCEPT"));
+            if (o.value(QStringLiteral("parameter")).toString() ==
+                QStringLiteral("decision.d_min_ambiguous")) {
+                QCOMPARE(o.value(QStringLiteral("decision_after")).toString(),
+                         QStringLiteral("ACCEPT"));
                 flip = o.value(QStringLiteral("flip_at")).toDouble();
             }
         }
         QVERIFY(flip >= 0);
-        writeParams(QStringLiteral("flip.json"),
-                    QByteArray(R"({"depth": {"camera_moves_right": true}, "decision": {"d_min_ambiguous": )") +
-                        QByteArray::number(flip, 'g', 17) + "}}");
-        const auto flipped = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
-                                  QStringLiteral("--params"), dir.filePath(QStringLiteral("flip.json")), QStringLiteral("--json")});
-        QCOMPARE(QJsonDocument::fromJson(flipped.out).object().value(QStringLiteral("decision")).toString(),
+        writeParams(
+            QStringLiteral("flip.json"),
+            QByteArray(
+                R"({"depth": {"camera_moves_right": true}, "decision": {"d_min_ambiguous": )") +
+                QByteArray::number(flip, 'g', 17) + "}}");
+        const auto flipped =
+            srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
+                 QStringLiteral("--params"), dir.filePath(QStringLiteral("flip.json")),
+                 QStringLiteral("--json")});
+        QCOMPARE(QJsonDocument::fromJson(flipped.out)
+                     .object()
+                     .value(QStringLiteral("decision"))
+                     .toString(),
                  QStringLiteral("ACCEPT"));
         // the default (camera_moves_right auto) takes the frames in the other order
-        const auto automatic = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"), QStringLiteral("--json")});
+        const auto automatic = srs({QStringLiteral("query"), db, sample("aloeR.jpg"),
+                                    sample("aloeL.jpg"), QStringLiteral("--json")});
         const auto a = QJsonDocument::fromJson(automatic.out).object();
         QCOMPARE(a.value(QStringLiteral("decision")).toString(), QStringLiteral("ACCEPT"));
         QCOMPARE(a.value(QStringLiteral("match")).toString(), QStringLiteral("aloe"));
-        QVERIFY(QString::fromUtf8(automatic.out).contains(QStringLiteral("encoding.frames_reversed")));
+        QVERIFY(
+            QString::fromUtf8(automatic.out).contains(QStringLiteral("encoding.frames_reversed")));
         // the text report lists the findings and the cause
-        const auto text = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"), QStringLiteral("--params"),
-                               dir.filePath(QStringLiteral("thesis.json"))});
+        const auto text =
+            srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
+                 QStringLiteral("--params"), dir.filePath(QStringLiteral("thesis.json"))});
         QVERIFY(text.out.contains("Cause: encoding.too_few_keypoints."));
         QVERIFY(text.out.contains("Counterfactuals"));
-        QVERIFY(!srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"), QStringLiteral("--quiet")})
+        QVERIFY(!srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"),
+                      QStringLiteral("--quiet")})
                      .out.contains("Findings:"));
         // the calibration: stored by db calibrate, reused by the query, named in its notes
         const QString profile = QStringLiteral(SRS_SOURCE_DIR "/resources/params/real_photos.json");
         const QString calDb = dir.filePath(QStringLiteral("profile.srsdb"));
         QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), calDb}).exitCode, 0);
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), calDb, sample("aloeL.jpg"), sample("aloeR.jpg"),
-                      QStringLiteral("--name"), QStringLiteral("aloe"), QStringLiteral("--params"), profile}).exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), calDb, sample("aloeL.jpg"),
+                      sample("aloeR.jpg"), QStringLiteral("--name"), QStringLiteral("aloe"),
+                      QStringLiteral("--params"), profile})
+                     .exitCode,
+                 0);
         for (const char* f : {"graf1.png", "box.png"})
-            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), calDb, sample(f), QStringLiteral("--name"),
-                          QLatin1String(f), QStringLiteral("--params"), profile}).exitCode, 0);
-        const auto cal = srs({QStringLiteral("db"), QStringLiteral("calibrate"), calDb, QStringLiteral("--params"), profile});
+            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), calDb, sample(f),
+                          QStringLiteral("--name"), QLatin1String(f), QStringLiteral("--params"),
+                          profile})
+                         .exitCode,
+                     0);
+        const auto cal = srs({QStringLiteral("db"), QStringLiteral("calibrate"), calDb,
+                              QStringLiteral("--params"), profile});
         QCOMPARE(cal.exitCode, 0);
         QVERIFY(cal.out.contains("6 comparisons (6 cross-place, 0 same-place; 0 reused)"));
-        const auto calq = srs({QStringLiteral("query"), calDb, sample("graf3.png"), QStringLiteral("--params"), profile,
-                               QStringLiteral("--json")});
+        const auto calq = srs({QStringLiteral("query"), calDb, sample("graf3.png"),
+                               QStringLiteral("--params"), profile, QStringLiteral("--json")});
         QCOMPARE(calq.exitCode, 0);
         const auto c = QJsonDocument::fromJson(calq.out).object();
-        QVERIFY(c.value(QStringLiteral("notes")).toArray().first().toString().contains(QStringLiteral("cross-place comparisons")));
-        QCOMPARE(c.value(QStringLiteral("calibration")).toObject().value(QStringLiteral("reused")).toInt(), 6);
+        QVERIFY(c.value(QStringLiteral("notes"))
+                    .toArray()
+                    .first()
+                    .toString()
+                    .contains(QStringLiteral("cross-place comparisons")));
+        QCOMPARE(c.value(QStringLiteral("calibration"))
+                     .toObject()
+                     .value(QStringLiteral("reused"))
+                     .toInt(),
+                 6);
         QCOMPARE(c.value(QStringLiteral("match")).toString(), QStringLiteral("graf1.png"));
     }
 
@@ -290,7 +370,8 @@ private slots:
         QVERIFY(f.open(QIODevice::ReadOnly));
         QCOMPARE(f.readAll().size(), 40);
         // a missing or corrupt image
-        const auto missing = srs({QStringLiteral("encode"), dir.filePath(QStringLiteral("nope.png"))});
+        const auto missing =
+            srs({QStringLiteral("encode"), dir.filePath(QStringLiteral("nope.png"))});
         QCOMPARE(missing.exitCode, 2);
         QVERIFY(missing.err.contains("nope.png"));
         const QString corrupt = dir.filePath(QStringLiteral("corrupt.png"));
@@ -324,7 +405,8 @@ private slots:
         QVERIFY(!QFile::exists(json));
         // frames of different sizes
         if (haveSamples()) {
-            const auto sizes = srs({QStringLiteral("encode"), sample("aloeL.jpg"), sample("left.jpg")});
+            const auto sizes =
+                srs({QStringLiteral("encode"), sample("aloeL.jpg"), sample("left.jpg")});
             QCOMPARE(sizes.exitCode, 2);
             QVERIFY(sizes.err.contains("different sizes"));
         }

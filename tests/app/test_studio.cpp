@@ -17,14 +17,16 @@
 
 class StudioTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void menusAndFrame() {
         srs::studio::MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QStringList menus;
-        for (QAction* a : window.menuBar()->actions()) menus << a->text().remove(QLatin1Char('&'));
-        QCOMPARE(menus, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"), QStringLiteral("View"), QStringLiteral("Help")}));
+        for (QAction* a : window.menuBar()->actions())
+            menus << a->text().remove(QLatin1Char('&'));
+        QCOMPARE(menus, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"),
+                                     QStringLiteral("View"), QStringLiteral("Help")}));
         QVERIFY(window.windowTitle().contains(QStringLiteral("srs-studio")));
     }
 
@@ -49,7 +51,8 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         for (const char* name : {"c1", "c2", "c31"}) {
             QVERIFY(window.showDemo(QLatin1String(name)));
-            QFile f(QStringLiteral(SRS_SOURCE_DIR "/resources/demo/appendix_%1.csv").arg(QLatin1String(name)));
+            QFile f(QStringLiteral(SRS_SOURCE_DIR "/resources/demo/appendix_%1.csv")
+                        .arg(QLatin1String(name)));
             QVERIFY(f.open(QIODevice::ReadOnly));
             const auto table = srs::parseMatchStatisticsCsv(f.readAll().toStdString(), name);
             const auto core = srs::decideScene(table.rows, srs::DecisionParameters{});
@@ -82,8 +85,8 @@ private slots:
                             QStringLiteral("/studio_c2.png");
         QFile::remove(out);
         QProcess p;
-        p.start(QStringLiteral(SRS_STUDIO_PATH),
-                {QStringLiteral("--demo"), QStringLiteral("c2"), QStringLiteral("--screenshot"), out});
+        p.start(QStringLiteral(SRS_STUDIO_PATH), {QStringLiteral("--demo"), QStringLiteral("c2"),
+                                                  QStringLiteral("--screenshot"), out});
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 0);
         QImage shot(out);
@@ -94,12 +97,14 @@ private slots:
         int reds = 0;
         for (int y = 0; y < shot.height(); y += 2)
             for (int x = 0; x < shot.width(); x += 2)
-                if (shot.pixelColor(x, y) == red) ++reds;
+                if (shot.pixelColor(x, y) == red)
+                    ++reds;
         QVERIFY2(reds > 500, "REJECT banner not visible");
         // a bad table exits non-zero with a message in headless mode
         QProcess q;
-        q.start(QStringLiteral(SRS_STUDIO_PATH), {QStringLiteral("--table"), QStringLiteral("/nonexistent.csv"),
-                                                  QStringLiteral("--screenshot"), out});
+        q.start(QStringLiteral(SRS_STUDIO_PATH),
+                {QStringLiteral("--table"), QStringLiteral("/nonexistent.csv"),
+                 QStringLiteral("--screenshot"), out});
         QVERIFY(q.waitForFinished(60000));
         QCOMPARE(q.exitCode(), 2);
         QVERIFY(q.readAllStandardError().contains("/nonexistent.csv"));

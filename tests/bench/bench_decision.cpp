@@ -15,14 +15,16 @@ std::vector<double> randomColumn(std::size_t n, std::uint64_t seed, bool ties) {
     std::mt19937_64 rng(seed);
     std::vector<double> v(n);
     std::uniform_real_distribution<double> real(0.0, 1.0);
-    for (auto& x : v) x = ties ? std::floor(real(rng) * 50.0) : real(rng);
+    for (auto& x : v)
+        x = ties ? std::floor(real(rng) * 50.0) : real(rng);
     return v;
 }
 
 void BM_KendallTauB(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const auto x = randomColumn(n, 1, false), y = randomColumn(n, 2, false);
-    for (auto _ : state) benchmark::DoNotOptimize(srs::kendallTauB(x, y));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(srs::kendallTauB(x, y));
     state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_KendallTauB)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oNLogN);
@@ -30,10 +32,14 @@ BENCHMARK(BM_KendallTauB)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(
 void BM_KendallTauBWithTies(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const auto x = randomColumn(n, 3, true), y = randomColumn(n, 4, true);
-    for (auto _ : state) benchmark::DoNotOptimize(srs::kendallTauB(x, y));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(srs::kendallTauB(x, y));
     state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_KendallTauBWithTies)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_KendallTauBWithTies)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Complexity(benchmark::oNLogN);
 
 // The O(n²) pair count, side by side, to show what Knight's algorithm saves.
 void BM_KendallBruteForce(benchmark::State& state) {
@@ -50,12 +56,16 @@ void BM_KendallBruteForce(benchmark::State& state) {
     }
     state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_KendallBruteForce)->RangeMultiplier(10)->Range(1000, 10000)->Complexity(benchmark::oNSquared);
+BENCHMARK(BM_KendallBruteForce)
+    ->RangeMultiplier(10)
+    ->Range(1000, 10000)
+    ->Complexity(benchmark::oNSquared);
 
 void BM_SpearmanRho(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const auto x = randomColumn(n, 5, false), y = randomColumn(n, 6, false);
-    for (auto _ : state) benchmark::DoNotOptimize(srs::spearmanRho(x, y));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(srs::spearmanRho(x, y));
     state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_SpearmanRho)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oNLogN);
@@ -78,7 +88,8 @@ std::vector<srs::MatchStatisticRow> randomPi(std::size_t nRef) {
 void BM_SceneDecision(benchmark::State& state) {
     const auto pi = randomPi(static_cast<std::size_t>(state.range(0)));
     const srs::DecisionParameters parameters;
-    for (auto _ : state) benchmark::DoNotOptimize(srs::decideScene(pi, parameters));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(srs::decideScene(pi, parameters));
     state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_SceneDecision)->Arg(20)->Arg(10000)->Unit(benchmark::kMicrosecond);

@@ -1,7 +1,8 @@
 // The query of issue 6: a test scene against N_ref encoded references,
 // single-threaded; the cost per reference. Scenes are generated sideways
 // pairs (as in tests/core/evaluation), encoded once before timing.
-// Run: build/release/tests/bench/bench_query --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Run: build/release/tests/bench/bench_query --benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <opencv2/imgproc.hpp>
@@ -13,7 +14,9 @@
 
 namespace {
 
-cv::Mat world(std::uint64_t seed) { return srs::testing::syntheticWorld(seed, 1400, 520, 200); }
+cv::Mat world(std::uint64_t seed) {
+    return srs::testing::syntheticWorld(seed, 1400, 520, 200);
+}
 
 srs::SceneCell encode(const cv::Mat& w, int x) {
     srs::SceneCapture capture;
@@ -30,12 +33,15 @@ struct Fixture {
     std::vector<srs::ReferenceScene> references;
     Fixture() {
         std::vector<cv::Mat> worlds;
-        for (int k = 0; k < 5; ++k) worlds.push_back(world(static_cast<std::uint64_t>(k + 1)));
+        for (int k = 0; k < 5; ++k)
+            worlds.push_back(world(static_cast<std::uint64_t>(k + 1)));
         test = encode(worlds[0], 100);
         std::vector<srs::SceneCell> distinct;
-        for (int i = 0; i < 10; ++i) distinct.push_back(encode(worlds[static_cast<std::size_t>(i % 5)], 40 + 300 * (i / 5)));
+        for (int i = 0; i < 10; ++i)
+            distinct.push_back(encode(worlds[static_cast<std::size_t>(i % 5)], 40 + 300 * (i / 5)));
         for (int i = 0; i < 80; ++i)
-            references.push_back({"ref" + std::to_string(i), "", distinct[static_cast<std::size_t>(i % 10)]});
+            references.push_back(
+                {"ref" + std::to_string(i), "", distinct[static_cast<std::size_t>(i % 10)]});
     }
 };
 
@@ -46,26 +52,38 @@ const Fixture& fixture() {
 
 void BM_QuerySingleThreaded(benchmark::State& state) {
     const auto& f = fixture();
-    const std::vector<srs::ReferenceScene> refs(f.references.begin(), f.references.begin() + state.range(0));
+    const std::vector<srs::ReferenceScene> refs(f.references.begin(),
+                                                f.references.begin() + state.range(0));
     const srs::Parameters p;
     std::size_t keypoints = 0;
-    for (const auto& r : refs) keypoints += r.cell.keypointCount();
-    for (auto _ : state) benchmark::DoNotOptimize(srs::queryScene(f.test, refs, p, srs::Variant{}, 0, 1));
+    for (const auto& r : refs)
+        keypoints += r.cell.keypointCount();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(srs::queryScene(f.test, refs, p, srs::Variant{}, 0, 1));
     state.counters["N_ref"] = static_cast<double>(state.range(0));
     state.counters["test_keypoints"] = static_cast<double>(f.test.keypointCount());
-    state.counters["ref_keypoints_mean"] = static_cast<double>(keypoints) / static_cast<double>(refs.size());
-    state.counters["per_reference"] =
-        benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate |
-                                                                    benchmark::Counter::kInvert);
+    state.counters["ref_keypoints_mean"] =
+        static_cast<double>(keypoints) / static_cast<double>(refs.size());
+    state.counters["per_reference"] = benchmark::Counter(
+        static_cast<double>(state.range(0)),
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
     state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_QuerySingleThreaded)->Arg(5)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
+BENCHMARK(BM_QuerySingleThreaded)
+    ->Arg(5)
+    ->Arg(20)
+    ->Arg(40)
+    ->Arg(80)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
 
 void BM_QueryAllThreads(benchmark::State& state) {
     const auto& f = fixture();
-    const std::vector<srs::ReferenceScene> refs(f.references.begin(), f.references.begin() + state.range(0));
+    const std::vector<srs::ReferenceScene> refs(f.references.begin(),
+                                                f.references.begin() + state.range(0));
     const srs::Parameters p;
-    for (auto _ : state) benchmark::DoNotOptimize(srs::queryScene(f.test, refs, p, srs::Variant{}, 0, 0));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(srs::queryScene(f.test, refs, p, srs::Variant{}, 0, 0));
 }
 BENCHMARK(BM_QueryAllThreads)->Arg(20)->Arg(80)->Unit(benchmark::kMillisecond)->UseRealTime();
 

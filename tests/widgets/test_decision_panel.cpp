@@ -47,7 +47,7 @@ int countColour(const QImage& image, const QColor& colour, int tolerance) {
 
 class DecisionPanelTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void modelHoldsPiWithCandidateAndDelta() {
         srs::widgets::MatchStatisticsModel model;
         model.setTrace(appendixC2());
@@ -59,11 +59,15 @@ private slots:
         QCOMPARE(model.data(model.index(2, 0), Qt::BackgroundRole).value<QColor>(),
                  srs::widgets::MatchStatisticsModel::deltaColour());
         QVERIFY(!model.data(model.index(0, 0), Qt::BackgroundRole).isValid());
-        QCOMPARE(model.data(model.index(1, srs::widgets::MatchStatisticsModel::NPercent),
-                            Qt::DisplayRole).toString(), QStringLiteral("12.0"));
+        QCOMPARE(
+            model
+                .data(model.index(1, srs::widgets::MatchStatisticsModel::NPercent), Qt::DisplayRole)
+                .toString(),
+            QStringLiteral("12.0"));
         // G_c of the candidate by eq 6.3: 12/200·(0.33 + 0.2467) = 0.0346
         QCOMPARE(model.data(model.index(1, srs::widgets::MatchStatisticsModel::Gc), Qt::DisplayRole)
-                     .toString(), QStringLiteral("0.035"));
+                     .toString(),
+                 QStringLiteral("0.035"));
     }
 
     void panelShowsDecisionAndSortsNumerically() {
@@ -80,7 +84,8 @@ private slots:
         QCOMPARE(proxy->rowCount(), 3);
         QCOMPARE(proxy->index(0, 0).data().toString(), QStringLiteral("cand"));
         // sort by N% ascending: "far" (4.0) first, numerically (not as text)
-        panel.table()->sortByColumn(srs::widgets::MatchStatisticsModel::NPercent, Qt::AscendingOrder);
+        panel.table()->sortByColumn(srs::widgets::MatchStatisticsModel::NPercent,
+                                    Qt::AscendingOrder);
         QCOMPARE(proxy->index(0, 0).data().toString(), QStringLiteral("far"));
         QCOMPARE(proxy->index(2, 0).data().toString(), QStringLiteral("cand"));
 

@@ -7,18 +7,18 @@
 namespace srs {
 
 enum class ErrorKind {
-    BadInput,   ///< the caller's input is wrong (a value, a manifest, a table, a parameter)
-    Io,         ///< a file could not be read or written
-    Corrupt,    ///< a file was read but its content is damaged or foreign
-    Internal,   ///< a broken invariant inside srs
+    BadInput,  ///< the caller's input is wrong (a value, a manifest, a table, a parameter)
+    Io,        ///< a file could not be read or written
+    Corrupt,   ///< a file was read but its content is damaged or foreign
+    Internal,  ///< a broken invariant inside srs
 };
 
 class Error : public std::runtime_error {
-public:
+  public:
     Error(ErrorKind kind, const std::string& message);
     [[nodiscard]] ErrorKind kind() const noexcept { return kind_; }
 
-private:
+  private:
     ErrorKind kind_;
 };
 

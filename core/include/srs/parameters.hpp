@@ -24,7 +24,7 @@ struct Parameters {
 
 /// Visits every group ("saliency", "features", "depth", "decision", "evaluation").
 class GroupVisitor {
-public:
+  public:
     virtual ~GroupVisitor() = default;
     virtual void group(std::string_view name, void (*describeGroup)(void*, FieldVisitor&),
                        void* groupObject) = 0;

@@ -7,7 +7,7 @@
 namespace srs {
 
 class StageTimer {
-public:
+  public:
     explicit StageTimer(std::map<std::string, double>& out) : out_(out) {}
     /// Adds the time since construction or the previous lap to `stage` (milliseconds).
     void lap(const std::string& stage) {
@@ -16,7 +16,7 @@ public:
         last_ = now;
     }
 
-private:
+  private:
     std::map<std::string, double>& out_;
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };

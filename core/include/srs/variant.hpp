@@ -17,8 +17,8 @@ using DimensionMask = std::array<bool, 3>;  ///< x, y, z (z: d_prox)
 using ChannelMask = std::array<bool, 3>;    ///< H, S, V
 
 enum class DecisionRule {
-    Srs,      ///< adaptive threshold D_t (sec 6.2)
-    Simple,   ///< SimpSRS@p: accept iff N%cand > p (sec 7.3)
+    Srs,         ///< adaptive threshold D_t (sec 6.2)
+    Simple,      ///< SimpSRS@p: accept iff N%cand > p (sec 7.3)
     BagOfWords,  ///< the tf-idf peer (evaluation only)
 };
 

@@ -49,12 +49,14 @@ static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kDatabaseSchemaVer
 
 [[noreturn]] void fail(sqlite3* db, const std::filesystem::path& file, const std::string& what,
                        ErrorKind kind = ErrorKind::Io) {
-    throw Error(kind, file.string() + ": " + what + (db ? std::string(" (") + sqlite3_errmsg(db) + ")" : ""));
+    throw Error(kind, file.string() + ": " + what +
+                          (db ? std::string(" (") + sqlite3_errmsg(db) + ")" : ""));
 }
 
 class Statement {
-public:
-    Statement(sqlite3* db, const std::filesystem::path& file, const char* sql) : db_(db), file_(file) {
+  public:
+    Statement(sqlite3* db, const std::filesystem::path& file, const char* sql)
+        : db_(db), file_(file) {
         if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
             fail(db, file, std::string("cannot prepare \"") + sql + "\"");
     }
@@ -62,7 +64,10 @@ public:
     Statement(const Statement&) = delete;
     Statement& operator=(const Statement&) = delete;
 
-    Statement& bind(int i, std::int64_t v) { check(sqlite3_bind_int64(stmt_, i, v)); return *this; }
+    Statement& bind(int i, std::int64_t v) {
+        check(sqlite3_bind_int64(stmt_, i, v));
+        return *this;
+    }
     Statement& bind(int i, const std::string& v) {
         check(sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
         return *this;
@@ -74,24 +79,32 @@ public:
     /// true while a row is available
     bool step() {
         const int rc = sqlite3_step(stmt_);
-        if (rc == SQLITE_ROW) return true;
-        if (rc == SQLITE_DONE) return false;
-        if (rc == SQLITE_CONSTRAINT) fail(db_, file_, "constraint violated", ErrorKind::BadInput);
-        fail(db_, file_, "query failed", rc == SQLITE_CORRUPT || rc == SQLITE_NOTADB ? ErrorKind::Corrupt : ErrorKind::Io);
+        if (rc == SQLITE_ROW)
+            return true;
+        if (rc == SQLITE_DONE)
+            return false;
+        if (rc == SQLITE_CONSTRAINT)
+            fail(db_, file_, "constraint violated", ErrorKind::BadInput);
+        fail(db_, file_, "query failed",
+             rc == SQLITE_CORRUPT || rc == SQLITE_NOTADB ? ErrorKind::Corrupt : ErrorKind::Io);
     }
     std::int64_t integer(int c) const { return sqlite3_column_int64(stmt_, c); }
     std::string text(int c) const {
         const auto* p = sqlite3_column_text(stmt_, c);
-        return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c))) : std::string();
+        return p ? std::string(reinterpret_cast<const char*>(p),
+                               static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c)))
+                 : std::string();
     }
     std::string blob(int c) const {
         const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt_, c));
-        return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c))) : std::string();
+        return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c)))
+                 : std::string();
     }
 
-private:
+  private:
     void check(int rc) {
-        if (rc != SQLITE_OK) fail(db_, file_, "cannot bind a value");
+        if (rc != SQLITE_OK)
+            fail(db_, file_, "cannot bind a value");
     }
     sqlite3* db_;
     const std::filesystem::path& file_;
@@ -109,7 +122,7 @@ void exec(sqlite3* db, const std::filesystem::path& file, const char* sql) {
 
 /// BEGIN IMMEDIATE ... COMMIT, rolled back when the scope is left by an exception.
 class Transaction {
-public:
+  public:
     Transaction(sqlite3* db, const std::filesystem::path& file) : db_(db), file_(file) {
         exec(db, file, "BEGIN IMMEDIATE");
     }
@@ -118,12 +131,13 @@ public:
         done_ = true;
     }
     ~Transaction() {
-        if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+        if (!done_)
+            sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     }
     Transaction(const Transaction&) = delete;
     Transaction& operator=(const Transaction&) = delete;
 
-private:
+  private:
     sqlite3* db_;
     const std::filesystem::path& file_;
     bool done_ = false;
@@ -169,7 +183,8 @@ std::vector<std::string> tagsOf(sqlite3* db, const std::filesystem::path& file, 
     Statement s(db, file, "SELECT tag FROM tags WHERE scene_id = ? ORDER BY tag");
     s.bind(1, id);
     std::vector<std::string> tags;
-    while (s.step()) tags.push_back(s.text(0));
+    while (s.step())
+        tags.push_back(s.text(0));
     return tags;
 }
 
@@ -179,7 +194,8 @@ void writeTags(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
     del.bind(1, id);
     del.step();
     for (const auto& tag : tags) {
-        if (tag.empty()) continue;
+        if (tag.empty())
+            continue;
         Statement ins(db, file, "INSERT OR IGNORE INTO tags(scene_id, tag) VALUES (?, ?)");
         ins.bind(1, id).bind(2, tag);
         ins.step();
@@ -188,11 +204,13 @@ void writeTags(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
 
 void requireChanged(sqlite3* db, const std::filesystem::path& file, std::int64_t id) {
     if (sqlite3_changes(db) == 0)
-        throw Error(ErrorKind::BadInput, file.string() + ": no scene with id " + std::to_string(id));
+        throw Error(ErrorKind::BadInput,
+                    file.string() + ": no scene with id " + std::to_string(id));
 }
 
 constexpr const char* kSummaryColumns =
-    "SELECT id, name, place, created, frames, notes, parameters_hash, keypoints, has_depth FROM scenes";
+    "SELECT id, name, place, created, frames, notes, parameters_hash, keypoints, has_depth FROM "
+    "scenes";
 
 SceneSummary summaryFrom(sqlite3* db, const std::filesystem::path& file, const Statement& s) {
     SceneSummary r;
@@ -201,9 +219,11 @@ SceneSummary summaryFrom(sqlite3* db, const std::filesystem::path& file, const S
     r.place = s.text(2);
     r.created = s.text(3);
     try {
-        for (const auto& f : nlohmann::json::parse(s.text(4))) r.framePaths.push_back(f.get<std::string>());
+        for (const auto& f : nlohmann::json::parse(s.text(4)))
+            r.framePaths.push_back(f.get<std::string>());
     } catch (const nlohmann::json::exception&) {
-        throw Error(ErrorKind::Corrupt, file.string() + ": scene " + std::to_string(r.id) + " has damaged frame paths");
+        throw Error(ErrorKind::Corrupt,
+                    file.string() + ": scene " + std::to_string(r.id) + " has damaged frame paths");
     }
     r.notes = s.text(5);
     r.parametersHash = std::stoull(s.text(6), nullptr, 16);
@@ -215,7 +235,9 @@ SceneSummary summaryFrom(sqlite3* db, const std::filesystem::path& file, const S
 
 }  // namespace
 
-void ReferenceDatabase::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+void ReferenceDatabase::Closer::operator()(sqlite3* db) const {
+    sqlite3_close_v2(db);
+}
 
 ReferenceDatabase::ReferenceDatabase(std::filesystem::path path, sqlite3* db)
     : path_(std::move(path)), db_(db) {}
@@ -228,10 +250,12 @@ ReferenceDatabase ReferenceDatabase::create(const std::filesystem::path& file) {
     if (std::filesystem::exists(file, ec))
         throw Error(ErrorKind::Io, file.string() + ": already exists; refusing to overwrite it");
     sqlite3* raw = nullptr;
-    const int rc = sqlite3_open_v2(file.string().c_str(), &raw,
-                                   SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, nullptr);
+    const int rc = sqlite3_open_v2(
+        file.string().c_str(), &raw,
+        SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, nullptr);
     ReferenceDatabase db(file, raw);
-    if (rc != SQLITE_OK) fail(raw, file, "cannot create the database");
+    if (rc != SQLITE_OK)
+        fail(raw, file, "cannot create the database");
     configure(raw, file);
     exec(raw, file, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
     migrate(raw, file, 0);
@@ -240,11 +264,14 @@ ReferenceDatabase ReferenceDatabase::create(const std::filesystem::path& file) {
 
 ReferenceDatabase ReferenceDatabase::open(const std::filesystem::path& file) {
     std::error_code ec;
-    if (!std::filesystem::exists(file, ec)) throw Error(ErrorKind::Io, file.string() + ": no such database");
+    if (!std::filesystem::exists(file, ec))
+        throw Error(ErrorKind::Io, file.string() + ": no such database");
     sqlite3* raw = nullptr;
-    const int rc = sqlite3_open_v2(file.string().c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_FULLMUTEX, nullptr);
+    const int rc = sqlite3_open_v2(file.string().c_str(), &raw,
+                                   SQLITE_OPEN_READWRITE | SQLITE_OPEN_FULLMUTEX, nullptr);
     ReferenceDatabase db(file, raw);
-    if (rc != SQLITE_OK) fail(raw, file, "cannot open the database");
+    if (rc != SQLITE_OK)
+        fail(raw, file, "cannot open the database");
     // Read-only checks first: nothing is written to a damaged or foreign file.
     int appId = 0;
     try {
@@ -253,34 +280,42 @@ ReferenceDatabase ReferenceDatabase::open(const std::filesystem::path& file) {
         throw Error(ErrorKind::Corrupt, file.string() + ": not an SQLite database, or damaged");
     }
     if (appId != kApplicationId)
-        throw Error(ErrorKind::Corrupt, file.string() + ": not an srs reference database (application id " +
+        throw Error(ErrorKind::Corrupt, file.string() +
+                                            ": not an srs reference database (application id " +
                                             std::to_string(appId) + ")");
     {
         Statement check(raw, file, "PRAGMA quick_check");
         std::string result;
         try {
-            while (check.step()) result += check.text(0) + " ";
+            while (check.step())
+                result += check.text(0) + " ";
         } catch (const Error&) {
-            throw Error(ErrorKind::Corrupt, file.string() + ": the database is damaged (quick_check failed)");
+            throw Error(ErrorKind::Corrupt,
+                        file.string() + ": the database is damaged (quick_check failed)");
         }
         if (result != "ok ")
             throw Error(ErrorKind::Corrupt, file.string() + ": the database is damaged: " + result);
     }
     const int version = pragmaInt(raw, file, "PRAGMA user_version");
     if (version > kDatabaseSchemaVersion)
-        throw Error(ErrorKind::Corrupt, file.string() + ": schema version " + std::to_string(version) +
-                                            " is newer than this srs (" + std::to_string(kDatabaseSchemaVersion) + ")");
+        throw Error(ErrorKind::Corrupt, file.string() + ": schema version " +
+                                            std::to_string(version) + " is newer than this srs (" +
+                                            std::to_string(kDatabaseSchemaVersion) + ")");
     configure(raw, file);
     migrate(raw, file, version);
     return db;
 }
 
-int ReferenceDatabase::schemaVersion() const { return pragmaInt(db_.get(), path_, "PRAGMA user_version"); }
+int ReferenceDatabase::schemaVersion() const {
+    return pragmaInt(db_.get(), path_, "PRAGMA user_version");
+}
 
 std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
-    if (scene.name.empty()) throw Error(ErrorKind::BadInput, path_.string() + ": a scene needs a name");
+    if (scene.name.empty())
+        throw Error(ErrorKind::BadInput, path_.string() + ": a scene needs a name");
     if (findScene(scene.name))
-        throw Error(ErrorKind::BadInput, path_.string() + ": a scene named \"" + scene.name + "\" exists already");
+        throw Error(ErrorKind::BadInput,
+                    path_.string() + ": a scene named \"" + scene.name + "\" exists already");
     const std::string cell = serialiseSceneCell(scene.cell);
     nlohmann::json frames = scene.framePaths;
     Transaction t(db_.get(), path_);
@@ -305,12 +340,14 @@ std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
     return id;
 }
 
-std::vector<std::int64_t> ReferenceDatabase::addScenes(const std::vector<NewScene>& scenes,
-                                                       const std::function<void(std::size_t, std::size_t)>& progress) {
+std::vector<std::int64_t> ReferenceDatabase::addScenes(
+    const std::vector<NewScene>& scenes,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
     std::vector<std::int64_t> ids;
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         ids.push_back(addScene(scenes[i]));
-        if (progress) progress(i + 1, scenes.size());
+        if (progress)
+            progress(i + 1, scenes.size());
     }
     return ids;
 }
@@ -325,9 +362,11 @@ void ReferenceDatabase::removeScene(std::int64_t id) {
 }
 
 void ReferenceDatabase::renameScene(std::int64_t id, const std::string& name) {
-    if (name.empty()) throw Error(ErrorKind::BadInput, path_.string() + ": a scene needs a name");
+    if (name.empty())
+        throw Error(ErrorKind::BadInput, path_.string() + ": a scene needs a name");
     if (const auto other = findScene(name); other && *other != id)
-        throw Error(ErrorKind::BadInput, path_.string() + ": a scene named \"" + name + "\" exists already");
+        throw Error(ErrorKind::BadInput,
+                    path_.string() + ": a scene named \"" + name + "\" exists already");
     updateText(id, "UPDATE scenes SET name = ? WHERE id = ?", name);
 }
 
@@ -336,7 +375,9 @@ void ReferenceDatabase::setTags(std::int64_t id, const std::vector<std::string>&
     {
         Statement s(db_.get(), path_, "SELECT 1 FROM scenes WHERE id = ?");
         s.bind(1, id);
-        if (!s.step()) throw Error(ErrorKind::BadInput, path_.string() + ": no scene with id " + std::to_string(id));
+        if (!s.step())
+            throw Error(ErrorKind::BadInput,
+                        path_.string() + ": no scene with id " + std::to_string(id));
     }
     writeTags(db_.get(), path_, id, tags);
     t.commit();
@@ -359,11 +400,13 @@ void ReferenceDatabase::updateText(std::int64_t id, const char* sql, const std::
     t.commit();
 }
 
-void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell, const std::string& parametersJson) {
+void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell,
+                                       const std::string& parametersJson) {
     const std::string bytes = serialiseSceneCell(cell);
     Transaction t(db_.get(), path_);
     Statement s(db_.get(), path_,
-                "UPDATE scenes SET cell = ?, parameters = ?, parameters_hash = ?, keypoints = ?, has_depth = ? "
+                "UPDATE scenes SET cell = ?, parameters = ?, parameters_hash = ?, keypoints = ?, "
+                "has_depth = ? "
                 "WHERE id = ?");
     s.bindBlob(1, bytes.data(), bytes.size())
         .bind(2, parametersJson)
@@ -379,21 +422,25 @@ void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell, c
 std::vector<SceneSummary> ReferenceDatabase::listScenes() const {
     Statement s(db_.get(), path_, (std::string(kSummaryColumns) + " ORDER BY id").c_str());
     std::vector<SceneSummary> out;
-    while (s.step()) out.push_back(summaryFrom(db_.get(), path_, s));
+    while (s.step())
+        out.push_back(summaryFrom(db_.get(), path_, s));
     return out;
 }
 
 std::optional<std::int64_t> ReferenceDatabase::findScene(const std::string& name) const {
     Statement s(db_.get(), path_, "SELECT id FROM scenes WHERE name = ?");
     s.bind(1, name);
-    if (s.step()) return s.integer(0);
+    if (s.step())
+        return s.integer(0);
     return std::nullopt;
 }
 
 SceneRecord ReferenceDatabase::scene(std::int64_t id) const {
     Statement s(db_.get(), path_, (std::string(kSummaryColumns) + " WHERE id = ?").c_str());
     s.bind(1, id);
-    if (!s.step()) throw Error(ErrorKind::BadInput, path_.string() + ": no scene with id " + std::to_string(id));
+    if (!s.step())
+        throw Error(ErrorKind::BadInput,
+                    path_.string() + ": no scene with id " + std::to_string(id));
     SceneRecord r;
     r.summary = summaryFrom(db_.get(), path_, s);
     Statement b(db_.get(), path_, "SELECT thumbnail, parameters, cell FROM scenes WHERE id = ?");
@@ -409,7 +456,8 @@ SceneRecord ReferenceDatabase::scene(std::int64_t id) const {
 std::optional<std::string> ReferenceDatabase::calibration(std::uint64_t parametersHash) const {
     Statement s(db_.get(), path_, "SELECT json FROM calibrations WHERE parameters_hash = ?");
     s.bind(1, hashHex(parametersHash));
-    if (!s.step()) return std::nullopt;
+    if (!s.step())
+        return std::nullopt;
     return s.text(0);
 }
 

@@ -11,16 +11,19 @@ NewScene encodeNewScene(const std::string& name, const std::string& place,
                         const std::vector<std::string>& tags, const Parameters& parameters,
                         const EncodingOptions& options) {
     const SceneCapture capture = loadSceneCapture(frames, name);
-    return newSceneOf(name, place, capture, encodeScene(capture, parameters, options).cell, tags, parameters);
+    return newSceneOf(name, place, capture, encodeScene(capture, parameters, options).cell, tags,
+                      parameters);
 }
 
 NewScene newSceneOf(const std::string& name, const std::string& place, const SceneCapture& capture,
-                    const SceneCell& cell, const std::vector<std::string>& tags, const Parameters& parameters) {
+                    const SceneCell& cell, const std::vector<std::string>& tags,
+                    const Parameters& parameters) {
     NewScene s;
     s.name = name;
     s.place = place;
     for (const auto& f : {capture.f1Path, capture.f2Path})
-        if (!f.empty()) s.framePaths.push_back(std::filesystem::absolute(f).lexically_normal().string());
+        if (!f.empty())
+            s.framePaths.push_back(std::filesystem::absolute(f).lexically_normal().string());
     s.tags = tags;
     s.parametersJson = toJson(parameters, -1);
     s.cell = cell;

@@ -12,12 +12,14 @@ double configurationScore(double nPercent, const std::array<double, 3>& rho,
     double sumRho = 0.0, sumTau = 0.0;
     int count = 0;
     for (int i = 0; i < 3; ++i) {
-        if (!active[i]) continue;
+        if (!active[i])
+            continue;
         sumRho += rho[i];
         sumTau += tau[i];
         ++count;
     }
-    if (count == 0) return 0.0;
+    if (count == 0)
+        return 0.0;
     return nPercent / 200.0 * (sumRho / count + sumTau / count);
 }
 

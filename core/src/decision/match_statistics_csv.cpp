@@ -16,7 +16,8 @@ const char* const kColumns[9] = {"id",     "N%",     "Srho_x", "Srho_y", "Srho_z
                                  "Ktau_x", "Ktau_y", "Ktau_z", "Gc"};
 
 std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+        s.remove_prefix(1);
     while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
         s.remove_suffix(1);
     return s;
@@ -28,7 +29,8 @@ std::vector<std::string_view> splitCells(std::string_view line) {
     while (true) {
         const auto comma = line.find(',', start);
         cells.push_back(trim(line.substr(start, comma == line.npos ? line.npos : comma - start)));
-        if (comma == line.npos) break;
+        if (comma == line.npos)
+            break;
         start = comma + 1;
     }
     return cells;
@@ -36,9 +38,11 @@ std::vector<std::string_view> splitCells(std::string_view line) {
 
 int printedDecimals(std::string_view s) {
     const auto dot = s.find('.');
-    if (dot == s.npos) return 0;
+    if (dot == s.npos)
+        return 0;
     int d = 0;
-    for (std::size_t i = dot + 1; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i) ++d;
+    for (std::size_t i = dot + 1; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i)
+        ++d;
     return d;
 }
 
@@ -52,16 +56,19 @@ MatchStatisticsTable parseMatchStatisticsCsv(std::string_view text, std::string_
         std::size_t start = 0;
         while (start < text.size()) {
             auto nl = text.find('\n', start);
-            if (nl == text.npos) nl = text.size();
+            if (nl == text.npos)
+                nl = text.size();
             lines.push_back(text.substr(start, nl - start));
             start = nl + 1;
         }
     }
     if (lines.empty() || trim(lines[0]).empty())
-        throwBadInput(src + ":1: empty file; expected the header "
+        throwBadInput(src +
+                      ":1: empty file; expected the header "
                       "id,N%,Srho_x,Srho_y,Srho_z,Ktau_x,Ktau_y,Ktau_z[,Gc]");
     auto header = splitCells(lines[0]);
-    if (!header.empty() && header[0].substr(0, 3) == "\xEF\xBB\xBF") header[0].remove_prefix(3);
+    if (!header.empty() && header[0].substr(0, 3) == "\xEF\xBB\xBF")
+        header[0].remove_prefix(3);
     const bool hasGc = header.size() == 9;
     if (header.size() != 8 && header.size() != 9)
         throwBadInput(src + ":1: the header has " + std::to_string(header.size()) +
@@ -74,7 +81,8 @@ MatchStatisticsTable parseMatchStatisticsCsv(std::string_view text, std::string_
     std::set<std::string> ids;
     for (std::size_t l = 1; l < lines.size(); ++l) {
         const std::string where = src + ":" + std::to_string(l + 1);
-        if (trim(lines[l]).empty()) continue;
+        if (trim(lines[l]).empty())
+            continue;
         const auto cells = splitCells(lines[l]);
         if (cells.size() != header.size())
             throwBadInput(where + ": " + std::to_string(cells.size()) + " cells; the header has " +
@@ -82,16 +90,20 @@ MatchStatisticsTable parseMatchStatisticsCsv(std::string_view text, std::string_
         MatchStatisticRow row;
         row.referenceId = std::string(cells[0]);
         row.place = row.referenceId;
-        if (row.referenceId.empty()) throwBadInput(where + ":1: empty id");
+        if (row.referenceId.empty())
+            throwBadInput(where + ":1: empty id");
         if (!ids.insert(row.referenceId).second)
             throwBadInput(where + ":1: duplicate id \"" + row.referenceId + "\"");
         double values[8] = {};
         // Both z cells empty: the scene has no depth (single frame), z is unavailable.
         const bool noZ = cells[4].empty() && cells[7].empty();
-        if (noZ) row.available[2] = false;
+        if (noZ)
+            row.available[2] = false;
         for (std::size_t c = 1; c < cells.size(); ++c) {
-            if (noZ && (c == 4 || c == 7)) continue;
-            const std::string cellWhere = where + ":" + std::to_string(c + 1) + " (" + kColumns[c] + ")";
+            if (noZ && (c == 4 || c == 7))
+                continue;
+            const std::string cellWhere =
+                where + ":" + std::to_string(c + 1) + " (" + kColumns[c] + ")";
             const auto cell = cells[c];
             double v = 0.0;
             const auto* end = cell.data() + cell.size();
@@ -117,11 +129,14 @@ MatchStatisticsTable parseMatchStatisticsCsv(std::string_view text, std::string_
         if (hasGc) {
             given = values[7];
             // rounding bound of eq 6.3 evaluated on printed (rounded) inputs
-            auto half = [](std::string_view s) { return 0.5 * std::pow(10.0, -printedDecimals(s)); };
+            auto half = [](std::string_view s) {
+                return 0.5 * std::pow(10.0, -printedDecimals(s));
+            };
             double meanSum = 0.0;
             const double k = noZ ? 2.0 : 3.0;
             for (int i = 0; i < 3; ++i)
-                if (row.available[i]) meanSum += (row.rho[i] + row.tau[i]) / k;
+                if (row.available[i])
+                    meanSum += (row.rho[i] + row.tau[i]) / k;
             double tolerance = half(cells[8]) + std::abs(meanSum) / 200.0 * half(cells[1]);
             for (int c = 2; c <= 7; ++c)
                 if (!(noZ && (c == 4 || c == 7)))
@@ -138,13 +153,15 @@ MatchStatisticsTable parseMatchStatisticsCsv(std::string_view text, std::string_
         table.rows.push_back(std::move(row));
         table.givenGc.push_back(given);
     }
-    if (table.rows.empty()) throwBadInput(src + ": the table has a header but no rows");
+    if (table.rows.empty())
+        throwBadInput(src + ": the table has a header but no rows");
     return table;
 }
 
 MatchStatisticsTable readMatchStatisticsCsv(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error(ErrorKind::Io, file.string() + ": cannot open (missing or unreadable)");
+    if (!in)
+        throw Error(ErrorKind::Io, file.string() + ": cannot open (missing or unreadable)");
     std::ostringstream s;
     s << in.rdbuf();
     return parseMatchStatisticsCsv(s.str(), file.string());
@@ -158,11 +175,13 @@ std::string matchStatisticsToCsv(const std::vector<MatchStatisticRow>& rows) {
         out << r.referenceId << ',' << r.nPercent;
         for (int i = 0; i < 3; ++i) {
             out << ',';
-            if (r.available[i]) out << r.rho[i];
+            if (r.available[i])
+                out << r.rho[i];
         }
         for (int i = 0; i < 3; ++i) {
             out << ',';
-            if (r.available[i]) out << r.tau[i];
+            if (r.available[i])
+                out << r.tau[i];
         }
         out << ',' << r.gc << '\n';
     }

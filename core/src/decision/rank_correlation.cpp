@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "srs/error.hpp"
 
@@ -27,7 +27,8 @@ std::int64_t tiedPairsInRuns(const std::vector<double>& sorted) {
     std::size_t i = 0;
     while (i < sorted.size()) {
         std::size_t j = i + 1;
-        while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
+        while (j < sorted.size() && sorted[j] == sorted[i])
+            ++j;
         const auto t = static_cast<std::int64_t>(j - i);
         pairs += t * (t - 1) / 2;
         i = j;
@@ -53,8 +54,10 @@ std::int64_t mergeSortCountingExchanges(std::vector<double>& v, std::vector<doub
                     buffer[k++] = v[i++];
                 }
             }
-            while (i < mid) buffer[k++] = v[i++];
-            while (j < hi) buffer[k++] = v[j++];
+            while (i < mid)
+                buffer[k++] = v[i++];
+            while (j < hi)
+                buffer[k++] = v[j++];
         }
         v.swap(buffer);
     }
@@ -67,16 +70,19 @@ std::vector<double> averageRanks(std::span<const double> values) {
     const std::size_t n = values.size();
     // sort (value, index) pairs held contiguously: no indirection in the comparisons
     std::vector<std::pair<double, std::size_t>> sorted(n);
-    for (std::size_t i = 0; i < n; ++i) sorted[i] = {values[i], i};
+    for (std::size_t i = 0; i < n; ++i)
+        sorted[i] = {values[i], i};
     std::sort(sorted.begin(), sorted.end());
     std::vector<double> ranks(n);
     std::size_t i = 0;
     while (i < n) {
         std::size_t j = i + 1;
-        while (j < n && sorted[j].first == sorted[i].first) ++j;
+        while (j < n && sorted[j].first == sorted[i].first)
+            ++j;
         // ranks i+1 .. j share their mean
         const double mean = 0.5 * static_cast<double>(i + 1 + j);
-        for (std::size_t k = i; k < j; ++k) ranks[sorted[k].second] = mean;
+        for (std::size_t k = i; k < j; ++k)
+            ranks[sorted[k].second] = mean;
         i = j;
     }
     return ranks;
@@ -87,14 +93,16 @@ double sumSquaredRankDifferences(std::span<const double> x, std::span<const doub
     const auto rx = averageRanks(x);
     const auto ry = averageRanks(y);
     double sum = 0.0;
-    for (std::size_t i = 0; i < rx.size(); ++i) sum += (rx[i] - ry[i]) * (rx[i] - ry[i]);
+    for (std::size_t i = 0; i < rx.size(); ++i)
+        sum += (rx[i] - ry[i]) * (rx[i] - ry[i]);
     return sum;
 }
 
 std::optional<double> spearmanRho(std::span<const double> x, std::span<const double> y) {
     checkInputs(x, y, "Spearman's rho");
     const std::size_t n = x.size();
-    if (n < 2) return std::nullopt;
+    if (n < 2)
+        return std::nullopt;
     const auto rx = averageRanks(x);
     const auto ry = averageRanks(y);
     const double mean = 0.5 * static_cast<double>(n + 1);  // mean of average ranks is exact
@@ -106,7 +114,8 @@ std::optional<double> spearmanRho(std::span<const double> x, std::span<const dou
         sxx += dx * dx;
         syy += dy * dy;
     }
-    if (sxx == 0.0 || syy == 0.0) return std::nullopt;
+    if (sxx == 0.0 || syy == 0.0)
+        return std::nullopt;
     return std::clamp(sxy / std::sqrt(sxx * syy), -1.0, 1.0);
 }
 
@@ -115,9 +124,11 @@ KendallResult kendallTauB(std::span<const double> x, std::span<const double> y) 
     KendallResult r;
     const std::size_t n = x.size();
     r.n = n;
-    if (n < 2) return r;
+    if (n < 2)
+        return r;
     std::vector<std::pair<double, double>> pairs(n);
-    for (std::size_t i = 0; i < n; ++i) pairs[i] = {x[i], y[i]};
+    for (std::size_t i = 0; i < n; ++i)
+        pairs[i] = {x[i], y[i]};
     std::sort(pairs.begin(), pairs.end());  // lexicographic: by x, then y
     std::vector<double> xs(n), ys(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -130,7 +141,8 @@ KendallResult kendallTauB(std::span<const double> x, std::span<const double> y) 
         std::size_t i = 0;
         while (i < n) {
             std::size_t j = i + 1;
-            while (j < n && xs[j] == xs[i] && ys[j] == ys[i]) ++j;
+            while (j < n && xs[j] == xs[i] && ys[j] == ys[i])
+                ++j;
             const auto t = static_cast<std::int64_t>(j - i);
             r.tiedBoth += t * (t - 1) / 2;
             i = j;
@@ -143,9 +155,10 @@ KendallResult kendallTauB(std::span<const double> x, std::span<const double> y) 
     r.concordant = n0 - r.tiedX - r.tiedY + r.tiedBoth - r.discordant;
     const auto denomX = static_cast<double>(n0 - r.tiedX);
     const auto denomY = static_cast<double>(n0 - r.tiedY);
-    if (denomX <= 0.0 || denomY <= 0.0) return r;
-    r.tau = std::clamp(static_cast<double>(r.concordant - r.discordant) / std::sqrt(denomX * denomY),
-                       -1.0, 1.0);
+    if (denomX <= 0.0 || denomY <= 0.0)
+        return r;
+    r.tau = std::clamp(
+        static_cast<double>(r.concordant - r.discordant) / std::sqrt(denomX * denomY), -1.0, 1.0);
     return r;
 }
 

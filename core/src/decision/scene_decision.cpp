@@ -17,14 +17,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
-    if (n == 0) return kNaN;
+    if (n == 0)
+        return kNaN;
     return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 void checkRow(const MatchStatisticRow& row, std::size_t index) {
     auto bad = [&](const std::string& what) {
-        throwBadInput("Π_s row " + std::to_string(index + 1) + " (" + row.referenceId + "): " +
-                      what);
+        throwBadInput("Π_s row " + std::to_string(index + 1) + " (" + row.referenceId +
+                      "): " + what);
     };
     if (!std::isfinite(row.nPercent) || row.nPercent < 0.0 || row.nPercent > 100.0)
         bad("N% must be a number in [0, 100]");
@@ -41,18 +42,20 @@ template <class Key>
 std::size_t argmaxFirst(const std::vector<MatchStatisticRow>& pi, Key key) {
     std::size_t best = 0;
     for (std::size_t i = 1; i < pi.size(); ++i) {
-        if (key(pi[i]) > key(pi[best])) best = i;
+        if (key(pi[i]) > key(pi[best]))
+            best = i;
     }
     return best;
 }
 
 // One rank column of Ξ_s (eq 6.17).
-double thresholdEntry(const std::vector<MatchStatisticRow>& pi, const std::vector<std::size_t>& delta,
-                      int dim, bool spearman, double tRank, const DimensionMask& variantMask,
-                      ThresholdEntry& entry) {
+double thresholdEntry(const std::vector<MatchStatisticRow>& pi,
+                      const std::vector<std::size_t>& delta, int dim, bool spearman, double tRank,
+                      const DimensionMask& variantMask, ThresholdEntry& entry) {
     std::vector<double> above, all;
     for (std::size_t r : delta) {
-        if (!activeDimensions(pi[r], variantMask)[dim]) continue;
+        if (!activeDimensions(pi[r], variantMask)[dim])
+            continue;
         const double value = spearman ? pi[r].rho[dim] : pi[r].tau[dim];
         all.push_back(value);
         if (value > tRank) {
@@ -102,8 +105,8 @@ DecisionTrace decideScene(std::vector<MatchStatisticRow> pi, const DecisionParam
         const std::size_t c = argmaxFirst(pis, [](const auto& r) { return r.nPercent; });
         t.candidate = c;
         t.gCand = pis[c].gc;
-        t.decision = pis[c].nPercent > variant.simplePercent ? SceneDecision::Accept
-                                                             : SceneDecision::Reject;
+        t.decision =
+            pis[c].nPercent > variant.simplePercent ? SceneDecision::Accept : SceneDecision::Reject;
         return t;
     }
 
@@ -113,7 +116,8 @@ DecisionTrace decideScene(std::vector<MatchStatisticRow> pi, const DecisionParam
 
     // Δ_s (sec 6.2.2): N% > t_% and among the N_top largest G_c.
     for (std::size_t i = 0; i < pis.size(); ++i) {
-        if (pis[i].nPercent > p.tPercent) t.percentPassed.push_back(i);
+        if (pis[i].nPercent > p.tPercent)
+            t.percentPassed.push_back(i);
     }
     std::vector<std::size_t> byGc(pis.size());
     std::iota(byGc.begin(), byGc.end(), std::size_t{0});
@@ -122,7 +126,8 @@ DecisionTrace decideScene(std::vector<MatchStatisticRow> pi, const DecisionParam
     byGc.resize(std::min(byGc.size(), static_cast<std::size_t>(p.nTop)));
     t.topGc = byGc;
     for (std::size_t i : t.topGc) {
-        if (pis[i].nPercent > p.tPercent) t.delta.push_back(i);
+        if (pis[i].nPercent > p.tPercent)
+            t.delta.push_back(i);
     }
     t.candidateInDelta = std::find(t.delta.begin(), t.delta.end(), c) != t.delta.end();
 
@@ -134,7 +139,8 @@ DecisionTrace decideScene(std::vector<MatchStatisticRow> pi, const DecisionParam
     } else {
         // N%Ξ (eq 6.14)
         double maxPercent = 0.0;
-        for (std::size_t r : t.delta) maxPercent = std::max(maxPercent, pis[r].nPercent);
+        for (std::size_t r : t.delta)
+            maxPercent = std::max(maxPercent, pis[r].nPercent);
         t.xi.nPercent = t.candidateInDelta ? pis[c].nPercent : maxPercent;
         // composite matrices Σ_ρΔ, Λ_τΔ (eq 6.15) over the active dimensions
         const DimensionMask active = activeDimensions(pis[c], variant.dimensions);
@@ -142,7 +148,8 @@ DecisionTrace decideScene(std::vector<MatchStatisticRow> pi, const DecisionParam
         for (std::size_t r : t.delta) {
             const auto rowActive = activeDimensions(pis[r], variant.dimensions);
             for (int i = 0; i < 3; ++i) {
-                if (!active[i] || !rowActive[i]) continue;
+                if (!active[i] || !rowActive[i])
+                    continue;
                 sigma.push_back(pis[r].rho[i]);
                 lambda.push_back(pis[r].tau[i]);
             }
@@ -159,7 +166,8 @@ DecisionTrace decideScene(std::vector<MatchStatisticRow> pi, const DecisionParam
         // Ξ_s rank entries (eq 6.17)
         for (int i = 0; i < 3; ++i) {
             t.rhoEntries[i].active = t.tauEntries[i].active = active[i];
-            if (!active[i]) continue;
+            if (!active[i])
+                continue;
             t.xi.rho[i] = thresholdEntry(pis, t.delta, i, true, t.tRankRho, variant.dimensions,
                                          t.rhoEntries[i]);
             t.xi.tau[i] = thresholdEntry(pis, t.delta, i, false, t.tRankTau, variant.dimensions,
@@ -168,8 +176,8 @@ DecisionTrace decideScene(std::vector<MatchStatisticRow> pi, const DecisionParam
         t.dT = configurationScore(t.xi.nPercent, t.xi.rho, t.xi.tau, active);  // eq 6.12-6.13
     }
     // D_f (eq 6.18); the equality matters (App. C.1).
-    t.decision = (t.gCand >= t.dMinUsed && t.gCand >= t.dT) ? SceneDecision::Accept
-                                                            : SceneDecision::Reject;
+    t.decision =
+        (t.gCand >= t.dMinUsed && t.gCand >= t.dT) ? SceneDecision::Accept : SceneDecision::Reject;
     return t;
 }
 

@@ -100,13 +100,13 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
                 continue;
             ++(parallax > 0 ? towardsRight : towardsLeft);
         }
-        const std::size_t moving = 2 * (towardsRight + towardsLeft) > finiteFlows
-                                       ? towardsRight + towardsLeft
-                                       : 0;
+        const std::size_t moving =
+            2 * (towardsRight + towardsLeft) > finiteFlows ? towardsRight + towardsLeft : 0;
         const double needed = parameters.directionAgreement * static_cast<double>(moving);
         if (moving > 0 && static_cast<double>(towardsRight) >= needed && towardsRight > towardsLeft)
             r.motion = SidewaysMotion::Right;
-        else if (moving > 0 && static_cast<double>(towardsLeft) >= needed && towardsLeft > towardsRight)
+        else if (moving > 0 && static_cast<double>(towardsLeft) >= needed &&
+                 towardsLeft > towardsRight)
             r.motion = SidewaysMotion::Left;
     }
     const bool ambiguous = r.motion == SidewaysMotion::Auto;
@@ -184,21 +184,25 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
     const std::size_t above = tally[static_cast<int>(FlowStatus::FlowAboveMaximum)];
     const std::size_t wrong = tally[static_cast<int>(FlowStatus::WrongDirection)];
     const std::size_t still = tally[static_cast<int>(FlowStatus::NoDisplacement)];
-    std::size_t stillFlows = 0;  // without a direction every flow is NoDisplacement; these truly are
+    std::size_t stillFlows =
+        0;  // without a direction every flow is NoDisplacement; these truly are
     for (std::size_t i = 0; i < n; ++i)
-        if (r.status[i] != FlowStatus::InvalidCoordinates && std::abs(r.parallax[i]) <= parameters.minFlowPx)
+        if (r.status[i] != FlowStatus::InvalidCoordinates &&
+            std::abs(r.parallax[i]) <= parameters.minFlowPx)
             ++stillFlows;
     const std::size_t forward = r.kept.size() + tally[static_cast<int>(FlowStatus::BeyondZMax)];
     const std::size_t valid = n - invalid;
     if (n == 0)
         r.warnings.push_back("no correspondences: no depth");
     if (ambiguous && n > 0)
-        r.warnings.push_back(
-            "the sideways direction cannot be told from the flows (" + std::to_string(towardsRight) +
-            " point right, " + std::to_string(towardsLeft) + " left, of " + std::to_string(n) +
-            "; a majority must move and depth.direction_agreement = " +
-            std::to_string(parameters.directionAgreement) + " of those one way): no depth");
-    else if (parameters.cameraMovesRight == SidewaysMotion::Auto && r.motion == SidewaysMotion::Left)
+        r.warnings.push_back("the sideways direction cannot be told from the flows (" +
+                             std::to_string(towardsRight) + " point right, " +
+                             std::to_string(towardsLeft) + " left, of " + std::to_string(n) +
+                             "; a majority must move and depth.direction_agreement = " +
+                             std::to_string(parameters.directionAgreement) +
+                             " of those one way): no depth");
+    else if (parameters.cameraMovesRight == SidewaysMotion::Auto &&
+             r.motion == SidewaysMotion::Left)
         r.warnings.push_back("frames in the other order: the flows say the camera moved left (" +
                              std::to_string(towardsLeft) + " of " +
                              std::to_string(towardsRight + towardsLeft) +

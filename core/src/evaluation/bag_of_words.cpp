@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/core.hpp>
 #include <limits>
+#include <opencv2/core.hpp>
 #include <random>
 
 #include "srs/error.hpp"
@@ -22,14 +22,16 @@ cv::Mat kmeans(const cv::Mat& data, int k, int iterations, std::uint64_t seed) {
     auto dist2 = [&](int i, const float* c) {
         const float* x = data.ptr<float>(i);
         double s = 0;
-        for (int d = 0; d < data.cols; ++d) s += (x[d] - c[d]) * (x[d] - c[d]);
+        for (int d = 0; d < data.cols; ++d)
+            s += (x[d] - c[d]) * (x[d] - c[d]);
         return s;
     };
     data.row(static_cast<int>(rng() % static_cast<std::uint64_t>(n))).copyTo(centres.row(0));
     for (int c = 1; c < k; ++c) {
         double total = 0;
         for (int i = 0; i < n; ++i) {
-            nearest[static_cast<std::size_t>(i)] = std::min(nearest[static_cast<std::size_t>(i)], dist2(i, centres.ptr<float>(c - 1)));
+            nearest[static_cast<std::size_t>(i)] =
+                std::min(nearest[static_cast<std::size_t>(i)], dist2(i, centres.ptr<float>(c - 1)));
             total += nearest[static_cast<std::size_t>(i)];
         }
         double r = std::uniform_real_distribution<double>(0, total)(rng);
@@ -49,7 +51,9 @@ cv::Mat kmeans(const cv::Mat& data, int k, int iterations, std::uint64_t seed) {
         // assignment: |x - c|² = |x|² - 2 x·c + |c|², the dot products by one GEMM
         cv::Mat dots = data * centres.t();
         std::vector<float> cc(static_cast<std::size_t>(k));
-        for (int c = 0; c < k; ++c) cc[static_cast<std::size_t>(c)] = static_cast<float>(centres.row(c).dot(centres.row(c)));
+        for (int c = 0; c < k; ++c)
+            cc[static_cast<std::size_t>(c)] =
+                static_cast<float>(centres.row(c).dot(centres.row(c)));
         for (int i = 0; i < n; ++i) {
             const float* d = dots.ptr<float>(i);
             int best = 0;
@@ -61,10 +65,12 @@ cv::Mat kmeans(const cv::Mat& data, int k, int iterations, std::uint64_t seed) {
                     best = c;
                 }
             }
-            if (label[static_cast<std::size_t>(i)] != best) changed = true;
+            if (label[static_cast<std::size_t>(i)] != best)
+                changed = true;
             label[static_cast<std::size_t>(i)] = best;
         }
-        if (!changed) break;
+        if (!changed)
+            break;
         cv::Mat sums = cv::Mat::zeros(k, data.cols, CV_64F);
         std::vector<int> counts(static_cast<std::size_t>(k), 0);
         for (int i = 0; i < n; ++i) {
@@ -72,12 +78,15 @@ cv::Mat kmeans(const cv::Mat& data, int k, int iterations, std::uint64_t seed) {
             ++counts[static_cast<std::size_t>(c)];
             const float* x = data.ptr<float>(i);
             double* s = sums.ptr<double>(c);
-            for (int d = 0; d < data.cols; ++d) s[d] += x[d];
+            for (int d = 0; d < data.cols; ++d)
+                s[d] += x[d];
         }
         for (int c = 0; c < k; ++c) {
-            if (counts[static_cast<std::size_t>(c)] == 0) continue;  // keep an empty word where it is
+            if (counts[static_cast<std::size_t>(c)] == 0)
+                continue;  // keep an empty word where it is
             for (int d = 0; d < data.cols; ++d)
-                centres.at<float>(c, d) = static_cast<float>(sums.at<double>(c, d) / counts[static_cast<std::size_t>(c)]);
+                centres.at<float>(c, d) =
+                    static_cast<float>(sums.at<double>(c, d) / counts[static_cast<std::size_t>(c)]);
         }
     }
     return centres;
@@ -85,41 +94,50 @@ cv::Mat kmeans(const cv::Mat& data, int k, int iterations, std::uint64_t seed) {
 
 }  // namespace
 
-BagOfWords::BagOfWords(const std::vector<cv::Mat>& referenceDescriptors, int vocabularySize, int iterations,
-                       std::uint64_t seed) {
+BagOfWords::BagOfWords(const std::vector<cv::Mat>& referenceDescriptors, int vocabularySize,
+                       int iterations, std::uint64_t seed) {
     cv::Mat all;
     for (const auto& d : referenceDescriptors)
-        if (!d.empty()) all.push_back(d);
-    if (all.rows == 0) throwBadInput("bag of words: the references have no descriptors");
+        if (!d.empty())
+            all.push_back(d);
+    if (all.rows == 0)
+        throwBadInput("bag of words: the references have no descriptors");
     const int k = std::min(vocabularySize, all.rows);
     vocabulary_ = kmeans(all, k, iterations, seed);
     // document frequencies over the references
     std::vector<int> df(static_cast<std::size_t>(k), 0);
     for (const auto& d : referenceDescriptors) {
         std::vector<char> seen(static_cast<std::size_t>(k), 0);
-        for (int w : words(d)) seen[static_cast<std::size_t>(w)] = 1;
-        for (int w = 0; w < k; ++w) df[static_cast<std::size_t>(w)] += seen[static_cast<std::size_t>(w)];
+        for (int w : words(d))
+            seen[static_cast<std::size_t>(w)] = 1;
+        for (int w = 0; w < k; ++w)
+            df[static_cast<std::size_t>(w)] += seen[static_cast<std::size_t>(w)];
     }
     idf_.resize(static_cast<std::size_t>(k));
     const double n = static_cast<double>(referenceDescriptors.size());
     for (int w = 0; w < k; ++w)
         idf_[static_cast<std::size_t>(w)] =
             static_cast<float>(std::log(n / std::max(1, df[static_cast<std::size_t>(w)])));
-    for (const auto& d : referenceDescriptors) references_.push_back(histogram(d));
+    for (const auto& d : referenceDescriptors)
+        references_.push_back(histogram(d));
 }
 
 std::vector<int> BagOfWords::words(const cv::Mat& descriptors) const {
     std::vector<int> out;
-    if (descriptors.empty()) return out;
+    if (descriptors.empty())
+        return out;
     cv::Mat dots = descriptors * vocabulary_.t();
     std::vector<float> cc(static_cast<std::size_t>(vocabulary_.rows));
     for (int c = 0; c < vocabulary_.rows; ++c)
-        cc[static_cast<std::size_t>(c)] = static_cast<float>(vocabulary_.row(c).dot(vocabulary_.row(c)));
+        cc[static_cast<std::size_t>(c)] =
+            static_cast<float>(vocabulary_.row(c).dot(vocabulary_.row(c)));
     for (int i = 0; i < descriptors.rows; ++i) {
         const float* d = dots.ptr<float>(i);
         int best = 0;
         for (int c = 1; c < vocabulary_.rows; ++c)
-            if (cc[static_cast<std::size_t>(c)] - 2 * d[c] < cc[static_cast<std::size_t>(best)] - 2 * d[best]) best = c;
+            if (cc[static_cast<std::size_t>(c)] - 2 * d[c] <
+                cc[static_cast<std::size_t>(best)] - 2 * d[best])
+                best = c;
         out.push_back(best);
     }
     return out;
@@ -128,14 +146,16 @@ std::vector<int> BagOfWords::words(const cv::Mat& descriptors) const {
 std::vector<float> BagOfWords::histogram(const cv::Mat& descriptors) const {
     std::vector<float> h(idf_.size(), 0.0f);
     const auto w = words(descriptors);
-    for (int x : w) h[static_cast<std::size_t>(x)] += 1.0f;
+    for (int x : w)
+        h[static_cast<std::size_t>(x)] += 1.0f;
     double norm = 0;
     for (std::size_t i = 0; i < h.size(); ++i) {
         h[i] = w.empty() ? 0.0f : h[i] / static_cast<float>(w.size()) * idf_[i];
         norm += static_cast<double>(h[i]) * h[i];
     }
     if (norm > 0)
-        for (auto& v : h) v = static_cast<float>(v / std::sqrt(norm));
+        for (auto& v : h)
+            v = static_cast<float>(v / std::sqrt(norm));
     return h;
 }
 
@@ -144,7 +164,8 @@ std::vector<double> BagOfWords::scores(const cv::Mat& queryDescriptors) const {
     std::vector<double> out;
     for (const auto& r : references_) {
         double s = 0;
-        for (std::size_t i = 0; i < q.size(); ++i) s += static_cast<double>(q[i]) * r[i];
+        for (std::size_t i = 0; i < q.size(); ++i)
+            s += static_cast<double>(q[i]) * r[i];
         out.push_back(s);
     }
     return out;

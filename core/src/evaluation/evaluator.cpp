@@ -122,8 +122,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         if (v.parametersOverlay.empty())
             return key;
         const Parameters p = parametersOf(v);
-        return encodingHash(p) == encodingHash(parameters) ? key
-                                                           : key + "@" + encodingHashHex(p);
+        return encodingHash(p) == encodingHash(parameters) ? key : key + "@" + encodingHashHex(p);
     };
     // One encoding per encoding setting, reused across iterations and variants.
     std::map<std::string, std::vector<EncodedScene>> encodings;
@@ -138,8 +137,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         eo.useRoi = v.rule == DecisionRule::BagOfWords || v.useRoi;
         eo.useDepthWeight = v.rule == DecisionRule::BagOfWords || v.useDepthWeight;
         encodings[key] =
-            encodeAll(scenes, v.rule == DecisionRule::BagOfWords ? parameters : parametersOf(v),
-                      eo, options.threads,
+            encodeAll(scenes, v.rule == DecisionRule::BagOfWords ? parameters : parametersOf(v), eo,
+                      options.threads,
                       [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); });
         std::vector<double> ms;
         for (const auto& e : encodings[key])
@@ -164,10 +163,9 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         double msPerRef = kNaN;  ///< the matching's time per reference
     };
     std::map<std::string, std::vector<Matched>> matchings;
-    const auto matchingFor =
-        [&](const std::string& key, const std::vector<EncodedScene>& enc,
-            const std::vector<ReferenceScene>& refs,
-            const Parameters& matchParameters) -> const std::vector<Matched>& {
+    const auto matchingFor = [&](const std::string& key, const std::vector<EncodedScene>& enc,
+                                 const std::vector<ReferenceScene>& refs,
+                                 const Parameters& matchParameters) -> const std::vector<Matched>& {
         if (const auto it = matchings.find(key); it != matchings.end())
             return it->second;
         std::vector<Matched> matched(nRuns);
@@ -177,8 +175,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             const std::size_t t = i / static_cast<std::size_t>(nIter);
             const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
             const auto start = std::chrono::steady_clock::now();
-            auto comparisons =
-                compareWithReferences(enc[nRef + t].cell, refs, matchParameters, everyChannel, k, 1);
+            auto comparisons = compareWithReferences(enc[nRef + t].cell, refs, matchParameters,
+                                                     everyChannel, k, 1);
             const double ms =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
@@ -259,8 +257,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                 for (std::size_t r = 0; r < nRef; ++r)
                     pi.push_back(statisticRow(matched[i].perReference[r], test, refs[r],
                                               variantParameters, variant.channels));
-                const DecisionTrace trace =
-                    decideScene(std::move(pi), decisionParameters, variant);
+                const DecisionTrace trace = decideScene(std::move(pi), decisionParameters, variant);
                 Run run;
                 run.accepted = trace.accepted();
                 if (const auto* m = trace.match())
@@ -427,7 +424,8 @@ std::string evaluationToMarkdown(const EvaluationResult& r) {
             continue;
         out << "Per-scene outcomes (srs): accepted runs / " << r.iterations
             << ", correct runs, matched reference, median G_cand, median D_t\n\n";
-        out << "| test | expect | accepted | correct | matched | G_cand | D_t | keypoints | cause (run 0) "
+        out << "| test | expect | accepted | correct | matched | G_cand | D_t | keypoints | cause "
+               "(run 0) "
                "|\n|---|---|---|---|---|---|---|---|---|\n";
         for (const auto& s : v.scenes) {
             std::string expect = s.expect.empty() ? "— (negative)" : "";

@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "fast_hessian.hpp"
-#include "srs/parallel_for.hpp"
 #include "srs/error.hpp"
+#include "srs/parallel_for.hpp"
 
 namespace srs {
 namespace {
@@ -67,8 +67,8 @@ SurfResult detectAndDescribe(const cv::Mat& image, const FeatureParameters& para
     integral.assign(image);
     // surf_min_keypoints: detect down to the lower threshold, then keep those
     // above the threshold or, if they are too few, the strongest up to the minimum.
-    const bool makeUp = params.surfMinKeypoints > 0 &&
-                        params.surfMinThreshold < params.surfHessianThreshold;
+    const bool makeUp =
+        params.surfMinKeypoints > 0 && params.surfMinThreshold < params.surfHessianThreshold;
     FeatureParameters detectParams = params;
     if (makeUp)
         detectParams.surfHessianThreshold = params.surfMinThreshold;
@@ -84,10 +84,9 @@ SurfResult detectAndDescribe(const cv::Mat& image, const FeatureParameters& para
         std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
             return keypoints[a].response > keypoints[b].response;
         });
-        const auto above = static_cast<std::size_t>(
-            std::count_if(keypoints.begin(), keypoints.end(), [&](const SurfKeypoint& k) {
-                return k.response > params.surfHessianThreshold;
-            }));
+        const auto above = static_cast<std::size_t>(std::count_if(
+            keypoints.begin(), keypoints.end(),
+            [&](const SurfKeypoint& k) { return k.response > params.surfHessianThreshold; }));
         const std::size_t keep = std::min(
             keypoints.size(), std::max(above, static_cast<std::size_t>(params.surfMinKeypoints)));
         order.resize(keep);

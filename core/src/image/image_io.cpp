@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <fstream>
-#include <vector>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "srs/error.hpp"
 
@@ -29,7 +29,8 @@ std::vector<unsigned char> readPrefix(const std::filesystem::path& path, std::si
 
 unsigned bigEndian(const std::vector<unsigned char>& b, std::size_t at, int bytes) {
     unsigned v = 0;
-    for (int i = 0; i < bytes; ++i) v = (v << 8) | b[at + static_cast<std::size_t>(i)];
+    for (int i = 0; i < bytes; ++i)
+        v = (v << 8) | b[at + static_cast<std::size_t>(i)];
     return v;
 }
 
@@ -46,20 +47,32 @@ cv::Size imageHeaderSize(const std::filesystem::path& path) {
         b[14] == 'D' && b[15] == 'R')
         return {static_cast<int>(std::min<unsigned>(bigEndian(b, 16, 4), 1u << 30)),
                 static_cast<int>(std::min<unsigned>(bigEndian(b, 20, 4), 1u << 30))};
-    if (!isJpeg(b)) return {};
+    if (!isJpeg(b))
+        return {};
     // walk the JPEG segments to the first start-of-frame marker (SOF0-15 but DHT, JPG, DAC)
     std::size_t i = 2;
     while (i + 4 <= b.size()) {
-        if (b[i] != 0xFF) return {};
+        if (b[i] != 0xFF)
+            return {};
         const unsigned marker = b[i + 1];
-        if (marker == 0xFF) { ++i; continue; }
-        if (marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) { i += 2; continue; }
-        const unsigned length = bigEndian(b, i + 2, 2);
-        if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
-            if (i + 9 > b.size()) return {};
-            return {static_cast<int>(bigEndian(b, i + 7, 2)), static_cast<int>(bigEndian(b, i + 5, 2))};
+        if (marker == 0xFF) {
+            ++i;
+            continue;
         }
-        if (length < 2) return {};
+        if (marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) {
+            i += 2;
+            continue;
+        }
+        const unsigned length = bigEndian(b, i + 2, 2);
+        if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 &&
+            marker != 0xCC) {
+            if (i + 9 > b.size())
+                return {};
+            return {static_cast<int>(bigEndian(b, i + 7, 2)),
+                    static_cast<int>(bigEndian(b, i + 5, 2))};
+        }
+        if (length < 2)
+            return {};
         i += 2 + length;
     }
     return {};
@@ -67,7 +80,8 @@ cv::Size imageHeaderSize(const std::filesystem::path& path) {
 
 LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limits) {
     std::error_code ec;
-    if (path.empty()) throw Error(ErrorKind::Io, "an empty path is not an image");
+    if (path.empty())
+        throw Error(ErrorKind::Io, "an empty path is not an image");
     if (!std::filesystem::exists(path, ec))
         throw Error(ErrorKind::Io, path.string() + ": no such file");
     if (std::filesystem::is_directory(path, ec))
@@ -78,7 +92,8 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
                                        "not read");
     {
         std::ifstream probe(path, std::ios::binary);
-        if (!probe) throw Error(ErrorKind::Io, path.string() + ": cannot be opened for reading");
+        if (!probe)
+            throw Error(ErrorKind::Io, path.string() + ": cannot be opened for reading");
     }
     // Check the size the header claims before decoding anything.
     const cv::Size claimed = imageHeaderSize(path);
@@ -97,7 +112,8 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
             std::ifstream in(path, std::ios::binary);
             std::vector<unsigned char> tail(std::min<std::uintmax_t>(size, 4096));
             in.seekg(static_cast<std::streamoff>(size - tail.size()));
-            in.read(reinterpret_cast<char*>(tail.data()), static_cast<std::streamsize>(tail.size()));
+            in.read(reinterpret_cast<char*>(tail.data()),
+                    static_cast<std::streamsize>(tail.size()));
             bool end = false;
             for (std::size_t k = 0; k + 1 < tail.size(); ++k)
                 end = end || (tail[k] == 0xFF && tail[k + 1] == 0xD9);
@@ -110,7 +126,8 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
     try {
         raw = cv::imread(path.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
     } catch (const cv::Exception& e) {
-        throw Error(ErrorKind::Corrupt, path.string() + ": not a readable image (" + e.what() + ")");
+        throw Error(ErrorKind::Corrupt,
+                    path.string() + ": not a readable image (" + e.what() + ")");
     }
     if (raw.empty())
         throw Error(ErrorKind::Corrupt,
@@ -122,13 +139,15 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
                                              std::to_string(limits.minSide) + "x" +
                                              std::to_string(limits.minSide) +
                                              " pixels the pipeline needs");
-    if (raw.depth() == CV_16U) raw.convertTo(raw, CV_8U, 1.0 / 257.0);
+    if (raw.depth() == CV_16U)
+        raw.convertTo(raw, CV_8U, 1.0 / 257.0);
     if (raw.depth() == CV_32F || raw.depth() == CV_64F) {
         double lo = 0, hi = 0;
         cv::minMaxLoc(raw.reshape(1), &lo, &hi);
         raw.convertTo(raw, CV_8U, hi <= 1.0 && lo >= 0.0 ? 255.0 : 1.0);  // [0, 1] images
     }
-    if (raw.depth() != CV_8U) raw.convertTo(raw, CV_8U);
+    if (raw.depth() != CV_8U)
+        raw.convertTo(raw, CV_8U);
     LoadedImage out;
     out.path = path;
     if (raw.channels() == 1) {
@@ -140,7 +159,8 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
         cv::Mat oriented = cv::imread(path.string(), cv::IMREAD_COLOR);
         out.bgr = oriented.empty() ? raw : oriented;
     }
-    if (!out.greyscale) out.greyscale = channelsEqual(out.bgr);
+    if (!out.greyscale)
+        out.greyscale = channelsEqual(out.bgr);
     return out;
 }
 
@@ -151,7 +171,8 @@ void writeImage(const std::filesystem::path& path, const cv::Mat& image) {
     } catch (const cv::Exception& e) {
         throw Error(ErrorKind::Io, path.string() + ": cannot write image (" + e.what() + ")");
     }
-    if (!ok) throw Error(ErrorKind::Io, path.string() + ": cannot write image");
+    if (!ok)
+        throw Error(ErrorKind::Io, path.string() + ": cannot write image");
 }
 
 }  // namespace srs

@@ -1,5 +1,5 @@
-#include <algorithm>
 #include "srs/parameters.hpp"
+#include <algorithm>
 
 #include <cmath>
 #include <fstream>
@@ -30,7 +30,7 @@ std::string formatNumber(double x) {
 }
 
 class JsonWriter final : public FieldVisitor {
-public:
+  public:
     explicit JsonWriter(ordered_json& out) : out_(out) {}
     void field(std::string_view key, double& value, double, double, std::string_view) override {
         out_[std::string(key)] = value;
@@ -50,20 +50,22 @@ public:
             out_[std::string(key)] = name;
     }
 
-private:
+  private:
     ordered_json& out_;
 };
 
 class JsonReader final : public FieldVisitor {
-public:
+  public:
     JsonReader(const ordered_json& in, std::string group, std::string_view source)
         : in_(in), group_(std::move(group)), source_(source) {}
 
     void field(std::string_view key, double& value, double min, double max,
                std::string_view) override {
         const ordered_json* j = find(key);
-        if (j == nullptr) return;
-        if (!j->is_number()) fail(key, "must be a number");
+        if (j == nullptr)
+            return;
+        if (!j->is_number())
+            fail(key, "must be a number");
         const double x = j->get<double>();
         if (!std::isfinite(x) || x < min || x > max)
             fail(key, "= " + formatNumber(x) + " is out of range [" + formatNumber(min) + ", " +
@@ -72,29 +74,36 @@ public:
     }
     void field(std::string_view key, int& value, int min, int max, std::string_view) override {
         const ordered_json* j = find(key);
-        if (j == nullptr) return;
-        if (!j->is_number_integer()) fail(key, "must be an integer");
+        if (j == nullptr)
+            return;
+        if (!j->is_number_integer())
+            fail(key, "must be an integer");
         const auto x = j->get<long long>();
         if (x < min || x > max)
-            fail(key, "= " + std::to_string(x) + " is out of range [" + std::to_string(min) +
-                          ", " + std::to_string(max) + "]");
+            fail(key, "= " + std::to_string(x) + " is out of range [" + std::to_string(min) + ", " +
+                          std::to_string(max) + "]");
         value = static_cast<int>(x);
     }
     void field(std::string_view key, bool& value, std::string_view) override {
         const ordered_json* j = find(key);
-        if (j == nullptr) return;
-        if (!j->is_boolean()) fail(key, "must be true or false");
+        if (j == nullptr)
+            return;
+        if (!j->is_boolean())
+            fail(key, "must be true or false");
         value = j->get<bool>();
     }
     void choice(std::string_view key, int& index, std::initializer_list<std::string_view> names,
                 std::string_view) override {
         const ordered_json* j = find(key);
-        if (j == nullptr) return;
+        if (j == nullptr)
+            return;
         std::string allowed;
-        for (auto n : names) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
+        for (auto n : names)
+            allowed += (allowed.empty() ? "" : ", ") + std::string(n);
         // a choice that extends a former flag takes true and false as JSON booleans too
         const bool flagLike = std::find(names.begin(), names.end(), "true") != names.end();
-        if (!j->is_string() && !(flagLike && j->is_boolean())) fail(key, "must be one of: " + allowed);
+        if (!j->is_string() && !(flagLike && j->is_boolean()))
+            fail(key, "must be one of: " + allowed);
         const auto s = j->is_boolean() ? std::string(j->get<bool>() ? "true" : "false")
                                        : j->get<std::string>();
         int i = 0;
@@ -109,7 +118,7 @@ public:
     }
     const std::set<std::string>& seen() const { return seen_; }
 
-private:
+  private:
     const ordered_json* find(std::string_view key) {
         seen_.insert(std::string(key));
         auto it = in_.find(std::string(key));
@@ -127,13 +136,13 @@ private:
 
 template <class F>
 class LambdaGroupVisitor final : public GroupVisitor {
-public:
+  public:
     explicit LambdaGroupVisitor(F f) : f_(std::move(f)) {}
     void group(std::string_view name, void (*d)(void*, FieldVisitor&), void* object) override {
         f_(name, d, object);
     }
 
-private:
+  private:
     F f_;
 };
 
@@ -144,7 +153,7 @@ void forEachGroup(Parameters& p, F f) {
 }
 
 class Hasher final : public FieldVisitor {
-public:
+  public:
     void mix(std::string_view bytes) {
         for (unsigned char c : bytes) {
             h_ ^= c;
@@ -156,7 +165,8 @@ public:
         mix(formatNumber(value));
     }
     void field(std::string_view key, int& value, int, int, std::string_view) override {
-        if (key == "threads") return;  // the thread count never changes a result
+        if (key == "threads")
+            return;  // the thread count never changes a result
         mix(key);
         mix(std::to_string(value));
     }
@@ -171,12 +181,12 @@ public:
     }
     std::uint64_t value() const { return h_; }
 
-private:
+  private:
     std::uint64_t h_ = 14695981039346656037ULL;
 };
 
 class Lister final : public FieldVisitor {
-public:
+  public:
     Lister(std::string group, std::ostringstream& out) : group_(std::move(group)), out_(out) {}
     void field(std::string_view key, double& value, double min, double max,
                std::string_view doc) override {
@@ -193,11 +203,12 @@ public:
     void choice(std::string_view key, int& index, std::initializer_list<std::string_view> names,
                 std::string_view doc) override {
         std::string allowed;
-        for (auto n : names) allowed += (allowed.empty() ? "" : "|") + std::string(n);
+        for (auto n : names)
+            allowed += (allowed.empty() ? "" : "|") + std::string(n);
         line(key, std::string(*(names.begin() + index)), allowed, doc);
     }
 
-private:
+  private:
     void line(std::string_view key, const std::string& def, const std::string& range,
               std::string_view doc) {
         out_ << "  " << group_ << '.' << key << " = " << def << "  " << range << "  " << doc
@@ -244,7 +255,8 @@ Parameters parametersFromJson(std::string_view json, std::string_view source,
     forEachGroup(p, [&](std::string_view name, auto d, void* object) {
         groups.insert(std::string(name));
         auto it = in.find(std::string(name));
-        if (it == in.end()) return;
+        if (it == in.end())
+            return;
         if (!it->is_object())
             throwBadInput("parameters (" + std::string(source) + "): \"" + std::string(name) +
                           "\" must be an object");
@@ -253,7 +265,8 @@ Parameters parametersFromJson(std::string_view json, std::string_view source,
         for (const auto& [key, value] : it->items()) {
             if (r.seen().count(key) == 0) {
                 std::string known;
-                for (const auto& k : r.seen()) known += (known.empty() ? "" : ", ") + k;
+                for (const auto& k : r.seen())
+                    known += (known.empty() ? "" : ", ") + k;
                 throwBadInput("parameters (" + std::string(source) + "): unknown key \"" +
                               std::string(name) + "." + key + "\"; known keys of \"" +
                               std::string(name) + "\": " + known);
@@ -271,7 +284,8 @@ Parameters parametersFromJson(std::string_view json, std::string_view source,
 
 Parameters loadParameters(const std::filesystem::path& file, const Parameters& base) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error(ErrorKind::Io, "cannot read parameters file " + file.string());
+    if (!in)
+        throw Error(ErrorKind::Io, "cannot read parameters file " + file.string());
     std::ostringstream s;
     s << in.rdbuf();
     return parametersFromJson(s.str(), file.string(), base);
@@ -279,9 +293,11 @@ Parameters loadParameters(const std::filesystem::path& file, const Parameters& b
 
 void saveParameters(const Parameters& p, const std::filesystem::path& file) {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(ErrorKind::Io, "cannot write parameters file " + file.string());
+    if (!out)
+        throw Error(ErrorKind::Io, "cannot write parameters file " + file.string());
     out << toJson(p) << '\n';
-    if (!out) throw Error(ErrorKind::Io, "failed writing parameters file " + file.string());
+    if (!out)
+        throw Error(ErrorKind::Io, "failed writing parameters file " + file.string());
 }
 
 void validate(const Parameters& p) {
@@ -301,16 +317,19 @@ void validate(const Parameters& p) {
     if (s.edgeCannyLow > s.edgeCannyHigh)
         throwBadInput("parameters: saliency.edge_canny_low must not exceed edge_canny_high");
     if (p.features.ransacPointsPerTrial > p.features.ransacMinPoints)
-        throwBadInput("parameters: features.ransac_points_per_trial must not exceed "
-                      "features.ransac_min_points");
+        throwBadInput(
+            "parameters: features.ransac_points_per_trial must not exceed "
+            "features.ransac_min_points");
     if (p.features.keypointBudgetMin > 0 && p.features.keypointBudgetMax > 0 &&
         p.features.keypointBudgetMin > p.features.keypointBudgetMax)
         throwBadInput("parameters: features.keypoint_budget_min (" +
                       std::to_string(p.features.keypointBudgetMin) +
                       ") must not exceed features.keypoint_budget_max (" +
                       std::to_string(p.features.keypointBudgetMax) + ")");
-    if (p.depth.consistencyNeighbours > 0 && p.depth.consistencySupport > p.depth.consistencyNeighbours)
-        throwBadInput("parameters: depth.consistency_support (" + std::to_string(p.depth.consistencySupport) +
+    if (p.depth.consistencyNeighbours > 0 &&
+        p.depth.consistencySupport > p.depth.consistencyNeighbours)
+        throwBadInput("parameters: depth.consistency_support (" +
+                      std::to_string(p.depth.consistencySupport) +
                       ") must not exceed depth.consistency_neighbours (" +
                       std::to_string(p.depth.consistencyNeighbours) + ")");
 }
@@ -319,7 +338,8 @@ std::uint64_t encodingHash(const Parameters& parameters) {
     Parameters p = parameters;
     Hasher h;
     forEachGroup(p, [&](std::string_view name, auto d, void* object) {
-        if (name != "saliency" && name != "features" && name != "depth") return;
+        if (name != "saliency" && name != "features" && name != "depth")
+            return;
         h.mix(name);
         d(object, h);
     });

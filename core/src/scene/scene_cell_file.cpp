@@ -27,7 +27,7 @@ std::uint64_t fnv1a(std::string_view bytes) {
 }
 
 class Writer {
-public:
+  public:
     template <class T>
     void put(T value) {
         char b[sizeof(T)];
@@ -41,12 +41,12 @@ public:
     }
     std::string& buffer() { return out_; }
 
-private:
+  private:
     std::string out_;
 };
 
 class Reader {
-public:
+  public:
     Reader(std::string_view bytes, std::string_view source) : in_(bytes), source_(source) {}
     [[noreturn]] void fail(const std::string& what) const {
         throw Error(ErrorKind::Corrupt, std::string(source_) + ": " + what);
@@ -80,7 +80,7 @@ public:
     std::size_t remaining() const { return in_.size() - pos_; }
     std::size_t position() const { return pos_; }
 
-private:
+  private:
     std::string_view in_;
     std::string_view source_;
     std::size_t pos_ = 0;
@@ -94,7 +94,8 @@ std::string serialiseSceneCell(const SceneCell& cell) {
     w.put<std::uint32_t>(kSceneCellFormatVersion);
     w.put<std::uint64_t>(cell.parametersHash);
     w.string(cell.parametersJson);
-    w.put<std::uint8_t>(static_cast<std::uint8_t>((cell.hasDepth ? 1 : 0) | (cell.greyscale ? 2 : 0)));
+    w.put<std::uint8_t>(
+        static_cast<std::uint8_t>((cell.hasDepth ? 1 : 0) | (cell.greyscale ? 2 : 0)));
     w.put<std::int32_t>(cell.frameSize.width);
     w.put<std::int32_t>(cell.frameSize.height);
     w.put<std::int32_t>(cell.workingSize.width);  // since version 2
@@ -102,9 +103,9 @@ std::string serialiseSceneCell(const SceneCell& cell) {
     w.put<std::uint8_t>(static_cast<std::uint8_t>(cell.motion));  // since version 2
     for (std::uint8_t c = 0; c < 3; ++c) {
         const auto& m = cell.channels[c];
-        if (!m.descriptors.empty() &&
-            (m.descriptors.rows != static_cast<int>(m.keypoints.size()) ||
-             m.descriptors.cols != static_cast<int>(kDescriptorLength) || m.descriptors.type() != CV_32F))
+        if (!m.descriptors.empty() && (m.descriptors.rows != static_cast<int>(m.keypoints.size()) ||
+                                       m.descriptors.cols != static_cast<int>(kDescriptorLength) ||
+                                       m.descriptors.type() != CV_32F))
             throw Error(ErrorKind::Internal, "Scene matrix of channel " + std::to_string(c) +
                                                  ": descriptors must be N x 64 CV_32F");
         if (m.descriptors.empty() && !m.keypoints.empty())
@@ -125,7 +126,8 @@ std::string serialiseSceneCell(const SceneCell& cell) {
             w.bytes(m.descriptors.ptr<float>(r), kDescriptorLength * sizeof(float));
     }
     w.put<std::uint32_t>(static_cast<std::uint32_t>(cell.warnings.size()));
-    for (const auto& s : cell.warnings) w.string(s);
+    for (const auto& s : cell.warnings)
+        w.string(s);
     const std::uint64_t checksum = fnv1a(w.buffer());
     w.put(checksum);
     return std::move(w.buffer());
@@ -141,7 +143,8 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
     if (version != kSceneCellFormatVersion && version != 1)
         r.fail("format version " + std::to_string(version) + " is not supported (this srs reads " +
                std::to_string(kSceneCellFormatVersion) + ")");
-    if (bytes.size() < r.position() + 8) r.fail("truncated: no room for the checksum");
+    if (bytes.size() < r.position() + 8)
+        r.fail("truncated: no room for the checksum");
     const auto body = bytes.substr(0, bytes.size() - 8);
     std::uint64_t stored;
     std::memcpy(&stored, bytes.data() + body.size(), 8);
@@ -152,19 +155,22 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
     cell.parametersHash = r.get<std::uint64_t>("parameters hash");
     cell.parametersJson = r.string("parameters JSON");
     const auto flags = r.get<std::uint8_t>("flags");
-    if ((flags & ~3u) != 0) r.fail("unknown flags " + std::to_string(flags));
+    if ((flags & ~3u) != 0)
+        r.fail("unknown flags " + std::to_string(flags));
     cell.hasDepth = (flags & 1u) != 0;
     cell.greyscale = (flags & 2u) != 0;
     cell.frameSize.width = r.get<std::int32_t>("frame width");
     cell.frameSize.height = r.get<std::int32_t>("frame height");
-    if (cell.frameSize.width < 0 || cell.frameSize.height < 0) r.fail("negative frame size");
+    if (cell.frameSize.width < 0 || cell.frameSize.height < 0)
+        r.fail("negative frame size");
     if (version >= 2) {
         cell.workingSize.width = r.get<std::int32_t>("working width");
         cell.workingSize.height = r.get<std::int32_t>("working height");
         if (cell.workingSize.width < 0 || cell.workingSize.height < 0)
             r.fail("negative working size");
         const auto motion = r.get<std::uint8_t>("sideways motion");
-        if (motion > 2) r.fail("unknown sideways motion " + std::to_string(motion));
+        if (motion > 2)
+            r.fail("unknown sideways motion " + std::to_string(motion));
         cell.motion = static_cast<SidewaysMotion>(motion);
     } else {
         cell.workingSize = cell.frameSize;  // version 1: encoded as given, f1 then f2 moved right
@@ -172,11 +178,13 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
     }
     constexpr std::size_t kRowBytes = 6 * sizeof(float) + 1 + kDescriptorLength * sizeof(float);
     for (std::uint8_t c = 0; c < 3; ++c) {
-        if (r.get<std::uint8_t>("channel id") != c) r.fail("channels out of order");
+        if (r.get<std::uint8_t>("channel id") != c)
+            r.fail("channels out of order");
         const auto rows = r.get<std::uint32_t>("row count");
         if (r.get<std::uint32_t>("descriptor length") != kDescriptorLength)
             r.fail("descriptor length is not 64");
-        if (rows > r.remaining() / kRowBytes) r.fail("row count " + std::to_string(rows) + " exceeds the file");
+        if (rows > r.remaining() / kRowBytes)
+            r.fail("row count " + std::to_string(rows) + " exceeds the file");
         auto& m = cell.channels[c];
         m.keypoints.resize(rows);
         for (auto& k : m.keypoints) {
@@ -189,15 +197,20 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
             k.laplacian = r.get<std::int8_t>("laplacian");
         }
         if (rows > 0) {
-            m.descriptors.create(static_cast<int>(rows), static_cast<int>(kDescriptorLength), CV_32F);
+            m.descriptors.create(static_cast<int>(rows), static_cast<int>(kDescriptorLength),
+                                 CV_32F);
             for (int i = 0; i < m.descriptors.rows; ++i)
-                r.copy(m.descriptors.ptr<float>(i), kDescriptorLength * sizeof(float), "descriptor");
+                r.copy(m.descriptors.ptr<float>(i), kDescriptorLength * sizeof(float),
+                       "descriptor");
         }
     }
     const auto warnings = r.get<std::uint32_t>("warning count");
-    if (warnings > r.remaining() / 4) r.fail("warning count exceeds the file");
-    for (std::uint32_t i = 0; i < warnings; ++i) cell.warnings.push_back(r.string("warning"));
-    if (r.remaining() != 8) r.fail("unexpected " + std::to_string(r.remaining() - 8) + " trailing bytes");
+    if (warnings > r.remaining() / 4)
+        r.fail("warning count exceeds the file");
+    for (std::uint32_t i = 0; i < warnings; ++i)
+        cell.warnings.push_back(r.string("warning"));
+    if (r.remaining() != 8)
+        r.fail("unexpected " + std::to_string(r.remaining() - 8) + " trailing bytes");
     return cell;
 }
 
@@ -219,7 +232,7 @@ void writeSceneCell(const std::filesystem::path& file, const SceneCell& cell) {
     if (exists && !fs::is_regular_file(status))
         throw Error(ErrorKind::BadInput,
                     file.string() + ": not a regular file (" +
-                        (fs::is_directory(status)       ? std::string("a folder")
+                        (fs::is_directory(status)        ? std::string("a folder")
                          : fs::is_character_file(status) ? std::string("a character device")
                          : fs::is_block_file(status)     ? std::string("a block device")
                          : fs::is_fifo(status)           ? std::string("a FIFO")
@@ -228,9 +241,11 @@ void writeSceneCell(const std::filesystem::path& file, const SceneCell& cell) {
                         "): refusing to replace it");
     auto writeTo = [&](const fs::path& path) {
         std::ofstream out(path, std::ios::binary | std::ios::trunc);
-        if (!out) throw Error(ErrorKind::Io, file.string() + ": cannot open for writing");
+        if (!out)
+            throw Error(ErrorKind::Io, file.string() + ": cannot open for writing");
         out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (!out) throw Error(ErrorKind::Io, file.string() + ": write failed");
+        if (!out)
+            throw Error(ErrorKind::Io, file.string() + ": write failed");
     };
     if (exists && fs::hard_link_count(target, ec) > 1 && !ec) {
         writeTo(target);
@@ -248,7 +263,8 @@ void writeSceneCell(const std::filesystem::path& file, const SceneCell& cell) {
 
 SceneCell readSceneCell(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error(ErrorKind::Io, file.string() + ": cannot open (missing or unreadable)");
+    if (!in)
+        throw Error(ErrorKind::Io, file.string() + ": cannot open (missing or unreadable)");
     std::ostringstream s;
     s << in.rdbuf();
     return deserialiseSceneCell(s.str(), file.string());

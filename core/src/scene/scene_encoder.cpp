@@ -339,8 +339,10 @@ void applyKeypointBudget(SceneEncoding& e, const FeatureParameters& fp, bool use
                     continue;
                 float value = 0.0f;
                 if (!sdm.empty()) {
-                    const int x = std::clamp(static_cast<int>(std::lround(k1[i].x)), 0, sdm.cols - 1);
-                    const int y = std::clamp(static_cast<int>(std::lround(k1[i].y)), 0, sdm.rows - 1);
+                    const int x =
+                        std::clamp(static_cast<int>(std::lround(k1[i].x)), 0, sdm.cols - 1);
+                    const int y =
+                        std::clamp(static_cast<int>(std::lround(k1[i].y)), 0, sdm.rows - 1);
                     value = sdm.at<float>(y, x);
                 }
                 outside.emplace_back(value, static_cast<int>(i));
@@ -412,7 +414,8 @@ void mapToOriginalPixels(SceneEncoding& e, cv::Size original) {
         const int y0 = static_cast<int>(std::floor(roi.box.y * sy));
         const int x1 = static_cast<int>(std::ceil((roi.box.x + roi.box.width) * sx));
         const int y1 = static_cast<int>(std::ceil((roi.box.y + roi.box.height) * sy));
-        roi.box = cv::Rect(x0, y0, x1 - x0, y1 - y0) & cv::Rect(0, 0, original.width, original.height);
+        roi.box =
+            cv::Rect(x0, y0, x1 - x0, y1 - y0) & cv::Rect(0, 0, original.width, original.height);
         roi.area = static_cast<int>(std::lround(roi.area * sx * sy));
     }
     resized(e.rois.labels, cv::INTER_NEAREST);
@@ -459,8 +462,8 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     SceneCapture resampled;
     if (e.workingSize != originalSize) {
         resampled = input;
-        const int interpolation = e.workingSize.area() < originalSize.area() ? cv::INTER_AREA
-                                                                             : cv::INTER_LINEAR;
+        const int interpolation =
+            e.workingSize.area() < originalSize.area() ? cv::INTER_AREA : cv::INTER_LINEAR;
         cv::resize(input.f1, resampled.f1, e.workingSize, 0, 0, interpolation);
         if (input.isPair())
             cv::resize(input.f2, resampled.f2, e.workingSize, 0, 0, interpolation);
@@ -523,8 +526,8 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     FeatureParameters taskFeatures = fp;  // the threads left over go inside each SURF task
     taskFeatures.threads = std::max(1, (workers + concurrentTasks - 1) / concurrentTasks);
     if (fp.keypointBudgetMin > 0)  // the budget: enough whole-frame keypoints for the ROIs
-        taskFeatures.surfMinKeypoints = std::max(
-            fp.surfMinKeypoints, kWholeFrameBudgetFactor * fp.keypointBudgetMin);
+        taskFeatures.surfMinKeypoints =
+            std::max(fp.surfMinKeypoints, kWholeFrameBudgetFactor * fp.keypointBudgetMin);
     std::array<ChannelKeypoints*, 2> frameKeypoints{&e.keypoints1, &e.keypoints2};
     std::array<ChannelOutput, 3> passA;
     std::vector<double> taskMs(tasks.size(), 0.0);

@@ -5,7 +5,8 @@
 #include "srs/variant.hpp"
 
 TEST(Variant, EveryNameParses) {
-    for (const auto& name : srs::allVariantNames()) EXPECT_EQ(srs::variantFromName(name).name, name);
+    for (const auto& name : srs::allVariantNames())
+        EXPECT_EQ(srs::variantFromName(name).name, name);
     EXPECT_EQ(srs::allVariantNames().size(), 18u);
 }
 

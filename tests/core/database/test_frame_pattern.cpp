@@ -22,7 +22,7 @@ TEST(GlobMatch, StarNamesTheSceneAndNeverCrossesASlash) {
     EXPECT_FALSE(srs::globMatch("*/view1.*", "Art/view10.png"));  // '.' must follow view1
     EXPECT_FALSE(srs::globMatch("*/view1.png", "Art/view10.png"));
     EXPECT_EQ(srs::globMatch("img??.*", "img07.png"), "png");  // the first *, wherever it is
-    EXPECT_EQ(srs::globMatch("img??.png", "img07.png"), "");     // no * : matches, no name
+    EXPECT_EQ(srs::globMatch("img??.png", "img07.png"), "");   // no * : matches, no name
     EXPECT_FALSE(srs::globMatch("img??.*", "img7.png"));
     EXPECT_FALSE(srs::globMatch("a?c", "a/c"));
     EXPECT_EQ(srs::globMatch("*", ""), "");

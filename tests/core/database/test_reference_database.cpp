@@ -22,17 +22,17 @@ namespace fs = std::filesystem;
 namespace {
 
 class TempDir {
-public:
+  public:
     TempDir() {
-        path_ = fs::temp_directory_path() / ("srs-db-test-" + std::to_string(::getpid()) + "-" +
-                                             std::to_string(counter_++));
+        path_ = fs::temp_directory_path() /
+                ("srs-db-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++));
         fs::remove_all(path_);
         fs::create_directories(path_);
     }
     ~TempDir() { fs::remove_all(path_); }
     fs::path operator/(const std::string& name) const { return path_ / name; }
 
-private:
+  private:
     static inline int counter_ = 0;
     fs::path path_;
 };
@@ -52,7 +52,8 @@ srs::NewScene makeScene(const std::string& name, int keypoints, std::uint64_t se
         m.descriptors.create(keypoints, 64, CV_32F);
         for (int i = 0; i < keypoints; ++i) {
             m.keypoints.push_back({u(rng) * 640, u(rng) * 480, u(rng), 2, 100, 0, 1});
-            for (int d = 0; d < 64; ++d) m.descriptors.at<float>(i, d) = u(rng);
+            for (int d = 0; d < 64; ++d)
+                m.descriptors.at<float>(i, d) = u(rng);
         }
     }
     return s;
@@ -67,7 +68,8 @@ srs::ErrorKind openErrorKind(const fs::path& p, std::string* message = nullptr) 
     try {
         (void)srs::ReferenceDatabase::open(p);
     } catch (const srs::Error& e) {
-        if (message) *message = e.what();
+        if (message)
+            *message = e.what();
         return e.kind();
     }
     return srs::ErrorKind::Internal;  // no error
@@ -132,7 +134,8 @@ TEST(ReferenceDatabase, BadEditsAreRejectedAndChangeNothing) {
     EXPECT_THROW((void)db.scene(999), srs::Error);
     EXPECT_EQ(db.sceneCount(), 2u);
     EXPECT_EQ(db.scene(books).summary.name, "Books");
-    EXPECT_THROW((void)srs::ReferenceDatabase::create(dir / "refs.srsdb"), srs::Error);  // never overwrite
+    EXPECT_THROW((void)srs::ReferenceDatabase::create(dir / "refs.srsdb"),
+                 srs::Error);  // never overwrite
 }
 
 TEST(ReferenceDatabase, ReopenKeepsEverything) {
@@ -174,7 +177,8 @@ TEST(ReferenceDatabase, DamagedFileIsRefusedAndLeftUntouched) {
     const auto path = dir / "refs.srsdb";
     {
         auto db = srs::ReferenceDatabase::create(path);
-        for (int i = 0; i < 20; ++i) db.addScene(makeScene("scene" + std::to_string(i), 20, i));
+        for (int i = 0; i < 20; ++i)
+            db.addScene(makeScene("scene" + std::to_string(i), 20, i));
         sqlite3* raw = nullptr;
         sqlite3_open(path.string().c_str(), &raw);
         sqlite3_exec(raw, "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
@@ -184,7 +188,8 @@ TEST(ReferenceDatabase, DamagedFileIsRefusedAndLeftUntouched) {
     std::string bytes = fileBytes(path);
     ASSERT_GT(bytes.size(), 4096u * 6);
     std::mt19937 rng(5);
-    for (std::size_t i = 4096 * 2; i < 4096 * 5; ++i) bytes[i] = static_cast<char>(rng());
+    for (std::size_t i = 4096 * 2; i < 4096 * 5; ++i)
+        bytes[i] = static_cast<char>(rng());
     { std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes; }
     std::string message;
     EXPECT_EQ(openErrorKind(path, &message), srs::ErrorKind::Corrupt) << message;
@@ -212,19 +217,24 @@ TEST(ReferenceDatabase, SchemaOneIsMigrated) {
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(path.string().c_str(), &raw), SQLITE_OK);
     const std::string cell = srs::serialiseSceneCell(makeScene("Old", 2, 9).cell);
-    sqlite3_exec(raw,
-                 "PRAGMA application_id = 1397904196; PRAGMA user_version = 1;"
-                 "CREATE TABLE scenes (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, created TEXT NOT NULL,"
-                 " frames TEXT NOT NULL, thumbnail BLOB, notes TEXT NOT NULL DEFAULT '', parameters TEXT NOT NULL,"
-                 " parameters_hash TEXT NOT NULL, keypoints INTEGER NOT NULL, has_depth INTEGER NOT NULL,"
-                 " cell BLOB NOT NULL);"
-                 "CREATE TABLE tags (scene_id INTEGER NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,"
-                 " tag TEXT NOT NULL, PRIMARY KEY (scene_id, tag));",
-                 nullptr, nullptr, nullptr);
+    sqlite3_exec(
+        raw,
+        "PRAGMA application_id = 1397904196; PRAGMA user_version = 1;"
+        "CREATE TABLE scenes (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, created TEXT NOT "
+        "NULL,"
+        " frames TEXT NOT NULL, thumbnail BLOB, notes TEXT NOT NULL DEFAULT '', parameters TEXT "
+        "NOT NULL,"
+        " parameters_hash TEXT NOT NULL, keypoints INTEGER NOT NULL, has_depth INTEGER NOT NULL,"
+        " cell BLOB NOT NULL);"
+        "CREATE TABLE tags (scene_id INTEGER NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,"
+        " tag TEXT NOT NULL, PRIMARY KEY (scene_id, tag));",
+        nullptr, nullptr, nullptr);
     sqlite3_stmt* s = nullptr;
     sqlite3_prepare_v2(raw,
-                       "INSERT INTO scenes(name, created, frames, parameters, parameters_hash, keypoints, has_depth,"
-                       " cell) VALUES ('Old', '2026-01-01T00:00:00Z', '[\"a.png\"]', '{}', '000000000000002a', 6, 1, ?)",
+                       "INSERT INTO scenes(name, created, frames, parameters, parameters_hash, "
+                       "keypoints, has_depth,"
+                       " cell) VALUES ('Old', '2026-01-01T00:00:00Z', '[\"a.png\"]', '{}', "
+                       "'000000000000002a', 6, 1, ?)",
                        -1, &s, nullptr);
     sqlite3_bind_blob(s, 1, cell.data(), static_cast<int>(cell.size()), SQLITE_TRANSIENT);
     ASSERT_EQ(sqlite3_step(s), SQLITE_DONE);
@@ -258,7 +268,8 @@ TEST(ReferenceDatabase, KillDuringBatchImportLosesNothingCommitted) {
     if (child == 0) {
         try {
             auto db = srs::ReferenceDatabase::open(path);
-            for (int i = 0; i < 100000; ++i) db.addScene(makeScene("scene" + std::to_string(i), 50, i));
+            for (int i = 0; i < 100000; ++i)
+                db.addScene(makeScene("scene" + std::to_string(i), 50, i));
         } catch (...) {
         }
         ::_exit(0);
@@ -268,10 +279,12 @@ TEST(ReferenceDatabase, KillDuringBatchImportLosesNothingCommitted) {
     for (int attempt = 0; attempt < 600 && seen < 5; ++attempt) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
         sqlite3* raw = nullptr;
-        if (sqlite3_open_v2(path.string().c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+        if (sqlite3_open_v2(path.string().c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) ==
+            SQLITE_OK) {
             sqlite3_busy_timeout(raw, 1000);
             sqlite3_stmt* s = nullptr;
-            if (sqlite3_prepare_v2(raw, "SELECT COUNT(*) FROM scenes", -1, &s, nullptr) == SQLITE_OK &&
+            if (sqlite3_prepare_v2(raw, "SELECT COUNT(*) FROM scenes", -1, &s, nullptr) ==
+                    SQLITE_OK &&
                 sqlite3_step(s) == SQLITE_ROW)
                 seen = static_cast<std::size_t>(sqlite3_column_int64(s, 0));
             sqlite3_finalize(s);
@@ -290,8 +303,10 @@ TEST(ReferenceDatabase, KillDuringBatchImportLosesNothingCommitted) {
     ASSERT_GE(list.size(), seen);
     for (std::size_t i = 0; i < list.size(); ++i) {
         EXPECT_EQ(list[i].name, "scene" + std::to_string(i));  // a prefix of the batch
-        const auto record = db.scene(list[i].id);               // checksum of the cell verified
-        EXPECT_TRUE(srs::identical(record.cell, makeScene(list[i].name, 50, static_cast<std::uint64_t>(i)).cell));
-        EXPECT_EQ(list[i].tags, std::vector<std::string>{"indoor"});  // tags in the same transaction
+        const auto record = db.scene(list[i].id);              // checksum of the cell verified
+        EXPECT_TRUE(srs::identical(
+            record.cell, makeScene(list[i].name, 50, static_cast<std::uint64_t>(i)).cell));
+        EXPECT_EQ(list[i].tags,
+                  std::vector<std::string>{"indoor"});  // tags in the same transaction
     }
 }

@@ -21,14 +21,14 @@ const char* kHeader = "id,N%,Srho_x,Srho_y,Srho_z,Ktau_x,Ktau_y,Ktau_z,Gc\n";
 
 TEST(MatchStatisticsCsv, AppendixCRowsAgreeWithEquation63WithinPrintedPrecision) {
     // every printed G_c of App. C agrees with eq 6.3 recomputed from its rounded row
-    const auto t = srs::parseMatchStatisticsCsv(
-        std::string(kHeader) +
-            "c1,45.0,1.0,1.0,0.68,0.98,0.98,0.67,0.40\n"
-            "c2a,12.0,0.57,0.31,0.11,0.39,0.25,0.10,0.035\n"
-            "c2b,11.0,-0.18,0.19,0.60,-0.19,0.10,0.58,0.021\n"
-            "c31,3.8,0.37,0.70,0.44,0.28,0.61,0.41,0.018\n"
-            "c32,7.0,0.61,0.68,0.45,0.41,0.54,0.39,0.036\n",
-        "appendix-c.csv");
+    const auto t =
+        srs::parseMatchStatisticsCsv(std::string(kHeader) +
+                                         "c1,45.0,1.0,1.0,0.68,0.98,0.98,0.67,0.40\n"
+                                         "c2a,12.0,0.57,0.31,0.11,0.39,0.25,0.10,0.035\n"
+                                         "c2b,11.0,-0.18,0.19,0.60,-0.19,0.10,0.58,0.021\n"
+                                         "c31,3.8,0.37,0.70,0.44,0.28,0.61,0.41,0.018\n"
+                                         "c32,7.0,0.61,0.68,0.45,0.41,0.54,0.39,0.036\n",
+                                     "appendix-c.csv");
     ASSERT_EQ(t.rows.size(), 5u);
     EXPECT_NEAR(t.rows[0].gc, 0.40, 0.005);
     EXPECT_NEAR(t.rows[1].gc, 0.035, 0.001);
@@ -47,8 +47,8 @@ TEST(MatchStatisticsCsv, GcIsOptional) {
 }
 
 TEST(MatchStatisticsCsv, EmptyDepthCellsMeanNoDepth) {
-    const auto t = srs::parseMatchStatisticsCsv(std::string(kHeader) + "r,30,0.8,0.6,,0.7,0.5,,0.195\n",
-                                                "pi.csv");
+    const auto t = srs::parseMatchStatisticsCsv(
+        std::string(kHeader) + "r,30,0.8,0.6,,0.7,0.5,,0.195\n", "pi.csv");
     EXPECT_FALSE(t.rows[0].available[2]);
     EXPECT_NEAR(t.rows[0].gc, 0.195, 1e-12);
 }
@@ -59,11 +59,13 @@ TEST(MatchStatisticsCsv, ErrorsNameLineAndColumn) {
     EXPECT_NE(errorOf("id,N%,Srho_x,Srho_y,Srho_z,Ktau_x,Ktau_y,Ktau_q\n").find("pi.csv:1:8"),
               std::string::npos);
     EXPECT_NE(errorOf(std::string(kHeader)).find("no rows"), std::string::npos);
-    EXPECT_NE(errorOf(std::string(kHeader) + "r,40,abc,1,1,1,1,1,0.4\n").find("pi.csv:2:3 (Srho_x)"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(std::string(kHeader) + "r,40,abc,1,1,1,1,1,0.4\n").find("pi.csv:2:3 (Srho_x)"),
+        std::string::npos);
     EXPECT_NE(errorOf(std::string(kHeader) + "r,40,1,nan,1,1,1,1,0.4\n").find("pi.csv:2:4"),
               std::string::npos);
-    EXPECT_NE(errorOf(std::string(kHeader) + "r,40,1,1,1,1,1\n").find("pi.csv:2"), std::string::npos);
+    EXPECT_NE(errorOf(std::string(kHeader) + "r,40,1,1,1,1,1\n").find("pi.csv:2"),
+              std::string::npos);
     EXPECT_NE(errorOf(std::string(kHeader) + "r,140,1,1,1,1,1,1,1.4\n").find("[0, 100]"),
               std::string::npos);
     EXPECT_NE(errorOf(std::string(kHeader) + "r,40,1.2,1,1,1,1,1,0.4\n").find("[-1, 1]"),
@@ -72,13 +74,15 @@ TEST(MatchStatisticsCsv, ErrorsNameLineAndColumn) {
                   .find("duplicate id"),
               std::string::npos);
     // G_c that eq 6.3 cannot give: 0.30 against 0.40 ± rounding
-    EXPECT_NE(errorOf(std::string(kHeader) + "r,40.0,1.0,1.0,1.0,1.0,1.0,1.0,0.30\n").find("pi.csv:2:9 (Gc)"),
+    EXPECT_NE(errorOf(std::string(kHeader) + "r,40.0,1.0,1.0,1.0,1.0,1.0,1.0,0.30\n")
+                  .find("pi.csv:2:9 (Gc)"),
               std::string::npos);
 }
 
 TEST(MatchStatisticsCsv, RoundTrip) {
     const auto t = srs::parseMatchStatisticsCsv(
-        std::string(kHeader) + "a,12.5,0.5,0.25,-0.125,0.5,0.25,0.75,0.0442708\nb,30,0.8,0.6,,0.7,0.5,,0.195\n",
+        std::string(kHeader) +
+            "a,12.5,0.5,0.25,-0.125,0.5,0.25,0.75,0.0442708\nb,30,0.8,0.6,,0.7,0.5,,0.195\n",
         "pi.csv");
     const auto again = srs::parseMatchStatisticsCsv(srs::matchStatisticsToCsv(t.rows), "again.csv");
     ASSERT_EQ(again.rows.size(), 2u);

@@ -23,14 +23,21 @@ BruteKendall bruteKendall(const std::vector<double>& x, const std::vector<double
     for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = i + 1; j < n; ++j) {
             const double dx = x[i] - x[j], dy = y[i] - y[j];
-            if (dx == 0) ++b.tiedX;
-            if (dy == 0) ++b.tiedY;
-            if (dx == 0 || dy == 0) continue;
-            if ((dx > 0) == (dy > 0)) ++b.concordant; else ++b.discordant;
+            if (dx == 0)
+                ++b.tiedX;
+            if (dy == 0)
+                ++b.tiedY;
+            if (dx == 0 || dy == 0)
+                continue;
+            if ((dx > 0) == (dy > 0))
+                ++b.concordant;
+            else
+                ++b.discordant;
         }
     }
     const double n0 = static_cast<double>(n) * static_cast<double>(n - 1) / 2.0;
-    const double den = std::sqrt((n0 - static_cast<double>(b.tiedX)) * (n0 - static_cast<double>(b.tiedY)));
+    const double den =
+        std::sqrt((n0 - static_cast<double>(b.tiedX)) * (n0 - static_cast<double>(b.tiedY)));
     if (n >= 2 && den > 0) {
         b.defined = true;
         b.tauB = static_cast<double>(b.concordant - b.discordant) / den;
@@ -43,8 +50,10 @@ std::vector<double> bruteRanks(const std::vector<double>& v) {
     for (std::size_t i = 0; i < v.size(); ++i) {
         double less = 0, equal = 0;
         for (double w : v) {
-            if (w < v[i]) ++less;
-            if (w == v[i]) ++equal;
+            if (w < v[i])
+                ++less;
+            if (w == v[i])
+                ++equal;
         }
         r[i] = less + (equal + 1.0) / 2.0;
     }
@@ -55,14 +64,18 @@ std::optional<double> bruteSpearman(const std::vector<double>& x, const std::vec
     const auto rx = bruteRanks(x), ry = bruteRanks(y);
     const double n = static_cast<double>(x.size());
     double mx = 0, my = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) { mx += rx[i] / n; my += ry[i] / n; }
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        mx += rx[i] / n;
+        my += ry[i] / n;
+    }
     double sxy = 0, sxx = 0, syy = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
         sxy += (rx[i] - mx) * (ry[i] - my);
         sxx += (rx[i] - mx) * (rx[i] - mx);
         syy += (ry[i] - my) * (ry[i] - my);
     }
-    if (x.size() < 2 || sxx == 0 || syy == 0) return std::nullopt;
+    if (x.size() < 2 || sxx == 0 || syy == 0)
+        return std::nullopt;
     return sxy / std::sqrt(sxx * syy);
 }
 
@@ -135,7 +148,8 @@ TEST(RankCorrelation, MatchesBruteForceOnRandomInputs) {
         for (std::size_t i = 0; i < n; ++i) {
             x[i] = ties ? small(rng) : real(rng);
             y[i] = ties ? small(rng) : real(rng);
-            if (trial % 7 == 0) y[i] = x[i] + (ties ? small(rng) : real(rng) * 0.1);  // correlated
+            if (trial % 7 == 0)
+                y[i] = x[i] + (ties ? small(rng) : real(rng) * 0.1);  // correlated
         }
         const auto b = bruteKendall(x, y);
         const auto k = srs::kendallTauB(x, y);

@@ -28,7 +28,8 @@ const srs::DecisionParameters kDefaults{};
 }  // namespace
 
 TEST(SceneDecision, AppendixC1PositiveAcceptedAtEquality) {
-    const auto t = srs::decideScene({row("Nat2_4", 45.0, 1.0, 1.0, 0.68, 0.98, 0.98, 0.67)}, kDefaults);
+    const auto t =
+        srs::decideScene({row("Nat2_4", 45.0, 1.0, 1.0, 0.68, 0.98, 0.98, 0.67)}, kDefaults);
     ASSERT_TRUE(t.candidate.has_value());
     EXPECT_EQ(t.delta.size(), 1u);
     EXPECT_FALSE(t.ambiguous);
@@ -56,7 +57,8 @@ TEST(SceneDecision, AppendixC2NegativeRejectedWithPrintedThresholdVector) {
     const double expected[7] = {12.0, 0.57, 0.31, 0.60, 0.39, 0.25, 0.58};
     const double got[7] = {t.xi.nPercent, t.xi.rho[0], t.xi.rho[1], t.xi.rho[2],
                            t.xi.tau[0],   t.xi.tau[1], t.xi.tau[2]};
-    for (int i = 0; i < 7; ++i) EXPECT_NEAR(got[i], expected[i], 1e-12) << "entry " << i;
+    for (int i = 0; i < 7; ++i)
+        EXPECT_NEAR(got[i], expected[i], 1e-12) << "entry " << i;
     EXPECT_NEAR(t.dT, 0.054, 0.0005);
     EXPECT_FALSE(t.accepted());
     EXPECT_EQ(t.match(), nullptr);
@@ -79,7 +81,8 @@ TEST(SceneDecision, AppendixC2ProseRuleDoesNotReproduceThePrintedXi) {
 }
 
 TEST(SceneDecision, AppendixC31AmbiguousRejectedByRaisedMinimum) {
-    const auto t = srs::decideScene({row("ref2", 3.8, 0.37, 0.70, 0.44, 0.28, 0.61, 0.41)}, kDefaults);
+    const auto t =
+        srs::decideScene({row("ref2", 3.8, 0.37, 0.70, 0.44, 0.28, 0.61, 0.41)}, kDefaults);
     EXPECT_TRUE(t.delta.empty());
     EXPECT_TRUE(t.ambiguous);
     EXPECT_EQ(t.dT, t.gCand);
@@ -97,8 +100,9 @@ TEST(SceneDecision, AppendixC32AmbiguousAcceptedWithSbwrMinimum) {
     EXPECT_DOUBLE_EQ(t.dMinUsed, 0.03);
     EXPECT_TRUE(t.accepted());
     // with the default D*_min = 0.05 the same scene is rejected
-    EXPECT_FALSE(srs::decideScene({row("ref19", 7.0, 0.61, 0.68, 0.45, 0.41, 0.54, 0.39)}, kDefaults)
-                     .accepted());
+    EXPECT_FALSE(
+        srs::decideScene({row("ref19", 7.0, 0.61, 0.68, 0.45, 0.41, 0.54, 0.39)}, kDefaults)
+            .accepted());
 }
 
 TEST(SceneDecision, EmptyDatabaseRejectsWithoutCandidate) {
@@ -110,11 +114,12 @@ TEST(SceneDecision, EmptyDatabaseRejectsWithoutCandidate) {
 
 TEST(SceneDecision, CandidateOutsideDeltaUsesLargestPercentOfDelta) {
     // The best G_c has N% = 9 (< t_% = 10): not in Δ_s. Δ_s = rows b, c.
-    // G_c by eq 6.3: a = 9/200·2·0.9 = 0.081; b = 20/200·(0.2+0.2) = 0.04; c = 15/200·(0.3+0.3)=0.045
-    const auto t = srs::decideScene({row("a", 9.0, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9),
-                                     row("b", 20.0, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2),
-                                     row("c", 15.0, 0.3, 0.3, 0.3, 0.3, 0.3, 0.3)},
-                                    kDefaults);
+    // G_c by eq 6.3: a = 9/200·2·0.9 = 0.081; b = 20/200·(0.2+0.2) = 0.04; c =
+    // 15/200·(0.3+0.3)=0.045
+    const auto t = srs::decideScene(
+        {row("a", 9.0, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9), row("b", 20.0, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2),
+         row("c", 15.0, 0.3, 0.3, 0.3, 0.3, 0.3, 0.3)},
+        kDefaults);
     EXPECT_EQ(*t.candidate, 0u);
     EXPECT_FALSE(t.candidateInDelta);
     ASSERT_EQ(t.delta.size(), 2u);
@@ -130,7 +135,8 @@ TEST(SceneDecision, CandidateOutsideDeltaUsesLargestPercentOfDelta) {
 TEST(SceneDecision, NTopLimitsDelta) {
     std::vector<srs::MatchStatisticRow> pi;
     for (int i = 0; i < 8; ++i)
-        pi.push_back(row(("r" + std::to_string(i)).c_str(), 20.0 + i, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5));
+        pi.push_back(
+            row(("r" + std::to_string(i)).c_str(), 20.0 + i, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5));
     const auto t = srs::decideScene(pi, kDefaults);
     EXPECT_EQ(t.topGc.size(), 5u);
     EXPECT_EQ(t.delta.size(), 5u);
@@ -139,18 +145,18 @@ TEST(SceneDecision, NTopLimitsDelta) {
 }
 
 TEST(SceneDecision, TiedGcKeepsTheFirstRow) {
-    const auto t = srs::decideScene({row("first", 20, .5, .5, .5, .5, .5, .5),
-                                     row("second", 20, .5, .5, .5, .5, .5, .5)},
-                                    kDefaults);
+    const auto t = srs::decideScene(
+        {row("first", 20, .5, .5, .5, .5, .5, .5), row("second", 20, .5, .5, .5, .5, .5, .5)},
+        kDefaults);
     EXPECT_EQ(*t.candidate, 0u);
 }
 
 TEST(SceneDecision, ColumnWithNothingAboveThresholdFallsBackToItsMedian) {
     // Spearman family {0.9,0.9,0.1, 0.9,0.9,0.1}: median 0.9 > cap -> t = 0.6; z column
     // {0.1, 0.1} has no entry > 0.6 -> fallback median 0.1.
-    const auto t = srs::decideScene({row("a", 30, 0.9, 0.9, 0.1, 0.9, 0.9, 0.1),
-                                     row("b", 25, 0.9, 0.9, 0.1, 0.9, 0.9, 0.1)},
-                                    kDefaults);
+    const auto t = srs::decideScene(
+        {row("a", 30, 0.9, 0.9, 0.1, 0.9, 0.9, 0.1), row("b", 25, 0.9, 0.9, 0.1, 0.9, 0.9, 0.1)},
+        kDefaults);
     EXPECT_DOUBLE_EQ(t.tRankRho, 0.6);
     EXPECT_TRUE(t.rhoEntries[2].fallback);
     EXPECT_NEAR(t.xi.rho[2], 0.1, 1e-12);
@@ -165,7 +171,8 @@ TEST(SceneDecision, SimpleVariantUsesPercentOnly) {
     EXPECT_EQ(*simp10.candidate, 0u);  // most matches, rank correlations ignored
     EXPECT_TRUE(simp10.accepted());    // 12 > 10
     const auto pi2 = std::vector<srs::MatchStatisticRow>{row("a", 10.0, 1, 1, 1, 1, 1, 1)};
-    EXPECT_FALSE(srs::decideScene(pi2, kDefaults, srs::variantFromName("simp10")).accepted());  // not > 10
+    EXPECT_FALSE(
+        srs::decideScene(pi2, kDefaults, srs::variantFromName("simp10")).accepted());  // not > 10
     EXPECT_TRUE(srs::decideScene(pi2, kDefaults, srs::variantFromName("simp5")).accepted());
 }
 
@@ -193,8 +200,10 @@ TEST(SceneDecision, SingleFrameSceneLeavesZOut) {
 }
 
 TEST(SceneDecision, RejectsBadRowsAndTheBowRule) {
-    EXPECT_THROW((void)srs::decideScene({row("x", 120.0, 0, 0, 0, 0, 0, 0)}, kDefaults), srs::Error);
-    EXPECT_THROW((void)srs::decideScene({row("x", 10.0, 1.5, 0, 0, 0, 0, 0)}, kDefaults), srs::Error);
+    EXPECT_THROW((void)srs::decideScene({row("x", 120.0, 0, 0, 0, 0, 0, 0)}, kDefaults),
+                 srs::Error);
+    EXPECT_THROW((void)srs::decideScene({row("x", 10.0, 1.5, 0, 0, 0, 0, 0)}, kDefaults),
+                 srs::Error);
     EXPECT_THROW((void)srs::decideScene({row("x", 10.0, std::nan(""), 0, 0, 0, 0, 0)}, kDefaults),
                  srs::Error);
     EXPECT_THROW((void)srs::decideScene({row("x", 10, 0, 0, 0, 0, 0, 0)}, kDefaults,

@@ -137,7 +137,7 @@ TEST(OrdinalDepth, SwappedFramesWarn) {
     for (int i = 0; i < 40; ++i)
         c.push_back(moved(100.0f + 10 * i, 100, -(5.0f + i % 7)));
     c.push_back(moved(50, 50, 8));  // one stray the right way
-    DepthParameters right;  // the thesis: the camera moved right
+    DepthParameters right;          // the thesis: the camera moved right
     right.cameraMovesRight = SidewaysMotion::Right;
     const OrdinalDepthResult r = estimateOrdinalDepth(c, kFrame, right);
     EXPECT_TRUE(hasWarning(r, "most flows point the other way"));

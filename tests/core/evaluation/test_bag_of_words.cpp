@@ -12,7 +12,8 @@ cv::Mat around(const std::vector<cv::Mat>& centres, int n, std::mt19937_64& rng)
     cv::Mat out(n, 64, CV_32F);
     for (int i = 0; i < n; ++i) {
         const cv::Mat& c = centres[static_cast<std::size_t>(i) % centres.size()];
-        for (int d = 0; d < 64; ++d) out.at<float>(i, d) = c.at<float>(0, d) + noise(rng);
+        for (int d = 0; d < 64; ++d)
+            out.at<float>(i, d) = c.at<float>(0, d) + noise(rng);
     }
     return out;
 }
@@ -24,7 +25,8 @@ TEST(BagOfWords, FindsThePlaceWhoseWordsTheQueryShares) {
     std::vector<cv::Mat> centres(12);
     for (auto& c : centres) {
         c.create(1, 64, CV_32F);
-        for (int d = 0; d < 64; ++d) c.at<float>(0, d) = g(rng);
+        for (int d = 0; d < 64; ++d)
+            c.at<float>(0, d) = g(rng);
         c /= cv::norm(c);
     }
     // three references, each made of its own four words
@@ -33,7 +35,8 @@ TEST(BagOfWords, FindsThePlaceWhoseWordsTheQueryShares) {
         refs.push_back(around({centres.begin() + 4 * r, centres.begin() + 4 * r + 4}, 80, rng));
     const srs::BagOfWords bow(refs, 12, 30, 7);
     EXPECT_EQ(bow.vocabularySize(), 12);
-    const auto query = around({centres.begin() + 4, centres.begin() + 8}, 40, rng);  // reference 1's words
+    const auto query =
+        around({centres.begin() + 4, centres.begin() + 8}, 40, rng);  // reference 1's words
     const auto s = bow.scores(query);
     ASSERT_EQ(s.size(), 3u);
     EXPECT_GT(s[1], 0.95);
@@ -48,6 +51,7 @@ TEST(BagOfWords, EmptyQueryScoresZeroAndNoDescriptorsIsAnError) {
     std::mt19937_64 rng(1);
     cv::Mat c(1, 64, CV_32F, cv::Scalar(0.125f));
     const srs::BagOfWords bow({around({c}, 10, rng), around({c}, 10, rng)}, 4, 5, 1);
-    for (double x : bow.scores(cv::Mat())) EXPECT_DOUBLE_EQ(x, 0.0);
+    for (double x : bow.scores(cv::Mat()))
+        EXPECT_DOUBLE_EQ(x, 0.0);
     EXPECT_ANY_THROW(srs::BagOfWords({cv::Mat()}, 4, 5, 1));
 }

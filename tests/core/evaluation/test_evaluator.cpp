@@ -4,8 +4,8 @@
 // outcomes, determinism, and bad input.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <unistd.h>
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>

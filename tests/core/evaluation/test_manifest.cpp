@@ -14,12 +14,14 @@ namespace fs = std::filesystem;
 namespace {
 
 class ManifestDir {
-public:
-    ManifestDir() : path_(fs::temp_directory_path() / ("srs-manifest-" + std::to_string(::getpid()))) {
+  public:
+    ManifestDir()
+        : path_(fs::temp_directory_path() / ("srs-manifest-" + std::to_string(::getpid()))) {
         fs::remove_all(path_);
         fs::create_directories(path_ / "a");
         const cv::Mat image(16, 16, CV_8UC3, cv::Scalar(10, 20, 30));
-        for (const char* f : {"a/1.png", "a/2.png", "b.png", "t.png", "d.png"}) cv::imwrite((path_ / f).string(), image);
+        for (const char* f : {"a/1.png", "a/2.png", "b.png", "t.png", "d.png"})
+            cv::imwrite((path_ / f).string(), image);
     }
     ~ManifestDir() { fs::remove_all(path_); }
     fs::path write(const std::string& json) const {
@@ -28,7 +30,7 @@ public:
         return p;
     }
 
-private:
+  private:
     fs::path path_;
 };
 
@@ -71,23 +73,44 @@ TEST(Manifest, ReadsReferencesTestsPlacesAndParameters) {
 TEST(Manifest, BadEntriesAreNamed) {
     ManifestDir dir;
     const std::string refs = R"("references": [{"id": "A", "frames": ["a/1.png"]}])";
-    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", )" + refs + R"(, "tests": [{"id": "t", "frames": ["missing.png"], "expect": "A"}]})")
-                  .find("tests[0] (t): missing file"), std::string::npos);
-    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", )" + refs + R"(, "colour": 1})").find("unknown key \"colour\""),
+    EXPECT_NE(
+        errorOf(dir, R"({"kind": "recognition", )" + refs +
+                         R"(, "tests": [{"id": "t", "frames": ["missing.png"], "expect": "A"}]})")
+            .find("tests[0] (t): missing file"),
+        std::string::npos);
+    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", )" + refs + R"(, "colour": 1})")
+                  .find("unknown key \"colour\""),
               std::string::npos);
-    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", "references": [{"id": "A", "frames": ["b.png"]}, {"id": "A", "frames": ["b.png"]}]})")
-                  .find("duplicate id \"A\""), std::string::npos);
-    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", )" + refs + R"(, "tests": [{"id": "t", "frames": ["t.png"], "expect": "Z"}]})")
-                  .find("\"Z\", which is not a reference"), std::string::npos);
-    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", "references": [{"id": "A", "frames": ["b.png", "b.png", "b.png"]}]})")
-                  .find("one or two"), std::string::npos);
-    EXPECT_NE(errorOf(dir, R"({"kind": "depth", )" + refs + "}").find("\"kind\" must be \"recognition\""),
+    EXPECT_NE(
+        errorOf(
+            dir,
+            R"({"kind": "recognition", "references": [{"id": "A", "frames": ["b.png"]}, {"id": "A", "frames": ["b.png"]}]})")
+            .find("duplicate id \"A\""),
+        std::string::npos);
+    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", )" + refs +
+                               R"(, "tests": [{"id": "t", "frames": ["t.png"], "expect": "Z"}]})")
+                  .find("\"Z\", which is not a reference"),
               std::string::npos);
+    EXPECT_NE(
+        errorOf(
+            dir,
+            R"({"kind": "recognition", "references": [{"id": "A", "frames": ["b.png", "b.png", "b.png"]}]})")
+            .find("one or two"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(dir, R"({"kind": "depth", )" + refs + "}").find("\"kind\" must be \"recognition\""),
+        std::string::npos);
     EXPECT_NE(errorOf(dir, "{oops").find("not valid JSON"), std::string::npos);
-    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", )" + refs + R"(, "tests": [{"id": "t", "frames": ["t.png"]}]})")
-                  .find("\"expect\" is required"), std::string::npos);
-    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", )" + refs + R"(, "tests": [{"id": "t", "frames": ["t.png"], "expect": "A", "note": 1}]})")
-                  .find("unknown key \"note\""), std::string::npos);
+    EXPECT_NE(errorOf(dir, R"({"kind": "recognition", )" + refs +
+                               R"(, "tests": [{"id": "t", "frames": ["t.png"]}]})")
+                  .find("\"expect\" is required"),
+              std::string::npos);
+    EXPECT_NE(
+        errorOf(dir,
+                R"({"kind": "recognition", )" + refs +
+                    R"(, "tests": [{"id": "t", "frames": ["t.png"], "expect": "A", "note": 1}]})")
+            .find("unknown key \"note\""),
+        std::string::npos);
 }
 
 TEST(Manifest, DepthManifest) {
@@ -96,6 +119,8 @@ TEST(Manifest, DepthManifest) {
         R"({"kind": "depth", "pairs": [{"id": "p", "frames": ["a/1.png", "a/2.png"], "disparity": "d.png", "disparity_scale": 3, "invalid_value": 0}]})"));
     ASSERT_EQ(m.pairs.size(), 1u);
     EXPECT_DOUBLE_EQ(m.pairs[0].disparityScale, 3.0);
-    EXPECT_THROW((void)srs::readDepthManifest(dir.write(R"({"kind": "depth", "pairs": [{"id": "p", "frames": ["b.png"], "disparity": "d.png"}]})")),
-                 srs::Error);
+    EXPECT_THROW(
+        (void)srs::readDepthManifest(dir.write(
+            R"({"kind": "depth", "pairs": [{"id": "p", "frames": ["b.png"], "disparity": "d.png"}]})")),
+        srs::Error);
 }

@@ -80,7 +80,8 @@ class SurfUnderHomography : public ::testing::Test {
     /// Keypoints of `image` re-detected in `warped` (= image under h, scaled by
     /// `zoom`) at rate ≥ minRate, and > 30 one-to-one matches ≥ 80 % of them
     /// within 3 px of the mapped keypoint.
-    void expectRepeatable(const cv::Mat& warped, const cv::Matx33d& h, double zoom, double minRate) {
+    void expectRepeatable(const cv::Mat& warped, const cv::Matx33d& h, double zoom,
+                          double minRate) {
         const SurfResult a = detectAndDescribe(image, testParameters());
         const SurfResult b = detectAndDescribe(warped, testParameters());
         const Redetection r = redetection(a, b, h, zoom, warped.size());

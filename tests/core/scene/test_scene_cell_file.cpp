@@ -140,7 +140,8 @@ TEST(SceneCellFile, WritingRefusesSpecialFilesFollowsSymlinksKeepsHardLinks) {
         srs::writeSceneCell(fifo, cell);
         ADD_FAILURE() << "a FIFO was written";
     } catch (const srs::Error& e) {
-        EXPECT_NE(std::string(e.what()).find("pipe: not a regular file (a FIFO)"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("pipe: not a regular file (a FIFO)"),
+                  std::string::npos)
             << e.what();
     }
     EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));

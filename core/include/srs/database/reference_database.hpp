@@ -22,14 +22,14 @@ inline constexpr int kDatabaseSchemaVersion = 3;
 
 /// What a new reference scene brings.
 struct NewScene {
-    std::string name;                       ///< unique in the database
-    std::string place;                      ///< the place it shows; empty: its name
-    std::vector<std::string> framePaths;    ///< f1[, f2]
+    std::string name;                     ///< unique in the database
+    std::string place;                    ///< the place it shows; empty: its name
+    std::vector<std::string> framePaths;  ///< f1[, f2]
     std::vector<unsigned char> thumbnailPng;
     std::vector<std::string> tags;
     std::string notes;
-    std::string parametersJson;             ///< parameters of the encoding
-    SceneCell cell;                         ///< the encoded Scene cell (its hash is stored)
+    std::string parametersJson;  ///< parameters of the encoding
+    SceneCell cell;              ///< the encoded Scene cell (its hash is stored)
 };
 
 /// A scene without its Scene cell (cheap to list).
@@ -37,12 +37,12 @@ struct SceneSummary {
     std::int64_t id = 0;
     std::string name;
     std::string place;
-    std::string created;                    ///< ISO 8601, UTC
+    std::string created;  ///< ISO 8601, UTC
     std::vector<std::string> framePaths;
     std::vector<std::string> tags;
     std::string notes;
     std::uint64_t parametersHash = 0;
-    std::size_t keypoints = 0;              ///< N_d over H, S, V
+    std::size_t keypoints = 0;  ///< N_d over H, S, V
     bool hasDepth = true;
 };
 
@@ -54,7 +54,7 @@ struct SceneRecord {
 };
 
 class ReferenceDatabase {
-public:
+  public:
     /// Creates a new database; throws Error(Io) if the file exists.
     [[nodiscard]] static ReferenceDatabase create(const std::filesystem::path& file);
     /// Opens an existing database: quick_check, application id, schema
@@ -75,8 +75,9 @@ public:
     std::int64_t addScene(const NewScene& scene);
     /// Adds scenes one transaction each (a kill keeps every scene committed
     /// before it); `progress(done, total)` after each.
-    std::vector<std::int64_t> addScenes(const std::vector<NewScene>& scenes,
-                                        const std::function<void(std::size_t, std::size_t)>& progress = {});
+    std::vector<std::int64_t> addScenes(
+        const std::vector<NewScene>& scenes,
+        const std::function<void(std::size_t, std::size_t)>& progress = {});
     void removeScene(std::int64_t id);
     void renameScene(std::int64_t id, const std::string& name);
     void setTags(std::int64_t id, const std::vector<std::string>& tags);
@@ -96,9 +97,10 @@ public:
     /// Stores or replaces it, in one transaction.
     void storeCalibration(std::uint64_t parametersHash, const std::string& json);
 
-private:
+  private:
     ReferenceDatabase(std::filesystem::path path, sqlite3* db);
-    /// One transaction: `sql` (UPDATE ... SET column = ? WHERE id = ?) with `value`; the scene must exist.
+    /// One transaction: `sql` (UPDATE ... SET column = ? WHERE id = ?) with `value`; the scene must
+    /// exist.
     void updateText(std::int64_t id, const char* sql, const std::string& value);
     struct Closer {
         void operator()(sqlite3* db) const;

@@ -18,12 +18,14 @@ namespace srs {
 /// frame, Error(BadInput) for frames of different sizes or not 1-2 frames.
 [[nodiscard]] NewScene encodeNewScene(const std::string& name, const std::string& place,
                                       const std::vector<std::filesystem::path>& frames,
-                                      const std::vector<std::string>& tags, const Parameters& parameters,
+                                      const std::vector<std::string>& tags,
+                                      const Parameters& parameters,
                                       const EncodingOptions& options = {});
 /// The scene as encodeScene made it, for callers that keep the encoding too.
 [[nodiscard]] NewScene newSceneOf(const std::string& name, const std::string& place,
                                   const SceneCapture& capture, const SceneCell& cell,
-                                  const std::vector<std::string>& tags, const Parameters& parameters);
+                                  const std::vector<std::string>& tags,
+                                  const Parameters& parameters);
 
 /// A stored scene as a NewScene again (to re-add it: undoing a removal).
 [[nodiscard]] NewScene newSceneOf(const SceneRecord& record);

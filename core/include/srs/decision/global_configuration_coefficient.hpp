@@ -19,8 +19,10 @@ namespace srs {
 ///  - an unavailable dimension (single-frame scene: no z) is left out of the
 ///    means (they run over x and y only);
 ///  - negative correlations are not clipped (App. C.2).
-[[nodiscard]] MatchStatisticRow globalConfigurationCoefficient(
-    const MatchingMatrix& matches, std::size_t testKeypoints, const DimensionMask& available,
-    const DecisionParameters& parameters, std::string referenceId = {});
+[[nodiscard]] MatchStatisticRow globalConfigurationCoefficient(const MatchingMatrix& matches,
+                                                               std::size_t testKeypoints,
+                                                               const DimensionMask& available,
+                                                               const DecisionParameters& parameters,
+                                                               std::string referenceId = {});
 
 }  // namespace srs

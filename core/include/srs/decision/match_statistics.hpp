@@ -11,16 +11,16 @@ namespace srs {
 
 struct MatchStatisticRow {
     std::string referenceId;
-    std::string place;               ///< the place the reference shows (default: its id)
-    double nPercent = 0.0;           ///< N%test (eq 6.4)
-    std::array<double, 3> rho{};     ///< S_ρ^x, S_ρ^y, S_ρ^z (eq 6.6); 0 when undefined
-    std::array<double, 3> tau{};     ///< K_τ^x, K_τ^y, K_τ^z (eq 6.7); 0 when undefined
+    std::string place;            ///< the place the reference shows (default: its id)
+    double nPercent = 0.0;        ///< N%test (eq 6.4)
+    std::array<double, 3> rho{};  ///< S_ρ^x, S_ρ^y, S_ρ^z (eq 6.6); 0 when undefined
+    std::array<double, 3> tau{};  ///< K_τ^x, K_τ^y, K_τ^z (eq 6.7); 0 when undefined
     std::array<bool, 3> rhoDefined{true, true, true};  ///< false: < 3 matches or constant column
     std::array<bool, 3> tauDefined{true, true, true};
     DimensionMask available{true, true, true};  ///< z is unavailable for single-frame scenes
-    double gc = 0.0;                 ///< G_c (eq 6.3) over the available dimensions
-    std::size_t matches = 0;         ///< N_match (0 when the row was read from a table)
-    std::size_t testKeypoints = 0;   ///< N_1d
+    double gc = 0.0;                            ///< G_c (eq 6.3) over the available dimensions
+    std::size_t matches = 0;                    ///< N_match (0 when the row was read from a table)
+    std::size_t testKeypoints = 0;              ///< N_1d
 };
 
 /// The dimensions that enter the means: available in the row and enabled by the variant.

@@ -11,7 +11,7 @@
 namespace srs {
 
 struct MatchStatisticsTable {
-    std::vector<MatchStatisticRow> rows;     ///< gc recomputed by eq 6.3
+    std::vector<MatchStatisticRow> rows;         ///< gc recomputed by eq 6.3
     std::vector<std::optional<double>> givenGc;  ///< the Gc column when present
 };
 

@@ -23,12 +23,12 @@ namespace srs {
                                                 std::span<const double> y);
 
 struct KendallResult {
-    std::optional<double> tau;       ///< τ-b; nullopt when a column is constant or n < 2
-    std::int64_t concordant = 0;     ///< P of eq 3.2
-    std::int64_t discordant = 0;     ///< Q of eq 3.2
-    std::int64_t tiedX = 0;          ///< pairs tied in x (n1, including those tied in both)
-    std::int64_t tiedY = 0;          ///< pairs tied in y (n2, including those tied in both)
-    std::int64_t tiedBoth = 0;       ///< pairs tied in x and y (n3)
+    std::optional<double> tau;    ///< τ-b; nullopt when a column is constant or n < 2
+    std::int64_t concordant = 0;  ///< P of eq 3.2
+    std::int64_t discordant = 0;  ///< Q of eq 3.2
+    std::int64_t tiedX = 0;       ///< pairs tied in x (n1, including those tied in both)
+    std::int64_t tiedY = 0;       ///< pairs tied in y (n2, including those tied in both)
+    std::int64_t tiedBoth = 0;    ///< pairs tied in x and y (n3)
     std::size_t n = 0;
 };
 

@@ -9,7 +9,7 @@
 namespace srs {
 
 class BagOfWords {
-public:
+  public:
     /// Builds the vocabulary from the references' descriptors (each N_i x 64,
     /// CV_32F) by k-means++ seeded with `seed`, and indexes the references.
     BagOfWords(const std::vector<cv::Mat>& referenceDescriptors, int vocabularySize, int iterations,
@@ -21,7 +21,7 @@ public:
     /// Cosine similarity of the query with every reference (in reference order).
     [[nodiscard]] std::vector<double> scores(const cv::Mat& queryDescriptors) const;
 
-private:
+  private:
     [[nodiscard]] std::vector<int> words(const cv::Mat& descriptors) const;
     cv::Mat vocabulary_;                          ///< K x 64 word centres
     std::vector<float> idf_;                      ///< log(N / n_w)

@@ -27,14 +27,14 @@ struct SceneOutcome {
     std::string id;
     bool positive = false;
     std::vector<std::string> expect;
-    int accepted = 0;                     ///< runs that accepted
-    int correct = 0;                      ///< runs decided correctly
-    std::map<std::string, int> matched;   ///< accepted reference -> runs
-    double gCandMedian = 0;               ///< median candidate score (G_cand, N%cand or cosine)
-    double dTMedian = 0;                  ///< median D_t (NaN for SimpSRS and BoW)
-    std::size_t keypoints = 0;            ///< N_1d of the test scene
-    std::vector<std::string> warnings;    ///< the test encoder's warnings
-    std::string cause;                    ///< run 0's root cause (explanation.hpp), empty: none
+    int accepted = 0;                    ///< runs that accepted
+    int correct = 0;                     ///< runs decided correctly
+    std::map<std::string, int> matched;  ///< accepted reference -> runs
+    double gCandMedian = 0;              ///< median candidate score (G_cand, N%cand or cosine)
+    double dTMedian = 0;                 ///< median D_t (NaN for SimpSRS and BoW)
+    std::size_t keypoints = 0;           ///< N_1d of the test scene
+    std::vector<std::string> warnings;   ///< the test encoder's warnings
+    std::string cause;                   ///< run 0's root cause (explanation.hpp), empty: none
 };
 
 struct VariantSummary {
@@ -43,7 +43,7 @@ struct VariantSummary {
     int nPos = 0, nNeg = 0;
     PrCurve pr;
     std::vector<SceneOutcome> scenes;
-    double keypointsMedian = 0;              ///< test scenes' N_1d
+    double keypointsMedian = 0;  ///< test scenes' N_1d
     double queryMsPerReferenceMedian = 0;
     double encodeMsMedian = 0;       ///< of this variant's encoding
     std::vector<std::string> notes;  ///< e.g. the calibrated floors and their source

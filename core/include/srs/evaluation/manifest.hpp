@@ -12,7 +12,7 @@ struct ManifestScene {
     std::string id;
     std::vector<std::filesystem::path> frames;  ///< absolute; one (no depth) or two (sideways pair)
     std::string place;                          ///< references: the place (default: the id)
-    std::vector<std::string> expect;            ///< tests: acceptable reference ids; empty = negative
+    std::vector<std::string> expect;  ///< tests: acceptable reference ids; empty = negative
 };
 
 struct RecognitionManifest {

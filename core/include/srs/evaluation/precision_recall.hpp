@@ -8,8 +8,8 @@
 namespace srs {
 
 struct Retrieval {
-    double score = 0;             ///< G_cand, N%cand or the BoW cosine
-    bool positive = false;        ///< the test has a matching reference
+    double score = 0;               ///< G_cand, N%cand or the BoW cosine
+    bool positive = false;          ///< the test has a matching reference
     bool candidateCorrect = false;  ///< the candidate shows an expected place
 };
 

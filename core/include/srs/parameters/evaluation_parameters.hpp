@@ -5,8 +5,8 @@
 namespace srs {
 
 struct EvaluationParameters {
-    int iterations = 20;             ///< N_iter (sec 7.2); run k uses seed k
-    int bowVocabularySize = 200;     ///< k-means words
+    int iterations = 20;          ///< N_iter (sec 7.2); run k uses seed k
+    int bowVocabularySize = 200;  ///< k-means words
     int bowKmeansIterations = 20;
     double bowScoreThreshold = 0.8;  ///< accept the best tf-idf cosine above this (docs/results.md)
 };

@@ -6,19 +6,19 @@ namespace srs {
 
 struct FeatureParameters {
     // SURF (Bay et al. 2008)
-    int surfOctaves = 4;               ///< octaves of the Fast-Hessian pyramid
-    int surfLayers = 4;                ///< filter sizes per octave (9, 15, 21, 27 in octave 1)
-    int surfInitialSampling = 1;       ///< sampling step of the first octave, in pixels
+    int surfOctaves = 4;          ///< octaves of the Fast-Hessian pyramid
+    int surfLayers = 4;           ///< filter sizes per octave (9, 15, 21, 27 in octave 1)
+    int surfInitialSampling = 1;  ///< sampling step of the first octave, in pixels
     /// On det(H) of the image scaled to [0, 255]; the thesis's 10 (Fig 3.9). 20 is
     /// 27 % faster but loses recognition (docs/parameters.md).
     double surfHessianThreshold = 10;
-    bool surfUpright = false;          ///< U-SURF: no orientation assignment
-    int surfMaxKeypoints = 0;          ///< 0: no cap; else keep the strongest by response
+    bool surfUpright = false;  ///< U-SURF: no orientation assignment
+    int surfMaxKeypoints = 0;  ///< 0: no cap; else keep the strongest by response
     /// 0: none; else, when fewer keypoints are above surf_hessian_threshold, the strongest
     /// above surf_min_threshold make up this many (a detection at the lower threshold).
     int surfMinKeypoints = 0;
     double surfMinThreshold = 1.0;  ///< the lowest threshold surf_min_keypoints may reach
-    int threads = 0;                   ///< 0: all hardware threads
+    int threads = 0;                ///< 0: all hardware threads
     // Beyond the thesis (docs/real_photos.md); the defaults are the thesis's behaviour.
     /// Every frame is resampled so that its long side has this many pixels
     /// before saliency and SURF (up or down); 0: the frame as given (the thesis).

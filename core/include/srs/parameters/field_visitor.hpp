@@ -8,7 +8,7 @@
 namespace srs {
 
 class FieldVisitor {
-public:
+  public:
     virtual ~FieldVisitor() = default;
     virtual void field(std::string_view key, double& value, double min, double max,
                        std::string_view doc) = 0;
@@ -16,8 +16,8 @@ public:
                        std::string_view doc) = 0;
     virtual void field(std::string_view key, bool& value, std::string_view doc) = 0;
     /// An enumeration stored as an index into `names`.
-    virtual void choice(std::string_view key, int& index, std::initializer_list<std::string_view> names,
-                        std::string_view doc) = 0;
+    virtual void choice(std::string_view key, int& index,
+                        std::initializer_list<std::string_view> names, std::string_view doc) = 0;
 };
 
 /// Visits an enum class field as a choice among `names` (in enumerator order).

@@ -46,10 +46,10 @@ struct DecisionCalibration {
     bool usable = false;     ///< false: the fixed floors stay (fallbackReason says why)
     std::string fallbackReason;
     double tPercent = 0.0, dMin = 0.0, dMinAmbiguous = 0.0;  ///< the calibrated floors
-    double dMinAbove = 0.0;  ///< the cross-place G_c that D_min lies just above
-    std::size_t crossAtOrAboveDMin = 0;                      ///< cross-place G_c >= D_min
-    std::size_t crossAboveTPercent = 0;                      ///< cross-place N% > t_%
-    std::size_t sameAtOrAboveDMin = 0;                       ///< same-place G_c >= D_min
+    double dMinAbove = 0.0;              ///< the cross-place G_c that D_min lies just above
+    std::size_t crossAtOrAboveDMin = 0;  ///< cross-place G_c >= D_min
+    std::size_t crossAboveTPercent = 0;  ///< cross-place N% > t_%
+    std::size_t sameAtOrAboveDMin = 0;   ///< same-place G_c >= D_min
 };
 
 /// Hash of what the comparisons depend on: the encoding (encodingHash, which

@@ -46,9 +46,9 @@ struct SceneCell {
     /// The camera's sideways motion the depth was measured with (Right: the thesis's f1, f2
     /// order; Left: frames in the other order); Auto when the cell has no depth.
     SidewaysMotion motion = SidewaysMotion::Auto;
-    std::uint64_t parametersHash = 0;     ///< encodingHash of the parameters used
-    std::string parametersJson;           ///< the parameters used (toJson)
-    std::vector<std::string> warnings;    ///< encoder warnings (identical frames, ...)
+    std::uint64_t parametersHash = 0;   ///< encodingHash of the parameters used
+    std::string parametersJson;         ///< the parameters used (toJson)
+    std::vector<std::string> warnings;  ///< encoder warnings (identical frames, ...)
 
     [[nodiscard]] const SceneMatrix& channel(Channel c) const {
         return channels[static_cast<std::size_t>(c)];
