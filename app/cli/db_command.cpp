@@ -95,7 +95,8 @@ void list(const DbOptions& o) {
         nlohmann::ordered_json j = nlohmann::ordered_json::array();
         for (const auto& s : scenes)
             j.push_back(summaryJson(s));
-        std::cout << j.dump(2) << '\n';
+        std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+                  << '\n';
         return;
     }
     std::cout << scenes.size() << " scene" << (scenes.size() == 1 ? "" : "s") << " in " << o.db
@@ -125,9 +126,16 @@ void show(const DbOptions& o) {
     j["channels"] = channels;
     j["frame_size"] = {r.cell.frameSize.width, r.cell.frameSize.height};
     j["warnings"] = r.cell.warnings;
-    j["parameters"] =
-        nlohmann::ordered_json::parse(r.parametersJson.empty() ? "{}" : r.parametersJson);
-    std::cout << j.dump(2) << '\n';
+    // a tampered parameters column is shown as such, not thrown as a parse error
+    auto parameters = nlohmann::ordered_json::parse(
+        r.parametersJson.empty() ? "{}" : r.parametersJson, nullptr, false);
+    if (parameters.is_discarded()) {
+        j["parameters"] = nullptr;
+        j["parameters_error"] = "the stored parameters are not JSON (a damaged row)";
+    } else {
+        j["parameters"] = parameters;
+    }
+    std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
 }
 
 void setupDb(CLI::App& app) {
@@ -214,7 +222,9 @@ void setupDb(CLI::App& app) {
         for (const auto& n : notes)
             std::cerr << "srs db calibrate: " << n << '\n';
         if (o->json) {
-            std::cout << nlohmann::ordered_json::parse(calibrationToJson(c)).dump(2) << '\n';
+            std::cout << nlohmann::ordered_json::parse(calibrationToJson(c))
+                             .dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+                      << '\n';
             return;
         }
         std::cout << c.comparisons.size() << " comparisons (" << c.crossPlace << " cross-place, "
@@ -239,7 +249,9 @@ void setupDb(CLI::App& app) {
             j["cell"] = file;
             all.push_back(j);
         }
-        writeTextFile(std::filesystem::path(o->dir) / "scenes.json", all.dump(2) + "\n");
+        writeTextFile(
+            std::filesystem::path(o->dir) / "scenes.json",
+            all.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
         std::cout << "exported " << all.size() << " scenes to " << o->dir << '\n';
     });
 }

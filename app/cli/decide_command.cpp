@@ -86,7 +86,8 @@ void runDecide(const DecideOptions& o) {
         auto j = nlohmann::ordered_json::parse(trace.toJson());
         j["input"] = o.table;
         j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
-        std::cout << j.dump(2) << '\n';
+        std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+                  << '\n';
     } else {
         printReport(trace, std::cout);
         std::cout << "\nParameters:\n" << toJson(parameters) << '\n';

@@ -374,7 +374,8 @@ void runDepth(const DepthOptions& o) {
     j["min_keypoints"] = o.minKeypoints;
     j["sgbm"] = sgbmJson;
     j["parameters"] = ordered_json::parse(srs::toJson(parameters));
-    emitJson(j.dump(2), o.json, report);
+    emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace), o.json,
+             report);
 }
 
 void setupDepth(CLI::App& app) {

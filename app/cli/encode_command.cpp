@@ -150,11 +150,14 @@ void runEncode(const EncodeOptions& o) {
         nlohmann::ordered_json index = j;
         dumpIntermediates(e, capture, o.dump, index);
         index["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
-        writeTextFile(std::filesystem::path(o.dump) / "index.json", index.dump(2) + "\n");
+        writeTextFile(
+            std::filesystem::path(o.dump) / "index.json",
+            index.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
     }
     j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
     if (o.json) {
-        std::cout << j.dump(2) << '\n';
+        std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+                  << '\n';
         return;
     }
     std::cout << "Scene " << o.f1 << (o.f2.empty() ? " (single frame: no depth)" : " + " + o.f2)

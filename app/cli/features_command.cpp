@@ -107,7 +107,8 @@ void runFeatures(const FeaturesOptions& o) {
         j["mask"] = o.mask;
         j["channels"] = channelsJson;
         j["parameters"] = ordered_json::parse(toJson(parameters));
-        emitJson(j.dump(2), o.json, report);
+        emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace), o.json,
+                 report);
     }
 }
 

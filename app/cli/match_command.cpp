@@ -128,7 +128,8 @@ void runMatch(const MatchOptions& o) {
         j["channels"] = channelsJson;
         j["total_verified"] = totalVerified;
         j["parameters"] = ordered_json::parse(toJson(parameters));
-        emitJson(j.dump(2), o.json, report);
+        emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace), o.json,
+                 report);
     }
 }
 

@@ -107,7 +107,10 @@ void runQuery(const QueryOptions& o) {
                       " are encoded with them; compare like with like in srs evaluate --variants " +
                       variant.name + " (which encodes the references that way too)");
     auto db = ReferenceDatabase::open(o.db);
-    const auto references = loadReferences(db);
+    std::vector<std::string> skipped;  // damaged scenes: named, the query goes on without them
+    const auto references = loadReferences(db, &skipped);
+    for (const auto& s : skipped)
+        std::cerr << "srs query: warning: " << s << '\n';
     const SceneCapture capture = loadSceneCapture(o.f1, o.f2);
     EncodingOptions encoding = EncodingOptions::fromVariant(variant);
     const auto encoded = encodeScene(capture, parameters, encoding);
@@ -174,11 +177,13 @@ void runQuery(const QueryOptions& o) {
         j["test_has_depth"] = encoded.cell.hasDepth;
         j["query_ms"] = q.milliseconds;
         j["warnings"] = encoded.warnings;
+        j["skipped_references"] = skipped;
         j["working_size"] = {encoded.cell.workingSize.width, encoded.cell.workingSize.height};
         if (calibration)
             j["calibration"] = nlohmann::ordered_json::parse(calibrationToJson(*calibration));
         j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
-        std::cout << j.dump(2) << '\n';
+        std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+                  << '\n';
         return;
     }
     printAppendixD(q, parameters, references.size(), std::cout);

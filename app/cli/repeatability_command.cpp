@@ -272,7 +272,8 @@ void runRepeatability(const RepeatabilityOptions& o) {
         j["detectors"] = results;
         j["timing_ms"] = timing;
         j["parameters"] = ordered_json::parse(toJson(parameters));
-        emitJson(j.dump(2), o.json, report);
+        emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace), o.json,
+                 report);
     }
 }
 

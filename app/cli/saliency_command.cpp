@@ -272,7 +272,8 @@ void runSaliency(const SaliencyOptions& o) {
     timing["rois"] = std::chrono::duration<double, std::milli>(t2 - t1).count();
     j["timing_ms"] = timing;
     j["parameters"] = ordered_json::parse(toJson(parameters));
-    writeTextFile(dir / "index.json", j.dump(2) + "\n");
+    writeTextFile(dir / "index.json",
+                  j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
     std::cout << "saliency: " << rois.rois.size() << " ROIs, skyline "
               << (s.skyline.found ? "found" : "none") << ", " << w.maps().size() << " maps in "
               << dir.string() << '\n';

@@ -72,6 +72,10 @@ class Statement {
         check(sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
         return *this;
     }
+    Statement& bindNull(int i) {
+        check(sqlite3_bind_null(stmt_, i));
+        return *this;
+    }
     Statement& bindBlob(int i, const void* data, std::size_t n) {
         check(sqlite3_bind_blob64(stmt_, i, data, n, SQLITE_TRANSIENT));
         return *this;
@@ -226,7 +230,12 @@ SceneSummary summaryFrom(sqlite3* db, const std::filesystem::path& file, const S
                     file.string() + ": scene " + std::to_string(r.id) + " has damaged frame paths");
     }
     r.notes = s.text(5);
-    r.parametersHash = std::stoull(s.text(6), nullptr, 16);
+    const std::string hash = s.text(6);  // 16 hex digits as written; a tampered row is named
+    if (hash.empty() || hash.size() > 16 ||
+        hash.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+        throw Error(ErrorKind::Corrupt, file.string() + ": scene " + std::to_string(r.id) + " (\"" +
+                                            r.name + "\") has a damaged parameters hash");
+    r.parametersHash = std::stoull(hash, nullptr, 16);
     r.keypoints = static_cast<std::size_t>(s.integer(7));
     r.hasDepth = s.integer(8) != 0;
     r.tags = tagsOf(db, file, r.id);
@@ -319,13 +328,22 @@ std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
     const std::string cell = serialiseSceneCell(scene.cell);
     nlohmann::json frames = scene.framePaths;
     Transaction t(db_.get(), path_);
+    // an undone removal keeps its id (when still free) and creation time
+    std::int64_t id = 0;
+    if (scene.restoreId > 0) {
+        Statement taken(db_.get(), path_, "SELECT 1 FROM scenes WHERE id = ?");
+        taken.bind(1, scene.restoreId);
+        if (!taken.step())
+            id = scene.restoreId;
+    }
     Statement s(db_.get(), path_,
                 "INSERT INTO scenes(name, place, created, frames, thumbnail, notes, parameters, "
-                "parameters_hash, keypoints, has_depth, cell) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+                "parameters_hash, keypoints, has_depth, cell, id) "
+                "VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
     s.bind(1, scene.name)
         .bind(2, scene.place.empty() ? scene.name : scene.place)
-        .bind(3, nowIso8601())
-        .bind(4, frames.dump())
+        .bind(3, scene.restoreCreated.empty() ? nowIso8601() : scene.restoreCreated)
+        .bind(4, frames.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
         .bindBlob(5, scene.thumbnailPng.data(), scene.thumbnailPng.size())
         .bind(6, scene.notes)
         .bind(7, scene.parametersJson)
@@ -333,8 +351,12 @@ std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
         .bind(9, static_cast<std::int64_t>(scene.cell.keypointCount()))
         .bind(10, static_cast<std::int64_t>(scene.cell.hasDepth ? 1 : 0))
         .bindBlob(11, cell.data(), cell.size());
+    if (id > 0)
+        s.bind(12, id);
+    else
+        s.bindNull(12);  // a new rowid
     s.step();
-    const std::int64_t id = sqlite3_last_insert_rowid(db_.get());
+    id = sqlite3_last_insert_rowid(db_.get());
     writeTags(db_.get(), path_, id, scene.tags);
     t.commit();
     return id;

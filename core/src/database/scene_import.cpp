@@ -41,14 +41,24 @@ NewScene newSceneOf(const SceneRecord& record) {
     s.notes = record.summary.notes;
     s.parametersJson = record.parametersJson;
     s.cell = record.cell;
+    s.restoreId = record.summary.id;  // re-added (undo of a removal): the same id and time
+    s.restoreCreated = record.summary.created;
     return s;
 }
 
-std::vector<ReferenceScene> loadReferences(const ReferenceDatabase& db) {
+std::vector<ReferenceScene> loadReferences(const ReferenceDatabase& db,
+                                           std::vector<std::string>* skipped) {
     std::vector<ReferenceScene> refs;
     for (const auto& summary : db.listScenes()) {
-        auto record = db.scene(summary.id);
-        refs.push_back({summary.name, summary.place, std::move(record.cell)});
+        try {
+            auto record = db.scene(summary.id);
+            refs.push_back({summary.name, summary.place, std::move(record.cell)});
+        } catch (const Error& e) {
+            if (!skipped || e.kind() != ErrorKind::Corrupt)
+                throw;
+            skipped->push_back("scene " + std::to_string(summary.id) + " (\"" + summary.name +
+                               "\") is damaged and left out of the query: " + e.what());
+        }
     }
     return refs;
 }

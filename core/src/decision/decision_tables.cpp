@@ -96,7 +96,7 @@ std::string decisionTablesToJson(const DecisionTrace& trace, std::string_view pa
     } else {
         j["parameters"] = parseObject(parametersJson, "parameters JSON");
     }
-    return j.dump(indent);
+    return j.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 DecisionTableFiles writeDecisionTables(const DecisionTrace& trace,

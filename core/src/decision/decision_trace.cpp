@@ -184,7 +184,7 @@ std::string DecisionTrace::toJson(int indent) const {
     j["explanation"] = explanation();
     if (!notes.empty())
         j["notes"] = notes;
-    return j.dump(indent);
+    return j.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 }  // namespace srs

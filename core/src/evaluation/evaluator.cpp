@@ -393,7 +393,7 @@ std::string evaluationToJson(const EvaluationResult& r) {
                    {"query_ms_per_reference_median", num(r.queryMsPerReferenceMedian)}};
     j["warnings"] = r.warnings;
     j["parameters"] = ordered_json::parse(r.parametersJson);
-    return j.dump(2);
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::string evaluationToMarkdown(const EvaluationResult& r) {

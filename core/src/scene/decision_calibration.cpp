@@ -294,7 +294,7 @@ std::string calibrationToJson(const DecisionCalibration& c) {
         rows.push_back({x.test, x.reference, fa, fb, x.samePlace, x.gc, x.nPercent});
     }
     j["comparisons"] = rows;
-    return j.dump();
+    return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 DecisionCalibration calibrationFromJson(std::string_view json, std::string_view source) {

@@ -353,7 +353,7 @@ std::string explanationToJson(const Explanation& e) {
     }
     j["counterfactuals"] = cf;
     j["cause"] = e.cause() ? ordered_json(e.cause()->code) : ordered_json(nullptr);
-    return j.dump();
+    return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::string explanationToText(const Explanation& e) {

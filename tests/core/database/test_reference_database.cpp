@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "srs/database/reference_database.hpp"
+#include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
 #include "srs/scene/scene_cell_file.hpp"
 
@@ -309,4 +310,79 @@ TEST(ReferenceDatabase, KillDuringBatchImportLosesNothingCommitted) {
         EXPECT_EQ(list[i].tags,
                   std::vector<std::string>{"indoor"});  // tags in the same transaction
     }
+}
+
+// Issue 19: tampered rows are named, never "stoull"; a damaged Scene cell is left
+// out of a query, named, instead of failing every query of the database.
+TEST(ReferenceDatabase, TamperedRowsAreNamedAndADamagedCellIsLeftOut) {
+    TempDir dir;
+    const auto path = dir / "t.srsdb";
+    {
+        auto db = srs::ReferenceDatabase::create(path);
+        db.addScene(makeScene("good", 5, 1));
+        db.addScene(makeScene("bad", 5, 2));
+        db.addScene(makeScene("hash", 5, 3));
+    }
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(path.string().c_str(), &raw), SQLITE_OK);
+    // flip a byte inside "bad"'s cell (the checksum catches it)
+    ASSERT_EQ(sqlite3_exec(raw,
+                           "UPDATE scenes SET cell = substr(cell, 1, 40) || x'ff' || "
+                           "substr(cell, 42) WHERE name = 'bad'",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, "UPDATE scenes SET parameters_hash = 'zz' WHERE name = 'hash'",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(raw);
+    auto db = srs::ReferenceDatabase::open(path);
+    try {
+        (void)db.listScenes();
+        ADD_FAILURE() << "a damaged hash was read";
+    } catch (const srs::Error& e) {
+        EXPECT_EQ(e.kind(), srs::ErrorKind::Corrupt);
+        EXPECT_NE(std::string(e.what()).find("\"hash\") has a damaged parameters hash"),
+                  std::string::npos)
+            << e.what();
+    }
+    {  // repair the hash: now only the cell is damaged
+        sqlite3* again = nullptr;
+        ASSERT_EQ(sqlite3_open(path.string().c_str(), &again), SQLITE_OK);
+        sqlite3_exec(again,
+                     "UPDATE scenes SET parameters_hash = '000000000000002a' WHERE name = 'hash'",
+                     nullptr, nullptr, nullptr);
+        sqlite3_close(again);
+    }
+    EXPECT_THROW((void)srs::loadReferences(db), srs::Error);
+    std::vector<std::string> skipped;
+    const auto refs = srs::loadReferences(db, &skipped);
+    ASSERT_EQ(refs.size(), 2u);
+    EXPECT_EQ(refs[0].id, "good");
+    EXPECT_EQ(refs[1].id, "hash");
+    ASSERT_EQ(skipped.size(), 1u);
+    EXPECT_NE(skipped[0].find("(\"bad\") is damaged and left out"), std::string::npos)
+        << skipped[0];
+}
+
+// Issue 16: undoing a removal restores the scene with its id and creation time.
+TEST(ReferenceDatabase, ARemovedSceneComesBackWithItsIdAndCreationTime) {
+    TempDir dir;
+    auto db = srs::ReferenceDatabase::create(dir / "u.srsdb");
+    (void)db.addScene(makeScene("a", 3, 1));
+    const auto b = db.addScene(makeScene("b", 3, 2));
+    (void)db.addScene(makeScene("c", 3, 3));
+    const auto record = db.scene(b);
+    db.removeScene(b);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // another second of "now"
+    const auto d = db.addScene(makeScene("d", 3, 4));
+    EXPECT_NE(d, b);
+    const auto back = db.addScene(srs::newSceneOf(record));
+    EXPECT_EQ(back, b);
+    const auto again = db.scene(back);
+    EXPECT_EQ(again.summary.created, record.summary.created);
+    EXPECT_EQ(again.summary.name, "b");
+    EXPECT_TRUE(srs::identical(again.cell, record.cell));
+    // a fresh scene never takes an old id
+    const auto e = db.addScene(makeScene("e", 3, 5));
+    EXPECT_GT(e, d);
 }

@@ -30,6 +30,10 @@ struct NewScene {
     std::string notes;
     std::string parametersJson;  ///< parameters of the encoding
     SceneCell cell;              ///< the encoded Scene cell (its hash is stored)
+    /// Set when a removed scene comes back (undo): it gets this id again when it is
+    /// free, and this creation time (ISO 8601). 0 / empty: a new id, now.
+    std::int64_t restoreId = 0;
+    std::string restoreCreated;
 };
 
 /// A scene without its Scene cell (cheap to list).

@@ -30,8 +30,11 @@ namespace srs {
 /// A stored scene as a NewScene again (to re-add it: undoing a removal).
 [[nodiscard]] NewScene newSceneOf(const SceneRecord& record);
 
-/// Every scene of a database as query references.
-[[nodiscard]] std::vector<ReferenceScene> loadReferences(const ReferenceDatabase& db);
+/// Every scene of a database as query references. A scene whose row or Scene
+/// cell is damaged is left out when `skipped` is given (each gets a sentence
+/// naming it and the damage), and throws Error(Corrupt) naming it otherwise.
+[[nodiscard]] std::vector<ReferenceScene> loadReferences(
+    const ReferenceDatabase& db, std::vector<std::string>* skipped = nullptr);
 
 /// The database's decision calibration for `parameters`: the stored one, brought
 /// up to date (comparisons of unchanged scenes reused, new scenes compared) and
