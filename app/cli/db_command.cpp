@@ -79,10 +79,12 @@ void add(const DbOptions& o) {
     }
     if (o.frames.empty() || o.frames.size() > 2)
         throwBadInput("srs db add: give one or two frames, or --manifest");
-    if (o.name.empty())
-        throwBadInput("srs db add: --name is required with frames");
     std::vector<std::filesystem::path> frames(o.frames.begin(), o.frames.end());
-    const auto id = db.addScene(encodeNewScene(o.name, o.place, frames, o.tags, parameters));
+    // the name defaults to f1's base name, as in the studio's import
+    const std::string name = o.name.empty() ? frames[0].stem().string() : o.name;
+    if (name.empty())
+        throwBadInput("srs db add: give --name (f1 has no base name)");
+    const auto id = db.addScene(encodeNewScene(name, o.place, frames, o.tags, parameters));
     const auto s = db.scene(id).summary;
     std::cout << "added scene " << id << " \"" << s.name << "\": " << s.keypoints << " keypoints"
               << (s.hasDepth ? "" : " (single frame: no depth)") << '\n';
@@ -158,9 +160,13 @@ void setupDb(CLI::App& app) {
                                       "reference of a manifest (cached by parameters hash).");
     dbArg(addCmd);
     addCmd->add_option("frames", o->frames, "f1 [f2]");
-    addCmd->add_option("--name", o->name, "scene name (unique)");
+    addCmd->add_option("--name", o->name, "scene name (unique; default: f1's base name)");
     addCmd->add_option("--place", o->place, "the place it shows (default: its name)");
-    addCmd->add_option("--tag", o->tags, "a tag (repeatable)");
+    // one tag per --tag, so that `--tag a img.jpg` never takes the image for a tag
+    addCmd->add_option("--tag", o->tags, "a tag (repeat --tag for several)")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     addCmd->add_option("--manifest", o->manifest, "add every reference of a recognition manifest");
     addCmd->add_option("--params", o->params, "parameters JSON");
     addCmd->callback([o] { add(*o); });

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
                  "Coefficient and the adaptive decision threshold.\n"
                  "Exit codes: 0 done, 2 bad input (the message names the file and the "
                  "problem), 1 internal error."};
+    app.name("srs");  // usage lines say srs, not the path it was started from
     app.set_version_flag("--version", std::string(srs::kVersion));
     app.require_subcommand(1);
     auto& commands = registeredCommands();

@@ -111,6 +111,8 @@ void runQuery(const QueryOptions& o) {
     const auto references = loadReferences(db, &skipped);
     for (const auto& s : skipped)
         std::cerr << "srs query: warning: " << s << '\n';
+    if (references.empty())
+        throwBadInput(o.db + ": the database holds no scene to compare with (srs db add)");
     const SceneCapture capture = loadSceneCapture(o.f1, o.f2);
     EncodingOptions encoding = EncodingOptions::fromVariant(variant);
     const auto encoded = encodeScene(capture, parameters, encoding);

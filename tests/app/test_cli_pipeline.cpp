@@ -354,6 +354,36 @@ class CliPipelineTest : public QObject {
         QCOMPARE(c.value(QStringLiteral("match")).toString(), QStringLiteral("graf1.png"));
     }
 
+    // Issue 17's rough edges: db add names a scene after f1, one --tag takes one tag
+    // (never the image), an empty database is refused by name, usage says "srs".
+    void dbAddDefaultsAndEmptyDatabase() {
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("e.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
+        const auto empty = srs({QStringLiteral("query"), db, sample("box.png")});
+        QCOMPARE(empty.exitCode, 2);
+        QVERIFY2(empty.err.contains("holds no scene to compare with"), empty.err.constData());
+        const auto add =
+            srs({QStringLiteral("db"), QStringLiteral("add"), db, QStringLiteral("--tag"),
+                 QStringLiteral("plant"), sample("aloeL.jpg"), sample("aloeR.jpg")});
+        QCOMPARE(add.exitCode, 0);
+        QVERIFY2(add.out.contains("\"aloeL\""), add.out.constData());
+        const auto show = QJsonDocument::fromJson(srs({QStringLiteral("db"), QStringLiteral("show"),
+                                                       db, QStringLiteral("aloeL")})
+                                                      .out)
+                              .object();
+        QCOMPARE(show.value(QStringLiteral("frames")).toArray().size(),
+                 2);  // the image was not a tag
+        QCOMPARE(show.value(QStringLiteral("tags")).toArray().size(), 1);
+        QVERIFY(show.value(QStringLiteral("has_depth")).toBool());
+        const auto usage = srs({QStringLiteral("query")});
+        QCOMPARE(usage.exitCode, 2);
+        QVERIFY2(!usage.err.contains("/app/cli/srs") && !usage.out.contains("/app/cli/srs"),
+                 usage.err.constData());
+    }
+
     void badInputExitsTwoAndWritesNothing() {
         QTemporaryDir dir;
         // a damaged database is refused and left as it was
