@@ -222,9 +222,9 @@ void setupDb(CLI::App& app) {
         auto d = ReferenceDatabase::open(o->db);
         const auto references = loadReferences(d);
         std::vector<std::string> notes;
-        auto c = databaseCalibration(d, references, parameters, true, 0, &notes);
-        setCalibratedFloors(c, parameters.decision.calibrationFalseAcceptRate,
-                            static_cast<std::size_t>(parameters.decision.calibrationMinPairs));
+        const CalibratedDecision decision = calibratedDecision(
+            parameters.decision, databaseCalibration(d, references, parameters, true, 0, &notes));
+        const DecisionCalibration& c = decision.calibration;
         for (const auto& n : notes)
             std::cerr << "srs db calibrate: " << n << '\n';
         if (o->json) {
@@ -235,7 +235,7 @@ void setupDb(CLI::App& app) {
         }
         std::cout << c.comparisons.size() << " comparisons (" << c.crossPlace << " cross-place, "
                   << c.samePlace << " same-place; " << c.reused << " reused)\n";
-        for (const auto& n : calibrationNotes(c))
+        for (const auto& n : decision.notes)  // as the query with these parameters says them
             std::cout << n << '\n';
     });
 

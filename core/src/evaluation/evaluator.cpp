@@ -106,40 +106,42 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         scenes.push_back(&t);
     const std::size_t nRef = manifest.references.size();
 
-    // A variant's parameters: the run's, with its overlay (srs_cal & co) laid over them.
-    const auto parametersOf = [&](const Variant& v) {
-        if (v.parametersOverlay.empty())
-            return parameters;
-        Parameters p = parametersFromJson(v.parametersOverlay, "variant " + v.name, parameters);
-        validate(p);
-        return p;
-    };
-    // The encoding a variant needs: its encoding setting under its parameters' encoding hash.
-    const auto encodingOf = [&](const Variant& v) {
+    // Each variant's parameters (the run's, with its overlay laid over them: srs_cal & co)
+    // and the encoding it needs (its encoding setting under those parameters' encoding hash).
+    const std::size_t nVariants = options.variants.size();
+    std::vector<Parameters> variantParametersOf(nVariants, parameters);
+    std::vector<std::string> encodingKeyOf(nVariants);
+    for (std::size_t vi = 0; vi < nVariants; ++vi) {
+        const Variant& v = options.variants[vi];
+        Parameters& p = variantParametersOf[vi];
+        if (!v.parametersOverlay.empty()) {
+            p = parametersFromJson(v.parametersOverlay, "variant " + v.name, parameters);
+            validate(p);
+        }
         if (v.rule == DecisionRule::BagOfWords)
-            return std::string("srs");
-        const std::string key = v.encodingKey();
-        if (v.parametersOverlay.empty())
-            return key;
-        const Parameters p = parametersOf(v);
-        return encodingHash(p) == encodingHash(parameters) ? key : key + "@" + encodingHashHex(p);
-    };
+            encodingKeyOf[vi] = "srs";
+        else if (encodingHash(p) == encodingHash(parameters))
+            encodingKeyOf[vi] = v.encodingKey();
+        else
+            encodingKeyOf[vi] = v.encodingKey() + "@" + encodingHashHex(p);
+    }
     // One encoding per encoding setting, reused across iterations and variants.
     std::map<std::string, std::vector<EncodedScene>> encodings;
     std::map<std::string, double> encodeMsByKey;
     std::vector<double> encodeMs;
-    for (const auto& v : options.variants) {
-        const std::string key = encodingOf(v);
+    for (std::size_t vi = 0; vi < nVariants; ++vi) {
+        const Variant& v = options.variants[vi];
+        const std::string& key = encodingKeyOf[vi];
         if (encodings.count(key))
             continue;
         progress("encoding (" + key + ")", 0, scenes.size());
         EncodingOptions eo;
         eo.useRoi = v.rule == DecisionRule::BagOfWords || v.useRoi;
         eo.useDepthWeight = v.rule == DecisionRule::BagOfWords || v.useDepthWeight;
-        encodings[key] =
-            encodeAll(scenes, v.rule == DecisionRule::BagOfWords ? parameters : parametersOf(v), eo,
-                      options.threads,
-                      [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); });
+        encodings[key] = encodeAll(
+            scenes, v.rule == DecisionRule::BagOfWords ? parameters : variantParametersOf[vi], eo,
+            options.threads,
+            [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); });
         std::vector<double> ms;
         for (const auto& e : encodings[key])
             ms.push_back(e.ms);
@@ -188,12 +190,13 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         progress("matching (" + key + ")", done, nRuns);
         return matchings.emplace(key, std::move(matched)).first->second;
     };
-    for (const auto& variant : options.variants) {
+    for (std::size_t vi = 0; vi < nVariants; ++vi) {
+        const Variant& variant = options.variants[vi];
         VariantSummary summary;
         summary.name = variant.name;
-        const std::string encodingKey = encodingOf(variant);
+        const std::string& encodingKey = encodingKeyOf[vi];
         const auto& enc = encodings[encodingKey];
-        const Parameters variantParameters = parametersOf(variant);
+        const Parameters& variantParameters = variantParametersOf[vi];
         summary.encodeMsMedian = encodeMsByKey[encodingKey];
         std::vector<ReferenceScene> refs;
         for (std::size_t r = 0; r < nRef; ++r)
@@ -238,14 +241,10 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                                       calibrateDecision(refs, variantParameters, options.threads))
                              .first;
                 }
-                DecisionCalibration calibration = it->second;
-                setCalibratedFloors(
-                    calibration, variantParameters.decision.calibrationFalseAcceptRate,
-                    static_cast<std::size_t>(variantParameters.decision.calibrationMinPairs));
-                decisionParameters = calibratedDecisionParameters(decisionParameters, calibration);
-                summary.notes = calibrationNotes(
-                    calibration, variantParameters.decision.calibrationFloors ==
-                                     DecisionParameters::CalibratedFloors::DMinAndTPercent);
+                const CalibratedDecision calibrated =
+                    calibratedDecision(variantParameters.decision, it->second);
+                decisionParameters = calibrated.parameters;
+                summary.notes = calibrated.notes;
             }
             std::atomic<std::size_t> done{0};
             const std::size_t total = runs.size();
@@ -271,7 +270,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                 run.msPerRef = matched[i].msPerRef;
                 if (i % static_cast<std::size_t>(nIter) == 0) {  // run 0's root cause
                     const Explanation why =
-                        explainQuery(test, nullptr, refs, nullptr, trace, variantParameters);
+                        explainQuery(test, nullptr, refs, nullptr, trace, variantParameters, false);
                     if (const auto* c = why.cause())
                         run.cause = c->code;
                 }

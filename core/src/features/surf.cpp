@@ -27,6 +27,23 @@ IntegralImage& callerIntegralImage() {
     return integral;
 }
 
+/// Keeps the `count` strongest keypoints by response (ties: earlier detection
+/// first), in their detection order.
+void keepStrongest(std::vector<SurfKeypoint>& keypoints, std::size_t count) {
+    std::vector<std::size_t> order(keypoints.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return keypoints[a].response > keypoints[b].response;
+    });
+    order.resize(std::min(count, order.size()));
+    std::sort(order.begin(), order.end());
+    std::vector<SurfKeypoint> kept;
+    kept.reserve(order.size());
+    for (const std::size_t i : order)
+        kept.push_back(keypoints[i]);
+    keypoints = std::move(kept);
+}
+
 }  // namespace
 
 int resolveThreadCount(int requested) noexcept {
@@ -79,44 +96,21 @@ SurfResult detectAndDescribe(const cv::Mat& image, const FeatureParameters& para
     result.rejectedByMask = detections.rejectedByMask;
     std::vector<SurfKeypoint>& keypoints = detections.keypoints;
     if (makeUp) {
-        std::vector<int> order(keypoints.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-            return keypoints[a].response > keypoints[b].response;
-        });
         const auto above = static_cast<std::size_t>(std::count_if(
             keypoints.begin(), keypoints.end(),
             [&](const SurfKeypoint& k) { return k.response > params.surfHessianThreshold; }));
         const std::size_t keep = std::min(
             keypoints.size(), std::max(above, static_cast<std::size_t>(params.surfMinKeypoints)));
-        order.resize(keep);
-        std::sort(order.begin(), order.end());
-        std::vector<SurfKeypoint> kept;
-        kept.reserve(order.size());
-        for (const int i : order)
-            kept.push_back(keypoints[static_cast<std::size_t>(i)]);
+        keepStrongest(keypoints, keep);
         result.addedBelowThreshold = static_cast<int>(keep - above);
-        keypoints = std::move(kept);
     }
 
-    // Cap by response: the strongest survive (ties: earlier detection first),
-    // and keep their detection order.
+    // Cap by response.
     if (params.surfMaxKeypoints > 0 &&
         static_cast<int>(keypoints.size()) > params.surfMaxKeypoints) {
-        std::vector<int> order(keypoints.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-            return keypoints[a].response > keypoints[b].response;
-        });
-        order.resize(static_cast<std::size_t>(params.surfMaxKeypoints));
-        std::sort(order.begin(), order.end());
-        std::vector<SurfKeypoint> kept;
-        kept.reserve(order.size());
-        for (const int i : order) {
-            kept.push_back(keypoints[i]);
-        }
-        result.droppedByCap = static_cast<int>(keypoints.size() - kept.size());
-        keypoints = std::move(kept);
+        const std::size_t before = keypoints.size();
+        keepStrongest(keypoints, static_cast<std::size_t>(params.surfMaxKeypoints));
+        result.droppedByCap = static_cast<int>(before - keypoints.size());
     }
     result.detectMilliseconds = millisecondsSince(detectStart);
 

@@ -38,10 +38,8 @@ bool isJpeg(const std::vector<unsigned char>& b) {
     return b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF;
 }
 
-}  // namespace
-
-cv::Size imageHeaderSize(const std::filesystem::path& path) {
-    const auto b = readPrefix(path, 1 << 20);
+/// The size a PNG IHDR or the first JPEG start-of-frame in `b` claims; 0 x 0 otherwise.
+cv::Size headerSizeOf(const std::vector<unsigned char>& b) {
     static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     if (b.size() >= 24 && std::equal(png, png + 8, b.begin()) && b[12] == 'I' && b[13] == 'H' &&
         b[14] == 'D' && b[15] == 'R')
@@ -78,6 +76,14 @@ cv::Size imageHeaderSize(const std::filesystem::path& path) {
     return {};
 }
 
+constexpr std::size_t kHeaderBytes = 1 << 20;  ///< room for EXIF before a JPEG's frame header
+
+}  // namespace
+
+cv::Size imageHeaderSize(const std::filesystem::path& path) {
+    return headerSizeOf(readPrefix(path, kHeaderBytes));
+}
+
 LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limits) {
     std::error_code ec;
     if (path.empty())
@@ -96,7 +102,8 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
             throw Error(ErrorKind::Io, path.string() + ": cannot be opened for reading");
     }
     // Check the size the header claims before decoding anything.
-    const cv::Size claimed = imageHeaderSize(path);
+    const std::vector<unsigned char> head = readPrefix(path, kHeaderBytes);
+    const cv::Size claimed = headerSizeOf(head);
     const std::int64_t pixels = static_cast<std::int64_t>(claimed.width) * claimed.height;
     if (pixels > limits.maxPixels)
         throw Error(ErrorKind::BadInput,
@@ -106,7 +113,6 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
                         " this reads; resize it first");
     const auto size = std::filesystem::file_size(path, ec);
     if (!ec && size >= 4) {
-        const auto head = readPrefix(path, 3);
         if (isJpeg(head)) {
             // a truncated JPEG decodes to a half-grey frame with only a libjpeg note on stderr
             std::ifstream in(path, std::ios::binary);
@@ -132,7 +138,6 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
     if (raw.empty())
         throw Error(ErrorKind::Corrupt,
                     path.string() + ": not a readable image (unknown format or damaged data)");
-    // Apply EXIF orientation: IMREAD_COLOR does it, ANYCOLOR does not, so re-read colour files.
     if (raw.cols < limits.minSide || raw.rows < limits.minSide)
         throw Error(ErrorKind::BadInput, path.string() + ": " + std::to_string(raw.cols) + "x" +
                                              std::to_string(raw.rows) + " is smaller than the " +
@@ -156,6 +161,7 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
     } else if (raw.channels() == 4) {
         cv::cvtColor(raw, out.bgr, cv::COLOR_BGRA2BGR);
     } else {
+        // EXIF orientation: IMREAD_COLOR applies it, ANYCOLOR does not, so colour files are re-read
         cv::Mat oriented = cv::imread(path.string(), cv::IMREAD_COLOR);
         out.bgr = oriented.empty() ? raw : oriented;
     }

@@ -1,15 +1,12 @@
 #include "srs/scene/decision_calibration.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
-#include "srs/decision/scene_decision.hpp"
+#include "fnv1a.hpp"
 #include "srs/error.hpp"
 #include "srs/features/surf.hpp"
 #include "srs/parallel_for.hpp"
@@ -18,36 +15,18 @@ namespace srs {
 
 namespace {
 
-class Fnv {
-  public:
-    void bytes(const void* data, std::size_t n) {
-        const auto* p = static_cast<const unsigned char*>(data);
-        for (std::size_t i = 0; i < n; ++i) {
-            h_ ^= p[i];
-            h_ *= 1099511628211ULL;
-        }
-    }
-    void text(std::string_view s) {
-        const auto n = static_cast<std::uint64_t>(s.size());
-        bytes(&n, sizeof n);
-        bytes(s.data(), s.size());
-    }
-    template <class T>
-    void value(T v) {
-        bytes(&v, sizeof v);
-    }
-    [[nodiscard]] std::uint64_t get() const { return h_; }
-
-  private:
-    std::uint64_t h_ = 14695981039346656037ULL;
-};
-
 std::uint64_t pairKey(std::uint64_t a, std::uint64_t b) {
     std::uint64_t h = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL);
     h ^= h >> 31;
     h *= 0xBF58476D1CE4E5B9ULL;
     h ^= h >> 29;
     return h;
+}
+
+std::string hex16(std::uint64_t v) {
+    char b[17];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
+    return b;
 }
 
 std::string fixed(double v, int digits) {
@@ -63,14 +42,14 @@ std::string percentOf(std::size_t k, std::size_t n) {
 }  // namespace
 
 std::uint64_t calibrationHash(const Parameters& parameters) {
-    Fnv h;
+    detail::Fnv1a h;
     h.value(encodingHash(parameters));
     h.value(parameters.decision.minMatchesForCorrelation);
     return h.get();
 }
 
 std::uint64_t sceneFingerprint(const ReferenceScene& reference) {
-    Fnv h;
+    detail::Fnv1a h;
     h.text(reference.id);
     h.text(reference.place.empty() ? reference.id : reference.place);
     const SceneCell& cell = reference.cell;
@@ -91,12 +70,12 @@ std::uint64_t sceneFingerprint(const ReferenceScene& reference) {
 
 void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimumPairs) {
     c.falseAcceptRate = rate;
-    std::vector<double> gc, np, same;
-    for (const auto& x : c.comparisons)
+    std::vector<double> gc, np, same;  // cross-place G_c and N%, same-place G_c
+    for (const auto& x : c.comparisons) {
         (x.samePlace ? same : gc).push_back(x.gc);
-    for (const auto& x : c.comparisons)
         if (!x.samePlace)
             np.push_back(x.nPercent);
+    }
     c.crossPlace = gc.size();
     c.samePlace = same.size();
     c.usable = false;
@@ -223,6 +202,19 @@ DecisionCalibration calibrateDecision(
     return c;
 }
 
+CalibratedDecision calibratedDecision(const DecisionParameters& base,
+                                      DecisionCalibration calibration) {
+    setCalibratedFloors(calibration, base.calibrationFalseAcceptRate,
+                        static_cast<std::size_t>(std::max(1, base.calibrationMinPairs)));
+    CalibratedDecision out;
+    out.parameters = calibratedDecisionParameters(base, calibration);
+    out.notes =
+        calibrationNotes(calibration, base.calibrationFloors ==
+                                          DecisionParameters::CalibratedFloors::DMinAndTPercent);
+    out.calibration = std::move(calibration);
+    return out;
+}
+
 DecisionParameters calibratedDecisionParameters(const DecisionParameters& base,
                                                 const DecisionCalibration& c) {
     DecisionParameters p = base;
@@ -266,11 +258,9 @@ std::vector<std::string> calibrationNotes(const DecisionCalibration& c, bool tPe
 
 std::string calibrationToJson(const DecisionCalibration& c) {
     using nlohmann::ordered_json;
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(c.parametersHash));
     ordered_json j;
     j["version"] = 1;
-    j["parameters_hash"] = hash;
+    j["parameters_hash"] = hex16(c.parametersHash);
     j["false_accept_rate"] = c.falseAcceptRate;
     j["references"] = c.references;
     j["places"] = c.places;
@@ -286,13 +276,9 @@ std::string calibrationToJson(const DecisionCalibration& c) {
     j["same_at_or_above_d_min"] = c.sameAtOrAboveDMin;
     j["reused"] = c.reused;
     ordered_json rows = ordered_json::array();
-    for (const auto& x : c.comparisons) {
-        char fa[17], fb[17];
-        std::snprintf(fa, sizeof fa, "%016llx", static_cast<unsigned long long>(x.testFingerprint));
-        std::snprintf(fb, sizeof fb, "%016llx",
-                      static_cast<unsigned long long>(x.referenceFingerprint));
-        rows.push_back({x.test, x.reference, fa, fb, x.samePlace, x.gc, x.nPercent});
-    }
+    for (const auto& x : c.comparisons)
+        rows.push_back({x.test, x.reference, hex16(x.testFingerprint),
+                        hex16(x.referenceFingerprint), x.samePlace, x.gc, x.nPercent});
     j["comparisons"] = rows;
     return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
@@ -354,14 +340,10 @@ QueryResult queryCalibrated(const SceneCell& test, const std::vector<ReferenceSc
         throwBadInput(
             "the decision calibration was made with other parameters than the query's; "
             "recompute it (srs db calibrate) or query without decision.calibrated");
-    DecisionCalibration floors = calibration;  // the query's rate and minimum
-    setCalibratedFloors(floors, parameters.decision.calibrationFalseAcceptRate,
-                        static_cast<std::size_t>(parameters.decision.calibrationMinPairs));
-    QueryResult result = queryScene(test, references, parameters, variant, seed, threads,
-                                    calibratedDecisionParameters(parameters.decision, floors));
-    result.trace.notes =
-        calibrationNotes(floors, parameters.decision.calibrationFloors ==
-                                     DecisionParameters::CalibratedFloors::DMinAndTPercent);
+    const CalibratedDecision decision = calibratedDecision(parameters.decision, calibration);
+    QueryResult result =
+        queryScene(test, references, parameters, variant, seed, threads, decision.parameters);
+    result.trace.notes = decision.notes;
     return result;
 }
 

@@ -9,7 +9,9 @@ namespace srs {
 
 namespace {
 
-const char* const kChannel[3] = {"H", "S", "V"};
+std::string channelText(int c) {
+    return std::string(channelName(static_cast<Channel>(c)));
+}
 
 std::string fixed(double v, int digits) {
     char b[64];
@@ -37,16 +39,16 @@ void encodingFindings(const SceneCell& test, const SceneEncoding* encoding,
     for (int c = 0; c < 3; ++c) {
         const auto cu = static_cast<std::size_t>(c);
         const auto inCell = static_cast<double>(test.channels[cu].size());
-        counts << (c ? ", " : "") << kChannel[c] << ' ';
+        counts << (c ? ", " : "") << channelText(c) << ' ';
         if (encoding) {
             const auto& k = encoding->keypointCounts[cu];
             counts << k[0] << " / " << k[1] << " / " << k[2];
-            data[std::string(kChannel[c]) + "_whole_frame"] = k[0];
-            data[std::string(kChannel[c]) + "_in_rois"] = k[1];
+            data[channelText(c) + "_whole_frame"] = k[0];
+            data[channelText(c) + "_in_rois"] = k[1];
         } else {
             counts << inCell;
         }
-        data[std::string(kChannel[c]) + "_scene_matrix"] = inCell;
+        data[channelText(c) + "_scene_matrix"] = inCell;
     }
     out.push_back(finding(S, "encoding.keypoints", FindingSeverity::Info,
                           std::string("Test keypoints per channel") +
@@ -72,10 +74,10 @@ void encodingFindings(const SceneCell& test, const SceneEncoding* encoding,
             why = "none of its keypoints in the ROIs had a verified flow";
         else
             why = "no keypoint in its Scene matrix";
-        out.push_back(
-            finding(S, "encoding.channel_empty", FindingSeverity::Warning,
-                    std::string("Channel ") + kChannel[c] + " of the test is empty: " + why + ".",
-                    {}, {}, c));
+        out.push_back(finding(
+            S, "encoding.channel_empty", FindingSeverity::Warning,
+            std::string("Channel ") + channelText(c) + " of the test is empty: " + why + ".", {},
+            {}, c));
     }
     if (test.motion == SidewaysMotion::Left)
         out.push_back(finding(S, "encoding.frames_reversed", FindingSeverity::Info,
@@ -127,7 +129,7 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
             anyRan = anyRan || comparisons[r].epipolar[cu].ransacRan;
             if (comparisons[r].matches[cu].matches.size() > mostMatches) {
                 mostMatches = comparisons[r].matches[cu].matches.size();
-                mostAt = references[r].id + " (" + kChannel[c] + ")";
+                mostAt = references[r].id + " (" + channelText(c) + ")";
             }
         }
     if (!comparisons.empty() && !anyRan)
@@ -150,7 +152,7 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
         const auto cu = static_cast<std::size_t>(c);
         const auto n = cmp.matches[cu].matches.size();
         const auto& e = cmp.epipolar[cu];
-        std::string text = std::string("Candidate ") + id + ", channel " + kChannel[c] + ": " +
+        std::string text = std::string("Candidate ") + id + ", channel " + channelText(c) + ": " +
                            std::to_string(n) + " one-to-one matches; ";
         if (e.ransacRan)
             text += "RANSAC ran, " + std::to_string(e.inlierCount) + " inliers.";
@@ -263,7 +265,8 @@ const Finding* Explanation::cause() const {
 Explanation explainQuery(const SceneCell& test, const SceneEncoding* encoding,
                          const std::vector<ReferenceScene>& references,
                          const std::vector<SceneComparison>* comparisons,
-                         const DecisionTrace& trace, const Parameters& parameters) {
+                         const DecisionTrace& trace, const Parameters& parameters,
+                         bool withCounterfactuals) {
     Explanation e;
     encodingFindings(test, encoding, parameters, e.findings);
     if (trace.candidate && *trace.candidate < references.size()) {
@@ -281,14 +284,15 @@ Explanation explainQuery(const SceneCell& test, const SceneEncoding* encoding,
                 e.findings.push_back(finding(
                     FindingStage::ReferenceEncoding, "reference.channel_empty",
                     FindingSeverity::Warning,
-                    std::string("Channel ") + kChannel[c] + " of the candidate " + ref.id +
+                    std::string("Channel ") + channelText(c) + " of the candidate " + ref.id +
                         " is empty" + (ref.cell.greyscale ? " (a greyscale reference)" : "") + ".",
                     {}, ref.id, c));
     }
     if (comparisons)
         matchingFindings(references, *comparisons, trace, parameters, e.findings);
     decisionFindings(trace, e.findings);
-    e.counterfactuals = decisionCounterfactuals(trace);
+    if (withCounterfactuals)
+        e.counterfactuals = decisionCounterfactuals(trace);
     return e;
 }
 
@@ -335,7 +339,7 @@ std::string explanationToJson(const Explanation& e) {
         if (!f.reference.empty())
             x["reference"] = f.reference;
         if (f.channel >= 0)
-            x["channel"] = kChannel[f.channel];
+            x["channel"] = channelText(f.channel);
         findings.push_back(x);
     }
     j["findings"] = findings;

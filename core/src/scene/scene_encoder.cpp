@@ -316,6 +316,12 @@ void mergeChannel(ChannelOutput& out, ChannelFlow& flow,
     warnings.insert(warnings.end(), out.warnings.begin(), out.warnings.end());
 }
 
+/// The pixel of a frame of `size` nearest to a keypoint (clamped into the frame).
+cv::Point nearestPixel(const SurfKeypoint& k, cv::Size size) {
+    return {std::clamp(static_cast<int>(std::lround(k.x)), 0, size.width - 1),
+            std::clamp(static_cast<int>(std::lround(k.y)), 0, size.height - 1)};
+}
+
 /// The keypoint budget (features.keypoint_budget_min/max) on the salient
 /// keypoints of each channel: fewer than min in the ROIs are made up by the
 /// keypoints outside them with the largest S_dm (then response); more than max
@@ -337,14 +343,8 @@ void applyKeypointBudget(SceneEncoding& e, const FeatureParameters& fp, bool use
             for (std::size_t i = 0; i < k1.size(); ++i) {
                 if (inRoi[i])
                     continue;
-                float value = 0.0f;
-                if (!sdm.empty()) {
-                    const int x =
-                        std::clamp(static_cast<int>(std::lround(k1[i].x)), 0, sdm.cols - 1);
-                    const int y =
-                        std::clamp(static_cast<int>(std::lround(k1[i].y)), 0, sdm.rows - 1);
-                    value = sdm.at<float>(y, x);
-                }
+                const float value =
+                    sdm.empty() ? 0.0f : sdm.at<float>(nearestPixel(k1[i], sdm.size()));
                 outside.emplace_back(value, static_cast<int>(i));
             }
             std::stable_sort(outside.begin(), outside.end(), [&](const auto& a, const auto& b) {
@@ -384,13 +384,15 @@ void mapToOriginalPixels(SceneEncoding& e, cv::Size original) {
     const double sy = static_cast<double>(original.height) / e.workingSize.height;
     const double ss = std::sqrt(sx * sy);
     e.toOriginalScale = {sx, sy};
+    const auto mapKeypoint = [&](auto& kp) {  // a SurfKeypoint or a SceneKeypoint
+        kp.x = toOriginal(kp.x, sx);
+        kp.y = toOriginal(kp.y, sy);
+        kp.scale = static_cast<float>(kp.scale * ss);
+    };
     for (ChannelKeypoints* k : {&e.keypoints1, &e.keypoints2})
         for (auto& channel : k->channels)
-            for (auto& kp : channel.keypoints) {
-                kp.x = toOriginal(kp.x, sx);
-                kp.y = toOriginal(kp.y, sy);
-                kp.scale = static_cast<float>(kp.scale * ss);
-            }
+            for (auto& kp : channel.keypoints)
+                mapKeypoint(kp);
     for (auto* list : {&e.correspondences, &e.proximityCorrespondences})
         for (auto& f : *list) {
             f.x1 = toOriginal(f.x1, sx);
@@ -399,11 +401,8 @@ void mapToOriginalPixels(SceneEncoding& e, cv::Size original) {
             f.y2 = toOriginal(f.y2, sy);
         }
     for (auto& m : e.cell.channels)
-        for (auto& kp : m.keypoints) {
-            kp.x = toOriginal(kp.x, sx);
-            kp.y = toOriginal(kp.y, sy);
-            kp.scale = static_cast<float>(kp.scale * ss);
-        }
+        for (auto& kp : m.keypoints)
+            mapKeypoint(kp);
     e.cell.frameSize = original;
     auto resized = [&](cv::Mat& m, int interpolation) {
         if (!m.empty() && m.size() == e.workingSize)
@@ -620,14 +619,9 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
         const auto& k1 = e.keypoints1.channels[static_cast<std::size_t>(c)];
         for (std::size_t i = 0; i < k1.keypoints.size(); ++i) {
             const auto& k = k1.keypoints[i];
-            if (options.useRoi) {
-                const int x =
-                    std::clamp(static_cast<int>(std::lround(k.x)), 0, frameSize.width - 1);
-                const int y =
-                    std::clamp(static_cast<int>(std::lround(k.y)), 0, frameSize.height - 1);
-                if (labels.empty() || labels.at<std::uint16_t>(y, x) == 0)
-                    continue;
-            }
+            if (options.useRoi &&
+                (labels.empty() || labels.at<std::uint16_t>(nearestPixel(k, frameSize)) == 0))
+                continue;
             salient[static_cast<std::size_t>(c)].push_back(static_cast<int>(i));
         }
     }

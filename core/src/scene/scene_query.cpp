@@ -1,5 +1,7 @@
 #include "srs/scene/scene_query.hpp"
 
+#include "fnv1a.hpp"
+
 #include <algorithm>
 #include <chrono>
 
@@ -24,23 +26,16 @@ std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
 /// positions and strengths (a few KB; renaming, reordering, adding or removing
 /// other references leave it unchanged, re-encoding changes it).
 std::uint64_t contentKey(const SceneCell& cell) {
-    std::uint64_t h = 14695981039346656037ULL;
-    auto mix = [&](const void* data, std::size_t n) {
-        const auto* p = static_cast<const unsigned char*>(data);
-        for (std::size_t i = 0; i < n; ++i) {
-            h ^= p[i];
-            h *= 1099511628211ULL;
-        }
-    };
+    detail::Fnv1a h;
     for (const auto& m : cell.channels) {
-        const auto rows = static_cast<std::uint64_t>(m.keypoints.size());
-        mix(&rows, sizeof rows);
+        h.value(static_cast<std::uint64_t>(m.keypoints.size()));
         for (const auto& k : m.keypoints) {
-            const float v[3] = {k.x, k.y, k.strength};
-            mix(v, sizeof v);
+            h.value(k.x);
+            h.value(k.y);
+            h.value(k.strength);
         }
     }
-    return h;
+    return h.get();
 }
 }  // namespace
 

@@ -73,6 +73,18 @@ struct DecisionCalibration {
 /// The floors recomputed from the stored comparisons for `rate` (no new matching).
 void setCalibratedFloors(DecisionCalibration& calibration, double rate, std::size_t minimumPairs);
 
+/// A calibration applied to decision parameters: its floors at base's rate and
+/// minimum (calibration_false_accept_rate, calibration_min_pairs), base with them
+/// (calibratedDecisionParameters), and the notes naming them (calibrationNotes,
+/// t_% as base.calibration_floors says). What a query or an evaluation decides with.
+struct CalibratedDecision {
+    DecisionCalibration calibration;  ///< with the floors for base's rate
+    DecisionParameters parameters;
+    std::vector<std::string> notes;
+};
+[[nodiscard]] CalibratedDecision calibratedDecision(const DecisionParameters& base,
+                                                    DecisionCalibration calibration);
+
 /// `base` with D_min and D*_min (and t_% when base.calibration_floors says so) of a
 /// usable calibration (else `base`).
 [[nodiscard]] DecisionParameters calibratedDecisionParameters(const DecisionParameters& base,

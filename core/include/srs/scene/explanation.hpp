@@ -41,10 +41,13 @@ struct Explanation {
 /// full encoding, for the keypoint counts at each filter; without it they come
 /// from the cell. `comparisons` (optional, one per reference in order) give the
 /// per-channel matches and RANSAC; `references` give the references' cells.
+/// `withCounterfactuals` false leaves them out (re-deciding Π_s at every break
+/// point), for callers that need only the findings.
 [[nodiscard]] Explanation explainQuery(const SceneCell& test, const SceneEncoding* encoding,
                                        const std::vector<ReferenceScene>& references,
                                        const std::vector<SceneComparison>* comparisons,
-                                       const DecisionTrace& trace, const Parameters& parameters);
+                                       const DecisionTrace& trace, const Parameters& parameters,
+                                       bool withCounterfactuals = true);
 
 [[nodiscard]] const char* toString(FindingStage s);
 [[nodiscard]] const char* toString(FindingSeverity s);
