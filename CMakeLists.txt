@@ -23,7 +23,7 @@ include(SrsWarnings)
 
 # ---- third-party (Debian 12 packages, see scripts/setup.sh) ----
 # OpenCV: list the modules; never ${OpenCV_LIBS} (it drags highgui/cvv and Qt 5 in).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d flann)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d flann video)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

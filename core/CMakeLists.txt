@@ -55,7 +55,7 @@ endif()
 file(GLOB SRS_DEPTH_SOURCES CONFIGURE_DEPENDS src/depth/*.cpp)
 if(SRS_DEPTH_SOURCES)
   srs_core_stage(depth SOURCES ${SRS_DEPTH_SOURCES}
-    PUBLIC_DEPS srs_base ${SRS_OPENCV} PRIVATE_DEPS Threads::Threads)
+    PUBLIC_DEPS srs_base ${SRS_OPENCV} PRIVATE_DEPS opencv_video Threads::Threads)
 endif()
 
 file(GLOB SRS_SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)

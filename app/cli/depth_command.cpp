@@ -338,6 +338,17 @@ void runDepth(const DepthOptions& o) {
     report << line << '\n';
     report << "  means over the pairs with a ρ: " << nBefore << " of " << results.size()
            << " (salient-SURF), " << nSgbm << " (SGBM), " << nFlows << " (all flows)\n";
+    int rows = 0, unknown = 0;
+    for (const auto& r : results) {
+        rows += r.sceneKeypoints;
+        unknown += r.withoutDepth;
+    }
+    const double known = rows > 0 ? static_cast<double>(rows - unknown) / rows : 0.0;
+    std::snprintf(line, sizeof line,
+                  "  depth known for %d of %d Scene-matrix keypoints (%.1f %%; the others are "
+                  "kept with d_prox unknown)",
+                  rows - unknown, rows, 100.0 * known);
+    report << line << '\n';
     for (const auto& r : results)
         for (const auto& w : r.warnings)
             report << "  " << r.id << ": warning: " << w << '\n';
@@ -353,6 +364,11 @@ void runDepth(const DepthOptions& o) {
                          {"sgbm_spearman", jsonValue(r.sgbmRho)},
                          {"scene_keypoints", r.sceneKeypoints},
                          {"scene_keypoints_without_depth", r.withoutDepth},
+                         {"fraction_known",
+                          r.sceneKeypoints > 0 ? ordered_json(static_cast<double>(r.sceneKeypoints -
+                                                                                  r.withoutDepth) /
+                                                              r.sceneKeypoints)
+                                               : ordered_json()},
                          {"sgbm_keypoints", r.sgbmScored},
                          {"flows", r.flows},
                          {"flows_spearman", jsonValue(r.flowsRho)},
@@ -369,6 +385,7 @@ void runDepth(const DepthOptions& o) {
     j["mean_sgbm_spearman"] = jsonValue(meanSgbm);
     j["mean_flows_spearman"] = jsonValue(meanFlows);
     j["pairs_scored"] = nBefore;
+    j["fraction_known"] = known;
     j["manifest"] = o.manifest;
     j["seed"] = o.seed;
     j["min_keypoints"] = o.minKeypoints;

@@ -257,7 +257,9 @@ class CliPipelineTest : public QObject {
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write(json);
         };
-        writeParams(QStringLiteral("thesis.json"), R"({"depth": {"camera_moves_right": true}})");
+        writeParams(QStringLiteral("thesis.json"),
+                    R"({"depth": {"camera_moves_right": true, "flow_source": "surf",
+                                  "keep_unreliable_without_depth": false}})");
         const auto q = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
                             QStringLiteral("--params"), dir.filePath(QStringLiteral("thesis.json")),
                             QStringLiteral("--json")});

@@ -145,7 +145,7 @@ class StudioViewsTest : public QObject {
         QVERIFY(window.openDatabase(db_, false));
         QVERIFY(window.showView(QStringLiteral("inspector")));
         Heartbeat beat;
-        QVERIFY(window.inspector()->inspect(QStringLiteral("stereo_pair")));
+        QVERIFY(window.inspector()->inspect(QStringLiteral("aloe")));
         QVERIFY(window.inspector()->busy());
         QVERIFY(window.waitUntilIdle(60000));
         QVERIFY2(beat.maxGap < 1000, "the GUI thread froze during the encoding");

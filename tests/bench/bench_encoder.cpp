@@ -7,7 +7,8 @@
 // parallel loops. A second family sweeps the whole-frame SURF settings
 // (features.surf_hessian_threshold, features.surf_max_keypoints),
 // single-threaded, to see where the time goes (docs/encoding.md).
-// Issue 5 targets: <= 300 ms single-threaded, <= 150 ms with all threads.
+// Issue 5 targets: <= 300 ms single-threaded, <= 150 ms with all threads
+// (issue 20 keeps the first for the default depth; BM_EncodeDepthSource).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -123,6 +124,37 @@ void BM_EncodeSurfSettings(benchmark::State& state) {
 BENCHMARK(BM_EncodeSurfSettings)
     ->ArgNames({"threshold", "max_keypoints"})
     ->ArgsProduct({{10, 20, 40}, {0, 2000, 1000}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Issue 20: the depth's flow source, single-threaded, side by side: 0 the SURF
+// match (resources/params/surf_depth.json), 1 the default (DIS both ways,
+// trusted where the SURF match agrees), 2 the precise-depth profile's ZNCC
+// refinement of the SURF match.
+void BM_EncodeDepthSource(benchmark::State& state) {
+    srs::Parameters p;
+    p.features.threads = 1;
+    if (state.range(0) != 1) {
+        p.depth.flowSource = srs::FlowSource::Surf;
+        p.depth.keepUnreliableWithoutDepth = state.range(0) == 2;
+    }
+    if (state.range(0) == 2) {
+        p.depth.refineRadius = 5;
+        p.depth.refineIterations = 3;
+        p.depth.refineRowNeighbours = 8;
+        p.depth.consistencyNeighbours = 8;
+        p.depth.consistencyGradient = 0.0;
+    }
+    const int openCvThreads = cv::getNumThreads();
+    cv::setNumThreads(0);
+    encode(state, p);
+    cv::setNumThreads(openCvThreads);
+}
+BENCHMARK(BM_EncodeDepthSource)
+    ->ArgName("source")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

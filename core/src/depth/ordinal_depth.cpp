@@ -100,8 +100,24 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
                 continue;
             ++(parallax > 0 ? towardsRight : towardsLeft);
         }
+        // a pair moved up or down (or rotated about the optical axis) is not a
+        // sideways pair: its horizontal flow orders nothing
+        std::vector<double> us, vs;
+        for (const FlowCorrespondence& c : correspondences) {
+            const double u = static_cast<double>(c.x1) - c.x2, v = static_cast<double>(c.y1) - c.y2;
+            if (std::isfinite(u) && std::isfinite(v)) {
+                us.push_back(std::abs(u));
+                vs.push_back(std::abs(v));
+            }
+        }
+        if (!us.empty()) {
+            const double medianU = median(us), medianV = median(vs);
+            r.verticalMotion = medianV > medianU && medianV > parameters.minFlowPx;
+        }
         const std::size_t moving =
-            2 * (towardsRight + towardsLeft) > finiteFlows ? towardsRight + towardsLeft : 0;
+            !r.verticalMotion && 2 * (towardsRight + towardsLeft) > finiteFlows
+                ? towardsRight + towardsLeft
+                : 0;
         const double needed = parameters.directionAgreement * static_cast<double>(moving);
         if (moving > 0 && static_cast<double>(towardsRight) >= needed && towardsRight > towardsLeft)
             r.motion = SidewaysMotion::Right;
@@ -194,7 +210,7 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
     const std::size_t valid = n - invalid;
     if (n == 0)
         r.warnings.push_back("no correspondences: no depth");
-    if (ambiguous && n > 0)
+    if (ambiguous && n > 0 && !r.verticalMotion)
         r.warnings.push_back("the sideways direction cannot be told from the flows (" +
                              std::to_string(towardsRight) + " point right, " +
                              std::to_string(towardsLeft) + " left, of " + std::to_string(n) +
@@ -223,8 +239,9 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
             std::ostringstream text;
             text.precision(3);
             text << "vertical motion dominates (median |v| " << medianV << " px > median |u| "
-                 << medianU << " px): the camera moved vertically or rotated? the ordinal "
-                 << "depth uses the horizontal flow only";
+                 << medianU << " px): the camera moved vertically or rotated? "
+                 << (r.verticalMotion ? "not a sideways pair: no depth"
+                                      : "the ordinal depth uses the horizontal flow only");
             r.warnings.push_back(text.str());
         }
     }

@@ -61,6 +61,31 @@ void describe(DepthParameters& p, FieldVisitor& v) {
         "in the Scene "
         "matrix with its depth unknown (d_prox NaN: x and y are compared, z is not); else it is "
         "dropped");
+    visitChoice(v, "flow_source", p.flowSource, {"surf", "dense", "surf_and_dense", "tracked"},
+                "the salient keypoints' flow: surf (the matched f2 keypoint, the thesis), dense "
+                "(DIS optical flow at the f1 keypoint, forward-backward checked), surf_and_dense "
+                "(the dense flow where the SURF match agrees with it)");
+    v.field("dense_flow_preset", p.denseFlowPreset, 0, 2,
+            "dense flow: DIS preset (0 ultrafast, 1 fast, 2 medium)");
+    v.field("dense_flow_finest_scale", p.denseFlowFinestScale, -1, 8,
+            "dense flow: the finest pyramid level DIS estimates (0: the full working size, 1: "
+            "half, ...; -1: the preset's own)");
+    v.field("dense_flow_patch_stride", p.denseFlowPatchStride, -1, 64,
+            "dense flow: pixels between DIS patches (-1: the preset's)");
+    v.field("dense_flow_descent_iterations", p.denseFlowDescentIterations, -1, 1000,
+            "dense flow: DIS gradient-descent steps per patch (-1: the preset's)");
+    v.field("dense_flow_refinement_iterations", p.denseFlowRefinementIterations, -1, 1000,
+            "dense flow: DIS variational refinement steps (0: none; -1: the preset's)");
+    v.field("dense_forward_backward_px", p.denseForwardBackwardPx, 0.0, 1e4,
+            "dense flow: a forward-backward error above this many pixels leaves the depth unknown");
+    v.field("dense_sample_radius", p.denseSampleRadius, 0, 32,
+            "dense flow: the median of the trusted flows within this many pixels of the keypoint; "
+            "0: its own pixel");
+    v.field(
+        "dense_agreement_px", p.denseAgreementPx, 0.0, 1e4,
+        "surf_and_dense: the SURF match's horizontal flow must be within this of the dense one");
+    v.field("dense_pass_a", p.densePassA,
+            "dense flow: pass (a)'s flows (D_prox, D̂_prox) are read from it too");
 }
 
 }  // namespace srs

@@ -85,7 +85,13 @@ void encodingFindings(const SceneCell& test, const SceneEncoding* encoding,
                               "from f1 to f2); the depth was measured that way."));
     if (!test.hasDepth) {
         std::string why = "a single frame";
-        if (contains(warnings, "sideways direction"))
+        if (contains(warnings, "moved vertically, not sideways"))
+            why = "a pair whose camera moved vertically, not sideways (encoded as f1 alone)";
+        else if (contains(warnings, "no horizontal displacement"))
+            why =
+                "a pair without sideways displacement (identical frames, or the camera did not "
+                "move)";
+        else if (contains(warnings, "sideways direction"))
             why = "a pair whose sideways direction is ambiguous (encoded as f1 alone)";
         else if (contains(warnings, "without depth") || contains(warnings, "no usable"))
             why = "a pair without a usable flow of its salient keypoints";

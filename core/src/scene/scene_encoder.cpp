@@ -1,5 +1,6 @@
 #include "srs/scene/scene_encoder.hpp"
 
+#include "srs/depth/dense_flow.hpp"
 #include "srs/depth/flow_consistency.hpp"
 #include "srs/depth/flow_refinement.hpp"
 
@@ -89,14 +90,63 @@ cv::Mat descriptorRows(const cv::Mat& descriptors, const std::vector<int>& rows)
     return out;
 }
 
+/// Where a pass reads its flows from (depth.flow_source); inactive: SURF's matches.
+struct DenseFlowReading {
+    const DenseFlowField* field = nullptr;  ///< dense, surf_and_dense
+    DenseFlowParameters parameters;
+    bool withSurf = false;  ///< surf_and_dense: trusted only where the SURF match agrees
+    float agreementPx = 1.0f;
+    bool tracked = false;  ///< tracked: LK from the SURF match, both ways
+    TrackedFlowParameters tracking;
+    const cv::Mat* grey1 = nullptr;  ///< 8-bit frames for LK
+    const cv::Mat* grey2 = nullptr;
+    [[nodiscard]] bool active() const { return field != nullptr || tracked; }
+};
+
+/// The flows of `candidates` read from the dense flow at their f1 positions
+/// (or tracked by LK from their SURF match): accepted where the
+/// forward-backward check passes (and, with SURF, where the matched f2
+/// keypoint agrees); those not `verified` are left as they are.
+RefinedFlows readDenseFlows(std::span<const FlowCorrespondence> candidates,
+                            const std::vector<unsigned char>& verified,
+                            const DenseFlowReading& dense) {
+    RefinedFlows r;
+    r.flows.assign(candidates.begin(), candidates.end());
+    r.accepted.assign(candidates.size(), 1);
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+        if (i < verified.size() && verified[i])
+            todo.push_back(i);
+    std::vector<DenseFlowSample> samples(todo.size());
+    if (dense.tracked) {
+        std::vector<FlowCorrespondence> some;
+        for (std::size_t i : todo)
+            some.push_back(candidates[i]);
+        samples = trackFlows(*dense.grey1, *dense.grey2, some, dense.tracking);
+    } else {
+        for (std::size_t k = 0; k < todo.size(); ++k)
+            samples[k] = sampleDenseFlow(*dense.field, candidates[todo[k]].x1,
+                                         candidates[todo[k]].y1, dense.parameters);
+    }
+    for (std::size_t k = 0; k < todo.size(); ++k) {
+        auto& c = r.flows[todo[k]];
+        const DenseFlowSample& s = samples[k];
+        const bool agrees = !dense.withSurf || std::abs(s.x2 - c.x2) <= dense.agreementPx;
+        r.accepted[todo[k]] = s.trusted && agrees ? 1 : 0;
+        c.x2 = s.x2;
+        c.y2 = s.y2;
+    }
+    return r;
+}
+
 /// Matches the f1 keypoints `rows1` with the f2 keypoints `rows2` of one
 /// channel, verifies them by RANSAC and appends the verified flows.
 void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1,
                 const std::vector<int>& rows2, Channel channel, const FeatureParameters& fp,
                 std::uint64_t seed, const cv::Mat& grey1, const cv::Mat& grey2,
-                const FlowRefinementParameters& refinement, ChannelFlow& flow,
-                std::vector<FlowCorrespondence>& correspondences, std::vector<Channel>* channels,
-                std::vector<std::string>& warnings) {
+                const FlowRefinementParameters& refinement, const DenseFlowReading& dense,
+                ChannelFlow& flow, std::vector<FlowCorrespondence>& correspondences,
+                std::vector<Channel>* channels, std::vector<std::string>& warnings) {
     flow.correspondenceOf.assign(k1.keypoints.size(), -1);
     if (rows1.empty() || rows2.empty())
         return;
@@ -119,7 +169,9 @@ void matchFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<in
     std::vector<FlowCorrespondence> candidates;
     for (std::size_t i = 0; i < p1.size(); ++i)
         candidates.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, -1});
-    const RefinedFlows refined = refineFlows(grey1, grey2, candidates, refinement);
+    const RefinedFlows refined = dense.active()
+                                     ? readDenseFlows(candidates, flow.epipolar.inliers, dense)
+                                     : refineFlows(grey1, grey2, candidates, refinement);
     for (std::size_t i = 0; i < flow.matches.matches.size(); ++i) {
         if (!flow.epipolar.inliers[i])
             continue;
@@ -174,7 +226,8 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
                        const FlowConsistencyParameters& consistency, const cv::Mat& grey1,
                        const cv::Mat& grey2, const FlowRefinementParameters& refinement,
                        bool replaceInconsistent, bool keepWithoutDepth, int rowFromNeighbours,
-                       ChannelFlow& flow, std::vector<FlowCorrespondence>& correspondences,
+                       const DenseFlowReading& dense, ChannelFlow& flow,
+                       std::vector<FlowCorrespondence>& correspondences,
                        std::vector<Channel>& channels, std::vector<std::string>& warnings) {
     flow.correspondenceOf.assign(k1.keypoints.size(), -1);
     if (rows1.empty() || k2.keypoints.empty())
@@ -258,13 +311,22 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
         }
         salientRefinement.fixedRow = true;
     }
-    const RefinedFlows refined = refineFlows(grey1, grey2, candidates, salientRefinement);
-    const auto consistent = consistentFlows(refined.flows, consistencySupport, consistency);
+    RefinedFlows refined;
+    std::vector<unsigned char> consistent;
+    if (dense.active()) {  // the dense flow at the f1 keypoint instead of the matched f2 keypoint
+        refined = readDenseFlows(candidates, flow.epipolar.inliers, dense);
+        consistent.assign(candidates.size(), 1);
+    } else {
+        refined = refineFlows(grey1, grey2, candidates, salientRefinement);
+        consistent = consistentFlows(refined.flows, consistencySupport, consistency);
+    }
     for (std::size_t i = 0; i < kept.size(); ++i) {
         if (!flow.epipolar.inliers[i])
             continue;
         if (!refined.accepted[i] || !consistent[i]) {
-            ++(refined.accepted[i] ? flow.inconsistent : flow.poorlyCorrelated);
+            ++(dense.active()        ? flow.denseUntrusted
+               : refined.accepted[i] ? flow.inconsistent
+                                     : flow.poorlyCorrelated);
             // Its own flow is unreliable: give it the median flow of its
             // verified neighbours (replace), keep it with its depth unknown
             // (keepWithoutDepth), or drop it.
@@ -493,8 +555,38 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     const cv::Mat& grey1 = grey[0];
     const cv::Mat& grey2 = grey[1];
     timer.lap("hsv");
+    // Where the salient flows come from (depth.flow_source): the dense flow of
+    // the pair both ways, computed here for pass (a) too (dense_pass_a), else
+    // before pass (b) over the part of the frames its keypoints and flows lie in.
+    const DepthParameters& dp = parameters.depth;
+    DenseFlowReading denseB, denseA;
+    std::array<cv::Mat, 2> grey8;
+    if (capture.isPair() && dp.flowSource != FlowSource::Surf) {
+        cv::cvtColor(capture.f1, grey8[0], cv::COLOR_BGR2GRAY);
+        cv::cvtColor(capture.f2, grey8[1], cv::COLOR_BGR2GRAY);
+        denseB.parameters.preset = dp.denseFlowPreset;
+        denseB.parameters.finestScale = dp.denseFlowFinestScale;
+        denseB.parameters.patchStride = dp.denseFlowPatchStride;
+        denseB.parameters.descentIterations = dp.denseFlowDescentIterations;
+        denseB.parameters.refinementIterations = dp.denseFlowRefinementIterations;
+        denseB.parameters.forwardBackwardTolerancePx = dp.denseForwardBackwardPx;
+        denseB.parameters.sampleRadius = dp.denseSampleRadius;
+        denseB.withSurf = dp.flowSource == FlowSource::SurfAndDense;
+        denseB.agreementPx = static_cast<float>(dp.denseAgreementPx);
+        denseB.grey1 = &grey8[0];
+        denseB.grey2 = &grey8[1];
+        denseB.tracked = dp.flowSource == FlowSource::Tracked;
+        denseB.tracking.forwardBackwardTolerancePx = dp.denseForwardBackwardPx;
+        if (!denseB.tracked) {
+            e.denseFlow.emplace();  // both ways, in the task graph below
+            e.denseFlow->region = cv::Rect({0, 0}, capture.f1.size());
+            denseB.field = &*e.denseFlow;
+        }
+        if (dp.densePassA)
+            denseA = denseB;
+    }
 
-    enum class Kind { Surf, SaliencyMap, PassA };
+    enum class Kind { Surf, SaliencyMap, DenseFlow, PassA };
     struct Task {
         Kind kind;
         int frame;    // Surf
@@ -515,12 +607,23 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     }
     tasks.push_back({Kind::SaliencyMap, 0, -1});
     after.emplace_back();
+    // The dense flow, f1 → f2 and f2 → f1, beside the rest; pass (a) waits for
+    // it when it reads it (dense_pass_a).
+    std::vector<std::size_t> denseTasks;
+    if (e.denseFlow)
+        for (int f = 0; f < 2; ++f) {
+            denseTasks.push_back(tasks.size());
+            tasks.push_back({Kind::DenseFlow, f, -1});
+            after.emplace_back();
+        }
     const int concurrentTasks = static_cast<int>(tasks.size());  // before the pass-(a) tasks
     if (capture.isPair())
         for (const int c : {2, 1, 0})
             if (!surfTasksOf[static_cast<std::size_t>(c)].empty()) {
                 tasks.push_back({Kind::PassA, 0, c});
                 after.push_back(surfTasksOf[static_cast<std::size_t>(c)]);
+                if (denseA.active())
+                    after.back().insert(after.back().end(), denseTasks.begin(), denseTasks.end());
             }
     FeatureParameters taskFeatures = fp;  // the threads left over go inside each SURF task
     taskFeatures.threads = std::max(1, (workers + concurrentTasks - 1) / concurrentTasks);
@@ -536,6 +639,10 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
         const auto c = static_cast<std::size_t>(task.channel);
         if (task.kind == Kind::SaliencyMap) {
             e.saliency = computeSaliencyMap(capture.f1, parameters.saliency);
+        } else if (task.kind == Kind::DenseFlow) {
+            const auto from = static_cast<std::size_t>(task.frame);
+            (from == 0 ? e.denseFlow->forward : e.denseFlow->backward) =
+                denseFlowOneWay(grey8[from], grey8[1 - from], denseB.parameters);
         } else if (task.kind == Kind::Surf) {
             const auto f = static_cast<std::size_t>(task.frame);
             frameKeypoints[f]->channels[c] =
@@ -549,7 +656,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
             e.proximityKeypoints2[c] = strongest(k2, parameters.depth.flowKeypointsPerChannel);
             matchFlows(k1, k2, e.proximityKeypoints1[c], e.proximityKeypoints2[c],
                        static_cast<Channel>(task.channel), fp,
-                       channelSeed(options.seed, task.channel), grey1, grey2, refinement,
+                       channelSeed(options.seed, task.channel), grey1, grey2, refinement, denseA,
                        e.proximityFlows[c], passA[c].correspondences, &passA[c].channels,
                        passA[c].warnings);
         }
@@ -567,6 +674,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     for (std::size_t t = 0; t < tasks.size(); ++t) {
         const Task& task = tasks[t];
         e.taskMs[task.kind == Kind::SaliencyMap ? "saliency_map"
+                 : task.kind == Kind::DenseFlow ? "dense_flow"
                  : task.kind == Kind::PassA     ? "match_pass_a"
                  : task.frame == 0              ? "surf_f1"
                                                 : "surf_f2"] += taskMs[t];
@@ -594,8 +702,11 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
         if (e.proximityDepth->motion == SidewaysMotion::Auto) {
             pairUsable = false;  // no direction: the scene is f1 alone
             e.warnings.push_back(
-                "the sideways direction of the pair is ambiguous: encoded as a single frame (f1 "
-                "alone), without depth");
+                e.proximityDepth->verticalMotion
+                    ? "the pair moved vertically, not sideways: encoded as a single frame (f1 "
+                      "alone), without depth"
+                    : "the sideways direction of the pair is ambiguous: encoded as a single frame "
+                      "(f1 alone), without depth");
         } else if (!proximityAvailable) {
             e.warnings.push_back("no usable f1→f2 flow: no D̂_prox, S_dm = S_m");
         }
@@ -638,17 +749,36 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
             const auto cu = static_cast<std::size_t>(c);
             if (!e.keypoints1.computed[cu])
                 return;
-            matchSalientFlows(
-                e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu],
-                static_cast<Channel>(c), fp, channelSeed(options.seed, c + 3), e.proximityFlows[cu],
-                passA[cu].correspondences, e.proximityCorrespondences, consistency, grey1, grey2,
-                refinement, parameters.depth.replaceInconsistentFlows,
-                parameters.depth.keepUnreliableWithoutDepth, parameters.depth.refineRowNeighbours,
-                e.flows[cu], passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);
+            matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu],
+                              static_cast<Channel>(c), fp, channelSeed(options.seed, c + 3),
+                              e.proximityFlows[cu], passA[cu].correspondences,
+                              e.proximityCorrespondences, consistency, grey1, grey2, refinement,
+                              parameters.depth.replaceInconsistentFlows,
+                              parameters.depth.keepUnreliableWithoutDepth,
+                              parameters.depth.refineRowNeighbours, denseB, e.flows[cu],
+                              passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);
         });
         for (std::size_t c = 0; c < 3; ++c)
             mergeChannel(passB[c], e.flows[c], e.correspondences, &e.correspondenceChannel,
                          e.warnings);
+        if (denseB.active()) {
+            int untrusted = 0, verified = 0;
+            for (const auto& f : e.flows) {
+                untrusted += f.denseUntrusted;
+                verified += f.denseUntrusted + f.epipolar.inlierCount;
+            }
+            if (verified > 0 && 2 * untrusted > verified)
+                e.warnings.push_back(
+                    "the dense flow " +
+                    std::string(denseB.tracked ? "tracking" : "(DIS, both ways)") +
+                    " failed its forward-backward check" +
+                    (denseB.withSurf ? " or disagreed with the SURF match" : "") + " at " +
+                    std::to_string(untrusted) + " of " + std::to_string(verified) +
+                    " verified salient keypoints: their depth is unknown" +
+                    (untrusted == verified ? " (flows too long for the dense flow: a baseline "
+                                             "too wide, or a surface without texture?)"
+                                           : ""));
+        }
         timer.lap("match_pass_b");
         e.depth = estimateOrdinalDepth(e.correspondences, frameSize, salientDepth);
         timer.lap("depth_pass_b");

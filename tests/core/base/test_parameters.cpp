@@ -119,6 +119,23 @@ TEST(Parameters, DescribeListsEveryGroup) {
         EXPECT_NE(text.find(key), std::string::npos) << key;
 }
 
+// The SURF-flow profile (the depth of the thesis, and of srs before issue 20)
+// differs from the defaults in exactly the flow source and the unreliable rows.
+TEST(Parameters, SurfDepthProfile) {
+    std::ifstream in(SRS_SOURCE_DIR "/resources/params/surf_depth.json");
+    ASSERT_TRUE(in.good());
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto p = srs::parametersFromJson(json, "surf_depth.json");
+    EXPECT_EQ(p.depth.flowSource, srs::FlowSource::Surf);
+    EXPECT_FALSE(p.depth.keepUnreliableWithoutDepth);
+    srs::Parameters back = p;
+    const srs::Parameters defaults;
+    back.depth.flowSource = defaults.depth.flowSource;
+    back.depth.keepUnreliableWithoutDepth = defaults.depth.keepUnreliableWithoutDepth;
+    EXPECT_EQ(srs::encodingHash(back), srs::encodingHash(defaults));
+    EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));
+}
+
 // The precise-depth profile shipped in resources/ parses, turns both
 // additions on, and leaves the thesis defaults of everything else.
 TEST(Parameters, PreciseDepthProfile) {
@@ -136,8 +153,11 @@ TEST(Parameters, PreciseDepthProfile) {
     EXPECT_EQ(defaults.depth.refineRowNeighbours, 0);  // y2 from SURF
     EXPECT_EQ(p.depth.consistencyNeighbours, 8);
     EXPECT_EQ(p.depth.consistencySupport, 3);
-    EXPECT_TRUE(p.depth.keepUnreliableWithoutDepth);  // keeps the keypoints for the decision
-    EXPECT_FALSE(defaults.depth.keepUnreliableWithoutDepth);
+    EXPECT_TRUE(p.depth.keepUnreliableWithoutDepth);         // keeps the keypoints for the decision
+    EXPECT_TRUE(defaults.depth.keepUnreliableWithoutDepth);  // so do the defaults (issue 20)
+    // the profile measures the SURF match, as the thesis does; the defaults read the dense flow
+    EXPECT_EQ(p.depth.flowSource, srs::FlowSource::Surf);
+    EXPECT_EQ(defaults.depth.flowSource, srs::FlowSource::SurfAndDense);
     EXPECT_EQ(p.features.dRatio, defaults.features.dRatio);
     EXPECT_EQ(p.decision.dMin, defaults.decision.dMin);
     EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));  // another encoding

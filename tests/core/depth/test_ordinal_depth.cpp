@@ -180,13 +180,24 @@ TEST(OrdinalDepth, AutoDirectionWithoutAMajorityGivesNoDepth) {
     EXPECT_EQ(m.kept.size(), 27u);
 }
 
-TEST(OrdinalDepth, VerticalMotionWarns) {
+TEST(OrdinalDepth, VerticalMotionGivesNoDepth) {
     std::vector<FlowCorrespondence> c;
     for (int i = 0; i < 30; ++i)
         c.push_back(moved(20.0f * i, 200, 1.0f + 0.1f * (i % 5), 12));
+    // auto (the default): not a sideways pair, so no order at all
     const OrdinalDepthResult r = estimateOrdinalDepth(c, kFrame, DepthParameters{});
     EXPECT_TRUE(hasWarning(r, "vertical motion dominates"));
-    EXPECT_TRUE(r.hasDepth());  // still a depth from the horizontal flow
+    EXPECT_TRUE(hasWarning(r, "not a sideways pair: no depth"));
+    EXPECT_TRUE(r.verticalMotion);
+    EXPECT_EQ(r.motion, SidewaysMotion::Auto);
+    EXPECT_FALSE(r.hasDepth());
+    // the thesis's fixed direction still takes the depth from the horizontal flow
+    DepthParameters thesis;
+    thesis.cameraMovesRight = SidewaysMotion::Right;
+    const OrdinalDepthResult t = estimateOrdinalDepth(c, kFrame, thesis);
+    EXPECT_TRUE(hasWarning(t, "the ordinal depth uses the horizontal flow only"));
+    EXPECT_FALSE(t.verticalMotion);
+    EXPECT_TRUE(t.hasDepth());
     // Mostly horizontal motion: no such warning.
     std::vector<FlowCorrespondence> h;
     for (int i = 0; i < 30; ++i)

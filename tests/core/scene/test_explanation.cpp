@@ -23,8 +23,10 @@ TEST(Explanation, SwappedPairWithTheThesisDirectionNamesTheKeypointsAsTheCause) 
     for (const char* f : {"aloeL.jpg", "aloeR.jpg", "graf1.png", "box.png"})
         if (!fs::exists(d / f))
             GTEST_SKIP() << f << " not installed (opencv-doc)";
-    srs::Parameters thesis;
+    srs::Parameters thesis;  // the thesis's depth: its direction, the SURF match's flow
     thesis.depth.cameraMovesRight = srs::SidewaysMotion::Right;
+    thesis.depth.flowSource = srs::FlowSource::Surf;
+    thesis.depth.keepUnreliableWithoutDepth = false;
     std::vector<srs::ReferenceScene> refs;
     refs.push_back(
         {"aloe", "aloe",

@@ -4,6 +4,7 @@
 // the thesis's fixed direction (true) drops the flows that point "the wrong way".
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "srs/scene/scene_encoder.hpp"
@@ -36,10 +37,27 @@ bool warned(const srs::SceneEncoding& e, const std::string& text) {
 /// same as declaring each order's motion explicitly, about as many salient
 /// keypoints; with the thesis's fixed direction the order that moved left loses
 /// most of them. `firstMovesRight`: what the frames are known to be.
-void expectEitherOrderWorks(const char* first, const char* second, bool firstMovesRight) {
+/// The same rows, a NaN d_prox (depth unknown) equal to a NaN.
+bool sameRows(const std::vector<srs::SceneKeypoint>& a, const std::vector<srs::SceneKeypoint>& b) {
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        srs::SceneKeypoint x = a[i], y = b[i];
+        if (std::isnan(x.dProx) != std::isnan(y.dProx))
+            return false;
+        if (std::isnan(x.dProx))
+            x.dProx = y.dProx = 0;
+        if (!(x == y))
+            return false;
+    }
+    return true;
+}
+
+void expectEitherOrderWorks(const char* first, const char* second, bool firstMovesRight,
+                            const srs::Parameters& base = {}) {
     const char* a = firstMovesRight ? first : second;  // the order the camera moved right
     const char* b = firstMovesRight ? second : first;
-    srs::Parameters automatic;  // camera_moves_right = auto
+    const srs::Parameters& automatic = base;  // camera_moves_right = auto
     const auto right = srs::encodeScene(pair(a, b), automatic);
     const auto reversed = srs::encodeScene(pair(b, a), automatic);
     ASSERT_TRUE(right.cell.hasDepth);
@@ -48,11 +66,13 @@ void expectEitherOrderWorks(const char* first, const char* second, bool firstMov
     EXPECT_EQ(reversed.cell.motion, srs::SidewaysMotion::Left);
     EXPECT_TRUE(warned(reversed, "frames in the other order"));
     // auto gives what declaring the motion gives
-    srs::Parameters left;
+    srs::Parameters left = base;
     left.depth.cameraMovesRight = srs::SidewaysMotion::Left;
     const auto declared = srs::encodeScene(pair(b, a), left);
     for (std::size_t c = 0; c < 3; ++c)
-        EXPECT_EQ(declared.cell.channels[c].keypoints, reversed.cell.channels[c].keypoints);
+        EXPECT_TRUE(
+            sameRows(declared.cell.channels[c].keypoints, reversed.cell.channels[c].keypoints))
+            << "channel " << c;
     const double n = static_cast<double>(right.cell.keypointCount());
     const double m = static_cast<double>(reversed.cell.keypointCount());
     std::printf("%s then %s: %g salient keypoints; reversed %g\n", a, b, n, m);
@@ -61,7 +81,7 @@ void expectEitherOrderWorks(const char* first, const char* second, bool firstMov
     EXPECT_NEAR(m / n, 1.0, 0.15);
     // the thesis's fixed direction loses most of the reversed pair's flows: no depth at
     // all, or depth for fewer than half as many keypoints
-    srs::Parameters thesis;
+    srs::Parameters thesis = base;
     thesis.depth.cameraMovesRight = srs::SidewaysMotion::Right;
     const auto fixedReversed = srs::encodeScene(pair(b, a), thesis);
     if (fixedReversed.cell.hasDepth) {
@@ -81,8 +101,18 @@ TEST(FrameOrder, LeftRightInEitherOrder) {
         GTEST_SKIP() << "left/right not installed (opencv-doc)";
     // opencv-doc's left.jpg is the view from the right: the scene moves right from
     // left.jpg to right.jpg (seen in the flows, and the thesis's fixed direction
-    // keeps (right.jpg, left.jpg) whole)
-    expectEitherOrderWorks("left.jpg", "right.jpg", false);
+    // keeps (right.jpg, left.jpg) whole). Its disparities reach a quarter of the
+    // width, beyond the dense flow (no salient flow passes its forward-backward
+    // check), so the direction logic is checked on the SURF match's flow.
+    srs::Parameters surfFlow;
+    surfFlow.depth.flowSource = srs::FlowSource::Surf;
+    surfFlow.depth.keepUnreliableWithoutDepth = false;
+    expectEitherOrderWorks("left.jpg", "right.jpg", false, surfFlow);
+    // the default: depth unknown, saying why, rather than the SURF matches' order
+    const auto dense = srs::encodeScene(pair("right.jpg", "left.jpg"), srs::Parameters{});
+    EXPECT_FALSE(dense.cell.hasDepth);
+    EXPECT_TRUE(warned(dense, "failed its forward-backward check"));
+    EXPECT_TRUE(warned(dense, "a baseline too wide"));
 }
 
 // The newcomer's query of issue 16: aloeR + aloeL against a database holding

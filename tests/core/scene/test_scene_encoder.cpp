@@ -186,6 +186,15 @@ srs::Parameters singleThreaded() {
     return p;
 }
 
+/// resources/params/surf_depth.json (the SURF match's flow, as the thesis measures it),
+/// single-threaded.
+srs::Parameters surfDepthParameters() {
+    srs::Parameters p = singleThreaded();
+    p.depth.flowSource = srs::FlowSource::Surf;
+    p.depth.keepUnreliableWithoutDepth = false;
+    return p;
+}
+
 }  // namespace
 
 // ---- depth order against a known truth ------------------------------------
@@ -244,61 +253,73 @@ TEST(SceneEncoder, LayeredSceneDepthOrderOverTheWholeFrame) {
     }
 }
 
-// Issue 5's target on the salient-SURF keypoints (the ROIs of S_dm), default
-// parameters. Disabled because the encoder misses it today (docs/encoding.md,
-// "Measured"): pass (b) re-runs RANSAC on the few salient matches of each
-// channel, and below features.ransac_min_points (20) the channel loses its
-// depth; where depth survives, 20-60 keypoints remain and one or two
-// mismatches at an occlusion boundary cost 0.05-0.15 of ρ each. Run with
-// --gtest_also_run_disabled_tests.
-TEST(SceneEncoder, DISABLED_LayeredSceneDepthOrderOfTheSalientKeypoints) {
+// Issues 5 and 20: the salient-SURF keypoints (the ROIs of S_dm) with the
+// default parameters order the generated disparity at ρ ≥ 0.95 in every scene
+// (measured 0.968-0.998, mean 0.990), and better on average than the SURF
+// match's own flow (measured: mean 0.944, 5 of 9 scenes at 0.95; one or two
+// mismatches at an occlusion boundary cost 0.05-0.15 of ρ each).
+TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypoints) {
+    double sumDefault = 0, sumSurf = 0;
+    int scenes = 0;
     for (std::uint64_t seed : {101u, 102u, 103u})
         for (int planes = 3; planes <= 5; ++planes) {
             const LayeredScene s = layeredScene(planes, seed);
             const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f1, s.f2), singleThreaded());
+            const srs::SceneEncoding surf =
+                srs::encodeScene(captureOf(s.f1, s.f2), surfDepthParameters());
             const DepthScore score = scoreDepth(e.cell, s.disparity);
+            const DepthScore base = scoreDepth(surf.cell, s.disparity);
             std::printf(
-                "layered scene, seed %d, %d planes, salient: depth %d, %zu keypoints, rho %.4f\n",
-                static_cast<int>(seed), planes, e.cell.hasDepth ? 1 : 0, score.keypoints,
-                score.rho);
-            EXPECT_TRUE(e.cell.hasDepth) << joined(e.warnings);
+                "layered scene, seed %d, %d planes, salient: %zu keypoints rho %.4f; SURF flow "
+                "%zu keypoints rho %.4f\n",
+                static_cast<int>(seed), planes, score.keypoints, score.rho, base.keypoints,
+                base.rho);
+            ASSERT_TRUE(e.cell.hasDepth) << joined(e.warnings);
+            EXPECT_GE(score.keypoints, 40u);
             EXPECT_GE(score.rho, 0.95) << "seed " << seed << ", " << planes << " planes";
+            sumDefault += score.rho;
+            sumSurf += base.rho;
+            ++scenes;
         }
+    RecordProperty("mean_rho_defaults", std::to_string(sumDefault / scenes));
+    RecordProperty("mean_rho_surf_flow", std::to_string(sumSurf / scenes));
+    EXPECT_GT(sumDefault, sumSurf);
 }
 
 // The same scenes with the precise-depth profile (resources/params/
 // precise_depth.json: ZNCC refinement with the 2-D sub-pixel alignment, and
-// the local flow consistency) against the defaults, on the generated
-// disparity: issue 5's ρ ≥ 0.95 in every scene (measured: 0.952-0.997, mean
-// 0.981; the defaults reach it in 5 of 9, mean 0.944), and the profile beats
-// the defaults on average.
+// the local flow consistency, on the SURF match's flow) against that flow
+// alone: issue 5's ρ ≥ 0.95 in every scene (measured: 0.952-0.997, mean
+// 0.981; the SURF flow alone reaches it in 5 of 9, mean 0.944), and the
+// profile beats the SURF flow alone on average.
 TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypointsPreciseDepth) {
     const srs::Parameters precise = preciseDepthParameters();
-    double sumPrecise = 0, sumDefaults = 0;
+    double sumPrecise = 0, sumSurf = 0;
     int scenes = 0;
     for (std::uint64_t seed : {101u, 102u, 103u})
         for (int planes = 3; planes <= 5; ++planes) {
             const LayeredScene s = layeredScene(planes, seed);
             const srs::SceneEncoding e = srs::encodeScene(captureOf(s.f1, s.f2), precise);
-            const srs::SceneEncoding d = srs::encodeScene(captureOf(s.f1, s.f2), singleThreaded());
+            const srs::SceneEncoding d =
+                srs::encodeScene(captureOf(s.f1, s.f2), surfDepthParameters());
             ASSERT_TRUE(e.cell.hasDepth) << joined(e.warnings);
             const DepthScore score = scoreDepth(e.cell, s.disparity);
             const DepthScore base = scoreDepth(d.cell, s.disparity);
             std::printf(
                 "layered scene, seed %d, %d planes: precise depth %zu keypoints rho %.4f; "
-                "defaults %zu keypoints rho %.4f\n",
+                "SURF flow %zu keypoints rho %.4f\n",
                 static_cast<int>(seed), planes, score.keypoints, score.rho, base.keypoints,
                 base.rho);
             EXPECT_GE(score.rho, 0.95) << "seed " << seed << ", " << planes << " planes";
             sumPrecise += score.rho;
-            sumDefaults += base.rho;
+            sumSurf += base.rho;
             ++scenes;
         }
-    const double meanPrecise = sumPrecise / scenes, meanDefaults = sumDefaults / scenes;
-    std::printf("mean rho: precise depth %.4f, defaults %.4f\n", meanPrecise, meanDefaults);
+    const double meanPrecise = sumPrecise / scenes, meanSurf = sumSurf / scenes;
+    std::printf("mean rho: precise depth %.4f, SURF flow %.4f\n", meanPrecise, meanSurf);
     RecordProperty("mean_rho_precise", std::to_string(meanPrecise));
-    RecordProperty("mean_rho_defaults", std::to_string(meanDefaults));
-    EXPECT_GT(meanPrecise, meanDefaults);
+    RecordProperty("mean_rho_surf_flow", std::to_string(meanSurf));
+    EXPECT_GT(meanPrecise, meanSurf);
 }
 
 // depth.keep_unreliable_without_depth: the keypoints whose flow fails the
@@ -407,6 +428,24 @@ TEST(SceneEncoder, VerticalMoveWarns) {
                 anyWarningContains(e.warnings, "no horizontal displacement"))
         << joined(e.warnings);
     EXPECT_FALSE(e.cell.hasDepth) << joined(e.warnings);
+    // Issue 20: a sideways pair (6-30 px of parallax) moved 40 px down as well is
+    // not a sideways pair: no depth at all, never an order from its horizontal flow.
+    cv::Mat down;
+    const cv::Mat lower = (cv::Mat_<double>(2, 3) << 1, 0, 0, 0, 1, 40);
+    cv::warpAffine(s.f2, down, lower, s.f2.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    const srs::SceneEncoding d = srs::encodeScene(captureOf(s.f1, down), singleThreaded());
+    EXPECT_FALSE(d.cell.hasDepth) << joined(d.warnings);
+    EXPECT_TRUE(anyWarningContains(d.warnings, "moved vertically, not sideways"))
+        << joined(d.warnings);
+    for (const auto& m : d.cell.channels)
+        for (const auto& k : m.keypoints)
+            EXPECT_EQ(k.dProx, 0.0f);  // z unavailable, as for a single frame
+    // the thesis's fixed direction still orders the pair by its horizontal flow
+    srs::Parameters thesis = surfDepthParameters();
+    thesis.depth.cameraMovesRight = srs::SidewaysMotion::Right;
+    const srs::SceneEncoding t = srs::encodeScene(captureOf(s.f1, down), thesis);
+    EXPECT_TRUE(anyWarningContains(t.warnings, "the ordinal depth uses the horizontal flow only"))
+        << joined(t.warnings);
 }
 
 TEST(SceneEncoder, FramesOfDifferentSizesAreAnErrorNamingBothFiles) {

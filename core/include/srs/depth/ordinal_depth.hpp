@@ -57,6 +57,10 @@ struct OrdinalDepthResult {
     /// the sign of the median horizontal flow; Auto when that was ambiguous (then no flow is
     /// kept: no depth).
     SidewaysMotion motion = SidewaysMotion::Right;
+    /// camera_moves_right = auto: the vertical flow dominates (median |v| > median |u|), so the
+    /// pair is not a sideways one and has no depth (motion stays Auto). With a fixed direction
+    /// (the thesis's) the depth still comes from the horizontal flow, with a warning.
+    bool verticalMotion = false;
     cv::Mat sparseProximity;  ///< D_prox, CV_32F frameSize, 0 where no keypoint
     cv::Mat denseProximity;   ///< D̂_prox, CV_32F frameSize, in (0, 1], nearer = larger
     std::vector<std::string> warnings;

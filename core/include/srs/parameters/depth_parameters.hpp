@@ -16,6 +16,14 @@ enum class SidewaysMotion {
     Auto = 2,   ///< "auto": the sign of the median horizontal flow decides (issue 16)
 };
 
+/// Where the salient keypoints' flow comes from (depth.flow_source, issue 20).
+enum class FlowSource {
+    Surf = 0,          ///< "surf": the matched f2 SURF keypoint (the thesis, sec 5.2.2)
+    Dense = 1,         ///< "dense": the dense DIS flow at the f1 keypoint, forward-backward checked
+    SurfAndDense = 2,  ///< "surf_and_dense": the dense flow, trusted only where SURF's agrees
+    Tracked = 3,  ///< "tracked": the SURF match refined by pyramidal LK, forward-backward checked
+};
+
 struct DepthParameters {
     double focalLengthPx = 700.0;  ///< f in eq 5.5 (cancels in the normalised depth when ω_y = 0)
     double omegaY = 0.0;           ///< ω_y in eq 5.5, radians per frame pair (App. B: 0)
@@ -63,7 +71,19 @@ struct DepthParameters {
     /// check (and is not replaced): true keeps it in the Scene matrix with its depth
     /// unknown (d_prox NaN: its x and y take part in the decision, its z does
     /// not); false drops it.
-    bool keepUnreliableWithoutDepth = false;
+    bool keepUnreliableWithoutDepth = true;  // issue 20 (false before, and the thesis)
+    // The dense flow (project addition, docs/depth.md "Dense flow"): the salient
+    // keypoints' flow read from OpenCV's DIS optical flow of the pair.
+    FlowSource flowSource = FlowSource::SurfAndDense;  // issue 20; surf: the thesis
+    int denseFlowPreset = 2;              ///< DIS preset: 0 ultrafast, 1 fast, 2 medium
+    int denseFlowFinestScale = 0;         ///< DIS finest pyramid level (0: full size; -1: preset's)
+    int denseFlowPatchStride = -1;        ///< DIS patch stride (px); -1: the preset's
+    int denseFlowDescentIterations = -1;  ///< DIS gradient-descent steps; -1: the preset's
+    int denseFlowRefinementIterations = -1;  ///< DIS variational refinement steps; -1: preset's
+    double denseForwardBackwardPx = 0.5;     ///< forward-backward error above this: not trusted
+    int denseSampleRadius = 0;               ///< median over the trusted pixels this far around
+    double denseAgreementPx = 2.0;           ///< surf_and_dense: |u_dense − u_SURF| allowed
+    bool densePassA = false;  ///< pass (a)'s flows (D̂_prox) from the dense flow too
 };
 
 void describe(DepthParameters& p, FieldVisitor& v);

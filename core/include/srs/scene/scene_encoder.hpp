@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "srs/depth/dense_flow.hpp"
 #include "srs/depth/ordinal_depth.hpp"
 #include "srs/features/channel_keypoints.hpp"
 #include "srs/features/descriptor_matcher.hpp"
@@ -77,6 +78,7 @@ struct ChannelFlow {
     int poorlyCorrelated = 0;  ///< epipolar inliers failing the ZNCC refinement
     int replaced = 0;          ///< of the failing ones, given their neighbours' median flow
     int keptWithoutDepth = 0;  ///< of the failing ones, kept with d_prox unknown
+    int denseUntrusted = 0;    ///< epipolar inliers whose dense flow failed its checks
 };
 
 /// Everything the encoder computed.
@@ -99,6 +101,8 @@ struct SceneEncoding {
         correspondences;  ///< pooled verified matches of the salient keypoints
     std::vector<Channel> correspondenceChannel;  ///< channel of each correspondence
     std::optional<OrdinalDepthResult> depth;     ///< d_prox and AHC layers of the salient keypoints
+    /// The pair's dense flow both ways (depth.flow_source dense or surf_and_dense).
+    std::optional<DenseFlowField> denseFlow;
     /// Per channel, the keypoints1 index of each Scene-matrix row.
     std::array<std::vector<int>, 3> sceneKeypointIndex;
     SaliencyResult saliency;  ///< S_m, D̂_prox, S_dm and every map
@@ -119,7 +123,8 @@ struct SceneEncoding {
     std::map<std::string, double>
         timingMs;  ///< per stage, wall clock (their sum: the whole encoding)
     /// Time inside the tasks of the concurrent stage "surf_saliency_map_pass_a",
-    /// summed per kind ("surf_f1", "surf_f2", "saliency_map", "match_pass_a"); single-threaded
+    /// summed per kind ("surf_f1", "surf_f2", "saliency_map", "dense_flow", "match_pass_a");
+    /// single-threaded
     /// they add up to that stage.
     std::map<std::string, double> taskMs;
     EncodingOptions options;

@@ -1,0 +1,79 @@
+#pragma once
+// Dense optical flow of the sideways frame pair, read at the salient keypoints
+// (issue 20; docs/depth.md "Dense flow"). The thesis obtains depth from the
+// optical flow of the keypoints (sec 5.2.2-5.2.3) and measures it by matching
+// SURF keypoints of f1 and f2; their independent localisation and the
+// mismatches along the horizontal epipolar line are what reorder the depths.
+// Here OpenCV's DIS optical flow (Kroeger et al. 2016) is computed f1→f2 and
+// f2→f1 over the whole frame, and a keypoint's flow is the forward flow at its
+// f1 position. The flow is trusted only when it comes back: the backward flow
+// at the end point must undo it within a tolerance (a forward-backward check,
+// which fails at occlusions and on textureless or repetitive surfaces).
+#include <opencv2/core.hpp>
+#include <span>
+#include <vector>
+
+#include "srs/depth/flow_correspondence.hpp"
+
+namespace srs {
+
+struct DenseFlowParameters {
+    /// DIS preset: 0 ultrafast, 1 fast, 2 medium (cv::DISOpticalFlow::PRESET_*).
+    int preset = 2;
+    /// The finest pyramid level DIS estimates (0: full resolution; -1: the preset's own,
+    /// 1 for medium, 2 for fast and ultrafast).
+    int finestScale = 0;
+    int patchStride = -1;           ///< px between DIS patches; -1: the preset's (3 for medium)
+    int descentIterations = -1;     ///< DIS gradient-descent steps per patch; -1: the preset's
+    int refinementIterations = -1;  ///< DIS variational refinement steps; -1: the preset's
+    /// |forward(p) + backward(p + forward(p))| above this many pixels: not trusted.
+    double forwardBackwardTolerancePx = 0.5;
+    /// The flow's value is taken as the median over the (2r+1)² pixels around
+    /// the keypoint whose own forward-backward check passes; 0: the keypoint's pixel only.
+    int sampleRadius = 0;
+};
+
+/// The dense flow of a pair, both ways (CV_32FC2, (dx, dy) per pixel of the source frame).
+struct DenseFlowField {
+    cv::Mat forward;   ///< f1 → f2, at f1's pixels of the region
+    cv::Mat backward;  ///< f2 → f1, at f2's pixels of the region
+    cv::Rect region;   ///< the part of both frames the flow covers (frame pixels)
+};
+
+/// grey1, grey2: CV_8U single-channel frames of equal size. The flow is
+/// computed over `region` of both (empty: the whole frames), where the
+/// keypoints and their flows lie (a crop has fewer pyramid levels, so DIS
+/// then misses the longer flows: docs/depth.md). Deterministic
+/// (DIS runs the same arithmetic whatever the thread count).
+[[nodiscard]] DenseFlowField computeDenseFlow(const cv::Mat& grey1, const cv::Mat& grey2,
+                                              const DenseFlowParameters& parameters,
+                                              cv::Rect region = {});
+
+/// One direction of it: DIS from `from` to `to` (CV_32FC2, at `from`'s pixels).
+[[nodiscard]] cv::Mat denseFlowOneWay(const cv::Mat& from, const cv::Mat& to,
+                                      const DenseFlowParameters& parameters);
+
+/// The dense flow read at one f1 position.
+struct DenseFlowSample {
+    float x2 = 0, y2 = 0;            ///< the end point in f2
+    float forwardBackwardError = 0;  ///< px; at the sample position (bilinear)
+    bool trusted = false;            ///< inside the frame and within the tolerance
+};
+
+[[nodiscard]] DenseFlowSample sampleDenseFlow(const DenseFlowField& field, float x1, float y1,
+                                              const DenseFlowParameters& parameters);
+
+/// Pyramidal Lucas-Kanade (cv::calcOpticalFlowPyrLK) from each f1 position,
+/// started at its given f2 position, then back from where it arrived: `trusted`
+/// when LK converged both ways and the round trip ends within
+/// forwardBackwardTolerancePx of the start.
+struct TrackedFlowParameters {
+    int window = 21;  ///< LK window side (px)
+    int levels = 3;   ///< pyramid levels above the frame
+    double forwardBackwardTolerancePx = 0.5;
+};
+[[nodiscard]] std::vector<DenseFlowSample> trackFlows(const cv::Mat& grey1, const cv::Mat& grey2,
+                                                      std::span<const FlowCorrespondence> flows,
+                                                      const TrackedFlowParameters& parameters);
+
+}  // namespace srs
