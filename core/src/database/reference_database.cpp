@@ -47,8 +47,24 @@ const char* const kMigrations[] = {
 };
 static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kDatabaseSchemaVersion);
 
+/// How long a writer waits for another one (sqlite3_busy_timeout), in ms.
+constexpr int kBusyTimeoutMs = 5000;
+
+/// The message of a lock held by someone else, after waiting kBusyTimeoutMs.
+std::string lockedMessage(const std::filesystem::path& file) {
+    return file.string() + ": the database is locked by another process (another srs, or the " +
+           "studio, is writing to it; waited " + std::to_string(kBusyTimeoutMs / 1000) +
+           " s): try again when it has finished";
+}
+
+bool isBusy(int rc) {
+    return (rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED;
+}
+
 [[noreturn]] void fail(sqlite3* db, const std::filesystem::path& file, const std::string& what,
                        ErrorKind kind = ErrorKind::Io) {
+    if (db && isBusy(sqlite3_extended_errcode(db)))
+        throw Error(ErrorKind::Io, lockedMessage(file));
     throw Error(kind, file.string() + ": " + what +
                           (db ? std::string(" (") + sqlite3_errmsg(db) + ")" : ""));
 }
@@ -117,9 +133,11 @@ class Statement {
 
 void exec(sqlite3* db, const std::filesystem::path& file, const char* sql) {
     char* message = nullptr;
-    if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
+    if (const int rc = sqlite3_exec(db, sql, nullptr, nullptr, &message); rc != SQLITE_OK) {
         const std::string m = message ? message : "unknown error";
         sqlite3_free(message);
+        if (isBusy(rc))
+            throw Error(ErrorKind::Io, lockedMessage(file));
         throw Error(ErrorKind::Io, file.string() + ": " + m + " in \"" + sql + "\"");
     }
 }
@@ -168,7 +186,7 @@ std::string hashHex(std::uint64_t h) {
 }
 
 void configure(sqlite3* db, const std::filesystem::path& file) {
-    sqlite3_busy_timeout(db, 5000);
+    sqlite3_busy_timeout(db, kBusyTimeoutMs);
     exec(db, file, "PRAGMA foreign_keys = ON");
     exec(db, file, "PRAGMA journal_mode = WAL");
     exec(db, file, "PRAGMA synchronous = NORMAL");
@@ -263,11 +281,19 @@ ReferenceDatabase ReferenceDatabase::create(const std::filesystem::path& file) {
         file.string().c_str(), &raw,
         SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, nullptr);
     ReferenceDatabase db(file, raw);
-    if (rc != SQLITE_OK)
-        fail(raw, file, "cannot create the database");
-    configure(raw, file);
-    exec(raw, file, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
-    migrate(raw, file, 0);
+    try {
+        if (rc != SQLITE_OK)
+            fail(raw, file, "cannot create the database");
+        configure(raw, file);
+        exec(raw, file, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
+        migrate(raw, file, 0);
+    } catch (...) {
+        // a half-made database is not left behind (a later create would say "already exists")
+        db.db_.reset();
+        for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+            std::filesystem::remove(file.string() + suffix, ec);
+        throw;
+    }
     return db;
 }
 
@@ -286,6 +312,14 @@ ReferenceDatabase ReferenceDatabase::open(const std::filesystem::path& file) {
     try {
         appId = pragmaInt(raw, file, "PRAGMA application_id");
     } catch (const Error&) {
+        const int code = sqlite3_extended_errcode(raw) & 0xff;
+        if (code == SQLITE_CANTOPEN || code == SQLITE_READONLY || code == SQLITE_PERM)
+            throw Error(ErrorKind::Io,
+                        file.string() + ": cannot be opened for writing (" + sqlite3_errmsg(raw) +
+                            "): is the file or its folder read-only? srs needs to create its "
+                            "-wal and -shm files beside it");
+        if (isBusy(code))
+            throw Error(ErrorKind::Io, lockedMessage(file));
         throw Error(ErrorKind::Corrupt, file.string() + ": not an SQLite database, or damaged");
     }
     if (appId != kApplicationId)

@@ -386,3 +386,70 @@ TEST(ReferenceDatabase, ARemovedSceneComesBackWithItsIdAndCreationTime) {
     const auto e = db.addScene(makeScene("e", 3, 5));
     EXPECT_GT(e, d);
 }
+
+// Issue 19: four processes add scenes to one database at the same time. Each
+// write waits for the others (the busy timeout), so every scene is committed
+// and the file stays whole.
+TEST(ReferenceDatabase, ConcurrentWritersInSeveralProcessesAllCommit) {
+    TempDir dir;
+    const auto path = dir / "shared.srsdb";
+    { auto db = srs::ReferenceDatabase::create(path); }
+    constexpr int kWriters = 4, kScenesEach = 6;
+    std::vector<pid_t> children;
+    for (int w = 0; w < kWriters; ++w) {
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            int code = 0;
+            try {
+                auto db = srs::ReferenceDatabase::open(path);
+                for (int i = 0; i < kScenesEach; ++i)
+                    db.addScene(makeScene("w" + std::to_string(w) + "_" + std::to_string(i), 200,
+                                          static_cast<std::uint64_t>(w * 100 + i)));
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "writer %d: %s\n", w, e.what());
+                code = 1;
+            }
+            ::_exit(code);
+        }
+        children.push_back(child);
+    }
+    for (const pid_t child : children) {
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        ASSERT_TRUE(WIFEXITED(status));
+        EXPECT_EQ(WEXITSTATUS(status), 0) << "a writer failed (its message is on stderr)";
+    }
+    auto db = srs::ReferenceDatabase::open(path);  // runs quick_check
+    EXPECT_EQ(db.listScenes().size(), static_cast<std::size_t>(kWriters * kScenesEach));
+}
+
+// A write lock another process holds longer than the busy timeout is named as
+// such (before: 'database is locked in "BEGIN IMMEDIATE"'), and nothing is lost.
+TEST(ReferenceDatabase, AWriteLockHeldElsewhereIsNamedAfterTheWait) {
+    TempDir dir;
+    const auto path = dir / "locked.srsdb";
+    {
+        auto db = srs::ReferenceDatabase::create(path);
+        db.addScene(makeScene("first", 20, 1));
+    }
+    sqlite3* holder = nullptr;
+    ASSERT_EQ(sqlite3_open(path.string().c_str(), &holder), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(holder, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
+    auto db = srs::ReferenceDatabase::open(path);
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        db.addScene(makeScene("second", 20, 2));
+        FAIL() << "written past another connection's write lock";
+    } catch (const srs::Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("locked by another process"), std::string::npos) << m;
+        EXPECT_NE(m.find(path.string()), std::string::npos) << m;
+    }
+    EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(4500))
+        << "gave up before the busy timeout";
+    sqlite3_exec(holder, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_close(holder);
+    db.addScene(makeScene("second", 20, 2));  // free again: it goes through
+    EXPECT_EQ(db.listScenes().size(), 2u);
+}

@@ -18,7 +18,9 @@
 
 #include "srs/decision/rank_correlation.hpp"
 #include "srs/error.hpp"
+#include "srs/scene/explanation.hpp"
 #include "srs/scene/scene_encoder.hpp"
+#include "srs/scene/scene_query.hpp"
 
 namespace {
 
@@ -440,6 +442,16 @@ TEST(SceneEncoder, VerticalMoveWarns) {
     for (const auto& m : d.cell.channels)
         for (const auto& k : m.keypoints)
             EXPECT_EQ(k.dProx, 0.0f);  // z unavailable, as for a single frame
+    // the explanation of a query of it says why it has no depth
+    const srs::Parameters p = singleThreaded();
+    const std::vector<srs::ReferenceScene> refs{{"ref", "ref", e.cell}};
+    const auto q = srs::queryScene(d.cell, refs, p, srs::Variant{}, 0);
+    const auto x = srs::explainQuery(d.cell, &d, refs, &q.comparisons, q.trace, p);
+    bool said = false;
+    for (const auto& f : x.findings)
+        said = said || (f.code == "encoding.no_depth" &&
+                        f.message.find("moved vertically, not sideways") != std::string::npos);
+    EXPECT_TRUE(said);
     // the thesis's fixed direction still orders the pair by its horizontal flow
     srs::Parameters thesis = surfDepthParameters();
     thesis.depth.cameraMovesRight = srs::SidewaysMotion::Right;
