@@ -245,7 +245,7 @@ void setupDb(CLI::App& app) {
     exportCmd->add_option("dir", o->dir, "output folder")->required();
     exportCmd->callback([o] {
         const auto d = ReferenceDatabase::open(o->db);
-        std::filesystem::create_directories(o->dir);
+        makeOutputFolder(o->dir);
         nlohmann::ordered_json all = nlohmann::ordered_json::array();
         for (const auto& s : d.listScenes()) {
             const auto r = d.scene(s.id);

@@ -62,7 +62,7 @@ nlohmann::ordered_json summary(const SceneEncoding& e) {
 
 void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture,
                        const std::filesystem::path& dir, nlohmann::ordered_json& index) {
-    std::filesystem::create_directories(dir);
+    makeOutputFolder(dir);
     nlohmann::ordered_json maps;
     auto save = [&](const std::string& key, const cv::Mat& image) {
         if (image.empty())

@@ -145,10 +145,7 @@ void runSaliency(const SaliencyOptions& o) {
                   << " is resized to the working size\n";
     }
     const fs::path dir(o.out);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec)
-        throw Error(ErrorKind::Io, dir.string() + ": cannot create (" + ec.message() + ")");
+    makeOutputFolder(dir);
 
     const auto t0 = std::chrono::steady_clock::now();
     const SaliencyResult s = computeSaliency(image.bgr, p, proximity);

@@ -1,5 +1,6 @@
 // The `srs` command line, run as a user runs it (QProcess): the Appendix C
 // decisions as JSON, the report, and bad input with exit code 2.
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -182,6 +183,37 @@ class CliTest : public QObject {
              "encoded with them"},
         };
         for (const auto& c : cases) {
+            const auto r = srs(c.args);
+            QVERIFY2(r.exitCode == 2, qPrintable(c.args.join(QLatin1Char(' '))));
+            QVERIFY2(r.err.contains(c.expected), r.err.constData());
+            QVERIFY2(!r.err.contains("internal"), r.err.constData());
+        }
+    }
+
+    // Issue 19: a device as input and a file where an output folder goes are named, never
+    // an endless read or "internal error: filesystem error".
+    void specialInputsAndOutputFoldersAreNamed() {
+        QTemporaryDir dir;
+        const QString plain = writeFile(dir, QStringLiteral("plain.txt"), "not a folder");
+        const QString db = dir.filePath(QStringLiteral("e.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
+        const QString image = QStringLiteral(SRS_OPENCV_SAMPLES) + QStringLiteral("/graf1.png");
+        struct Case {
+            QStringList args;
+            QByteArray expected;
+        };
+        const QList<Case> cases = {
+            {{QStringLiteral("decide"), QStringLiteral("/dev/zero")},
+             "/dev/zero: not a regular file"},
+            {{QStringLiteral("db"), QStringLiteral("export"), db, plain},
+             "plain.txt: exists and is not a folder"},
+            {{QStringLiteral("encode"), image, QStringLiteral("-o"),
+              dir.filePath(QStringLiteral("g.srsc")), QStringLiteral("--dump"), plain},
+             "plain.txt: exists and is not a folder"},
+        };
+        for (const auto& c : cases) {
+            if (c.args.contains(image) && !QFileInfo::exists(image))
+                continue;  // opencv-doc not installed
             const auto r = srs(c.args);
             QVERIFY2(r.exitCode == 2, qPrintable(c.args.join(QLatin1Char(' '))));
             QVERIFY2(r.err.contains(c.expected), r.err.constData());

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -159,6 +160,15 @@ MatchStatisticsTable parseMatchStatisticsCsv(std::string_view text, std::string_
 }
 
 MatchStatisticsTable readMatchStatisticsCsv(const std::filesystem::path& file) {
+    // only a regular file of a sane size: a FIFO or /dev/zero would never end
+    constexpr std::uintmax_t kMaxBytes = 256u << 20;
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        throwBadInput(file.string() +
+                      ": not a regular file (a FIFO, a device or a folder), not read");
+    if (std::filesystem::exists(status) && std::filesystem::file_size(file, ec) > kMaxBytes)
+        throwBadInput(file.string() + ": larger than 256 MB, not a Π_s table");
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throw Error(ErrorKind::Io, file.string() + ": cannot open (missing or unreadable)");
