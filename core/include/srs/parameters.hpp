@@ -46,6 +46,10 @@ void saveParameters(const Parameters& p, const std::filesystem::path& file);
 /// Checks cross-field constraints (roi_min <= roi_max, ...); throws Error(BadInput).
 void validate(const Parameters& p);
 
+/// The most RANSAC trials one verification may make (features.ransac_runs ×
+/// features.ransac_max_trials): at most a few seconds of fits per encoding (docs/reliability.md).
+inline constexpr long long kMaxRansacTrials = 100000;
+
 /// 64-bit FNV-1a hash of the parameters that change an encoding (saliency,
 /// features except threads, depth): equal hashes mean a cached encoding is reusable.
 [[nodiscard]] std::uint64_t encodingHash(const Parameters& p);

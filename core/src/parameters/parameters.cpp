@@ -320,6 +320,15 @@ void validate(const Parameters& p) {
         throwBadInput(
             "parameters: features.ransac_points_per_trial must not exceed "
             "features.ransac_min_points");
+    // RANSAC's work, capped at what finishes in seconds (docs/reliability.md): at most
+    // runs x trials fundamental-matrix fits per verification
+    if (static_cast<long long>(p.features.ransacRuns) * p.features.ransacMaxTrials >
+        kMaxRansacTrials)
+        throwBadInput("parameters: features.ransac_runs × features.ransac_max_trials (" +
+                      std::to_string(static_cast<long long>(p.features.ransacRuns) *
+                                     p.features.ransacMaxTrials) +
+                      ") must not exceed " + std::to_string(kMaxRansacTrials) +
+                      ": more does not finish in seconds");
     if (p.features.keypointBudgetMin > 0 && p.features.keypointBudgetMax > 0 &&
         p.features.keypointBudgetMin > p.features.keypointBudgetMax)
         throwBadInput("parameters: features.keypoint_budget_min (" +

@@ -119,6 +119,23 @@ TEST(Parameters, DescribeListsEveryGroup) {
         EXPECT_NE(text.find(key), std::string::npos) << key;
 }
 
+// Issue 19: RANSAC's work is capped so that a verification finishes in
+// seconds; the limit names both keys and the product.
+TEST(Parameters, RansacWorkIsCapped) {
+    EXPECT_NO_THROW((void)srs::parametersFromJson(
+        R"({"features": {"ransac_runs": 5, "ransac_max_trials": 20000}})", "p.json"));
+    try {
+        (void)srs::parametersFromJson(
+            R"({"features": {"ransac_runs": 1000, "ransac_max_trials": 1000000}})", "p.json");
+        FAIL() << "accepted 10^9 trials";
+    } catch (const srs::Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("ransac_runs"), std::string::npos) << m;
+        EXPECT_NE(m.find("ransac_max_trials"), std::string::npos) << m;
+        EXPECT_NE(m.find("1000000000"), std::string::npos) << m;
+    }
+}
+
 // The SURF-flow profile (the depth of the thesis, and of srs before issue 20)
 // differs from the defaults in exactly the flow source and the unreliable rows.
 TEST(Parameters, SurfDepthProfile) {
