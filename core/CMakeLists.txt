@@ -18,6 +18,7 @@ set(SRS_OPENCV opencv_core opencv_imgproc opencv_imgcodecs)
 
 srs_core_stage(base
   SOURCES src/error.cpp
+          src/file_system.cpp
           src/parameters/parameters.cpp
           src/parameters/saliency_parameters.cpp
           src/parameters/feature_parameters.cpp

@@ -31,17 +31,6 @@ std::string hexOf(std::uint64_t value) {
     return b;
 }
 
-void makeOutputFolder(const std::filesystem::path& dir) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(dir, ec);
-    if (std::filesystem::exists(status) && !std::filesystem::is_directory(status))
-        throwBadInput(dir.string() + ": exists and is not a folder (an output folder is needed)");
-    std::filesystem::create_directories(dir, ec);
-    if (ec)
-        throw Error(ErrorKind::Io,
-                    dir.string() + ": cannot create the folder (" + ec.message() + ")");
-}
-
 void writeTextFile(const std::filesystem::path& file, const std::string& text) {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     if (!out)

@@ -24,10 +24,6 @@ namespace srs::cli {
 /// `file` is empty, else into `file` with a "json: FILE" line on `report`.
 void emitJson(const std::string& json, const std::string& file, std::ostream& report);
 
-/// Makes `dir` (and its parents) for output files; Error(BadInput) naming it when it
-/// exists as something other than a folder, Error(Io) when it cannot be made.
-void makeOutputFolder(const std::filesystem::path& dir);
-
 /// Writes text to a file; throws Error(Io) naming the file.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);
 

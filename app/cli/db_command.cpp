@@ -9,6 +9,7 @@
 #include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
+#include "srs/file_system.hpp"
 #include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_cell_file.hpp"
 

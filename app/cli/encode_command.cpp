@@ -10,6 +10,7 @@
 #include "command_registry.hpp"
 #include "srs/error.hpp"
 #include "srs/features/feature_drawing.hpp"
+#include "srs/file_system.hpp"
 #include "srs/image/image_io.hpp"
 #include "srs/image/pictures.hpp"
 #include "srs/scene/scene_cell_file.hpp"

@@ -13,6 +13,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 #include "srs/image/image_io.hpp"
 #include "srs/saliency/saliency_map.hpp"
 #include "srs/saliency/salient_rois.hpp"

@@ -9,6 +9,7 @@
 
 #include "srs/decision/match_statistics_csv.hpp"
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 #include "srs/parameters.hpp"
 
 namespace srs {
@@ -105,12 +106,7 @@ DecisionTableFiles writeDecisionTables(const DecisionTrace& trace,
                                        std::string_view contextJson) {
     // build everything first: a bad JSON argument writes nothing
     const std::string json = decisionTablesToJson(trace, parametersJson, contextJson);
-    std::error_code ec;
-    std::filesystem::create_directories(directory, ec);
-    if (ec || !std::filesystem::is_directory(directory))
-        throw Error(ErrorKind::Io,
-                    directory.string() + ": cannot create the directory" +
-                        (ec ? " (" + ec.message() + ")" : std::string(" (not a directory)")));
+    makeOutputFolder(directory);
     DecisionTableFiles files{directory / "pi.csv", directory / "delta.csv", directory / "xi.csv",
                              directory / "decision.json"};
     writeFile(files.pi, matchStatisticsToCsv(trace.pi));

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 
 namespace srs {
 
@@ -161,13 +162,10 @@ MatchStatisticsTable parseMatchStatisticsCsv(std::string_view text, std::string_
 
 MatchStatisticsTable readMatchStatisticsCsv(const std::filesystem::path& file) {
     // only a regular file of a sane size: a FIFO or /dev/zero would never end
+    requireRegularFile(file, "a Π_s table");
     constexpr std::uintmax_t kMaxBytes = 256u << 20;
     std::error_code ec;
-    const auto status = std::filesystem::status(file, ec);
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-        throwBadInput(file.string() +
-                      ": not a regular file (a FIFO, a device or a folder), not read");
-    if (std::filesystem::exists(status) && std::filesystem::file_size(file, ec) > kMaxBytes)
+    if (const auto bytes = std::filesystem::file_size(file, ec); !ec && bytes > kMaxBytes)
         throwBadInput(file.string() + ": larger than 256 MB, not a Π_s table");
     std::ifstream in(file, std::ios::binary);
     if (!in)

@@ -30,10 +30,7 @@ bool bilinear(const cv::Mat& field, float x, float y, cv::Point2f& out) {
     return true;
 }
 
-/// x1, y1 in frame pixels.
 float roundTripError(const DenseFlowField& field, float x1, float y1, cv::Point2f& forward) {
-    x1 -= static_cast<float>(field.region.x);
-    y1 -= static_cast<float>(field.region.y);
     if (!bilinear(field.forward, x1, y1, forward))
         return std::numeric_limits<float>::infinity();
     cv::Point2f back;
@@ -82,15 +79,8 @@ cv::Mat denseFlowOneWay(const cv::Mat& from, const cv::Mat& to,
 }
 
 DenseFlowField computeDenseFlow(const cv::Mat& grey1, const cv::Mat& grey2,
-                                const DenseFlowParameters& parameters, cv::Rect region) {
-    if (grey1.empty() || grey1.size() != grey2.size())
-        throwBadInput("dense flow: two 8-bit grey frames of equal size are needed");
-    const cv::Rect frame({0, 0}, grey1.size());
-    DenseFlowField field;
-    field.region = region.empty() ? frame : (region & frame);
-    field.forward = denseFlowOneWay(grey1(field.region), grey2(field.region), parameters);
-    field.backward = denseFlowOneWay(grey2(field.region), grey1(field.region), parameters);
-    return field;
+                                const DenseFlowParameters& parameters) {
+    return {denseFlowOneWay(grey1, grey2, parameters), denseFlowOneWay(grey2, grey1, parameters)};
 }
 
 DenseFlowSample sampleDenseFlow(const DenseFlowField& field, float x1, float y1,

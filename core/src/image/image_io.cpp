@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 
 namespace srs {
 
@@ -88,14 +89,7 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
     std::error_code ec;
     if (path.empty())
         throw Error(ErrorKind::Io, "an empty path is not an image");
-    if (!std::filesystem::exists(path, ec))
-        throw Error(ErrorKind::Io, path.string() + ": no such file");
-    if (std::filesystem::is_directory(path, ec))
-        throw Error(ErrorKind::Io, path.string() + ": is a directory, not an image");
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw Error(ErrorKind::Io, path.string() +
-                                       ": not a regular file (a FIFO, a device or a socket), "
-                                       "not read");
+    requireRegularFile(path, "an image");
     {
         std::ifstream probe(path, std::ios::binary);
         if (!probe)

@@ -50,10 +50,7 @@ ChannelKeypoints channelKeypointsOf(const SceneCell& cell, Channel channel) {
     return out;
 }
 
-namespace {
-
-/// Field by field, floats by their bits: a NaN d_prox (depth unknown) equals itself.
-bool sameBits(const std::vector<SceneKeypoint>& a, const std::vector<SceneKeypoint>& b) {
+bool identicalKeypoints(const std::vector<SceneKeypoint>& a, const std::vector<SceneKeypoint>& b) {
     if (a.size() != b.size())
         return false;
     const auto bits = [](float v) { return std::bit_cast<std::uint32_t>(v); };
@@ -68,8 +65,6 @@ bool sameBits(const std::vector<SceneKeypoint>& a, const std::vector<SceneKeypoi
     return true;
 }
 
-}  // namespace
-
 bool identical(const SceneCell& a, const SceneCell& b) {
     if (a.hasDepth != b.hasDepth || a.greyscale != b.greyscale || a.frameSize != b.frameSize ||
         a.workingSize != b.workingSize || a.motion != b.motion ||
@@ -79,7 +74,7 @@ bool identical(const SceneCell& a, const SceneCell& b) {
     for (std::size_t c = 0; c < 3; ++c) {
         const auto& x = a.channels[c];
         const auto& y = b.channels[c];
-        if (!sameBits(x.keypoints, y.keypoints))
+        if (!identicalKeypoints(x.keypoints, y.keypoints))
             return false;
         if (x.descriptors.rows != y.descriptors.rows)
             return false;

@@ -556,8 +556,8 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     const cv::Mat& grey2 = grey[1];
     timer.lap("hsv");
     // Where the salient flows come from (depth.flow_source): the dense flow of
-    // the pair both ways, computed here for pass (a) too (dense_pass_a), else
-    // before pass (b) over the part of the frames its keypoints and flows lie in.
+    // the pair both ways (two tasks of the graph below), or LK from the SURF
+    // matches (tracked); pass (a) reads them too with dense_pass_a.
     const DepthParameters& dp = parameters.depth;
     DenseFlowReading denseB, denseA;
     std::array<cv::Mat, 2> grey8;
@@ -579,7 +579,6 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
         denseB.tracking.forwardBackwardTolerancePx = dp.denseForwardBackwardPx;
         if (!denseB.tracked) {
             e.denseFlow.emplace();  // both ways, in the task graph below
-            e.denseFlow->region = cv::Rect({0, 0}, capture.f1.size());
             denseB.field = &*e.denseFlow;
         }
         if (dp.densePassA)

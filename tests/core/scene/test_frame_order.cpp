@@ -4,7 +4,6 @@
 // the thesis's fixed direction (true) drops the flows that point "the wrong way".
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
 
 #include "srs/scene/scene_encoder.hpp"
@@ -37,22 +36,6 @@ bool warned(const srs::SceneEncoding& e, const std::string& text) {
 /// same as declaring each order's motion explicitly, about as many salient
 /// keypoints; with the thesis's fixed direction the order that moved left loses
 /// most of them. `firstMovesRight`: what the frames are known to be.
-/// The same rows, a NaN d_prox (depth unknown) equal to a NaN.
-bool sameRows(const std::vector<srs::SceneKeypoint>& a, const std::vector<srs::SceneKeypoint>& b) {
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        srs::SceneKeypoint x = a[i], y = b[i];
-        if (std::isnan(x.dProx) != std::isnan(y.dProx))
-            return false;
-        if (std::isnan(x.dProx))
-            x.dProx = y.dProx = 0;
-        if (!(x == y))
-            return false;
-    }
-    return true;
-}
-
 void expectEitherOrderWorks(const char* first, const char* second, bool firstMovesRight,
                             const srs::Parameters& base = {}) {
     const char* a = firstMovesRight ? first : second;  // the order the camera moved right
@@ -70,8 +53,8 @@ void expectEitherOrderWorks(const char* first, const char* second, bool firstMov
     left.depth.cameraMovesRight = srs::SidewaysMotion::Left;
     const auto declared = srs::encodeScene(pair(b, a), left);
     for (std::size_t c = 0; c < 3; ++c)
-        EXPECT_TRUE(
-            sameRows(declared.cell.channels[c].keypoints, reversed.cell.channels[c].keypoints))
+        EXPECT_TRUE(srs::identicalKeypoints(declared.cell.channels[c].keypoints,
+                                            reversed.cell.channels[c].keypoints))
             << "channel " << c;
     const double n = static_cast<double>(right.cell.keypointCount());
     const double m = static_cast<double>(reversed.cell.keypointCount());

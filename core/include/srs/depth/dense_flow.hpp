@@ -35,19 +35,14 @@ struct DenseFlowParameters {
 
 /// The dense flow of a pair, both ways (CV_32FC2, (dx, dy) per pixel of the source frame).
 struct DenseFlowField {
-    cv::Mat forward;   ///< f1 → f2, at f1's pixels of the region
-    cv::Mat backward;  ///< f2 → f1, at f2's pixels of the region
-    cv::Rect region;   ///< the part of both frames the flow covers (frame pixels)
+    cv::Mat forward;   ///< f1 → f2, at f1's pixels
+    cv::Mat backward;  ///< f2 → f1, at f2's pixels
 };
 
-/// grey1, grey2: CV_8U single-channel frames of equal size. The flow is
-/// computed over `region` of both (empty: the whole frames), where the
-/// keypoints and their flows lie (a crop has fewer pyramid levels, so DIS
-/// then misses the longer flows: docs/depth.md). Deterministic
-/// (DIS runs the same arithmetic whatever the thread count).
+/// grey1, grey2: CV_8U single-channel frames of equal size. Deterministic (DIS
+/// runs the same arithmetic whatever the thread count).
 [[nodiscard]] DenseFlowField computeDenseFlow(const cv::Mat& grey1, const cv::Mat& grey2,
-                                              const DenseFlowParameters& parameters,
-                                              cv::Rect region = {});
+                                              const DenseFlowParameters& parameters);
 
 /// One direction of it: DIS from `from` to `to` (CV_32FC2, at `from`'s pixels).
 [[nodiscard]] cv::Mat denseFlowOneWay(const cv::Mat& from, const cv::Mat& to,

@@ -65,4 +65,9 @@ struct SceneCell {
 /// Exact equality, descriptors compared bit for bit.
 [[nodiscard]] bool identical(const SceneCell& a, const SceneCell& b);
 
+/// The same rows, field by field, floats by their bits: a NaN d_prox (depth
+/// unknown) equals itself, which operator== does not give.
+[[nodiscard]] bool identicalKeypoints(const std::vector<SceneKeypoint>& a,
+                                      const std::vector<SceneKeypoint>& b);
+
 }  // namespace srs

@@ -1,0 +1,20 @@
+#pragma once
+// Checked file-system access shared by every reader and writer of srs: a
+// reader refuses what is not a regular file before it opens it (a FIFO or a
+// device would block or never end), a writer of several files makes its
+// output folder or names why it cannot.
+#include <filesystem>
+#include <string_view>
+
+namespace srs {
+
+/// Throws Error(Io) naming `path` unless it is an existing regular file:
+/// "no such file", "is a directory, not <what>" or "not a regular file (a FIFO,
+/// a device or a socket), not read". `what` names the expected content ("an image").
+void requireRegularFile(const std::filesystem::path& path, std::string_view what);
+
+/// Makes `dir` (and its parents) for output files; Error(BadInput) naming it when it
+/// exists as something other than a folder, Error(Io) when it cannot be made.
+void makeOutputFolder(const std::filesystem::path& dir);
+
+}  // namespace srs
