@@ -25,6 +25,7 @@ srs_core_stage(base
           src/parameters/depth_parameters.cpp
           src/parameters/decision_parameters.cpp
           src/parameters/evaluation_parameters.cpp
+          src/parameters/shortlist_parameters.cpp
           src/variant.cpp
           src/worker_pool.cpp
   PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)
@@ -66,7 +67,9 @@ srs_core_stage(scene SOURCES ${SRS_SCENE_SOURCES}
 
 srs_core_stage(database SOURCES src/database/reference_database.cpp
           src/database/scene_import.cpp src/database/frame_pattern.cpp
-  PUBLIC_DEPS srs_scene PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+          src/database/vlad_vocabulary.cpp src/database/shortlist_index.cpp
+          src/database/shortlist.cpp src/database/distractors.cpp
+  PUBLIC_DEPS srs_scene PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 file(GLOB SRS_EVALUATION_SOURCES CONFIGURE_DEPENDS src/evaluation/*.cpp)
 srs_core_stage(evaluation SOURCES ${SRS_EVALUATION_SOURCES}

@@ -1,15 +1,23 @@
-// srs db create|add|list|show|remove|rename|tag|export: the reference database.
+// srs db create|add|list|show|remove|rename|tag|calibrate|index|add-distractors|export: the
+// reference database.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "srs/database/distractors.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/scene_import.hpp"
+#include "srs/database/shortlist.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
 #include "srs/file_system.hpp"
+#include "srs/image/image_io.hpp"
+#include "srs/parallel_for.hpp"
 #include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_cell_file.hpp"
 
@@ -18,9 +26,118 @@ namespace {
 
 struct DbOptions {
     std::string db, params, manifest, name, place, target, newName, dir;
-    std::vector<std::string> frames, tags;
+    std::vector<std::string> frames, tags, from;
     bool json = false;
+    bool rebuild = false;
+    bool drop = false;
+    std::size_t count = 0;
+    std::uint64_t seed = 0;
+    int threads = 0;
 };
+
+int workersOf(int threads) {
+    return threads > 0 ? threads
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// srs db index: build, rebuild or drop the shortlist index, or say what it holds.
+void index(const DbOptions& o) {
+    const Parameters parameters = parametersFromOption(o.params);
+    auto db = ReferenceDatabase::open(o.db);
+    if (o.drop) {
+        db.dropShortlistIndex();
+        std::cout << "dropped the shortlist index of " << o.db << '\n';
+        return;
+    }
+    std::optional<VladVocabulary> vocabulary;
+    std::string damage;
+    try {
+        vocabulary = db.shortlistVocabulary();
+    } catch (const Error& e) {
+        if (e.kind() != ErrorKind::Corrupt)
+            throw;
+        damage = e.what();
+    }
+    if (o.rebuild || !vocabulary) {
+        if (!damage.empty())
+            std::cerr << "srs db index: " << damage << "; rebuilding it\n";
+        ProgressLine progress("srs db index: describing", db.sceneCount());
+        const auto report =
+            buildShortlistIndex(db, parameters.shortlist, o.threads,
+                                [&](std::size_t d, std::size_t) { progress.update(d); });
+        for (const auto& s : report.skipped)
+            std::cerr << "srs db index: warning: " << s << '\n';
+        std::cout << "shortlist index of " << o.db << ": " << report.scenes
+                  << " scenes, vocabulary of " << parameters.shortlist.vocabularySize
+                  << " words trained on " << report.descriptors << " descriptors of "
+                  << report.trainedOn << " scenes (" << static_cast<int>(report.milliseconds)
+                  << " ms)\n";
+        return;
+    }
+    std::vector<std::string> notes;
+    const auto searcher =
+        ShortlistSearcher::open(db, parameters.shortlist, true, o.threads, &notes);
+    for (const auto& n : notes)
+        std::cerr << "srs db index: " << n << '\n';
+    std::cout << "shortlist index of " << o.db << ": " << searcher.index().size()
+              << " scenes, vocabulary of " << searcher.vocabulary().words() << " words (hash "
+              << hexOf(searcher.vocabulary().hash()) << "; "
+              << db.shortlistVocabularyMade().value_or("") << "), "
+              << searcher.index().memoryBytes() / 1024 << " KiB resident\n";
+}
+
+/// srs db add-distractors: N distractor scenes (distractors.hpp), resumable by name.
+void addDistractors(const DbOptions& o) {
+    Parameters parameters = parametersFromOption(o.params);
+    parameters.features.threads = 1;  // one scene per worker
+    auto db = ReferenceDatabase::open(o.db);
+    std::vector<std::filesystem::path> roots(o.from.begin(), o.from.end());
+    std::vector<cv::Mat> sources;
+    std::vector<std::string> sourceNames;
+    for (const auto& f : imageFilesUnder(roots)) {
+        try {
+            sources.push_back(readImage(f).bgr);
+            sourceNames.push_back(f.string());
+        } catch (const Error& e) {
+            std::cerr << "srs db add-distractors: warning: skipped " << e.what() << '\n';
+        }
+    }
+    if (sources.empty())
+        throwBadInput("srs db add-distractors: no readable image under the --from folders");
+    const std::string prefix = "distractor-" + std::to_string(o.seed) + "-";
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < o.count; ++i)
+        if (!db.findScene(prefix + std::to_string(i)))
+            todo.push_back(i);
+    ProgressLine progress("srs db add-distractors: encoding", todo.size());
+    const int workers = workersOf(o.threads);
+    const std::size_t batch = static_cast<std::size_t>(workers) * 4;
+    std::size_t done = 0;
+    for (std::size_t start = 0; start < todo.size(); start += batch) {
+        const std::size_t n = std::min(batch, todo.size() - start);
+        std::vector<NewScene> scenes(n);
+        detail::parallelFor(n, workers, [&](std::size_t j) {
+            const std::size_t i = todo[start + j];
+            auto view = distractorView(sources, o.seed, i);
+            SceneCapture capture;
+            capture.f1 = view.image;
+            const auto encoded = encodeScene(capture, parameters);
+            const std::string name = prefix + std::to_string(i);
+            const std::filesystem::path source = sourceNames[view.source];
+            scenes[j] = newSceneOf(name, "distractor:" + source.stem().string(), capture,
+                                   encoded.cell, {"distractor"}, parameters);
+            scenes[j].notes = "distractor " + std::to_string(i) + " of seed " +
+                              std::to_string(o.seed) + ": " + source.string() + ", " + view.recipe;
+        });
+        for (const auto& s : scenes) {  // one transaction each: a kill keeps every one before
+            db.addScene(s);
+            progress.update(++done);
+        }
+    }
+    std::cout << "added " << todo.size() << " distractors (" << o.count - todo.size()
+              << " there already) from " << sources.size() << " images -> " << o.db << " ("
+              << db.sceneCount() << " scenes)\n";
+}
 
 std::int64_t sceneId(const ReferenceDatabase& db, const std::string& nameOrId) {
     if (const auto id = db.findScene(nameOrId))
@@ -239,6 +356,35 @@ void setupDb(CLI::App& app) {
         for (const auto& n : decision.notes)  // as the query with these parameters says them
             std::cout << n << '\n';
     });
+
+    auto* indexCmd = db->add_subcommand(
+        "index",
+        "Build the shortlist index (VLAD vectors, docs/scale.md) if it is missing, or say what "
+        "it holds; queries use it from shortlist.exhaustive_below references on.");
+    dbArg(indexCmd);
+    indexCmd->add_option("--params", o->params, "parameters JSON (its shortlist.*)");
+    indexCmd->add_option("--threads", o->threads, "worker threads (0: all)")
+        ->check(CLI::Range(0, 256));
+    auto* rebuild = indexCmd->add_flag("--rebuild", o->rebuild,
+                                       "train a new vocabulary and describe every scene again");
+    indexCmd->add_flag("--drop", o->drop, "remove the index (queries are then exhaustive)")
+        ->excludes(rebuild);
+    indexCmd->callback([o] { index(*o); });
+
+    auto* distractorCmd = db->add_subcommand(
+        "add-distractors",
+        "Add N distractor scenes: random views (crop, rotation, mirror, light) of the images "
+        "under --from, encoded as single frames (docs/scale.md). Named distractor-SEED-i, so "
+        "a second run with a larger N adds only the missing ones.");
+    dbArg(distractorCmd);
+    distractorCmd->add_option("--count", o->count, "distractors wanted in all")->required();
+    distractorCmd->add_option("--seed", o->seed, "seed of the views")->check(seedValidator());
+    distractorCmd->add_option("--from", o->from, "folders or image files to take views of")
+        ->required();
+    distractorCmd->add_option("--params", o->params, "parameters JSON");
+    distractorCmd->add_option("--threads", o->threads, "worker threads (0: all)")
+        ->check(CLI::Range(0, 256));
+    distractorCmd->callback([o] { addDistractors(*o); });
 
     auto* exportCmd = db->add_subcommand(
         "export", "Write every scene's Scene cell (.srsc) and scenes.json into DIR.");

@@ -9,6 +9,8 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "srs/database/reference_database.hpp"
+#include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/evaluator.hpp"
 #include "srs/image/image_io.hpp"
@@ -18,6 +20,9 @@ namespace {
 
 struct EvaluateOptions {
     std::string manifest, params, json, markdown, plot, variants = "srs";
+    std::string distractors;
+    std::size_t distractorCount = 0;
+    bool shortlist = false;
     int iterations = -1;
     int threads = 0;
 };
@@ -86,6 +91,23 @@ void runEvaluate(const EvaluateOptions& o) {
         if (done == total)
             std::cerr << '\n';
     };
+    if (!o.distractors.empty()) {
+        // the distractor scenes of a database (srs db add-distractors), in id order
+        const auto db = ReferenceDatabase::open(o.distractors);
+        std::vector<std::string> skipped;
+        for (auto& r : loadReferences(db, &skipped)) {
+            if (o.distractorCount > 0 && options.distractors.size() >= o.distractorCount)
+                break;
+            options.distractors.push_back(std::move(r));
+        }
+        for (const auto& s : skipped)
+            std::cerr << "srs evaluate: warning: " << s << '\n';
+        if (o.distractorCount > options.distractors.size())
+            throwBadInput(o.distractors + " holds " + std::to_string(options.distractors.size()) +
+                          " readable scenes, fewer than --distractor-count " +
+                          std::to_string(o.distractorCount));
+    }
+    options.shortlist = o.shortlist;
     const auto result = evaluateRecognition(manifest, base, options);
     // everything computed: now write (a failure above writes nothing)
     if (!o.json.empty())
@@ -117,6 +139,14 @@ void setupEvaluate(CLI::App& app) {
     sub->add_option("--markdown", o->markdown, "write the tables as Markdown");
     sub->add_option("--plot", o->plot, "write the precision-recall curves as PNG");
     sub->add_option("--threads", o->threads, "worker threads (0: all)")->check(CLI::Range(0, 256));
+    sub->add_option("--distractors", o->distractors,
+                    "a database whose scenes are added to the references as distractors (srs db "
+                    "add-distractors; encoded with the same parameters)");
+    sub->add_option("--distractor-count", o->distractorCount,
+                    "only the first N scenes of --distractors (default: all)");
+    sub->add_flag("--shortlist", o->shortlist,
+                  "compare each test only with the shortlist.k references its VLAD vector ranks "
+                  "first (docs/scale.md)");
     sub->add_option("--params", o->params,
                     "parameters JSON (the manifest's own parameters apply on top)");
     sub->callback([o] { runEvaluate(*o); });

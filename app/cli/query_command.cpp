@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "srs/database/scene_import.hpp"
+#include "srs/database/shortlist.hpp"
 #include "srs/decision/decision_tables.hpp"
 #include "srs/error.hpp"
 #include "srs/features/feature_drawing.hpp"
@@ -28,6 +29,8 @@ struct QueryOptions {
     int threads = 0;
     bool json = false;
     bool quiet = false;
+    bool exhaustive = false;
+    bool shortlist = false;
 };
 
 void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef,
@@ -107,36 +110,58 @@ void runQuery(const QueryOptions& o) {
                       " are encoded with them; compare like with like in srs evaluate --variants " +
                       variant.name + " (which encodes the references that way too)");
     auto db = ReferenceDatabase::open(o.db);
-    std::vector<std::string> skipped;  // damaged scenes: named, the query goes on without them
-    const auto references = loadReferences(db, &skipped);
-    for (const auto& s : skipped)
-        std::cerr << "srs query: warning: " << s << '\n';
-    if (references.empty())
+    if (db.sceneCount() == 0)
         throwBadInput(o.db + ": the database holds no scene to compare with (srs db add)");
     const SceneCapture capture = loadSceneCapture(o.f1, o.f2);
     EncodingOptions encoding = EncodingOptions::fromVariant(variant);
     const auto encoded = encodeScene(capture, parameters, encoding);
-    QueryResult q;
+    const SearchMode mode = o.exhaustive  ? SearchMode::Exhaustive
+                            : o.shortlist ? SearchMode::Shortlist
+                                          : SearchMode::Auto;
     std::optional<DecisionCalibration> calibration;
+    std::vector<std::string> calibrationNotes;
+    DatabaseQuery dq;
     if (parameters.decision.calibrated) {
         // decision.calibrated: the floors from the database's own cross-place comparisons,
         // brought up to date and stored back (a read-only database is calibrated in memory).
-        std::vector<std::string> notes;
+        // They are made from every reference, so the search is exhaustive.
+        if (mode != SearchMode::Exhaustive)
+            calibrationNotes.push_back(
+                "decision.calibrated compares every reference: the shortlist is not used");
+        dq.databaseScenes = db.sceneCount();
+        dq.search = "exhaustive (decision.calibrated)";
+        dq.references = loadReferences(db, &dq.skipped);
+        if (dq.references.empty())
+            throwBadInput(o.db + ": no scene of the database could be read to compare with");
         try {
-            calibration = databaseCalibration(db, references, parameters, true, o.threads, &notes);
+            calibration = databaseCalibration(db, dq.references, parameters, true, o.threads,
+                                              &calibrationNotes);
         } catch (const Error& e) {
             if (e.kind() != ErrorKind::Io)
                 throw;
-            notes.push_back(std::string("the calibration could not be stored: ") + e.what());
-            calibration = databaseCalibration(db, references, parameters, false, o.threads);
+            calibrationNotes.push_back(std::string("the calibration could not be stored: ") +
+                                       e.what());
+            calibration = databaseCalibration(db, dq.references, parameters, false, o.threads);
         }
-        for (const auto& n : notes)
-            std::cerr << "srs query: " << n << '\n';
-        q = queryCalibrated(encoded.cell, references, parameters, variant, o.seed, *calibration,
-                            o.threads);
+        dq.result = queryCalibrated(encoded.cell, dq.references, parameters, variant, o.seed,
+                                    *calibration, o.threads);
+        dq.timing.compareMs = dq.result.compareMilliseconds;
+        dq.timing.decideMs = dq.result.decideMilliseconds;
+        dq.timing.totalMs = dq.result.milliseconds;
     } else {
-        q = queryScene(encoded.cell, references, parameters, variant, o.seed, o.threads);
+        dq = queryDatabase(db, encoded.cell, parameters, variant, o.seed, o.threads, mode, true);
     }
+    for (const auto& s : dq.skipped)
+        std::cerr << "srs query: warning: " << s << '\n';
+    for (const auto& n : calibrationNotes)
+        std::cerr << "srs query: " << n << '\n';
+    for (const auto& n : dq.notes)
+        std::cerr << "srs query: " << n << '\n';
+    if (dq.references.empty())
+        throwBadInput(o.db + ": no scene of the database could be read to compare with");
+    const auto& references = dq.references;
+    const QueryResult& q = dq.result;
+    const auto& skipped = dq.skipped;
     if (!o.draw.empty() && q.trace.candidate) {
         const std::size_t k = *q.trace.candidate;
         const auto& ref = db.scene(*db.findScene(references[k].id));
@@ -178,6 +203,17 @@ void runQuery(const QueryOptions& o) {
         j["test_keypoints"] = encoded.cell.keypointCount(variant.channels);
         j["test_has_depth"] = encoded.cell.hasDepth;
         j["query_ms"] = q.milliseconds;
+        j["search"] = dq.search;
+        j["database_scenes"] = dq.databaseScenes;
+        j["timing"] = {{"index_ms", dq.timing.indexMs},   {"shortlist_ms", dq.timing.shortlistMs},
+                       {"load_ms", dq.timing.loadMs},     {"compare_ms", dq.timing.compareMs},
+                       {"decide_ms", dq.timing.decideMs}, {"total_ms", dq.timing.totalMs}};
+        auto shortlist = nlohmann::ordered_json::array();
+        for (std::size_t i = 0; i < dq.shortlist.size(); ++i)
+            shortlist.push_back(
+                {{"scene_id", dq.shortlist[i].sceneId}, {"score", dq.shortlist[i].score}});
+        j["shortlist"] = shortlist;
+        j["search_notes"] = dq.notes;
         j["warnings"] = encoded.warnings;
         j["skipped_references"] = skipped;
         j["working_size"] = {encoded.cell.workingSize.width, encoded.cell.workingSize.height};
@@ -189,6 +225,7 @@ void runQuery(const QueryOptions& o) {
         return;
     }
     printAppendixD(q, parameters, references.size(), std::cout);
+    std::cout << "Search: " << dq.search << "\n";
     if (o.quiet) {
         for (const auto& w : encoded.warnings)
             std::cout << "warning (test scene): " << w << '\n';
@@ -222,6 +259,13 @@ void setupQuery(CLI::App& app) {
     sub->add_flag("--json", o->json,
                   "the decision trace as JSON, with findings and counterfactuals");
     sub->add_flag("--quiet", o->quiet, "only the Appendix D report and its explanation");
+    auto* exhaustive = sub->add_flag(
+        "--exhaustive", o->exhaustive,
+        "compare every reference (the thesis), even when the database has a shortlist index");
+    sub->add_flag("--shortlist", o->shortlist,
+                  "compare only the shortlist.k references the shortlist index ranks first, "
+                  "whatever the database's size (default: from shortlist.exhaustive_below on)")
+        ->excludes(exhaustive);
     sub->callback([o] { runQuery(*o); });
 }
 

@@ -11,6 +11,7 @@
 #include "srs/parameters/evaluation_parameters.hpp"
 #include "srs/parameters/feature_parameters.hpp"
 #include "srs/parameters/saliency_parameters.hpp"
+#include "srs/parameters/shortlist_parameters.hpp"
 
 namespace srs {
 
@@ -20,9 +21,11 @@ struct Parameters {
     DepthParameters depth;
     DecisionParameters decision;
     EvaluationParameters evaluation;
+    ShortlistParameters shortlist;
 };
 
-/// Visits every group ("saliency", "features", "depth", "decision", "evaluation").
+/// Visits every group ("saliency", "features", "depth", "decision", "evaluation",
+/// "shortlist").
 class GroupVisitor {
   public:
     virtual ~GroupVisitor() = default;

@@ -3,9 +3,12 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "srs/database/vlad_vocabulary.hpp"
 #include "srs/error.hpp"
 #include "srs/scene/scene_cell_file.hpp"
 
@@ -18,6 +21,7 @@ constexpr int kApplicationId = 0x53525344;  // "SRSD"
 // Schema history. Each entry migrates version i to i + 1 inside one transaction.
 // v1: scenes, tags. v2: places (several snapshots per place, sec 7.1.4).
 // v3: decision calibrations (decision_calibration.hpp), one per calibrationHash.
+// v4: the shortlist index (vlad_vocabulary.hpp): one vocabulary, one vector per scene.
 const char* const kMigrations[] = {
     // 0 -> 1
     "CREATE TABLE scenes ("
@@ -44,6 +48,17 @@ const char* const kMigrations[] = {
     "  parameters_hash TEXT PRIMARY KEY,"
     "  made TEXT NOT NULL,"
     "  json TEXT NOT NULL);",
+    // 3 -> 4
+    "CREATE TABLE shortlist_vocabulary ("
+    "  id INTEGER PRIMARY KEY CHECK (id = 1),"
+    "  hash TEXT NOT NULL,"
+    "  made TEXT NOT NULL,"
+    "  trained_on INTEGER NOT NULL,"
+    "  vocabulary BLOB NOT NULL);"
+    "CREATE TABLE shortlist_vectors ("
+    "  scene_id INTEGER PRIMARY KEY REFERENCES scenes(id) ON DELETE CASCADE,"
+    "  vocabulary_hash TEXT NOT NULL,"
+    "  vector BLOB NOT NULL);",
 };
 static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kDatabaseSchemaVersion);
 
@@ -115,6 +130,7 @@ class Statement {
                                static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c)))
                  : std::string();
     }
+    [[nodiscard]] sqlite3_stmt* raw() const { return stmt_; }
     std::string blob(int c) const {
         const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt_, c));
         return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c)))
@@ -260,6 +276,21 @@ SceneSummary summaryFrom(sqlite3* db, const std::filesystem::path& file, const S
     return r;
 }
 
+/// The stored vocabulary's hash (16 hex digits), empty when there is none.
+std::string storedVocabularyHash(sqlite3* db, const std::filesystem::path& file) {
+    Statement s(db, file, "SELECT hash FROM shortlist_vocabulary WHERE id = 1");
+    return s.step() ? s.text(0) : std::string();
+}
+
+void writeShortlistVector(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
+                          const std::string& vocabularyHash, const std::vector<float>& vector) {
+    Statement s(db, file,
+                "INSERT OR REPLACE INTO shortlist_vectors(scene_id, vocabulary_hash, vector) "
+                "VALUES (?,?,?)");
+    s.bind(1, id).bind(2, vocabularyHash).bindBlob(3, vector.data(), vector.size() * sizeof(float));
+    s.step();
+}
+
 }  // namespace
 
 void ReferenceDatabase::Closer::operator()(sqlite3* db) const {
@@ -392,6 +423,7 @@ std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
     s.step();
     id = sqlite3_last_insert_rowid(db_.get());
     writeTags(db_.get(), path_, id, scene.tags);
+    updateShortlistVector(id, scene.cell);
     t.commit();
     return id;
 }
@@ -472,6 +504,7 @@ void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell,
         .bind(6, id);
     s.step();
     requireChanged(db_.get(), path_, id);
+    updateShortlistVector(id, cell);
     t.commit();
 }
 
@@ -528,6 +561,139 @@ void ReferenceDatabase::storeCalibration(std::uint64_t parametersHash, const std
 
 std::size_t ReferenceDatabase::sceneCount() const {
     return static_cast<std::size_t>(pragmaInt(db_.get(), path_, "SELECT COUNT(*) FROM scenes"));
+}
+
+}  // namespace srs
+
+namespace srs {
+
+const VladVocabulary* ReferenceDatabase::currentVocabulary() const {
+    const std::string hash = storedVocabularyHash(db_.get(), path_);
+    if (hash.empty()) {
+        vocabulary_.reset();
+        return nullptr;
+    }
+    if (!vocabulary_ || hashHex(vocabulary_->hash()) != hash) {
+        Statement s(db_.get(), path_, "SELECT vocabulary FROM shortlist_vocabulary WHERE id = 1");
+        s.step();
+        auto v = VladVocabulary::deserialise(s.blob(0), path_.string());
+        if (hashHex(v.hash()) != hash)
+            throw Error(ErrorKind::Corrupt, path_.string() +
+                                                ": the shortlist vocabulary does not match its "
+                                                "hash (srs db index --rebuild makes a new one)");
+        vocabulary_ = std::make_shared<const VladVocabulary>(std::move(v));
+    }
+    return vocabulary_.get();
+}
+
+void ReferenceDatabase::updateShortlistVector(std::int64_t id, const SceneCell& cell) {
+    const VladVocabulary* vocabulary = nullptr;
+    try {
+        vocabulary = currentVocabulary();
+    } catch (const Error& e) {
+        if (e.kind() != ErrorKind::Corrupt)
+            throw;
+        return;  // a damaged index never blocks a scene; the query rebuilds or refuses it
+    }
+    if (vocabulary)
+        writeShortlistVector(db_.get(), path_, id, hashHex(vocabulary->hash()),
+                             vocabulary->describe(cell));
+}
+
+std::optional<VladVocabulary> ReferenceDatabase::shortlistVocabulary() const {
+    const auto* v = currentVocabulary();
+    if (!v)
+        return std::nullopt;
+    return *v;
+}
+
+std::optional<std::string> ReferenceDatabase::shortlistVocabularyMade() const {
+    Statement s(db_.get(), path_,
+                "SELECT made || ', trained on ' || trained_on || ' scenes' FROM "
+                "shortlist_vocabulary WHERE id = 1");
+    if (!s.step())
+        return std::nullopt;
+    return s.text(0);
+}
+
+void ReferenceDatabase::storeShortlistIndex(const VladVocabulary& vocabulary, std::size_t trainedOn,
+                                            const std::vector<ShortlistVector>& vectors) {
+    const std::string blob = vocabulary.serialise();
+    const std::string hash = hashHex(vocabulary.hash());
+    Transaction t(db_.get(), path_);
+    exec(db_.get(), path_, "DELETE FROM shortlist_vectors");
+    Statement s(db_.get(), path_,
+                "INSERT OR REPLACE INTO shortlist_vocabulary(id, hash, made, trained_on, "
+                "vocabulary) VALUES (1,?,?,?,?)");
+    s.bind(1, hash)
+        .bind(2, nowIso8601())
+        .bind(3, static_cast<std::int64_t>(trainedOn))
+        .bindBlob(4, blob.data(), blob.size());
+    s.step();
+    for (const auto& v : vectors) {
+        Statement exists(db_.get(), path_, "SELECT 1 FROM scenes WHERE id = ?");
+        exists.bind(1, v.sceneId);
+        if (exists.step())
+            writeShortlistVector(db_.get(), path_, v.sceneId, hash, v.vector);
+    }
+    t.commit();
+    vocabulary_.reset();
+}
+
+void ReferenceDatabase::storeShortlistVectors(std::uint64_t vocabularyHash,
+                                              const std::vector<ShortlistVector>& vectors) {
+    Transaction t(db_.get(), path_);
+    const std::string hash = hashHex(vocabularyHash);
+    if (storedVocabularyHash(db_.get(), path_) != hash)
+        throw Error(ErrorKind::BadInput, path_.string() +
+                                             ": the shortlist vocabulary changed meanwhile; "
+                                             "its vectors were not stored");
+    for (const auto& v : vectors) {
+        Statement exists(db_.get(), path_, "SELECT 1 FROM scenes WHERE id = ?");
+        exists.bind(1, v.sceneId);
+        if (exists.step())
+            writeShortlistVector(db_.get(), path_, v.sceneId, hash, v.vector);
+    }
+    t.commit();
+}
+
+void ReferenceDatabase::dropShortlistIndex() {
+    Transaction t(db_.get(), path_);
+    exec(db_.get(), path_, "DELETE FROM shortlist_vectors");
+    exec(db_.get(), path_, "DELETE FROM shortlist_vocabulary");
+    t.commit();
+    vocabulary_.reset();
+}
+
+StoredShortlistVectors ReferenceDatabase::shortlistVectors(const VladVocabulary& vocabulary) const {
+    StoredShortlistVectors out;
+    const std::string hash = hashHex(vocabulary.hash());
+    const std::size_t bytes = vocabulary.dimension() * sizeof(float);
+    Statement s(db_.get(), path_,
+                "SELECT scenes.id, v.vocabulary_hash, v.vector FROM scenes LEFT JOIN "
+                "shortlist_vectors AS v ON v.scene_id = scenes.id ORDER BY scenes.id");
+    while (s.step()) {
+        const std::int64_t id = s.integer(0);
+        const auto* p = static_cast<const char*>(sqlite3_column_blob(s.raw(), 2));
+        const auto n = static_cast<std::size_t>(sqlite3_column_bytes(s.raw(), 2));
+        if (s.text(1) != hash || !p || n != bytes) {
+            out.stale.push_back(id);  // missing, of another vocabulary, or damaged
+            continue;
+        }
+        const std::size_t at = out.data.size();
+        out.data.resize(at + vocabulary.dimension());
+        std::memcpy(out.data.data() + at, p, bytes);
+        bool finite = true;
+        for (std::size_t i = at; i < out.data.size(); ++i)
+            finite = finite && std::isfinite(out.data[i]);
+        if (!finite) {
+            out.data.resize(at);
+            out.stale.push_back(id);
+            continue;
+        }
+        out.ids.push_back(id);
+    }
+    return out;
 }
 
 }  // namespace srs

@@ -9,10 +9,13 @@
 #include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <thread>
 
+#include "srs/database/shortlist_index.hpp"
+#include "srs/database/vlad_vocabulary.hpp"
 #include "srs/decision/scene_decision.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/bag_of_words.hpp"
@@ -92,6 +95,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
     result.dataset = manifest.name;
     result.iterations = options.iterations;
     result.parametersJson = toJson(parameters, -1);
+    result.distractors = options.distractors.size();
+    result.shortlist = options.shortlist;
     if (manifest.tests.empty())
         throwBadInput(manifest.file.string() + ": the manifest has no tests");
     auto progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
@@ -160,9 +165,43 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
     // all channels; every variant of that encoding is then decided from it
     // (statisticRow keeps its channels' rows: the same Π_s as matching those
     // channels alone, since each channel has its own RANSAC seed).
+    // The references each test is compared with: all of them, or its shortlist
+    // (the same for every run of a test), per encoding.
+    std::map<std::string, std::vector<std::vector<std::size_t>>> comparedOf;
+    const auto comparedFor = [&](const std::string& key, const std::vector<EncodedScene>& enc,
+                                 const std::vector<ReferenceScene>& refs)
+        -> const std::vector<std::vector<std::size_t>>& {
+        if (const auto it = comparedOf.find(key); it != comparedOf.end())
+            return it->second;
+        std::vector<std::vector<std::size_t>> compared(nTests);
+        const std::size_t k = static_cast<std::size_t>(parameters.shortlist.k);
+        if (!options.shortlist || k == 0 || k >= refs.size()) {
+            for (auto& c : compared) {
+                c.resize(refs.size());
+                std::iota(c.begin(), c.end(), std::size_t{0});
+            }
+        } else {
+            progress("shortlist index (" + key + ")", 0, refs.size());
+            std::vector<const SceneCell*> cells;
+            for (const auto& r : refs)
+                cells.push_back(&r.cell);
+            const VladVocabulary vocabulary = VladVocabulary::train(cells, parameters.shortlist);
+            std::vector<std::vector<float>> vectors(refs.size());
+            parallelFor(refs.size(), options.threads,
+                        [&](std::size_t r) { vectors[r] = vocabulary.describe(refs[r].cell); });
+            ExactInnerProductIndex index(vocabulary.dimension());
+            for (std::size_t r = 0; r < refs.size(); ++r)
+                index.add(static_cast<std::int64_t>(r), vectors[r]);
+            parallelFor(nTests, options.threads, [&](std::size_t t) {
+                for (const auto& hit : index.search(vocabulary.describe(enc[nRef + t].cell), k))
+                    compared[t].push_back(static_cast<std::size_t>(hit.sceneId));
+            });
+        }
+        return comparedOf.emplace(key, std::move(compared)).first->second;
+    };
     struct Matched {
-        std::vector<MatchingMatrix> perReference;
-        double msPerRef = kNaN;  ///< the matching's time per reference
+        std::vector<MatchingMatrix> perReference;  ///< per compared reference
+        double msPerRef = kNaN;                    ///< the matching's time per reference
     };
     std::map<std::string, std::vector<Matched>> matchings;
     const auto matchingFor = [&](const std::string& key, const std::vector<EncodedScene>& enc,
@@ -171,20 +210,27 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         if (const auto it = matchings.find(key); it != matchings.end())
             return it->second;
         std::vector<Matched> matched(nRuns);
-        const Variant everyChannel;  // its rule does not matter for the matching
+        (void)comparedFor(key, enc, refs);  // before the workers start
+        const Variant everyChannel;         // its rule does not matter for the matching
         std::atomic<std::size_t> done{0};
         parallelFor(nRuns, options.threads, [&](std::size_t i) {
             const std::size_t t = i / static_cast<std::size_t>(nIter);
             const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
             const auto start = std::chrono::steady_clock::now();
-            auto comparisons = compareWithReferences(enc[nRef + t].cell, refs, matchParameters,
-                                                     everyChannel, k, 1);
+            const auto& which = comparedFor(key, enc, refs)[t];
+            std::vector<ReferenceScene> subset;
+            const bool all = which.size() == refs.size();
+            if (!all)
+                for (const std::size_t r : which)
+                    subset.push_back(refs[r]);
+            auto comparisons = compareWithReferences(enc[nRef + t].cell, all ? refs : subset,
+                                                     matchParameters, everyChannel, k, 1);
             const double ms =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
             for (auto& c : comparisons)
                 matched[i].perReference.push_back(std::move(c.matching));
-            matched[i].msPerRef = nRef ? ms / static_cast<double>(nRef) : kNaN;
+            matched[i].msPerRef = which.empty() ? kNaN : ms / static_cast<double>(which.size());
             ++done;
         });
         progress("matching (" + key + ")", done, nRuns);
@@ -201,6 +247,21 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         std::vector<ReferenceScene> refs;
         for (std::size_t r = 0; r < nRef; ++r)
             refs.push_back({manifest.references[r].id, manifest.references[r].place, enc[r].cell});
+        if (!options.distractors.empty()) {
+            if (encodingKey != "srs" || variant.rule == DecisionRule::BagOfWords)
+                throwBadInput("variant " + variant.name +
+                              " encodes or decides otherwise than the distractors were encoded; "
+                              "evaluate it without distractors");
+            for (const auto& d : options.distractors) {
+                if (d.cell.parametersHash != enc[0].cell.parametersHash)
+                    throwBadInput("distractor " + d.id +
+                                  " was encoded with other parameters than the evaluation's "
+                                  "(encoding hash " +
+                                  encodingHashHex(variantParameters) +
+                                  "); add the distractors again with these parameters");
+                refs.push_back(d);
+            }
+        }
         struct Run {
             bool accepted = false;
             std::string matchId, candidatePlace;
@@ -251,11 +312,17 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             parallelFor(total, options.threads, [&](std::size_t i) {
                 const std::size_t t = i / static_cast<std::size_t>(nIter);
                 const SceneCell& test = enc[nRef + t].cell;
+                const auto& which = comparedOf.at(encodingKey)[t];
                 std::vector<MatchStatisticRow> pi;
-                pi.reserve(nRef);
-                for (std::size_t r = 0; r < nRef; ++r)
-                    pi.push_back(statisticRow(matched[i].perReference[r], test, refs[r],
+                pi.reserve(which.size());
+                std::vector<ReferenceScene> subset;
+                for (std::size_t j = 0; j < which.size(); ++j)
+                    pi.push_back(statisticRow(matched[i].perReference[j], test, refs[which[j]],
                                               variantParameters, variant.channels));
+                const bool all = which.size() == refs.size();
+                if (!all && i % static_cast<std::size_t>(nIter) == 0)
+                    for (const std::size_t r : which)
+                        subset.push_back(refs[r]);
                 const DecisionTrace trace = decideScene(std::move(pi), decisionParameters, variant);
                 Run run;
                 run.accepted = trace.accepted();
@@ -269,8 +336,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                 run.dT = trace.dT;
                 run.msPerRef = matched[i].msPerRef;
                 if (i % static_cast<std::size_t>(nIter) == 0) {  // run 0's root cause
-                    const Explanation why =
-                        explainQuery(test, nullptr, refs, nullptr, trace, variantParameters, false);
+                    const Explanation why = explainQuery(test, nullptr, all ? refs : subset,
+                                                         nullptr, trace, variantParameters, false);
                     if (const auto* c = why.cause())
                         run.cause = c->code;
                 }
@@ -348,6 +415,8 @@ std::string evaluationToJson(const EvaluationResult& r) {
     ordered_json j;
     j["dataset"] = r.dataset;
     j["iterations"] = r.iterations;
+    j["distractors"] = r.distractors;
+    j["shortlist"] = r.shortlist;
     ordered_json variants = ordered_json::object();
     ordered_json scenes = ordered_json::array();
     for (const auto& v : r.variants) {
@@ -404,7 +473,12 @@ std::string evaluationToMarkdown(const EvaluationResult& r) {
         std::snprintf(b, sizeof b, "%.*f", d, x);
         return std::string(b);
     };
-    out << "### " << r.dataset << " (N_iter = " << r.iterations << ")\n\n";
+    out << "### " << r.dataset << " (N_iter = " << r.iterations;
+    if (r.distractors > 0)
+        out << ", " << r.distractors << " distractors";
+    if (r.shortlist)
+        out << ", shortlist";
+    out << ")\n\n";
     out << "| variant | P_acc (%) | P_rej (%) | P_overall (%) | N_pos | N_neg | AUC (AP) | recall "
            "@ 100 % precision | keypoints (median) | query ms / reference |\n";
     out << "|---|---|---|---|---|---|---|---|---|---|\n";

@@ -226,6 +226,7 @@ void describe(Parameters& p, GroupVisitor& v) {
     v.group("depth", &describeErased<DepthParameters>, &p.depth);
     v.group("decision", &describeErased<DecisionParameters>, &p.decision);
     v.group("evaluation", &describeErased<EvaluationParameters>, &p.evaluation);
+    v.group("shortlist", &describeErased<ShortlistParameters>, &p.shortlist);
 }
 
 std::string toJson(const Parameters& parameters, int indent) {
@@ -276,7 +277,8 @@ Parameters parametersFromJson(std::string_view json, std::string_view source,
     for (const auto& [key, value] : in.items()) {
         if (groups.count(key) == 0)
             throwBadInput("parameters (" + std::string(source) + "): unknown group \"" + key +
-                          "\"; groups are saliency, features, depth, decision, evaluation");
+                          "\"; groups are saliency, features, depth, decision, evaluation, "
+                          "shortlist");
     }
     validate(p);
     return p;

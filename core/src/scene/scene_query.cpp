@@ -126,6 +126,7 @@ QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>&
     QueryResult result;
     result.comparisons =
         compareWithReferences(test, references, parameters, variant, seed, threads);
+    const auto compared = std::chrono::steady_clock::now();
     std::vector<MatchStatisticRow> pi;
     pi.reserve(references.size());
     for (const auto& c : result.comparisons)
@@ -134,8 +135,11 @@ QueryResult queryScene(const SceneCell& test, const std::vector<ReferenceScene>&
     if (decisionVariant.rule == DecisionRule::BagOfWords)
         decisionVariant.rule = DecisionRule::Srs;
     result.trace = decideScene(std::move(pi), decision, decisionVariant);
-    result.milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const auto end = std::chrono::steady_clock::now();
+    result.compareMilliseconds =
+        std::chrono::duration<double, std::milli>(compared - start).count();
+    result.decideMilliseconds = std::chrono::duration<double, std::milli>(end - compared).count();
+    result.milliseconds = std::chrono::duration<double, std::milli>(end - start).count();
     return result;
 }
 

@@ -243,7 +243,7 @@ TEST(ReferenceDatabase, SchemaOneIsMigrated) {
     sqlite3_close(raw);
 
     auto db = srs::ReferenceDatabase::open(path);
-    EXPECT_EQ(db.schemaVersion(), srs::kDatabaseSchemaVersion);  // 1 -> 2 -> 3
+    EXPECT_EQ(db.schemaVersion(), srs::kDatabaseSchemaVersion);  // 1 -> 2 -> 3 -> 4
     const auto list = db.listScenes();
     ASSERT_EQ(list.size(), 1u);
     EXPECT_EQ(list[0].place, "Old");  // the migration gives every scene its own place

@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "srs/database/vlad_vocabulary.hpp"
 #include "srs/scene/scene_cell.hpp"
 
 struct sqlite3;
 
 namespace srs {
 
-inline constexpr int kDatabaseSchemaVersion = 3;
+inline constexpr int kDatabaseSchemaVersion = 4;
 
 /// What a new reference scene brings.
 struct NewScene {
@@ -55,6 +56,20 @@ struct SceneRecord {
     std::vector<unsigned char> thumbnailPng;
     std::string parametersJson;
     SceneCell cell;
+};
+
+/// One scene's global descriptor for the shortlist index.
+struct ShortlistVector {
+    std::int64_t sceneId = 0;
+    std::vector<float> vector;
+};
+
+/// The stored vectors of the current vocabulary, and the scenes that lack one.
+struct StoredShortlistVectors {
+    std::vector<std::int64_t> ids;  ///< in id order
+    std::vector<float> data;        ///< ids.size() x dimension, row-major
+    /// Scenes whose vector is missing, made with another vocabulary, or damaged.
+    std::vector<std::int64_t> stale;
 };
 
 class ReferenceDatabase {
@@ -101,8 +116,32 @@ class ReferenceDatabase {
     /// Stores or replaces it, in one transaction.
     void storeCalibration(std::uint64_t parametersHash, const std::string& json);
 
+    // The shortlist index (shortlist.hpp). Once a vocabulary is stored, addScene and
+    // updateEncoding store the scene's vector in their own transaction.
+
+    /// The stored vocabulary, if any; throws Error(Corrupt) when it is damaged or foreign.
+    [[nodiscard]] std::optional<VladVocabulary> shortlistVocabulary() const;
+    /// When and on how many scenes the vocabulary was made ("2026-12-17T20:00:00Z, trained on
+    /// 1000 scenes").
+    [[nodiscard]] std::optional<std::string> shortlistVocabularyMade() const;
+    /// Replaces the vocabulary and every vector, in one transaction (a rebuild).
+    void storeShortlistIndex(const VladVocabulary& vocabulary, std::size_t trainedOn,
+                             const std::vector<ShortlistVector>& vectors);
+    /// Stores vectors made with the stored vocabulary of `vocabularyHash`, in one
+    /// transaction (refused if the vocabulary changed meanwhile); removed scenes are skipped.
+    void storeShortlistVectors(std::uint64_t vocabularyHash,
+                               const std::vector<ShortlistVector>& vectors);
+    /// The vectors of `vocabulary` and the scenes that need a new one.
+    [[nodiscard]] StoredShortlistVectors shortlistVectors(const VladVocabulary& vocabulary) const;
+    /// Removes the index (the database is then searched exhaustively).
+    void dropShortlistIndex();
+
   private:
     ReferenceDatabase(std::filesystem::path path, sqlite3* db);
+    /// The stored vocabulary (cached while its hash is unchanged), or null.
+    [[nodiscard]] const VladVocabulary* currentVocabulary() const;
+    /// Inside a write transaction: the scene's vector, when a vocabulary exists.
+    void updateShortlistVector(std::int64_t id, const SceneCell& cell);
     /// One transaction: `sql` (UPDATE ... SET column = ? WHERE id = ?) with `value`; the scene must
     /// exist.
     void updateText(std::int64_t id, const char* sql, const std::string& value);
@@ -111,6 +150,7 @@ class ReferenceDatabase {
     };
     std::filesystem::path path_;
     std::unique_ptr<sqlite3, Closer> db_;
+    mutable std::shared_ptr<const VladVocabulary> vocabulary_;
 };
 
 }  // namespace srs

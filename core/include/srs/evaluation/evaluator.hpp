@@ -11,6 +11,7 @@
 #include "srs/evaluation/manifest.hpp"
 #include "srs/evaluation/precision_recall.hpp"
 #include "srs/parameters.hpp"
+#include "srs/scene/scene_query.hpp"
 #include "srs/variant.hpp"
 
 namespace srs {
@@ -19,6 +20,13 @@ struct EvaluationOptions {
     std::vector<Variant> variants{Variant{}};
     int iterations = 20;  ///< N_iter
     int threads = 0;      ///< workers over scenes (0: all)
+    /// Distractor references (issue 18, docs/scale.md) added to the manifest's, encoded
+    /// with the run's parameters (srs db add-distractors); refused for a variant that
+    /// encodes otherwise (no_roi, no_depth_weight, other encoding parameters).
+    std::vector<ReferenceScene> distractors;
+    /// Each test is compared with the shortlist.k references (distractors included)
+    /// whose VLAD vectors are nearest its own (shortlist.hpp), not with all of them.
+    bool shortlist = false;
     /// progress(stage, done, total), from the calling thread
     std::function<void(const std::string&, std::size_t, std::size_t)> progress;
 };
@@ -57,6 +65,8 @@ struct EvaluationResult {
     double queryMsPerReferenceMedian = 0;  ///< of the srs variant (or the first one)
     std::string parametersJson;
     std::vector<std::string> warnings;  ///< every scene's encoder warnings, named
+    std::size_t distractors = 0;        ///< distractor references added
+    bool shortlist = false;             ///< compared with the shortlist only
 };
 
 /// Runs the evaluation. Throws Error(BadInput) naming the entry for a scene

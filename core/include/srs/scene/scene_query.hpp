@@ -62,7 +62,9 @@ struct SceneComparison {
 struct QueryResult {
     std::vector<SceneComparison> comparisons;  ///< one per reference, in order
     DecisionTrace trace;                       ///< Π_s, Δ_s, Ξ_s, D_t, D_f
-    double milliseconds = 0;
+    double milliseconds = 0;                   ///< compareMilliseconds + decideMilliseconds
+    double compareMilliseconds = 0;            ///< the comparisons
+    double decideMilliseconds = 0;             ///< the decision from Π_s
 };
 
 /// The test scene against every reference, `threads` workers (0: all) over the
