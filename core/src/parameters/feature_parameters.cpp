@@ -44,6 +44,10 @@ void describe(FeatureParameters& p, FieldVisitor& v) {
             "RANSAC stops a run once an all-inlier sample has this probability");
     visitChoice(v, "ransac_below_minimum", p.ransacBelowMinimum, {"drop", "keep"},
                 "below ransac_min_points matches: drop (none verified) or keep (all, unverified)");
+    visitChoice(v, "descriptor_storage", p.descriptorStorage, {"float32", "float16", "int8"},
+                "how Scene cells keep their descriptors: float32 (the thesis), float16 or int8 "
+                "(x * 127), rounded when encoded; 256, 128 or 64 bytes per keypoint "
+                "(docs/scale.md)");
 }
 
 }  // namespace srs

@@ -1,6 +1,8 @@
 #include "srs/scene/scene_cell.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -65,11 +67,28 @@ bool identicalKeypoints(const std::vector<SceneKeypoint>& a, const std::vector<S
     return true;
 }
 
+void roundDescriptors(cv::Mat& descriptors, DescriptorStorage storage) {
+    if (descriptors.empty() || storage == DescriptorStorage::Float32)
+        return;
+    if (storage == DescriptorStorage::Float16) {
+        cv::Mat half;
+        descriptors.convertTo(half, CV_16F);
+        half.convertTo(descriptors, CV_32F);
+        return;
+    }
+    for (int r = 0; r < descriptors.rows; ++r) {
+        auto* x = descriptors.ptr<float>(r);
+        for (int d = 0; d < descriptors.cols; ++d)
+            // + 0: -0 becomes +0, as the int8 0 the file keeps reads back
+            x[d] = std::clamp(std::nearbyint(x[d] * 127.0f), -127.0f, 127.0f) / 127.0f + 0.0f;
+    }
+}
+
 bool identical(const SceneCell& a, const SceneCell& b) {
     if (a.hasDepth != b.hasDepth || a.greyscale != b.greyscale || a.frameSize != b.frameSize ||
         a.workingSize != b.workingSize || a.motion != b.motion ||
-        a.parametersHash != b.parametersHash || a.parametersJson != b.parametersJson ||
-        a.warnings != b.warnings)
+        a.descriptorStorage != b.descriptorStorage || a.parametersHash != b.parametersHash ||
+        a.parametersJson != b.parametersJson || a.warnings != b.warnings)
         return false;
     for (std::size_t c = 0; c < 3; ++c) {
         const auto& x = a.channels[c];

@@ -1,9 +1,12 @@
 #include "srs/scene/scene_cell_file.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "srs/error.hpp"
 
@@ -86,6 +89,71 @@ class Reader {
     std::size_t pos_ = 0;
 };
 
+std::size_t bytesPerValue(DescriptorStorage storage) {
+    switch (storage) {
+        case DescriptorStorage::Float16:
+            return 2;
+        case DescriptorStorage::Int8:
+            return 1;
+        case DescriptorStorage::Float32:
+            break;
+    }
+    return 4;
+}
+
+/// The descriptors in the cell's storage: float32 as they are, float16 (IEEE half) or
+/// int8 round(x · 127); values already rounded to it (roundDescriptors) are kept exactly.
+void writeDescriptors(Writer& w, const cv::Mat& descriptors, DescriptorStorage storage) {
+    if (descriptors.empty())
+        return;
+    if (storage == DescriptorStorage::Float32) {
+        for (int r = 0; r < descriptors.rows; ++r)
+            w.bytes(descriptors.ptr<float>(r), kDescriptorLength * sizeof(float));
+        return;
+    }
+    if (storage == DescriptorStorage::Float16) {
+        cv::Mat half;
+        descriptors.convertTo(half, CV_16F);
+        for (int r = 0; r < half.rows; ++r)
+            w.bytes(half.ptr(r), kDescriptorLength * 2);
+        return;
+    }
+    std::vector<std::int8_t> row(kDescriptorLength);
+    for (int r = 0; r < descriptors.rows; ++r) {
+        const float* x = descriptors.ptr<float>(r);
+        for (std::size_t d = 0; d < kDescriptorLength; ++d)
+            row[d] = static_cast<std::int8_t>(
+                std::clamp(std::nearbyint(x[d] * 127.0f), -127.0f, 127.0f));
+        w.bytes(row.data(), row.size());
+    }
+}
+
+cv::Mat readDescriptors(Reader& r, int rows, DescriptorStorage storage) {
+    cv::Mat out(rows, static_cast<int>(kDescriptorLength), CV_32F);
+    if (storage == DescriptorStorage::Float32) {
+        for (int i = 0; i < rows; ++i)
+            r.copy(out.ptr<float>(i), kDescriptorLength * sizeof(float), "descriptor");
+        return out;
+    }
+    if (storage == DescriptorStorage::Float16) {
+        cv::Mat half(rows, static_cast<int>(kDescriptorLength), CV_16F);
+        for (int i = 0; i < rows; ++i)
+            r.copy(half.ptr(i), kDescriptorLength * 2, "descriptor");
+        half.convertTo(out, CV_32F);
+        if (!cv::checkRange(out))
+            r.fail("a float16 descriptor is not finite");
+        return out;
+    }
+    std::vector<std::int8_t> row(kDescriptorLength);
+    for (int i = 0; i < rows; ++i) {
+        r.copy(row.data(), row.size(), "descriptor");
+        float* x = out.ptr<float>(i);
+        for (std::size_t d = 0; d < kDescriptorLength; ++d)
+            x[d] = static_cast<float>(row[d]) / 127.0f;
+    }
+    return out;
+}
+
 }  // namespace
 
 std::string serialiseSceneCell(const SceneCell& cell) {
@@ -100,7 +168,8 @@ std::string serialiseSceneCell(const SceneCell& cell) {
     w.put<std::int32_t>(cell.frameSize.height);
     w.put<std::int32_t>(cell.workingSize.width);  // since version 2
     w.put<std::int32_t>(cell.workingSize.height);
-    w.put<std::uint8_t>(static_cast<std::uint8_t>(cell.motion));  // since version 2
+    w.put<std::uint8_t>(static_cast<std::uint8_t>(cell.motion));             // since version 2
+    w.put<std::uint8_t>(static_cast<std::uint8_t>(cell.descriptorStorage));  // since version 3
     for (std::uint8_t c = 0; c < 3; ++c) {
         const auto& m = cell.channels[c];
         if (!m.descriptors.empty() && (m.descriptors.rows != static_cast<int>(m.keypoints.size()) ||
@@ -122,8 +191,7 @@ std::string serialiseSceneCell(const SceneCell& cell) {
             w.put(k.orientation);
             w.put(k.laplacian);
         }
-        for (int r = 0; r < m.descriptors.rows; ++r)
-            w.bytes(m.descriptors.ptr<float>(r), kDescriptorLength * sizeof(float));
+        writeDescriptors(w, m.descriptors, cell.descriptorStorage);
     }
     w.put<std::uint32_t>(static_cast<std::uint32_t>(cell.warnings.size()));
     for (const auto& s : cell.warnings)
@@ -140,7 +208,7 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
     char magic[8];
     r.copy(magic, sizeof magic, "magic");
     const auto version = r.get<std::uint32_t>("format version");
-    if (version != kSceneCellFormatVersion && version != 1)
+    if (version < 1 || version > kSceneCellFormatVersion)
         r.fail("format version " + std::to_string(version) + " is not supported (this srs reads " +
                std::to_string(kSceneCellFormatVersion) + ")");
     if (bytes.size() < r.position() + 8)
@@ -176,7 +244,14 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
         cell.workingSize = cell.frameSize;  // version 1: encoded as given, f1 then f2 moved right
         cell.motion = cell.hasDepth ? SidewaysMotion::Right : SidewaysMotion::Auto;
     }
-    constexpr std::size_t kRowBytes = 6 * sizeof(float) + 1 + kDescriptorLength * sizeof(float);
+    if (version >= 3) {
+        const auto storage = r.get<std::uint8_t>("descriptor storage");
+        if (storage > 2)
+            r.fail("unknown descriptor storage " + std::to_string(storage));
+        cell.descriptorStorage = static_cast<DescriptorStorage>(storage);
+    }
+    const std::size_t kRowBytes =
+        6 * sizeof(float) + 1 + kDescriptorLength * bytesPerValue(cell.descriptorStorage);
     for (std::uint8_t c = 0; c < 3; ++c) {
         if (r.get<std::uint8_t>("channel id") != c)
             r.fail("channels out of order");
@@ -196,13 +271,8 @@ SceneCell deserialiseSceneCell(std::string_view bytes, std::string_view source) 
             k.orientation = r.get<float>("orientation");
             k.laplacian = r.get<std::int8_t>("laplacian");
         }
-        if (rows > 0) {
-            m.descriptors.create(static_cast<int>(rows), static_cast<int>(kDescriptorLength),
-                                 CV_32F);
-            for (int i = 0; i < m.descriptors.rows; ++i)
-                r.copy(m.descriptors.ptr<float>(i), kDescriptorLength * sizeof(float),
-                       "descriptor");
-        }
+        if (rows > 0)
+            m.descriptors = readDescriptors(r, static_cast<int>(rows), cell.descriptorStorage);
     }
     const auto warnings = r.get<std::uint32_t>("warning count");
     if (warnings > r.remaining() / 4)

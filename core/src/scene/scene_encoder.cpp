@@ -798,6 +798,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     cell.motion = hasDepth ? e.depth->motion : SidewaysMotion::Auto;
     cell.parametersHash = encodingHash(parameters);
     cell.parametersJson = toJson(parameters, -1);
+    cell.descriptorStorage = fp.descriptorStorage;
     for (int c = 0; c < 3; ++c) {
         const auto cu = static_cast<std::size_t>(c);
         const auto& k1 = e.keypoints1.channels[cu];
@@ -825,8 +826,10 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
             matrix.keypoints.push_back({k.x, k.y, dProx, k.scale, k.response, k.orientation,
                                         static_cast<std::int8_t>(k.laplacian >= 0 ? 1 : -1)});
         }
-        if (!rows.empty())
+        if (!rows.empty()) {
             matrix.descriptors = descriptorRows(k1.descriptors, rows);
+            roundDescriptors(matrix.descriptors, fp.descriptorStorage);
+        }
         e.keypointCounts[cu] = {static_cast<int>(k1.keypoints.size()),
                                 static_cast<int>(salient[cu].size()),
                                 static_cast<int>(matrix.keypoints.size())};

@@ -137,7 +137,8 @@ TEST(Parameters, RansacWorkIsCapped) {
 }
 
 // The SURF-flow profile (the depth of the thesis, and of srs before issue 20)
-// differs from the defaults in exactly the flow source and the unreliable rows.
+// differs from the defaults in exactly the flow source, the unreliable rows and the
+// descriptors' storage (float32, as before issue 18).
 TEST(Parameters, SurfDepthProfile) {
     std::ifstream in(SRS_SOURCE_DIR "/resources/params/surf_depth.json");
     ASSERT_TRUE(in.good());
@@ -145,12 +146,32 @@ TEST(Parameters, SurfDepthProfile) {
     const auto p = srs::parametersFromJson(json, "surf_depth.json");
     EXPECT_EQ(p.depth.flowSource, srs::FlowSource::Surf);
     EXPECT_FALSE(p.depth.keepUnreliableWithoutDepth);
+    EXPECT_EQ(p.features.descriptorStorage, srs::DescriptorStorage::Float32);
     srs::Parameters back = p;
     const srs::Parameters defaults;
     back.depth.flowSource = defaults.depth.flowSource;
     back.depth.keepUnreliableWithoutDepth = defaults.depth.keepUnreliableWithoutDepth;
+    back.features.descriptorStorage = defaults.features.descriptorStorage;
     EXPECT_EQ(srs::encodingHash(back), srs::encodingHash(defaults));
     EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));
+}
+
+// The thesis profile turns off everything this project does beyond the thesis by
+// default: the dense flow, unknown-depth rows, the direction of motion found from the
+// flows, float16 descriptors and the shortlist.
+TEST(Parameters, ThesisProfile) {
+    std::ifstream in(SRS_SOURCE_DIR "/resources/params/thesis.json");
+    ASSERT_TRUE(in.good());
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto p = srs::parametersFromJson(json, "thesis.json");
+    EXPECT_EQ(p.depth.flowSource, srs::FlowSource::Surf);
+    EXPECT_FALSE(p.depth.keepUnreliableWithoutDepth);
+    EXPECT_EQ(p.features.descriptorStorage, srs::DescriptorStorage::Float32);
+    EXPECT_EQ(p.shortlist.k, 0);
+    EXPECT_EQ(p.depth.cameraMovesRight, srs::SidewaysMotion::Right);
+    // what the thesis fixes and srs leaves off by default stays off
+    EXPECT_EQ(p.features.workingLongSide, 0);
+    EXPECT_FALSE(p.decision.calibrated);
 }
 
 // The precise-depth profile shipped in resources/ parses, turns both

@@ -166,3 +166,56 @@ TEST(SceneCellFile, WritingRefusesSpecialFilesFollowsSymlinksKeepsHardLinks) {
     EXPECT_TRUE(srs::identical(srs::readSceneCell(real), next));
     fs::remove_all(dir);
 }
+
+// Issue 18: compact descriptors. The rounding is IEEE half / round(x · 127), the
+// cell holds the rounded values, the file keeps them exactly, and the bytes per
+// keypoint are 25 + 64 × (4, 2, 1).
+TEST(SceneCellFile, CompactDescriptorsRoundTripExactlyAndTakeTheirBytes) {
+    cv::Mat d(1, 64, CV_32F, cv::Scalar(0));
+    d.at<float>(0, 0) = 0.1f;
+    d.at<float>(0, 1) = -0.5f;
+    d.at<float>(0, 2) = 1.5f;  // beyond ±1: int8 clamps
+    cv::Mat half = d.clone();
+    srs::roundDescriptors(half, srs::DescriptorStorage::Float16);
+    EXPECT_EQ(half.at<float>(0, 0), 0.0999755859375f);  // 0x2E66: 1638 / 16384
+    EXPECT_EQ(half.at<float>(0, 1), -0.5f);
+    EXPECT_EQ(half.at<float>(0, 2), 1.5f);
+    cv::Mat small = d.clone();
+    srs::roundDescriptors(small, srs::DescriptorStorage::Int8);
+    EXPECT_EQ(small.at<float>(0, 0), 13.0f / 127.0f);   // 12.7 -> 13
+    EXPECT_EQ(small.at<float>(0, 1), -64.0f / 127.0f);  // -63.5 -> -64 (to even)
+    EXPECT_EQ(small.at<float>(0, 2), 1.0f);             // clamped to 127
+
+    std::size_t previous = 0;
+    for (const auto storage : {srs::DescriptorStorage::Float32, srs::DescriptorStorage::Float16,
+                               srs::DescriptorStorage::Int8}) {
+        auto cell = sampleCell(3, 40);
+        cell.descriptorStorage = storage;
+        for (auto& m : cell.channels)
+            srs::roundDescriptors(m.descriptors, storage);
+        const std::string bytes = srs::serialiseSceneCell(cell);
+        EXPECT_TRUE(srs::identical(cell, srs::deserialiseSceneCell(bytes, "memory")))
+            << static_cast<int>(storage);
+        if (previous > 0) {
+            const std::size_t perValue = storage == srs::DescriptorStorage::Float16 ? 2 : 1;
+            const std::size_t saved = (storage == srs::DescriptorStorage::Float16 ? 4 - 2 : 2 - 1);
+            EXPECT_EQ(previous - bytes.size(), cell.keypointCount() * 64 * saved) << perValue;
+        }
+        previous = bytes.size();
+    }
+    // a file of format 2 (no storage byte) is still read, as float32
+    auto cell = sampleCell(4, 3);
+    std::string v3 = srs::serialiseSceneCell(cell);
+    const std::size_t storageAt = 8 + 4 + 8 + 4 + cell.parametersJson.size() + 1 + 4 * 4 + 1;
+    ASSERT_EQ(v3[storageAt], 0);
+    std::string v2 = v3.substr(0, storageAt) + v3.substr(storageAt + 1, v3.size() - storageAt - 9);
+    v2[8] = 2;
+    // re-checksum (FNV-1a 64 of the body)
+    std::uint64_t h = 14695981039346656037ULL;
+    for (unsigned char c : v2) {
+        h ^= c;
+        h *= 1099511628211ULL;
+    }
+    v2.append(reinterpret_cast<const char*>(&h), 8);
+    EXPECT_TRUE(srs::identical(cell, srs::deserialiseSceneCell(v2, "v2.srsc")));
+}

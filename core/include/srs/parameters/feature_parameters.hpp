@@ -4,6 +4,12 @@
 
 namespace srs {
 
+/// How a Scene cell keeps its SURF descriptors (features.descriptor_storage, issue 18):
+/// float32 as computed (the thesis), or rounded to float16 (the default: half the bytes,
+/// P_overall unchanged on the dev sets, docs/scale.md) or to int8 (x · 127) when the cell
+/// is encoded, so that the cell in memory and on disk hold the same values.
+enum class DescriptorStorage { Float32 = 0, Float16 = 1, Int8 = 2 };
+
 struct FeatureParameters {
     // SURF (Bay et al. 2008)
     int surfOctaves = 4;          ///< octaves of the Fast-Hessian pyramid
@@ -44,6 +50,7 @@ struct FeatureParameters {
     /// Fewer matches than ransacMinPoints: Drop marks none verified, Keep marks all.
     enum class BelowMinimum { Drop = 0, Keep = 1 };
     BelowMinimum ransacBelowMinimum = BelowMinimum::Drop;
+    DescriptorStorage descriptorStorage = DescriptorStorage::Float16;  ///< float32: the thesis
 };
 
 void describe(FeatureParameters& p, FieldVisitor& v);

@@ -9,6 +9,7 @@
 
 #include "srs/features/channel_keypoints.hpp"
 #include "srs/parameters/depth_parameters.hpp"
+#include "srs/parameters/feature_parameters.hpp"
 #include "srs/variant.hpp"
 
 namespace srs {
@@ -46,6 +47,9 @@ struct SceneCell {
     /// The camera's sideways motion the depth was measured with (Right: the thesis's f1, f2
     /// order; Left: frames in the other order); Auto when the cell has no depth.
     SidewaysMotion motion = SidewaysMotion::Auto;
+    /// How the descriptors are kept (features.descriptor_storage): their values are
+    /// already rounded to it, and the .srsc file stores them so.
+    DescriptorStorage descriptorStorage = DescriptorStorage::Float32;
     std::uint64_t parametersHash = 0;   ///< encodingHash of the parameters used
     std::string parametersJson;         ///< the parameters used (toJson)
     std::vector<std::string> warnings;  ///< encoder warnings (identical frames, ...)
@@ -57,6 +61,10 @@ struct SceneCell {
     /// N_1d: salient-SURF keypoints over the channels of the mask (eq 6.4).
     [[nodiscard]] std::size_t keypointCount(const ChannelMask& mask = {true, true, true}) const;
 };
+
+/// Rounds descriptors (N x 64, CV_32F) in place to what `storage` keeps: float16
+/// (IEEE half, round to nearest even) or int8 (round(x · 127), clamped to ±127, / 127).
+void roundDescriptors(cv::Mat& descriptors, DescriptorStorage storage);
 
 /// One channel of a Scene cell as SURF keypoints (x, y, scale, strength,
 /// orientation, Laplacian; no descriptors), e.g. for drawChannelKeypoints.
