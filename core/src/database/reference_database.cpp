@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -22,6 +23,9 @@ constexpr int kApplicationId = 0x53525344;  // "SRSD"
 // v1: scenes, tags. v2: places (several snapshots per place, sec 7.1.4).
 // v3: decision calibrations (decision_calibration.hpp), one per calibrationHash.
 // v4: the shortlist index (vlad_vocabulary.hpp): one vocabulary, one vector per scene.
+// v5: the scenes table rebuilt with the summary columns before the thumbnail and the
+//     Scene cell (place came last, after the cell, so that listing the scenes read every
+//     cell's overflow pages: 0.85 s at 10,000 scenes).
 const char* const kMigrations[] = {
     // 0 -> 1
     "CREATE TABLE scenes ("
@@ -59,7 +63,30 @@ const char* const kMigrations[] = {
     "  scene_id INTEGER PRIMARY KEY REFERENCES scenes(id) ON DELETE CASCADE,"
     "  vocabulary_hash TEXT NOT NULL,"
     "  vector BLOB NOT NULL);",
+    // 4 -> 5 (run with foreign keys off: the SQLite "12 steps" of a table rebuild)
+    "CREATE TABLE scenes_v5 ("
+    "  id INTEGER PRIMARY KEY,"
+    "  name TEXT NOT NULL UNIQUE,"
+    "  place TEXT NOT NULL DEFAULT '',"
+    "  created TEXT NOT NULL,"
+    "  frames TEXT NOT NULL,"
+    "  notes TEXT NOT NULL DEFAULT '',"
+    "  parameters_hash TEXT NOT NULL,"
+    "  keypoints INTEGER NOT NULL,"
+    "  has_depth INTEGER NOT NULL,"
+    "  parameters TEXT NOT NULL,"
+    "  thumbnail BLOB,"
+    "  cell BLOB NOT NULL);"
+    "INSERT INTO scenes_v5(id, name, place, created, frames, notes, parameters_hash, keypoints,"
+    "  has_depth, parameters, thumbnail, cell)"
+    "  SELECT id, name, place, created, frames, notes, parameters_hash, keypoints, has_depth,"
+    "  parameters, thumbnail, cell FROM scenes;"
+    "DROP TABLE scenes;"
+    "ALTER TABLE scenes_v5 RENAME TO scenes;",
 };
+/// Migrations that rebuild a table another one references: run with foreign keys off.
+constexpr bool kRebuildsTable[] = {false, false, false, false, true};
+static_assert(sizeof(kRebuildsTable) / sizeof(kRebuildsTable[0]) == kDatabaseSchemaVersion);
 static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kDatabaseSchemaVersion);
 
 /// How long a writer waits for another one (sqlite3_busy_timeout), in ms.
@@ -210,8 +237,29 @@ void configure(sqlite3* db, const std::filesystem::path& file) {
 
 void migrate(sqlite3* db, const std::filesystem::path& file, int from) {
     for (int v = from; v < kDatabaseSchemaVersion; ++v) {
+        // a rebuild must not cascade the DROP of the old table to tags and vectors;
+        // foreign keys can only be switched outside a transaction
+        struct ForeignKeysOff {
+            sqlite3* db;
+            bool on;
+            ~ForeignKeysOff() {
+                if (on)
+                    sqlite3_exec(db, "PRAGMA foreign_keys = ON", nullptr, nullptr, nullptr);
+            }
+        } keys{db, kRebuildsTable[v]};
+        if (keys.on)
+            exec(db, file, "PRAGMA foreign_keys = OFF");
         Transaction t(db, file);
         exec(db, file, kMigrations[v]);
+        if (keys.on) {
+            Statement check(db, file, "PRAGMA foreign_key_check");
+            if (check.step())
+                throw Error(ErrorKind::Corrupt,
+                            file.string() +
+                                ": a scene's tags or vector point to no scene; the "
+                                "migration to schema " +
+                                std::to_string(v + 1) + " was not made");
+        }
         exec(db, file, ("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
         t.commit();
     }
@@ -669,6 +717,9 @@ StoredShortlistVectors ReferenceDatabase::shortlistVectors(const VladVocabulary&
     StoredShortlistVectors out;
     const std::string hash = hashHex(vocabulary.hash());
     const std::size_t bytes = vocabulary.dimension() * sizeof(float);
+    const std::size_t scenes = sceneCount();
+    out.ids.reserve(scenes);
+    out.data.reserve(scenes * vocabulary.dimension());  // one allocation, no regrowth
     Statement s(db_.get(), path_,
                 "SELECT scenes.id, v.vocabulary_hash, v.vector FROM scenes LEFT JOIN "
                 "shortlist_vectors AS v ON v.scene_id = scenes.id ORDER BY scenes.id");
@@ -683,9 +734,8 @@ StoredShortlistVectors ReferenceDatabase::shortlistVectors(const VladVocabulary&
         const std::size_t at = out.data.size();
         out.data.resize(at + vocabulary.dimension());
         std::memcpy(out.data.data() + at, p, bytes);
-        bool finite = true;
-        for (std::size_t i = at; i < out.data.size(); ++i)
-            finite = finite && std::isfinite(out.data[i]);
+        const bool finite = std::all_of(out.data.begin() + static_cast<std::ptrdiff_t>(at),
+                                        out.data.end(), [](float v) { return std::isfinite(v); });
         if (!finite) {
             out.data.resize(at);
             out.stale.push_back(id);

@@ -8,6 +8,19 @@
 
 namespace srs {
 
+ExactInnerProductIndex::ExactInnerProductIndex(std::size_t dimension, std::vector<std::int64_t> ids,
+                                               std::vector<float> vectors)
+    : dimension_(dimension), vectors_(std::move(vectors)), ids_(std::move(ids)) {
+    if (vectors_.size() != ids_.size() * dimension_)
+        throwBadInput("shortlist index: " + std::to_string(vectors_.size()) + " floats for " +
+                      std::to_string(ids_.size()) + " vectors of dimension " +
+                      std::to_string(dimension_));
+    rowOf_.reserve(ids_.size());
+    for (std::size_t i = 0; i < ids_.size(); ++i)
+        if (!rowOf_.emplace(ids_[i], i).second)
+            throwBadInput("shortlist index: scene " + std::to_string(ids_[i]) + " twice");
+}
+
 void ExactInnerProductIndex::add(std::int64_t sceneId, std::span<const float> vector) {
     if (vector.size() != dimension_)
         throwBadInput("shortlist index: a vector of " + std::to_string(vector.size()) +

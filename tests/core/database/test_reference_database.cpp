@@ -240,13 +240,19 @@ TEST(ReferenceDatabase, SchemaOneIsMigrated) {
     sqlite3_bind_blob(s, 1, cell.data(), static_cast<int>(cell.size()), SQLITE_TRANSIENT);
     ASSERT_EQ(sqlite3_step(s), SQLITE_DONE);
     sqlite3_finalize(s);
+    ASSERT_EQ(sqlite3_exec(raw, "INSERT INTO tags(scene_id, tag) VALUES (1, 'kept')", nullptr,
+                           nullptr, nullptr),
+              SQLITE_OK);
     sqlite3_close(raw);
 
     auto db = srs::ReferenceDatabase::open(path);
-    EXPECT_EQ(db.schemaVersion(), srs::kDatabaseSchemaVersion);  // 1 -> 2 -> 3 -> 4
+    EXPECT_EQ(db.schemaVersion(), srs::kDatabaseSchemaVersion);  // 1 -> ... -> 5
     const auto list = db.listScenes();
     ASSERT_EQ(list.size(), 1u);
     EXPECT_EQ(list[0].place, "Old");  // the migration gives every scene its own place
+    // v5 rebuilds the scenes table: the tags that point to it are kept, not cascaded away
+    EXPECT_EQ(list[0].tags, std::vector<std::string>{"kept"});
+    EXPECT_EQ(list[0].framePaths, std::vector<std::string>{"a.png"});
     EXPECT_EQ(db.scene(list[0].id).cell.keypointCount(), 6u);
     // v3: the calibrations table, empty, one row per parameters hash
     EXPECT_FALSE(db.calibration(7).has_value());

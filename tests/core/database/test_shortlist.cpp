@@ -194,7 +194,7 @@ TEST(ExactInnerProductIndex, SameRankingAsBruteForceWithAddsRemovesAndTies) {
 TEST(DatabaseShortlist, StoredWithTheScenesAndKeptUpToDate) {
     const auto file = tempFile("kept.srsdb");
     auto db = srs::ReferenceDatabase::create(file);
-    EXPECT_EQ(db.schemaVersion(), 4);
+    EXPECT_EQ(db.schemaVersion(), srs::kDatabaseSchemaVersion);
     for (int p = 0; p < 8; ++p)
         db.addScene(newScene("place" + std::to_string(p), cellOf(placeDescriptors(p, 150, 1))));
     EXPECT_FALSE(db.shortlistVocabulary());

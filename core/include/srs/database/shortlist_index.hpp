@@ -38,6 +38,10 @@ class ShortlistIndex {
 class ExactInnerProductIndex final : public ShortlistIndex {
   public:
     explicit ExactInnerProductIndex(std::size_t dimension) : dimension_(dimension) {}
+    /// Takes `vectors` (ids.size() x dimension, row-major) without copying them;
+    /// Error(BadInput) for a size mismatch or a repeated id.
+    ExactInnerProductIndex(std::size_t dimension, std::vector<std::int64_t> ids,
+                           std::vector<float> vectors);
     [[nodiscard]] std::size_t dimension() const override { return dimension_; }
     [[nodiscard]] std::size_t size() const override { return ids_.size(); }
     void add(std::int64_t sceneId, std::span<const float> vector) override;
