@@ -101,6 +101,9 @@ CurationView::CurationView(QWidget* parent)
     grid_->setGridSize(QSize(184, 160));
     grid_->setResizeMode(QListView::Adjust);
     grid_->setMovement(QListView::Static);
+    // every cell has the grid size: the view asks only the rows it shows for their
+    // thumbnails (read lazily from the database), not all 10,000
+    grid_->setUniformItemSizes(true);
     grid_->setWordWrap(true);
     grid_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     grid_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -280,9 +283,8 @@ CurationView::CurationView(QWidget* parent)
                     if (index < 0)
                         continue;
                     changes.push_back({session_->handle(job->ids[i]),
-                                       database_->references[std::size_t(index)].cell,
-                                       job->cells[i], database_->parametersJson[std::size_t(index)],
-                                       job->parametersJson});
+                                       database_->reference(index).cell, job->cells[i],
+                                       database_->parametersJson(index), job->parametersJson});
                 }
                 session_->undoStack()->push(new ReencodeCommand(*session_, std::move(changes)));
                 const QString message = tr("Re-encoded %n scene(s)", nullptr, int(job->ids.size()));
@@ -446,9 +448,16 @@ void CurationView::refreshModel() {
             e.created = QString::fromStdString(s.created);
             e.keypoints = int(s.keypoints);
             e.hasDepth = s.hasDepth;
-            e.thumbnail = database_->thumbnails[i];
             entries.push_back(std::move(e));
         }
+    }
+    if (database_) {
+        const std::weak_ptr<const StudioDatabase> database = database_;
+        model_->setThumbnailSource([database](std::int64_t id) {
+            const auto db = database.lock();
+            const int index = db ? db->indexOfId(id) : -1;
+            return index < 0 ? QImage() : db->thumbnail(index);
+        });
     }
     model_->setEntries(std::move(entries));
     {

@@ -140,9 +140,14 @@ void InspectorView::setDatabase(std::shared_ptr<const StudioDatabase> database) 
     title_->setText(database_ ? tr("%1 — pick a scene").arg(database_->path) : QString());
     if (!database_)
         return;
+    // thumbnails are read one by one: up to kInspectorThumbnails scenes (a large
+    // database's list is names only, and opens at once)
+    const bool icons = database_->scenes.size() <= kInspectorThumbnails;
     for (std::size_t i = 0; i < database_->scenes.size(); ++i) {
-        scenes_->addItem(new QListWidgetItem(QIcon(QPixmap::fromImage(database_->thumbnails[i])),
-                                             sceneText(int(i))));
+        auto* item = new QListWidgetItem(sceneText(int(i)));
+        if (icons)
+            item->setIcon(QIcon(QPixmap::fromImage(database_->thumbnail(int(i)))));
+        scenes_->addItem(item);
     }
 }
 

@@ -35,6 +35,8 @@ struct InspectionResult {
 class InspectorView : public StudioView {
     Q_OBJECT
   public:
+    /// Databases up to this many scenes list their thumbnails.
+    static constexpr std::size_t kInspectorThumbnails = 500;
     explicit InspectorView(QWidget* parent = nullptr);
 
     void setDatabase(std::shared_ptr<const StudioDatabase> database);

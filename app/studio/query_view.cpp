@@ -202,7 +202,8 @@ void QueryView::query(const QString& f1, const QString& f2) {
             out->testFrame = capture.f1;
             out->testFrame2 = capture.f2;
             out->parametersJson = toJson(parameters);
-            out->result = queryScene(encoding.cell, database->references, parameters, Variant{}, 0);
+            out->result =
+                queryScene(encoding.cell, database->references(), parameters, Variant{}, 0);
         } catch (const std::exception& e) {
             out->error = QString::fromStdString(e.what());
         }

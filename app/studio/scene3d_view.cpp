@@ -155,6 +155,7 @@ void Scene3dView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
     busy_ = false;
     database_ = std::move(database);
     frames_.clear();
+    references_.clear();
     frameErrors_.clear();
     match_.reset();
     picked_.reset();
@@ -205,14 +206,14 @@ bool Scene3dView::showScene(const QString& name, const QString& candidate) {
         return false;
     }
     const int index = database_->indexOf(name);
-    if (index < 0 || index >= int(database_->references.size())) {
+    if (index < 0 || index >= int(database_->scenes.size())) {
         fail(tr("No scene \"%1\" in %2").arg(name, database_->path));
         return false;
     }
     int other = -1;
     if (!candidate.isEmpty() && candidate != noneText() && candidate != QLatin1String("none")) {
         other = database_->indexOf(candidate);
-        if (other < 0 || other >= int(database_->references.size())) {
+        if (other < 0 || other >= int(database_->scenes.size())) {
             fail(tr("No candidate scene \"%1\" in %2").arg(candidate, database_->path));
             return false;
         }
@@ -229,7 +230,16 @@ bool Scene3dView::showScene(const QString& name, const QString& candidate) {
     candidateIndex_ = other;
     match_.reset();
     picked_.reset();
-    const SceneCell& cell = database_->references[std::size_t(index)].cell;
+    const SceneCell* loaded = nullptr;
+    try {
+        loaded = &referenceOf(index).cell;
+        if (other >= 0)
+            (void)referenceOf(other);  // read in this thread, before the worker compares
+    } catch (const std::exception& e) {
+        fail(QString::fromStdString(e.what()));
+        return false;
+    }
+    const SceneCell& cell = *loaded;
     if (!sameScene || cloud_->hasCandidate() || !cloud_->hasScene())
         cloud_->setScene(cell);
     showFrame(index, nullptr, 0);
@@ -252,17 +262,16 @@ bool Scene3dView::showScene(const QString& name, const QString& candidate) {
     const QString otherName = sceneName(other);
     caption_->setText(tr("%1 — matching with %2 …").arg(counts, otherName));
     emit started(tr("Matching %1 with %2").arg(name, otherName));
-    const auto database = database_;
     const Parameters parameters = database_->parameters(index);
-    watcher_.setFuture(QtConcurrent::run([database, parameters, index, other, generation] {
+    const ReferenceScene sceneReference = referenceOf(index), otherReference = referenceOf(other);
+    watcher_.setFuture(QtConcurrent::run([sceneReference, otherReference, parameters, generation] {
         auto out = std::make_shared<Scene3dMatch>();
         out->generation = generation;
         try {
             QElapsedTimer clock;
             clock.start();
             const SceneComparison comparison =
-                compareScenes(database->references[std::size_t(index)].cell,
-                              database->references[std::size_t(other)], parameters, Variant{}, 0);
+                compareScenes(sceneReference.cell, otherReference, parameters, Variant{}, 0);
             out->correspondences = srs::widgets::verifiedCorrespondences(comparison);
             for (int c = 0; c < 3; ++c)
                 out->matchesPerChannel[std::size_t(c)] =
@@ -286,8 +295,7 @@ void Scene3dView::done() {
         return;
     }
     match_ = out;
-    cloud_->setCandidate(database_->references[std::size_t(candidateIndex_)].cell,
-                         out->correspondences);
+    cloud_->setCandidate(referenceOf(candidateIndex_).cell, out->correspondences);
     std::array<int, 3> verified{};
     for (const auto& m : out->correspondences)
         ++verified[std::size_t(m.channel)];
@@ -324,6 +332,13 @@ const cv::Mat& Scene3dView::frame(int sceneIndex) {
     return frames_[sceneIndex] = image;
 }
 
+const ReferenceScene& Scene3dView::referenceOf(int index) {
+    auto it = references_.find(index);
+    if (it == references_.end())
+        it = references_.emplace(index, database_->reference(index)).first;
+    return it->second;
+}
+
 void Scene3dView::showFrame(int sceneIndex, const SceneKeypoint* marked, int channel) {
     const cv::Mat& source = frame(sceneIndex);
     cv::Mat canvas;
@@ -331,7 +346,7 @@ void Scene3dView::showFrame(int sceneIndex, const SceneKeypoint* marked, int cha
         canvas = source.clone();
     } else {
         // no readable frame: a dark canvas of the frame's size still locates the keypoint
-        const cv::Size size = database_->references[std::size_t(sceneIndex)].cell.frameSize;
+        const cv::Size size = referenceOf(sceneIndex).cell.frameSize;
         canvas = cv::Mat(std::max(size.height, 1), std::max(size.width, 1), CV_8UC3,
                          cv::Scalar(40, 36, 32));
     }
@@ -356,7 +371,7 @@ void Scene3dView::showKeypoint(int scene, int channel, int row) {
     const int index = scene == 0 ? sceneIndex_ : candidateIndex_;
     if (index < 0)
         return;
-    const SceneCell& cell = database_->references[std::size_t(index)].cell;
+    const SceneCell& cell = referenceOf(index).cell;
     const auto& rows = cell.channel(static_cast<Channel>(channel)).keypoints;
     if (row < 0 || row >= int(rows.size()))
         return;

@@ -15,6 +15,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "srs/scene/scene_query.hpp"
 #include "srs/widgets/scene_cloud_view.hpp"
 #include "studio_database.hpp"
 #include "studio_view.hpp"
@@ -86,6 +87,9 @@ class Scene3dView : public StudioView {
     void fail(const QString& message);
     void showFrame(int sceneIndex, const SceneKeypoint* marked, int channel);
     const cv::Mat& frame(int sceneIndex);
+    /// Scene `index` of the database, read once (the studio database reads cells lazily);
+    /// throws srs::Error for a damaged cell.
+    const ReferenceScene& referenceOf(int index);
     [[nodiscard]] QString sceneName(int index) const;
 
     std::shared_ptr<const StudioDatabase> database_;
@@ -104,6 +108,7 @@ class Scene3dView : public StudioView {
     QFutureWatcher<std::shared_ptr<Scene3dMatch>> watcher_;
     std::shared_ptr<Scene3dMatch> match_;
     std::map<int, cv::Mat> frames_;
+    std::map<int, ReferenceScene> references_;
     std::map<int, QString> frameErrors_;
     int sceneIndex_ = -1;
     int candidateIndex_ = -1;

@@ -96,7 +96,7 @@ std::vector<ImportCandidate> examineImports(
     // The database's references, then the candidates to be added so far.
     std::vector<ReferenceScene> references;
     if (database != nullptr)
-        references = database->references;
+        references = database->references();
     const std::size_t databaseReferences = references.size();
     std::vector<int> candidateOfReference;  // per added candidate reference: its index in out
     const int total = int(items.size());

@@ -346,8 +346,8 @@ std::shared_ptr<StepperEncodings> encodeForVariant(const StudioDatabase& databas
                 loadSceneCapture(std::vector<std::filesystem::path>(scene.framePaths.begin(),
                                                                     scene.framePaths.end()),
                                  database.path.toStdString() + ": scene \"" + scene.name + "\"");
-            out->references.push_back({scene.name, database.references[i].place,
-                                       encodeScene(capture, parameters, options).cell});
+            out->references.push_back(
+                {scene.name, scene.place, encodeScene(capture, parameters, options).cell});
         }
     }
     for (const auto& t : manifest.tests) {
@@ -437,7 +437,7 @@ void StepperView::startJob() {
         }
         result->encodings = encodings;
         const auto& references =
-            encodings->references.empty() ? database->references : encodings->references;
+            encodings->references.empty() ? database->references() : encodings->references;
         for (int i = 0; i < int(manifest.tests.size()); ++i) {
             const auto& t = manifest.tests[std::size_t(i)];
             SteppedTest s;

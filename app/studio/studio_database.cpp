@@ -1,10 +1,18 @@
 #include "studio_database.hpp"
 
 #include <QFileInfo>
+#include <algorithm>
 
 #include "srs/error.hpp"
 
 namespace srs::studio {
+
+StudioDatabase::StudioDatabase(const QString& p) : path(p) {
+    if (!QFileInfo::exists(path))
+        throw Error(ErrorKind::Io, path.toStdString() + ": no such database file");
+    db_ = std::make_unique<ReferenceDatabase>(ReferenceDatabase::open(path.toStdString()));
+    scenes = db_->listScenes();
+}
 
 int StudioDatabase::indexOf(const QString& name) const {
     for (std::size_t i = 0; i < scenes.size(); ++i)
@@ -13,34 +21,76 @@ int StudioDatabase::indexOf(const QString& name) const {
     return -1;
 }
 
-Parameters StudioDatabase::parameters(int index) const {
-    if (index < 0 || index >= int(parametersJson.size()) || parametersJson[index].empty())
+int StudioDatabase::indexOfId(std::int64_t id) const {
+    const auto it =
+        std::lower_bound(scenes.begin(), scenes.end(), id,
+                         [](const SceneSummary& s, std::int64_t v) { return s.id < v; });
+    return it != scenes.end() && it->id == id ? int(it - scenes.begin()) : -1;
+}
+
+std::string StudioDatabase::parametersJson(int index) const {
+    if (index < 0 || index >= int(scenes.size()))
         return {};
+    const std::lock_guard lock(mutex_);
     try {
-        return parametersFromJson(parametersJson[index], path.toStdString());
+        return db_->parametersJsonOf(scenes[std::size_t(index)].id);
     } catch (const Error&) {
         return {};
     }
 }
 
-std::shared_ptr<const StudioDatabase> loadStudioDatabase(const QString& path) {
-    if (!QFileInfo::exists(path))
-        throw Error(ErrorKind::Io, path.toStdString() + ": no such database file");
-    auto out = std::make_shared<StudioDatabase>();
-    out->path = path;
-    const auto db = ReferenceDatabase::open(path.toStdString());
-    out->scenes = db.listScenes();
-    for (const auto& summary : out->scenes) {
-        auto record = db.scene(summary.id);
-        QImage thumbnail;
-        if (!record.thumbnailPng.empty())
-            (void)thumbnail.loadFromData(record.thumbnailPng.data(),
-                                         int(record.thumbnailPng.size()), "PNG");
-        out->thumbnails.push_back(thumbnail);
-        out->parametersJson.push_back(record.parametersJson);
-        out->references.push_back({summary.name, summary.place, std::move(record.cell)});
+Parameters StudioDatabase::parameters(int index) const {
+    const std::string json = parametersJson(index);
+    if (json.empty())
+        return {};
+    try {
+        return parametersFromJson(json, path.toStdString());
+    } catch (const Error&) {
+        return {};
     }
-    return out;
+}
+
+QImage StudioDatabase::thumbnail(int index) const {
+    if (index < 0 || index >= int(scenes.size()))
+        return {};
+    const std::lock_guard lock(mutex_);
+    if (const auto it = thumbnails_.find(index); it != thumbnails_.end())
+        return it->second;
+    QImage image;
+    try {
+        const auto png = db_->thumbnail(scenes[std::size_t(index)].id);
+        if (!png.empty())
+            (void)image.loadFromData(png.data(), int(png.size()), "PNG");
+    } catch (const Error&) {
+        // no thumbnail: the view shows none
+    }
+    thumbnails_[index] = image;
+    return image;
+}
+
+ReferenceScene StudioDatabase::reference(int index) const {
+    const auto& summary = scenes.at(std::size_t(index));
+    const std::lock_guard lock(mutex_);
+    if (referencesRead_)
+        return references_[std::size_t(index)];
+    return {summary.name, summary.place, db_->scene(summary.id).cell};
+}
+
+const std::vector<ReferenceScene>& StudioDatabase::references() const {
+    const std::lock_guard lock(mutex_);
+    if (!referencesRead_) {
+        std::vector<ReferenceScene> out;
+        out.reserve(scenes.size());
+        for (const auto& summary : scenes)
+            out.push_back({summary.name, summary.place, db_->scene(summary.id).cell});
+        references_ = std::move(out);
+        referencesRead_ = true;
+    }
+    return references_;
+}
+
+std::shared_ptr<const StudioDatabase> loadStudioDatabase(const QString& path) {
+    return std::make_shared<const StudioDatabase>(path);
 }
 
 }  // namespace srs::studio

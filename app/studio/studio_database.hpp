@@ -1,10 +1,13 @@
 #pragma once
-// An open reference database as the studio's views share it: the scene
-// summaries, thumbnails and the Scene cells as query references, read once
-// in the GUI thread and then only read (safe to share with workers).
+// An open reference database as the studio's views share it. Opening reads the
+// scene summaries only; thumbnails, parameters and Scene cells are read when a
+// view first asks for them (docs/scale.md: 10,000 scenes open in about a second).
+// Every accessor is safe to call from workers: the lazy parts are guarded.
 #include <QImage>
 #include <QString>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "srs/database/reference_database.hpp"
@@ -13,20 +16,40 @@
 
 namespace srs::studio {
 
-struct StudioDatabase {
+class StudioDatabase {
+  public:
+    /// Opens a database and reads its summaries; throws srs::Error naming the file
+    /// (missing, damaged, foreign).
+    explicit StudioDatabase(const QString& path);
+
     QString path;
     std::vector<SceneSummary> scenes;
-    std::vector<QImage> thumbnails;           ///< per scene
-    std::vector<std::string> parametersJson;  ///< per scene, the encoding's parameters
-    std::vector<ReferenceScene> references;   ///< per scene, for queries
 
     [[nodiscard]] int indexOf(const QString& name) const;
+    /// The index of scene `id`, or -1 (a binary search: scenes are in id order).
+    [[nodiscard]] int indexOfId(std::int64_t id) const;
     /// The parameters of scene `index`'s encoding (the defaults when unreadable).
     [[nodiscard]] Parameters parameters(int index) const;
+    /// Their JSON as stored (empty when unreadable).
+    [[nodiscard]] std::string parametersJson(int index) const;
+    /// The scene's thumbnail (null when it has none or it cannot be read), cached.
+    [[nodiscard]] QImage thumbnail(int index) const;
+    /// Scene `index` as a query reference (its cell read now unless references() was).
+    /// Throws srs::Error(Corrupt) naming the scene for a damaged cell.
+    [[nodiscard]] ReferenceScene reference(int index) const;
+    /// Every scene as a query reference, read on the first call (seconds for a large
+    /// database: call it from a worker). Throws srs::Error naming a damaged scene.
+    [[nodiscard]] const std::vector<ReferenceScene>& references() const;
+
+  private:
+    std::unique_ptr<ReferenceDatabase> db_;
+    mutable std::mutex mutex_;  ///< guards db_'s use and the caches
+    mutable std::map<int, QImage> thumbnails_;
+    mutable std::vector<ReferenceScene> references_;
+    mutable bool referencesRead_ = false;
 };
 
-/// Opens and reads a database; throws srs::Error naming the file (missing,
-/// damaged, foreign).
+/// Opens a database (StudioDatabase's constructor).
 [[nodiscard]] std::shared_ptr<const StudioDatabase> loadStudioDatabase(const QString& path);
 
 }  // namespace srs::studio

@@ -160,7 +160,7 @@ class StudioCurationTest : public QObject {
                 srs::loadSceneCapture((samples_ + QStringLiteral("/graf3.png")).toStdString()),
                 parameters)
                 .cell;
-        const auto core = srs::queryScene(cell, window.database()->references, parameters, {}, 0);
+        const auto core = srs::queryScene(cell, window.database()->references(), parameters, {}, 0);
         QVERIFY(core.trace.accepted());
         QCOMPARE(QString::fromStdString(core.trace.match()->referenceId), QStringLiteral("graf1"));
         QVERIFY(c.matchesExisting);
@@ -354,8 +354,8 @@ class StudioCurationTest : public QObject {
         QVERIFY(!window.busy());
         QCOMPARE(window.database()->scenes.front().name, std::string("second"));
         QCOMPARE(curation->model()->entries().front().name, QStringLiteral("second"));
-        QCOMPARE(int(window.database()->references.size()), 1);
-        QCOMPARE(window.database()->references.front().id, std::string("second"));
+        QCOMPARE(int(window.database()->references().size()), 1);
+        QCOMPARE(window.database()->references().front().id, std::string("second"));
         // a database that can no longer be read: a message naming it, the previous one kept
         const auto last = window.database();
         QFile::remove(path);

@@ -217,7 +217,7 @@ class StudioViewsTest : public QObject {
         const auto capture = srs::loadSceneCapture(test->frames[0]);
         const auto cell = srs::encodeScene(capture, parameters).cell;
         const auto core =
-            srs::queryScene(cell, window.database()->references, parameters, srs::Variant{}, 0);
+            srs::queryScene(cell, window.database()->references(), parameters, srs::Variant{}, 0);
         QCOMPARE(query->outcome()->result.trace.decision, core.trace.decision);
         QVERIFY(panel->decisionLabel()->text().startsWith(
             QString::fromLatin1(srs::toString(core.trace.decision))));
@@ -408,7 +408,7 @@ class StudioViewsTest : public QObject {
         QVERIFY(window.waitUntilIdle(120000));
         QCOMPARE(stepper->encodingJobs(), 1);
         QCOMPARE(stepper->matchingJobs(), 1);
-        const auto& refs = window.database()->references;
+        const auto& refs = window.database()->references();
         for (std::size_t i = 0; i < manifest.tests.size(); ++i)
             QVERIFY2(samePi(stepper->tests()[i].pi, corePi(i, refs, srs::Variant{}, 0.6, 0)),
                      manifest.tests[i].id.c_str());
@@ -467,11 +467,7 @@ class StudioViewsTest : public QObject {
             const auto capture = srs::loadSceneCapture(
                 scene.framePaths[0], scene.framePaths.size() > 1 ? scene.framePaths[1] : "");
             noRoiRefs.push_back(
-                {scene.name,
-                 window.database()
-                     ->references[std::size_t(
-                         window.database()->indexOf(QString::fromStdString(scene.name)))]
-                     .place,
+                {scene.name, scene.place,
                  srs::encodeScene(capture, encoding, srs::EncodingOptions::fromVariant(noRoi))
                      .cell});
         }

@@ -14,9 +14,11 @@
 #include <random>
 
 #include "scene3d_view.hpp"
+#include "srs/database/reference_database.hpp"
 #include "srs/image/image_io.hpp"
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/scene_cloud_view.hpp"
+#include "studio_database.hpp"
 
 using srs::Channel;
 using srs::SceneCell;
@@ -53,8 +55,8 @@ SceneCell makeCell(std::uint32_t seed, float shift, std::array<int, 3> rows) {
 }
 
 std::shared_ptr<const StudioDatabase> makeDatabase(const QString& folder) {
-    auto db = std::make_shared<StudioDatabase>();
-    db->path = folder + QStringLiteral("/hand-made.srsdb");
+    const QString file = folder + QStringLiteral("/hand-made.srsdb");
+    auto db = srs::ReferenceDatabase::create(file.toStdString());
     const SceneCell a = makeCell(1, 0.f, {20, 12, 10});
     SceneCell b = a;  // the same rows, shifted: every match is verifiable
     for (auto& m : b.channels)
@@ -64,20 +66,18 @@ std::shared_ptr<const StudioDatabase> makeDatabase(const QString& folder) {
     const SceneCell cells[3] = {a, b, c};
     const char* names[3] = {"alpha", "beta", "gamma"};
     for (int i = 0; i < 3; ++i) {
-        srs::SceneSummary s;
-        s.id = i + 1;
+        srs::NewScene s;
         s.name = names[i];
+        s.parametersJson = "{}";
+        s.cell = cells[i];
         if (i < 2) {  // gamma's frame is missing
             const std::string path = (folder + QStringLiteral("/%1.png").arg(i)).toStdString();
             srs::writeImage(path, cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)));
             s.framePaths = {path};
         }
-        db->scenes.push_back(s);
-        db->thumbnails.emplace_back();
-        db->parametersJson.emplace_back();
-        db->references.push_back({names[i], names[i], cells[i]});
+        db.addScene(s);
     }
-    return db;
+    return srs::studio::loadStudioDatabase(file);
 }
 
 }  // namespace
@@ -114,7 +114,7 @@ class Scene3dViewTest : public QObject {
         QCOMPARE(view.shownCandidate(), QStringLiteral("beta"));
         QCOMPARE(view.candidateChoice()->currentText(), QStringLiteral("beta"));
         const auto expected = srs::widgets::verifiedCorrespondences(srs::compareScenes(
-            db->references[0].cell, db->references[1], db->parameters(0), srs::Variant{}, 0));
+            db->references()[0].cell, db->references()[1], db->parameters(0), srs::Variant{}, 0));
         QVERIFY(expected.size() > 10);
         QVERIFY(view.match());
         QCOMPARE(view.match()->correspondences.size(), expected.size());
@@ -143,7 +143,7 @@ class Scene3dViewTest : public QObject {
         const QImage marked = view.imageView()->image();
         QCOMPARE(marked.size(), plain.size());
         QVERIFY(marked != plain);
-        const auto& k = db->references[0].cell.channel(Channel::S).keypoints[3];
+        const auto& k = db->references()[0].cell.channel(Channel::S).keypoints[3];
         const QColor s = srs::widgets::SceneCloudView::channelColour(Channel::S);
         bool found = false;  // the ring around the keypoint has the S colour
         for (int dx = -12; dx <= 12 && !found; ++dx)

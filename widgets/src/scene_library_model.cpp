@@ -25,6 +25,14 @@ bool SceneLibraryModel::event(QEvent* event) {
 void SceneLibraryModel::setEntries(std::vector<SceneLibraryEntry> entries) {
     beginResetModel();
     entries_ = std::move(entries);
+    icons_.clear();
+    endResetModel();
+}
+
+void SceneLibraryModel::setThumbnailSource(std::function<QImage(std::int64_t)> source) {
+    beginResetModel();
+    thumbnailSource_ = std::move(source);
+    icons_.clear();
     endResetModel();
 }
 
@@ -58,8 +66,16 @@ QVariant SceneLibraryModel::data(const QModelIndex& index, int role) const {
     const auto& e = entries_[std::size_t(index.row())];
     if (role == IdRole)
         return QVariant::fromValue<qint64>(e.id);
-    if (role == Qt::DecorationRole && index.column() == Name)
-        return e.thumbnail.isNull() ? QVariant() : QVariant(QIcon(QPixmap::fromImage(e.thumbnail)));
+    if (role == Qt::DecorationRole && index.column() == Name) {
+        if (const auto it = icons_.constFind(e.id); it != icons_.constEnd())
+            return it->isNull() ? QVariant() : QVariant(*it);
+        QImage image = e.thumbnail;
+        if (image.isNull() && thumbnailSource_)
+            image = thumbnailSource_(e.id);
+        const QIcon icon = image.isNull() ? QIcon() : QIcon(QPixmap::fromImage(image));
+        icons_.insert(e.id, icon);
+        return icon.isNull() ? QVariant() : QVariant(icon);
+    }
     if (role == Qt::ToolTipRole)
         return tr("%1\nplace: %2\nframes: %3\n%4")
             .arg(e.name, e.place, e.frames.join(QStringLiteral(", ")), e.notes);

@@ -590,6 +590,25 @@ SceneRecord ReferenceDatabase::scene(std::int64_t id) const {
     return r;
 }
 
+std::vector<unsigned char> ReferenceDatabase::thumbnail(std::int64_t id) const {
+    Statement s(db_.get(), path_, "SELECT thumbnail FROM scenes WHERE id = ?");
+    s.bind(1, id);
+    if (!s.step())
+        throw Error(ErrorKind::BadInput,
+                    path_.string() + ": no scene with id " + std::to_string(id));
+    const std::string png = s.blob(0);
+    return {png.begin(), png.end()};
+}
+
+std::string ReferenceDatabase::parametersJsonOf(std::int64_t id) const {
+    Statement s(db_.get(), path_, "SELECT parameters FROM scenes WHERE id = ?");
+    s.bind(1, id);
+    if (!s.step())
+        throw Error(ErrorKind::BadInput,
+                    path_.string() + ": no scene with id " + std::to_string(id));
+    return s.text(0);
+}
+
 std::optional<std::string> ReferenceDatabase::calibration(std::uint64_t parametersHash) const {
     Statement s(db_.get(), path_, "SELECT json FROM calibrations WHERE parameters_hash = ?");
     s.bind(1, hashHex(parametersHash));

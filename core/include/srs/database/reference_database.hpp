@@ -109,6 +109,10 @@ class ReferenceDatabase {
     [[nodiscard]] std::optional<std::int64_t> findScene(const std::string& name) const;
     [[nodiscard]] SceneRecord scene(std::int64_t id) const;
     [[nodiscard]] std::size_t sceneCount() const;
+    /// One scene's thumbnail PNG and the JSON of its encoding's parameters, without
+    /// reading its Scene cell (what a library view shows lazily).
+    [[nodiscard]] std::vector<unsigned char> thumbnail(std::int64_t id) const;
+    [[nodiscard]] std::string parametersJsonOf(std::int64_t id) const;
 
     /// The stored decision calibration (JSON of decision_calibration.hpp) made with
     /// `parametersHash` (calibrationHash), if any.

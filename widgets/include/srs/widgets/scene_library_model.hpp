@@ -4,10 +4,12 @@
 // N_d, depth, frames, notes and creation time; and a filter proxy that keeps
 // the rows whose name, place, tags or notes contain a text and that carry a tag.
 #include <QAbstractTableModel>
+#include <QHash>
 #include <QImage>
 #include <QSortFilterProxyModel>
 #include <QStringList>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace srs::widgets {
@@ -22,7 +24,7 @@ struct SceneLibraryEntry {
     QString created;
     int keypoints = 0;  ///< N_d over H, S, V
     bool hasDepth = true;
-    QImage thumbnail;
+    QImage thumbnail;  ///< null: asked of the thumbnail source when the row is shown
 };
 
 class SceneLibraryModel : public QAbstractTableModel {
@@ -34,6 +36,10 @@ class SceneLibraryModel : public QAbstractTableModel {
 
     explicit SceneLibraryModel(QObject* parent = nullptr);
     void setEntries(std::vector<SceneLibraryEntry> entries);
+    /// Where the thumbnails of entries without one come from, by scene id: called
+    /// when a row is first shown, and cached until setEntries (a library of 10,000
+    /// scenes reads only the thumbnails it shows).
+    void setThumbnailSource(std::function<QImage(std::int64_t)> source);
     [[nodiscard]] const std::vector<SceneLibraryEntry>& entries() const { return entries_; }
     /// Row of scene `id`, or -1.
     [[nodiscard]] int rowOf(std::int64_t id) const;
@@ -53,6 +59,8 @@ class SceneLibraryModel : public QAbstractTableModel {
 
   private:
     std::vector<SceneLibraryEntry> entries_;
+    std::function<QImage(std::int64_t)> thumbnailSource_;
+    mutable QHash<qint64, QIcon> icons_;
 };
 
 class SceneFilterProxy : public QSortFilterProxyModel {
