@@ -202,8 +202,13 @@ void QueryView::query(const QString& f1, const QString& f2) {
             out->testFrame = capture.f1;
             out->testFrame2 = capture.f2;
             out->parametersJson = toJson(parameters);
-            out->result =
-                queryScene(encoding.cell, database->references(), parameters, Variant{}, 0);
+            DatabaseQuery q = database->query(encoding.cell, parameters);
+            out->comparisonOf.assign(database->scenes.size(), -1);
+            for (std::size_t i = 0; i < q.sceneIds.size(); ++i)
+                if (const int index = database->indexOfId(q.sceneIds[i]); index >= 0)
+                    out->comparisonOf[std::size_t(index)] = int(i);
+            out->search = q.search;
+            out->result = std::move(q.result);
         } catch (const std::exception& e) {
             out->error = QString::fromStdString(e.what());
         }
@@ -267,7 +272,8 @@ const cv::Mat& QueryView::referenceFrame(int index) {
 
 void QueryView::showReference(int referenceIndex) {
     if (!outcome_ || !database_ || referenceIndex < 0 ||
-        referenceIndex >= int(outcome_->result.comparisons.size()))
+        referenceIndex >= int(outcome_->comparisonOf.size()) ||
+        outcome_->comparisonOf[std::size_t(referenceIndex)] < 0)
         return;
     shownReference_ = referenceIndex;
     redraw();
@@ -276,7 +282,9 @@ void QueryView::showReference(int referenceIndex) {
 void QueryView::redraw() {
     if (!outcome_ || shownReference_ < 0)
         return;
-    const auto& comparison = outcome_->result.comparisons[shownReference_];
+    const auto& comparison =
+        outcome_->result
+            .comparisons[std::size_t(outcome_->comparisonOf[std::size_t(shownReference_)])];
     const cv::Mat& reference = referenceFrame(shownReference_);
     const QString name = QString::fromStdString(database_->scenes[shownReference_].name);
     std::vector<cv::Point2f> p1, p2;
@@ -331,7 +339,8 @@ bool QueryView::exportReport(const QString& path) {
     report.setTestName(name);
     report.setFrames(widgets::matToImage(out.testFrame), widgets::matToImage(out.testFrame2));
     if (shownReference_ >= 0 && !pairView_->image().isNull()) {
-        const auto& row = out.result.comparisons[shownReference_].row;
+        const auto& row =
+            out.result.comparisons[std::size_t(out.comparisonOf[std::size_t(shownReference_)])].row;
         QStringList channels;
         for (const auto* toggle : channels_)
             if (toggle->isChecked())

@@ -39,6 +39,10 @@ struct QueryOutcome {
     cv::Mat testFrame2;          ///< empty for a single-frame test
     std::string parametersJson;  ///< the Parameters of the encoding and the query
     QueryResult result;
+    /// Per database scene, its comparison in result (-1: not compared, outside the
+    /// shortlist of a large database).
+    std::vector<int> comparisonOf;
+    std::string search;  ///< how the references were chosen (DatabaseQuery::search)
     double encodeMs = 0;
 };
 

@@ -89,6 +89,13 @@ const std::vector<ReferenceScene>& StudioDatabase::references() const {
     return references_;
 }
 
+DatabaseQuery StudioDatabase::query(const SceneCell& test, const Parameters& parameters) const {
+    const std::lock_guard lock(queryMutex_);
+    if (!queryDb_)
+        queryDb_ = std::make_unique<ReferenceDatabase>(ReferenceDatabase::open(path.toStdString()));
+    return queryDatabase(*queryDb_, test, parameters, Variant{}, 0, 0, SearchMode::Auto, true);
+}
+
 std::shared_ptr<const StudioDatabase> loadStudioDatabase(const QString& path) {
     return std::make_shared<const StudioDatabase>(path);
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "srs/database/reference_database.hpp"
+#include "srs/database/shortlist.hpp"
 #include "srs/parameters.hpp"
 #include "srs/scene/scene_query.hpp"
 
@@ -40,6 +41,10 @@ class StudioDatabase {
     /// Every scene as a query reference, read on the first call (seconds for a large
     /// database: call it from a worker). Throws srs::Error naming a damaged scene.
     [[nodiscard]] const std::vector<ReferenceScene>& references() const;
+    /// A test against the database as srs query does it: every reference, or the
+    /// shortlist's K from shortlist.exhaustive_below scenes on (docs/scale.md), on a
+    /// connection of its own (the views' reads are not held up). Call it from a worker.
+    [[nodiscard]] DatabaseQuery query(const SceneCell& test, const Parameters& parameters) const;
 
   private:
     std::unique_ptr<ReferenceDatabase> db_;
@@ -47,6 +52,8 @@ class StudioDatabase {
     mutable std::map<int, QImage> thumbnails_;
     mutable std::vector<ReferenceScene> references_;
     mutable bool referencesRead_ = false;
+    mutable std::mutex queryMutex_;  ///< guards queryDb_
+    mutable std::unique_ptr<ReferenceDatabase> queryDb_;
 };
 
 /// Opens a database (StudioDatabase's constructor).

@@ -247,6 +247,8 @@ DatabaseQuery queryDatabase(ReferenceDatabase& db, const SceneCell& test,
     q.timing.loadMs = msSince(loadStart);
     q.result = queryScene(test, q.references, parameters, variant, seed, threads,
                           decision ? *decision : parameters.decision);
+    if (!q.exhaustive)  // the decision's tables hold the shortlist: say so where they are shown
+        q.result.trace.notes.push_back(q.search + "; Π_s, Δ_s and Ξ_s hold those rows only");
     q.timing.compareMs = q.result.compareMilliseconds;
     q.timing.decideMs = q.result.decideMilliseconds;
     q.timing.totalMs = msSince(start);
