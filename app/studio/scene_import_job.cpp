@@ -1,6 +1,7 @@
 #include "scene_import_job.hpp"
 
 #include <QFileInfo>
+#include <numeric>
 #include <set>
 
 #include "srs/database/scene_import.hpp"
@@ -93,11 +94,9 @@ std::vector<ImportCandidate> examineImports(
         for (const auto& s : database->scenes)
             taken.insert(s.name);
     std::vector<ImportCandidate> out;
-    // The database's references, then the candidates to be added so far.
-    std::vector<ReferenceScene> references;
-    if (database != nullptr)
-        references = database->references();
-    const std::size_t databaseReferences = references.size();
+    // Each item is compared with the database's references (all of them, or the
+    // shortlist of a large database, docs/scale.md), then the candidates added so far.
+    std::vector<ReferenceScene> candidateReferences;
     std::vector<int> candidateOfReference;  // per added candidate reference: its index in out
     const int total = int(items.size());
     for (int i = 0; i < total; ++i) {
@@ -121,6 +120,22 @@ std::vector<ImportCandidate> examineImports(
             out.push_back(std::move(c));
             continue;
         }
+        std::vector<ReferenceScene> references;
+        std::vector<int> databaseIndexOf;  // per database reference compared: its scene index
+        if (database != nullptr) {
+            if (const auto shortlisted = database->shortlist(c.scene.cell, parameters)) {
+                for (const int index : *shortlisted) {
+                    references.push_back(database->reference(index));
+                    databaseIndexOf.push_back(index);
+                }
+            } else {
+                references = database->references();
+                databaseIndexOf.resize(references.size());
+                std::iota(databaseIndexOf.begin(), databaseIndexOf.end(), 0);
+            }
+        }
+        const std::size_t databaseReferences = references.size();
+        references.insert(references.end(), candidateReferences.begin(), candidateReferences.end());
         if (!references.empty()) {
             QueryResult q = queryScene(c.scene.cell, references, parameters, Variant{}, 0);
             if (const auto* m = q.trace.match()) {
@@ -130,7 +145,7 @@ std::vector<ImportCandidate> examineImports(
                 // the candidates added so far
                 const std::size_t k = *q.trace.candidate;
                 if (k < databaseReferences)
-                    c.matchedIndex = int(k);
+                    c.matchedIndex = databaseIndexOf[k];
                 else
                     c.matchedCandidate = candidateOfReference[k - databaseReferences];
                 c.comparison = std::move(q.comparisons[k]);
@@ -141,7 +156,7 @@ std::vector<ImportCandidate> examineImports(
         if (each)
             each(c);
         if (c.add && c.error.isEmpty()) {  // the later items are compared with it too
-            references.push_back({c.name, c.scene.place, c.scene.cell});
+            candidateReferences.push_back({c.name, c.scene.place, c.scene.cell});
             candidateOfReference.push_back(int(out.size()));
         }
         out.push_back(std::move(c));

@@ -96,6 +96,32 @@ DatabaseQuery StudioDatabase::query(const SceneCell& test, const Parameters& par
     return queryDatabase(*queryDb_, test, parameters, Variant{}, 0, 0, SearchMode::Auto, true);
 }
 
+std::optional<std::vector<int>> StudioDatabase::shortlist(const SceneCell& test,
+                                                          const Parameters& parameters) const {
+    const auto& sp = parameters.shortlist;
+    const std::size_t k = std::size_t(sp.k);
+    if (k == 0 || k >= scenes.size() || scenes.size() < std::size_t(sp.exhaustiveBelow))
+        return std::nullopt;
+    const std::lock_guard lock(queryMutex_);
+    try {
+        if (!queryDb_)
+            queryDb_ =
+                std::make_unique<ReferenceDatabase>(ReferenceDatabase::open(path.toStdString()));
+        if (!searcher_) {
+            if (!queryDb_->shortlistVocabulary())
+                (void)buildShortlistIndex(*queryDb_, sp);
+            searcher_ = ShortlistSearcher::open(*queryDb_, sp, true);
+        }
+    } catch (const Error&) {
+        return std::nullopt;  // no usable index: every scene is compared
+    }
+    std::vector<int> out;
+    for (const auto& hit : searcher_->search(test, k))
+        if (const int index = indexOfId(hit.sceneId); index >= 0)
+            out.push_back(index);
+    return out;
+}
+
 std::shared_ptr<const StudioDatabase> loadStudioDatabase(const QString& path) {
     return std::make_shared<const StudioDatabase>(path);
 }

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "srs/database/reference_database.hpp"
@@ -45,6 +46,11 @@ class StudioDatabase {
     /// shortlist's K from shortlist.exhaustive_below scenes on (docs/scale.md), on a
     /// connection of its own (the views' reads are not held up). Call it from a worker.
     [[nodiscard]] DatabaseQuery query(const SceneCell& test, const Parameters& parameters) const;
+    /// The scenes (indices into `scenes`) the shortlist ranks first for `test`, when
+    /// the database is large enough for one (shortlist.exhaustive_below, shortlist.k);
+    /// nullopt: compare with every scene. Builds the index if it is missing.
+    [[nodiscard]] std::optional<std::vector<int>> shortlist(const SceneCell& test,
+                                                            const Parameters& parameters) const;
 
   private:
     std::unique_ptr<ReferenceDatabase> db_;
@@ -54,6 +60,7 @@ class StudioDatabase {
     mutable bool referencesRead_ = false;
     mutable std::mutex queryMutex_;  ///< guards queryDb_
     mutable std::unique_ptr<ReferenceDatabase> queryDb_;
+    mutable std::optional<ShortlistSearcher> searcher_;  ///< opened by shortlist()
 };
 
 /// Opens a database (StudioDatabase's constructor).
