@@ -4,13 +4,16 @@
 // recomputed, and a shortlisted query equal to the exhaustive one when K holds
 // the matching reference.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <random>
+#include <thread>
 
 #include "srs/database/reference_database.hpp"
 #include "srs/database/shortlist.hpp"
@@ -327,4 +330,65 @@ TEST(DatabaseShortlist, ShortlistedQueryDecidesAsTheExhaustiveOne) {
         srs::queryDatabase(db, test, parameters, variant, 0, 1, srs::SearchMode::Exhaustive, true);
     EXPECT_TRUE(forced.exhaustive);
     EXPECT_EQ(forced.references.size(), 12u);
+}
+
+// A child rebuilds the index over and over; the parent kills it (SIGKILL) in the
+// middle of one. Every rebuild is one transaction, so the database opens and holds
+// one whole index: every scene has a valid vector of the stored vocabulary.
+TEST(DatabaseShortlist, KillDuringARebuildLeavesAWholeIndex) {
+    const auto file = tempFile("kill.srsdb");
+    srs::ShortlistParameters parameters;
+    parameters.vocabularySize = 16;
+    {
+        auto db = srs::ReferenceDatabase::create(file);
+        for (int p = 0; p < 200; ++p)
+            db.addScene(newScene("place" + std::to_string(p),
+                                 cellOf(placeDescriptors(p, 150, 1), std::uint64_t(p))));
+    }
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        try {
+            auto db = srs::ReferenceDatabase::open(file);
+            for (int round = 0; round < 100000; ++round) {
+                srs::ShortlistParameters p = parameters;
+                p.kmeansIterations = 1 + round % 5;  // each rebuild makes another vocabulary
+                (void)srs::buildShortlistIndex(db, p, 1);
+            }
+        } catch (...) {
+        }
+        ::_exit(0);
+    }
+    bool built = false;  // wait for a first committed index, then kill inside a later one
+    for (int attempt = 0; attempt < 600 && !built; ++attempt) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        sqlite3* raw = nullptr;
+        if (sqlite3_open_v2(file.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+            sqlite3_busy_timeout(raw, 1000);
+            sqlite3_stmt* s = nullptr;
+            if (sqlite3_prepare_v2(raw, "SELECT COUNT(*) FROM shortlist_vocabulary", -1, &s,
+                                   nullptr) == SQLITE_OK &&
+                sqlite3_step(s) == SQLITE_ROW)
+                built = sqlite3_column_int64(s, 0) > 0;
+            sqlite3_finalize(s);
+        }
+        sqlite3_close(raw);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(137));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the rebuilds finished before the kill";
+    ASSERT_TRUE(built);
+
+    auto db = srs::ReferenceDatabase::open(file);  // quick_check inside
+    const auto vocabulary = db.shortlistVocabulary();
+    ASSERT_TRUE(vocabulary);
+    const auto stored = db.shortlistVectors(*vocabulary);
+    EXPECT_EQ(stored.ids.size(), 200u);
+    EXPECT_TRUE(stored.stale.empty());
+    // and it answers: a scene's own cell finds that scene first
+    const auto searcher = srs::ShortlistSearcher::open(db, parameters, false);
+    const auto id = *db.findScene("place17");
+    EXPECT_EQ(searcher.search(db.scene(id).cell, 1).at(0).sceneId, id);
 }
