@@ -8,25 +8,15 @@
 #include <set>
 
 #include "srs/error.hpp"
+#include "srs/seed_mixing.hpp"
 
 namespace srs {
-
-namespace {
-
-std::uint64_t splitMix(std::uint64_t x) {
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
-}
-
-}  // namespace
 
 DistractorView distractorView(const std::vector<cv::Mat>& sources, std::uint64_t seed,
                               std::size_t index) {
     if (sources.empty())
         throwBadInput("distractors: no source image");
-    std::mt19937_64 rng(splitMix(splitMix(seed) ^ static_cast<std::uint64_t>(index)));
+    std::mt19937_64 rng(splitMix64(splitMix64(seed) ^ static_cast<std::uint64_t>(index)));
     const auto uniform = [&](double a, double b) {
         return std::uniform_real_distribution<double>(a, b)(rng);
     };

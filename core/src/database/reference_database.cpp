@@ -339,6 +339,18 @@ void writeShortlistVector(sqlite3* db, const std::filesystem::path& file, std::i
     s.step();
 }
 
+/// The vectors of the scenes that (still) exist; a removed scene's vector is skipped.
+void writeVectorsOfExistingScenes(sqlite3* db, const std::filesystem::path& file,
+                                  const std::string& vocabularyHash,
+                                  const std::vector<ShortlistVector>& vectors) {
+    for (const auto& v : vectors) {
+        Statement exists(db, file, "SELECT 1 FROM scenes WHERE id = ?");
+        exists.bind(1, v.sceneId);
+        if (exists.step())
+            writeShortlistVector(db, file, v.sceneId, vocabularyHash, v.vector);
+    }
+}
+
 }  // namespace
 
 void ReferenceDatabase::Closer::operator()(sqlite3* db) const {
@@ -697,12 +709,7 @@ void ReferenceDatabase::storeShortlistIndex(const VladVocabulary& vocabulary, st
         .bind(3, static_cast<std::int64_t>(trainedOn))
         .bindBlob(4, blob.data(), blob.size());
     s.step();
-    for (const auto& v : vectors) {
-        Statement exists(db_.get(), path_, "SELECT 1 FROM scenes WHERE id = ?");
-        exists.bind(1, v.sceneId);
-        if (exists.step())
-            writeShortlistVector(db_.get(), path_, v.sceneId, hash, v.vector);
-    }
+    writeVectorsOfExistingScenes(db_.get(), path_, hash, vectors);
     t.commit();
     vocabulary_.reset();
 }
@@ -715,12 +722,7 @@ void ReferenceDatabase::storeShortlistVectors(std::uint64_t vocabularyHash,
         throw Error(ErrorKind::BadInput, path_.string() +
                                              ": the shortlist vocabulary changed meanwhile; "
                                              "its vectors were not stored");
-    for (const auto& v : vectors) {
-        Statement exists(db_.get(), path_, "SELECT 1 FROM scenes WHERE id = ?");
-        exists.bind(1, v.sceneId);
-        if (exists.step())
-            writeShortlistVector(db_.get(), path_, v.sceneId, hash, v.vector);
-    }
+    writeVectorsOfExistingScenes(db_.get(), path_, hash, vectors);
     t.commit();
 }
 

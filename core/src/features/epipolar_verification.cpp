@@ -1,4 +1,5 @@
 #include "srs/features/epipolar_verification.hpp"
+#include "srs/seed_mixing.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -67,13 +68,6 @@ double sampson(const Matrix3& f, const Eigen::Vector2d& p, const Eigen::Vector2d
     const double denominator =
         fx1(0) * fx1(0) + fx1(1) * fx1(1) + ftx2(0) * ftx2(0) + ftx2(1) * ftx2(1);
     return denominator > 0.0 ? e * e / denominator : std::numeric_limits<double>::infinity();
-}
-
-std::uint64_t splitMix64(std::uint64_t x) {
-    x += 0x9E3779B97F4A7C15ULL;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-    return x ^ (x >> 31);
 }
 
 }  // namespace

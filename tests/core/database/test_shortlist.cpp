@@ -15,6 +15,7 @@
 #include <random>
 #include <thread>
 
+#include "srs/database/distractors.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/shortlist.hpp"
 #include "srs/database/shortlist_index.hpp"
@@ -391,4 +392,36 @@ TEST(DatabaseShortlist, KillDuringARebuildLeavesAWholeIndex) {
     const auto searcher = srs::ShortlistSearcher::open(db, parameters, false);
     const auto id = *db.findScene("place17");
     EXPECT_EQ(searcher.search(db.scene(id).cell, 1).at(0).sceneId, id);
+}
+
+// Distractor views: the same (sources, seed, index) give the same image bit for bit;
+// crops stay within 45-85 % of each side of their source; the recipe names them.
+TEST(Distractors, ViewsAreSeededCropsOfTheirSource) {
+    std::vector<cv::Mat> sources;
+    for (int s = 0; s < 3; ++s) {
+        cv::Mat image(240 + 40 * s, 320, CV_8UC3);
+        cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
+        sources.push_back(image);
+    }
+    for (std::size_t i = 0; i < 20; ++i) {
+        const auto a = srs::distractorView(sources, 7, i);
+        const auto b = srs::distractorView(sources, 7, i);
+        ASSERT_LT(a.source, sources.size());
+        EXPECT_EQ(a.source, b.source);
+        EXPECT_EQ(a.recipe, b.recipe);
+        EXPECT_EQ(cv::norm(a.image, b.image, cv::NORM_INF), 0.0);
+        const cv::Mat& src = sources[a.source];
+        EXPECT_GE(a.image.cols, int(0.45 * src.cols) - 1);
+        EXPECT_LE(a.image.cols, int(0.85 * src.cols) + 1);
+        EXPECT_GE(a.image.rows, int(0.45 * src.rows) - 1);
+        EXPECT_LE(a.image.rows, int(0.85 * src.rows) + 1);
+        EXPECT_NE(a.recipe.find("crop"), std::string::npos);
+    }
+    // another seed gives other views
+    int differ = 0;
+    for (std::size_t i = 0; i < 20; ++i)
+        differ +=
+            srs::distractorView(sources, 7, i).recipe != srs::distractorView(sources, 8, i).recipe;
+    EXPECT_GT(differ, 15);
+    EXPECT_THROW((void)srs::distractorView({}, 7, 0), srs::Error);
 }
