@@ -209,9 +209,13 @@ void runQuery(const QueryOptions& o) {
                        {"load_ms", dq.timing.loadMs},     {"compare_ms", dq.timing.compareMs},
                        {"decide_ms", dq.timing.decideMs}, {"total_ms", dq.timing.totalMs}};
         auto shortlist = nlohmann::ordered_json::array();
-        for (std::size_t i = 0; i < dq.shortlist.size(); ++i)
-            shortlist.push_back(
-                {{"scene_id", dq.shortlist[i].sceneId}, {"score", dq.shortlist[i].score}});
+        for (const auto& hit : dq.shortlist) {  // the compared scenes' names, by id
+            std::string name;
+            for (std::size_t r = 0; r < dq.sceneIds.size(); ++r)
+                if (dq.sceneIds[r] == hit.sceneId)
+                    name = dq.references[r].id;
+            shortlist.push_back({{"scene_id", hit.sceneId}, {"name", name}, {"score", hit.score}});
+        }
         j["shortlist"] = shortlist;
         j["search_notes"] = dq.notes;
         j["warnings"] = encoded.warnings;

@@ -237,6 +237,55 @@ class CliPipelineTest : public QObject {
     // is the test's 11 keypoints; the counterfactual re-run with --params reproduces its
     // decision; with auto (the default) the pair is accepted as aloe. Issue 15: the
     // calibration is stored, reused and named in the explanation.
+    // Issue 18: srs db index, srs query --shortlist / --exhaustive and the JSON's timing
+    // and shortlist, on a database of 5 scenes searched with k = 2.
+    void shortlistQueryThroughTheCli() {
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("refs.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
+        for (const char* f : {"aloeL.jpg", "graf1.png", "box.png", "building.jpg", "fruits.jpg"})
+            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample(f)}).exitCode, 0);
+        const QString params = dir.filePath(QStringLiteral("k2.json"));
+        {
+            QFile f(params);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(R"({"shortlist": {"k": 2, "vocabulary_size": 8}})");
+        }
+        const auto index = srs({QStringLiteral("db"), QStringLiteral("index"), db,
+                                QStringLiteral("--params"), params});
+        QCOMPARE(index.exitCode, 0);
+        QVERIFY2(index.out.contains("5 scenes"), qPrintable(index.out));
+        const auto run = [&](const QString& mode) {
+            const auto r = srs({QStringLiteral("query"), db, sample("aloeL.jpg"), mode,
+                                QStringLiteral("--json"), QStringLiteral("--params"), params});
+            return std::make_pair(r.exitCode, QJsonDocument::fromJson(r.out).object());
+        };
+        const auto [code, shortlisted] = run(QStringLiteral("--shortlist"));
+        QCOMPARE(code, 0);
+        QVERIFY(shortlisted.value("search").toString().startsWith("shortlist"));
+        const auto hits = shortlisted.value("shortlist").toArray();
+        QCOMPARE(hits.size(), 2);
+        // the test is aloeL itself: its own scene has the identical VLAD vector, first
+        QCOMPARE(hits[0].toObject().value("name").toString(), QStringLiteral("aloeL"));
+        QVERIFY(hits[0].toObject().value("score").toDouble() > 0.99);
+        QCOMPARE(shortlisted.value("pi").toArray().size(), 2);  // Π_s holds the shortlist only
+        QCOMPARE(shortlisted.value("match").toString(), QStringLiteral("aloeL"));
+        for (const char* key :
+             {"index_ms", "shortlist_ms", "load_ms", "compare_ms", "decide_ms", "total_ms"})
+            QVERIFY2(shortlisted.value("timing").toObject().contains(QLatin1String(key)), key);
+        const auto [code2, exhaustive] = run(QStringLiteral("--exhaustive"));
+        QCOMPARE(code2, 0);
+        QVERIFY(exhaustive.value("search").toString().startsWith("exhaustive"));
+        QCOMPARE(exhaustive.value("pi").toArray().size(), 5);
+        QCOMPARE(exhaustive.value("match").toString(), QStringLiteral("aloeL"));
+        // both flags at once are refused
+        QVERIFY(srs({QStringLiteral("query"), db, sample("aloeL.jpg"),
+                     QStringLiteral("--shortlist"), QStringLiteral("--exhaustive")})
+                    .exitCode != 0);
+    }
+
     void queryExplainsItsCauseAndCounterfactuals() {
         if (!haveSamples())
             QSKIP("opencv-doc samples are not installed");
