@@ -15,6 +15,7 @@
 #include "srs/database/shortlist.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
+#include "srs/features/surf.hpp"
 #include "srs/file_system.hpp"
 #include "srs/image/image_io.hpp"
 #include "srs/parallel_for.hpp"
@@ -34,11 +35,6 @@ struct DbOptions {
     std::uint64_t seed = 0;
     int threads = 0;
 };
-
-int workersOf(int threads) {
-    return threads > 0 ? threads
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 /// srs db index: build, rebuild or drop the shortlist index, or say what it holds.
 void index(const DbOptions& o) {
@@ -110,7 +106,7 @@ void addDistractors(const DbOptions& o) {
         if (!db.findScene(prefix + std::to_string(i)))
             todo.push_back(i);
     ProgressLine progress("srs db add-distractors: encoding", todo.size());
-    const int workers = workersOf(o.threads);
+    const int workers = resolveThreadCount(o.threads);
     const std::size_t batch = static_cast<std::size_t>(workers) * 4;
     std::size_t done = 0;
     for (std::size_t start = 0; start < todo.size(); start += batch) {

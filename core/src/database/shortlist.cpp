@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "srs/error.hpp"
+#include "srs/features/surf.hpp"
 #include "srs/parallel_for.hpp"
 
 namespace srs {
@@ -16,11 +17,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-int workersOf(int threads) {
-    return threads > 0 ? threads
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 /// The Scene cells of `ids`, read and described by `threads` workers; a damaged
@@ -34,7 +30,7 @@ std::vector<ShortlistVector> describeScenes(const ReferenceDatabase& db,
     std::vector<std::string> damage(ids.size());
     std::mutex progressMutex;
     std::size_t done = 0;
-    detail::parallelFor(ids.size(), workersOf(threads), [&](std::size_t i) {
+    detail::parallelFor(ids.size(), resolveThreadCount(threads), [&](std::size_t i) {
         try {
             const auto record = db.scene(ids[i]);
             out[i] = ShortlistVector{ids[i], vocabulary.describe(record.cell)};
@@ -82,7 +78,7 @@ ShortlistBuildReport buildShortlistIndex(ReferenceDatabase& db,
             trainingIds.push_back(summaries[i].id);
     }
     std::vector<std::optional<SceneCell>> cells(trainingIds.size());
-    detail::parallelFor(trainingIds.size(), workersOf(threads), [&](std::size_t i) {
+    detail::parallelFor(trainingIds.size(), resolveThreadCount(threads), [&](std::size_t i) {
         try {
             cells[i] = db.scene(trainingIds[i]).cell;
         } catch (const Error& e) {
