@@ -26,6 +26,7 @@ include(SrsWarnings)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d flann video)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
+find_package(JPEG REQUIRED)  # libjpeg-turbo: the strict check of JPEG data (image/jpeg_integrity)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -26,6 +26,7 @@ srs_core_stage(base
           src/parameters/decision_parameters.cpp
           src/parameters/evaluation_parameters.cpp
           src/parameters/shortlist_parameters.cpp
+          src/parameters/image_parameters.cpp
           src/variant.cpp
           src/worker_pool.cpp
   PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)
@@ -45,7 +46,7 @@ file(GLOB SRS_FEATURE_SOURCES CONFIGURE_DEPENDS src/features/*.cpp src/image/*.c
 if(SRS_FEATURE_SOURCES)
   srs_core_stage(features SOURCES ${SRS_FEATURE_SOURCES}
     PUBLIC_DEPS srs_base ${SRS_OPENCV} opencv_calib3d
-    PRIVATE_DEPS Eigen3::Eigen Threads::Threads)
+    PRIVATE_DEPS Eigen3::Eigen Threads::Threads JPEG::JPEG)
 endif()
 
 file(GLOB SRS_SALIENCY_SOURCES CONFIGURE_DEPENDS src/saliency/*.cpp)

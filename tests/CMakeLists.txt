@@ -37,6 +37,8 @@ srs_add_core_tests(scene srs_core)
 srs_add_core_tests(database srs_core SQLite::SQLite3)
 srs_add_core_tests(evaluation srs_core)
 
+add_subdirectory(bad_input)
+
 if(SRS_BUILD_STUDIO)
   add_subdirectory(widgets)
   add_subdirectory(app)

@@ -92,7 +92,7 @@ void addDistractors(const DbOptions& o) {
     std::vector<std::string> sourceNames;
     for (const auto& f : imageFilesUnder(roots)) {
         try {
-            sources.push_back(readImage(f).bgr);
+            sources.push_back(readImage(f, ImageLimits::from(parameters.image)).bgr);
             sourceNames.push_back(f.string());
         } catch (const Error& e) {
             std::cerr << "srs db add-distractors: warning: skipped " << e.what() << '\n';

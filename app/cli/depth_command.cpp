@@ -160,7 +160,8 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
                      ordered_json& sgbmJson) {
     PairResult r;
     r.id = pair.id;
-    const SceneCapture capture = loadSceneCapture(pair.frames[0], pair.frames[1]);
+    const SceneCapture capture =
+        loadSceneCapture(pair.frames[0], pair.frames[1], ImageLimits::from(parameters.image));
     EncodingOptions options;
     options.seed = o.seed;
     const SceneEncoding e = encodeScene(capture, parameters, options);

@@ -134,7 +134,7 @@ void dumpIntermediates(const SceneEncoding& e, const SceneCapture& capture,
 
 void runEncode(const EncodeOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
-    const SceneCapture capture = loadSceneCapture(o.f1, o.f2);
+    const SceneCapture capture = loadSceneCapture(o.f1, o.f2, ImageLimits::from(parameters.image));
     EncodingOptions options;
     options.seed = o.seed;
     const SceneEncoding e = encodeScene(capture, parameters, options);

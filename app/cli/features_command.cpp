@@ -62,7 +62,7 @@ ordered_json keypointsJson(const SurfResult& r) {
 void runFeatures(const FeaturesOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const ChannelMask channels = channelsFromName(o.channel);
-    const LoadedImage image = readImage(o.image);
+    const LoadedImage image = readImage(o.image, ImageLimits::from(parameters.image));
     const cv::Mat mask = o.mask.empty() ? cv::Mat() : readMask(o.mask, image.bgr.size());
     const ChannelKeypoints keypoints =
         detectChannelKeypoints(image.bgr, image.greyscale, parameters.features, mask, channels);

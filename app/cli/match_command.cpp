@@ -36,8 +36,8 @@ void runMatch(const MatchOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const FeatureParameters& fp = parameters.features;
     ChannelMask channels = channelsFromName(o.channel);
-    const LoadedImage a = readImage(o.image1);
-    const LoadedImage b = readImage(o.image2);
+    const LoadedImage a = readImage(o.image1, ImageLimits::from(parameters.image));
+    const LoadedImage b = readImage(o.image2, ImageLimits::from(parameters.image));
     const bool greyscale = a.greyscale || b.greyscale;
     // A greyscale frame has V only, so both frames are treated as greyscale.
     const ChannelKeypoints k1 = detectChannelKeypoints(a.bgr, greyscale, fp, {}, channels);

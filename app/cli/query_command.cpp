@@ -112,7 +112,7 @@ void runQuery(const QueryOptions& o) {
     auto db = ReferenceDatabase::open(o.db);
     if (db.sceneCount() == 0)
         throwBadInput(o.db + ": the database holds no scene to compare with (srs db add)");
-    const SceneCapture capture = loadSceneCapture(o.f1, o.f2);
+    const SceneCapture capture = loadSceneCapture(o.f1, o.f2, ImageLimits::from(parameters.image));
     EncodingOptions encoding = EncodingOptions::fromVariant(variant);
     const auto encoded = encodeScene(capture, parameters, encoding);
     const SearchMode mode = o.exhaustive  ? SearchMode::Exhaustive
@@ -167,7 +167,8 @@ void runQuery(const QueryOptions& o) {
         const auto& ref = db.scene(*db.findScene(references[k].id));
         cv::Mat refImage;
         if (!ref.summary.framePaths.empty() && std::filesystem::exists(ref.summary.framePaths[0]))
-            refImage = readImage(ref.summary.framePaths[0]).bgr;
+            refImage =
+                readImage(ref.summary.framePaths[0], ImageLimits::from(parameters.image)).bgr;
         else
             refImage = cv::Mat(ref.cell.frameSize, CV_8UC3, cv::Scalar(40, 40, 40));
         std::vector<cv::Point2f> p1, p2;

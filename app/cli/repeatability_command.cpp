@@ -19,6 +19,7 @@
 #include "srs/features/descriptor_matcher.hpp"
 #include "srs/features/repeatability.hpp"
 #include "srs/features/surf.hpp"
+#include "srs/file_system.hpp"
 #include "srs/image/image_io.hpp"
 
 namespace srs::cli {
@@ -48,6 +49,7 @@ struct Manifest {
 };
 
 Manifest readManifest(const fs::path& file) {
+    requireRegularFile(file, "a manifest");  // a FIFO would block the read forever
     std::ifstream in(file);
     if (!in) {
         throw Error(ErrorKind::Io, file.string() + ": cannot open the manifest");
@@ -201,7 +203,8 @@ void runRepeatability(const RepeatabilityOptions& o) {
         parameters.features.surfHessianThreshold = o.surfThreshold;
     }
     const Manifest manifest = readManifest(o.manifest);
-    const LoadedImage reference = readImage(manifest.reference);
+    const LoadedImage reference =
+        readImage(manifest.reference, ImageLimits::from(parameters.image));
     const cv::Mat referenceGrey = grey(reference);
     const std::vector<std::string> detectors{"surf", "sift", "akaze"};
     ordered_json results = ordered_json::object();
@@ -220,7 +223,7 @@ void runRepeatability(const RepeatabilityOptions& o) {
                 .count();
         ordered_json list = ordered_json::array();
         for (const PairEntry& entry : manifest.images) {
-            const LoadedImage image = readImage(entry.image);
+            const LoadedImage image = readImage(entry.image, ImageLimits::from(parameters.image));
             const cv::Mat imageGrey = grey(image);
             const cv::Matx33d h = readHomography(entry.homography);
             start = std::chrono::steady_clock::now();

@@ -139,7 +139,7 @@ cv::Mat readProximity(const std::string& file) {
 void runSaliency(const SaliencyOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const SaliencyParameters& p = parameters.saliency;
-    const LoadedImage image = readImage(o.image);
+    const LoadedImage image = readImage(o.image, ImageLimits::from(parameters.image));
     const cv::Mat proximity = o.proximity.empty() ? cv::Mat() : readProximity(o.proximity);
     if (!proximity.empty() && proximity.size() != image.bgr.size()) {
         std::cerr << "srs saliency: note: proximity map " << proximity.cols << "x" << proximity.rows

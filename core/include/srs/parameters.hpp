@@ -10,6 +10,7 @@
 #include "srs/parameters/depth_parameters.hpp"
 #include "srs/parameters/evaluation_parameters.hpp"
 #include "srs/parameters/feature_parameters.hpp"
+#include "srs/parameters/image_parameters.hpp"
 #include "srs/parameters/saliency_parameters.hpp"
 #include "srs/parameters/shortlist_parameters.hpp"
 
@@ -22,10 +23,11 @@ struct Parameters {
     DecisionParameters decision;
     EvaluationParameters evaluation;
     ShortlistParameters shortlist;
+    ImageParameters image;
 };
 
 /// Visits every group ("saliency", "features", "depth", "decision", "evaluation",
-/// "shortlist").
+/// "shortlist", "image").
 class GroupVisitor {
   public:
     virtual ~GroupVisitor() = default;

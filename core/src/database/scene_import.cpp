@@ -10,7 +10,8 @@ NewScene encodeNewScene(const std::string& name, const std::string& place,
                         const std::vector<std::filesystem::path>& frames,
                         const std::vector<std::string>& tags, const Parameters& parameters,
                         const EncodingOptions& options) {
-    const SceneCapture capture = loadSceneCapture(frames, name);
+    const SceneCapture capture =
+        loadSceneCapture(frames, name, ImageLimits::from(parameters.image));
     return newSceneOf(name, place, capture, encodeScene(capture, parameters, options).cell, tags,
                       parameters);
 }

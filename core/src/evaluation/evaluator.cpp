@@ -65,7 +65,8 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
         SceneCapture capture;
         try {
             capture = loadSceneCapture(s.frames[0],
-                                       s.frames.size() > 1 ? s.frames[1] : std::filesystem::path());
+                                       s.frames.size() > 1 ? s.frames[1] : std::filesystem::path(),
+                                       ImageLimits::from(parameters.image));
         } catch (const Error& e) {
             throwBadInput("scene \"" + s.id + "\": " + e.what());
         }

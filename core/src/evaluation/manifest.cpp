@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 
 namespace srs {
 
@@ -14,6 +15,7 @@ namespace {
 using nlohmann::json;
 
 json parseFile(const std::filesystem::path& file) {
+    requireRegularFile(file, "a manifest");  // a FIFO would block the read forever
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throwBadInput(file.string() + ": cannot open the manifest (missing or unreadable)");

@@ -1,13 +1,16 @@
 #include "srs/image/image_io.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "srs/error.hpp"
 #include "srs/file_system.hpp"
+#include "srs/image/jpeg_integrity.hpp"
 
 namespace srs {
 
@@ -79,7 +82,32 @@ cv::Size headerSizeOf(const std::vector<unsigned char>& b) {
 
 constexpr std::size_t kHeaderBytes = 1 << 20;  ///< room for EXIF before a JPEG's frame header
 
+std::string readWholeFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof())
+        throw Error(ErrorKind::Io, path.string() + ": cannot be read");
+    return bytes;
+}
+
+/// "50", or "0.5" below one megapixel.
+std::string megapixels(std::int64_t pixels) {
+    if (pixels >= 1000000 && pixels % 1000000 == 0)
+        return std::to_string(pixels / 1000000);
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.2f", static_cast<double>(pixels) / 1e6);
+    return buffer;
+}
+
 }  // namespace
+
+ImageLimits ImageLimits::from(const ImageParameters& p) {
+    ImageLimits limits;
+    limits.maxPixels = static_cast<std::int64_t>(p.maxMegapixels * 1e6);
+    limits.minSide = p.minSide;
+    limits.acceptDamagedJpeg = p.damagedJpeg == DamagedJpeg::Warn;
+    return limits;
+}
 
 cv::Size imageHeaderSize(const std::filesystem::path& path) {
     return headerSizeOf(readPrefix(path, kHeaderBytes));
@@ -100,11 +128,11 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
     const cv::Size claimed = headerSizeOf(head);
     const std::int64_t pixels = static_cast<std::int64_t>(claimed.width) * claimed.height;
     if (pixels > limits.maxPixels)
-        throw Error(ErrorKind::BadInput,
-                    path.string() + ": " + std::to_string(claimed.width) + "x" +
-                        std::to_string(claimed.height) + " is " + std::to_string(pixels / 1000000) +
-                        " megapixels, more than the " + std::to_string(limits.maxPixels / 1000000) +
-                        " this reads; resize it first");
+        throw Error(ErrorKind::BadInput, path.string() + ": " + std::to_string(claimed.width) +
+                                             "x" + std::to_string(claimed.height) + " is " +
+                                             megapixels(pixels) + " megapixels, more than the " +
+                                             megapixels(limits.maxPixels) +
+                                             " this reads (image.max_megapixels); resize it first");
     const auto size = std::filesystem::file_size(path, ec);
     if (!ec && size >= 4) {
         if (isJpeg(head)) {
@@ -120,6 +148,23 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
             if (!end)
                 throw Error(ErrorKind::Corrupt,
                             path.string() + ": a truncated JPEG (no end-of-image marker)");
+        }
+    }
+    std::vector<std::string> warnings;
+    if (isJpeg(head)) {
+        const JpegIntegrity integrity = checkJpegIntegrity(readWholeFile(path));
+        if (integrity.damaged) {
+            const std::string what =
+                "libjpeg: " + integrity.message +
+                (integrity.warnings > 1
+                     ? " (and " + std::to_string(integrity.warnings - 1) + " more warnings)"
+                     : std::string());
+            if (!limits.acceptDamagedJpeg)
+                throw Error(ErrorKind::Corrupt,
+                            path.string() + ": damaged JPEG data (" + what +
+                                "); image.damaged_jpeg = warn decodes it as far as it can");
+            warnings.push_back(path.string() +
+                               ": damaged JPEG data, decoded as far as libjpeg can (" + what + ")");
         }
     }
     cv::Mat raw;
@@ -149,6 +194,7 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
         raw.convertTo(raw, CV_8U);
     LoadedImage out;
     out.path = path;
+    out.warnings = std::move(warnings);
     if (raw.channels() == 1) {
         cv::cvtColor(raw, out.bgr, cv::COLOR_GRAY2BGR);
         out.greyscale = true;

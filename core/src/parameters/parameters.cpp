@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 
 namespace srs {
 
@@ -227,6 +228,7 @@ void describe(Parameters& p, GroupVisitor& v) {
     v.group("decision", &describeErased<DecisionParameters>, &p.decision);
     v.group("evaluation", &describeErased<EvaluationParameters>, &p.evaluation);
     v.group("shortlist", &describeErased<ShortlistParameters>, &p.shortlist);
+    v.group("image", &describeErased<ImageParameters>, &p.image);
 }
 
 std::string toJson(const Parameters& parameters, int indent) {
@@ -246,7 +248,7 @@ Parameters parametersFromJson(std::string_view json, std::string_view source,
     ordered_json in;
     try {
         in = ordered_json::parse(json.begin(), json.end());
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // syntax, or a number out of range (1e99999)
         throwBadInput("parameters (" + std::string(source) + "): not valid JSON: " + e.what());
     }
     if (!in.is_object())
@@ -278,13 +280,22 @@ Parameters parametersFromJson(std::string_view json, std::string_view source,
         if (groups.count(key) == 0)
             throwBadInput("parameters (" + std::string(source) + "): unknown group \"" + key +
                           "\"; groups are saliency, features, depth, decision, evaluation, "
-                          "shortlist");
+                          "shortlist, image");
     }
-    validate(p);
+    try {
+        validate(p);
+    } catch (const Error& e) {  // cross-field constraints: name the file they came from
+        std::string message = e.what();
+        const std::string plain = "parameters: ";
+        if (message.rfind(plain, 0) == 0)
+            message = "parameters (" + std::string(source) + "): " + message.substr(plain.size());
+        throw Error(e.kind(), message);
+    }
     return p;
 }
 
 Parameters loadParameters(const std::filesystem::path& file, const Parameters& base) {
+    requireRegularFile(file, "a parameters file");  // a FIFO would block the read forever
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throw Error(ErrorKind::Io, "cannot read parameters file " + file.string());

@@ -28,14 +28,17 @@ const char* const kChannelNames[3] = {"H", "S", "V"};
 
 }  // namespace
 
-SceneCapture loadSceneCapture(const std::filesystem::path& f1, const std::filesystem::path& f2) {
+SceneCapture loadSceneCapture(const std::filesystem::path& f1, const std::filesystem::path& f2,
+                              const ImageLimits& limits) {
     SceneCapture c;
-    const auto first = readImage(f1);
+    const auto first = readImage(f1, limits);
+    c.warnings = first.warnings;
     c.f1 = first.bgr;
     c.f1Path = f1;
     c.greyscale = first.greyscale;
     if (!f2.empty()) {
-        const auto second = readImage(f2);
+        const auto second = readImage(f2, limits);
+        c.warnings.insert(c.warnings.end(), second.warnings.begin(), second.warnings.end());
         if (second.bgr.size() != first.bgr.size())
             throwBadInput("frames of different sizes: " + f1.string() + " is " +
                           std::to_string(first.bgr.cols) + "x" + std::to_string(first.bgr.rows) +
@@ -49,11 +52,12 @@ SceneCapture loadSceneCapture(const std::filesystem::path& f1, const std::filesy
 }
 
 SceneCapture loadSceneCapture(const std::vector<std::filesystem::path>& frames,
-                              const std::string& scene) {
+                              const std::string& scene, const ImageLimits& limits) {
     if (frames.empty() || frames.size() > 2)
         throwBadInput(scene + ": a scene has one or two frames (f1[, f2]), not " +
                       std::to_string(frames.size()));
-    return loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::filesystem::path());
+    return loadSceneCapture(frames[0], frames.size() > 1 ? frames[1] : std::filesystem::path(),
+                            limits);
 }
 
 EncodingOptions EncodingOptions::fromVariant(const Variant& v, std::uint64_t seed) {
@@ -514,6 +518,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
                       input.f2Path.string() + ")");
     SceneEncoding e;
     e.options = options;
+    e.warnings = input.warnings;  // what reading the frames accepted with a warning
     StageTimer timer(e.timingMs);
     const auto& fp = parameters.features;
     const int workers = resolveThreadCount(fp.threads);

@@ -28,6 +28,7 @@
 #include "srs/features/channel_keypoints.hpp"
 #include "srs/features/descriptor_matcher.hpp"
 #include "srs/features/epipolar_verification.hpp"
+#include "srs/image/image_io.hpp"
 #include "srs/parameters.hpp"
 #include "srs/saliency/saliency_map.hpp"
 #include "srs/saliency/salient_rois.hpp"
@@ -43,6 +44,7 @@ struct SceneCapture {
     bool greyscale = false;        ///< the frames carry no colour (only V is encoded)
     std::filesystem::path f1Path;  ///< for messages and the database
     std::filesystem::path f2Path;
+    std::vector<std::string> warnings;  ///< what reading the frames accepted with a warning
 
     [[nodiscard]] bool isPair() const { return !f2.empty(); }
 };
@@ -50,11 +52,13 @@ struct SceneCapture {
 /// Reads f1 (and f2); throws Error naming the file for a missing or corrupt
 /// image and Error(BadInput) for frames of different sizes.
 [[nodiscard]] SceneCapture loadSceneCapture(const std::filesystem::path& f1,
-                                            const std::filesystem::path& f2 = {});
+                                            const std::filesystem::path& f2 = {},
+                                            const ImageLimits& limits = {});
 /// The same from a scene's frame list (f1[, f2]); Error(BadInput) naming
 /// `scene` for no or more than two frames.
 [[nodiscard]] SceneCapture loadSceneCapture(const std::vector<std::filesystem::path>& frames,
-                                            const std::string& scene);
+                                            const std::string& scene,
+                                            const ImageLimits& limits = {});
 
 /// The encoding options a variant sets (thesis sec 7.3 channel masks, the ablations).
 struct EncodingOptions {
