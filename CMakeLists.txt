@@ -15,6 +15,24 @@ option(SRS_BUILD_STUDIO "Build the Qt 6 widgets and srs-studio" ON)
 option(SRS_BUILD_TESTS "Build the test suite" ON)
 option(SRS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SRS_WITH_VTK "Build the VTK 3-D Scene matrix view" ON)
+option(SRS_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+set(SRS_SANITIZE "" CACHE STRING
+    "sanitizers for every target, e.g. address,undefined (the sanitize preset) or thread (tsan)")
+
+# ---- sanitizers and fuzzing instrumentation, for every target of the project ----
+if(SRS_SANITIZE)
+  add_compile_options(-fsanitize=${SRS_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SRS_SANITIZE})
+  if(SRS_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)  # undefined behaviour fails the test
+  endif()
+endif()
+if(SRS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SRS_BUILD_FUZZERS needs clang (libFuzzer): cmake --preset sanitize")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in the whole library
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -5,14 +5,17 @@
 #
 #   scripts/setup.sh          set up and build
 #   scripts/setup.sh run      ... then start srs-studio on the built-in demo
-#   scripts/setup.sh test     ... then run the whole test suite headless (ctest)
+#   scripts/setup.sh test     ... then run the whole test suite headless (ctest): the
+#                             release tree, then the sanitizer tree (clang, ASan + UBSan,
+#                             the fuzz targets' short runs; build/sanitize)
+#   scripts/setup.sh test-release | test-sanitize   only one of the two
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 action="${1:-build}"
-case "$action" in build|run|test) ;; *)
-    echo "usage: scripts/setup.sh [build|run|test]" >&2; exit 2;;
+case "$action" in build|run|test|test-release|test-sanitize) ;; *)
+    echo "usage: scripts/setup.sh [build|run|test|test-release|test-sanitize]" >&2; exit 2;;
 esac
 
 # The packages of docs/platform.md (from shared/spec/PLATFORM.md) plus the
@@ -24,6 +27,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev libeigen3-dev libvtk9-dev libsqlite3-dev
   libglew-dev libegl-dev libgl1-mesa-dri fonts-dejavu-core xvfb xauth opencv-doc
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
+  libjpeg62-turbo-dev clang libclang-rt-14-dev
 )
 
 missing=()
@@ -72,8 +76,21 @@ case "$action" in
       exec xvfb-run -a build/release/app/studio/srs-studio --demo c1
     fi
     exec build/release/app/studio/srs-studio --demo c1 ;;
-  test)
+  test|test-release|test-sanitize)
     export QT_QPA_PLATFORM=offscreen
     XDG_RUNTIME_DIR="$(mktemp -d)"; export XDG_RUNTIME_DIR
-    exec ctest --preset release -j "$jobs" ;;
+    status=0
+    if [[ $action != test-sanitize ]]; then
+      echo "setup: ctest, release tree (build/release)"
+      ctest --preset release -j "$jobs" || status=$?
+    fi
+    if [[ $action != test-release ]]; then
+      echo "setup: configuring and building the sanitizer tree (clang, ASan + UBSan, build/sanitize)"
+      cmake --preset sanitize >/tmp/srs-configure-sanitize.log 2>&1 || {
+        cat /tmp/srs-configure-sanitize.log >&2; echo "setup: error: sanitize configure failed" >&2; exit 1; }
+      cmake --build --preset sanitize -j "$jobs"
+      echo "setup: ctest, sanitizer tree (core, CLI, bad-input corpus, fuzz targets)"
+      ctest --preset sanitize -j "$jobs" || status=$?
+    fi
+    exit "$status" ;;
 esac

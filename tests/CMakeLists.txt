@@ -38,6 +38,9 @@ srs_add_core_tests(database srs_core SQLite::SQLite3)
 srs_add_core_tests(evaluation srs_core)
 
 add_subdirectory(bad_input)
+if(SRS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(SRS_BUILD_STUDIO)
   add_subdirectory(widgets)

@@ -79,10 +79,11 @@ class BadInputCorpus : public QObject {
         cv::Mat img(height, width, CV_8UC3, cv::Scalar(40, 60, 80));
         cv::RNG rng(7);
         for (int i = 0; i < 60; ++i) {
-            const cv::Point c(rng.uniform(0, width), rng.uniform(0, height));
-            cv::circle(img, c + cv::Point(shift, 0), rng.uniform(4, 30),
-                       cv::Scalar(rng.uniform(0, 256), rng.uniform(0, 256), rng.uniform(0, 256)),
-                       cv::FILLED);
+            // one draw per statement: a call's argument order is the compiler's choice
+            const int cx = rng.uniform(0, width), cy = rng.uniform(0, height);
+            const int radius = rng.uniform(4, 30);
+            const int b = rng.uniform(0, 256), g = rng.uniform(0, 256), r = rng.uniform(0, 256);
+            cv::circle(img, cv::Point(cx + shift, cy), radius, cv::Scalar(b, g, r), cv::FILLED);
         }
         QVERIFY(cv::imwrite(path(name).toStdString(), img));
     }

@@ -12,12 +12,21 @@ inline cv::Mat syntheticWorld(std::uint64_t seed, int width, int height, int sha
     cv::randu(w, cv::Scalar(60, 60, 60), cv::Scalar(120, 120, 120));
     cv::GaussianBlur(w, w, {0, 0}, 2.0);
     std::uniform_int_distribution<int> x(0, width - 1), y(0, height - 1), r(8, 40), c(0, 255);
+    // Every draw is its own statement: the order of a call's arguments is unspecified
+    // (GCC takes them right to left, clang left to right), and the world must not
+    // depend on the compiler. The order below is the one GCC gave before.
     for (int i = 0; i < shapes; ++i) {
-        const cv::Scalar colour(c(rng), c(rng), c(rng));
-        if (i % 2)
-            cv::circle(w, {x(rng), y(rng)}, r(rng), colour, cv::FILLED, cv::LINE_AA);
-        else
-            cv::rectangle(w, cv::Rect(x(rng), y(rng), r(rng) * 2, r(rng)), colour, cv::FILLED);
+        const int red = c(rng), green = c(rng), blue = c(rng);
+        const cv::Scalar colour(blue, green, red);
+        if (i % 2) {
+            const int radius = r(rng);
+            const int cx = x(rng), cy = y(rng);
+            cv::circle(w, {cx, cy}, radius, colour, cv::FILLED, cv::LINE_AA);
+        } else {
+            const int barHeight = r(rng), barWidth = r(rng) * 2;
+            const int top = y(rng), left = x(rng);
+            cv::rectangle(w, cv::Rect(left, top, barWidth, barHeight), colour, cv::FILLED);
+        }
     }
     return w;
 }

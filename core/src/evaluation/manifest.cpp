@@ -14,15 +14,19 @@ namespace {
 
 using nlohmann::json;
 
-json parseFile(const std::filesystem::path& file) {
+std::string readFile(const std::filesystem::path& file) {
     requireRegularFile(file, "a manifest");  // a FIFO would block the read forever
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throwBadInput(file.string() + ": cannot open the manifest (missing or unreadable)");
     std::ostringstream s;
     s << in.rdbuf();
+    return s.str();
+}
+
+json parseText(std::string_view text, const std::filesystem::path& file) {
     try {
-        return json::parse(s.str());
+        return json::parse(text.begin(), text.end());
     } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e99999)
         throwBadInput(file.string() + ": not valid JSON: " + e.what());
     }
@@ -106,8 +110,9 @@ std::vector<std::string> RecognitionManifest::expectedPlaces(const ManifestScene
     return places;
 }
 
-static RecognitionManifest readRecognitionManifestUnchecked(const std::filesystem::path& file) {
-    const json j = parseFile(file);
+static RecognitionManifest recognitionManifestUnchecked(std::string_view text,
+                                                        const std::filesystem::path& file) {
+    const json j = parseText(text, file);
     const std::string src = file.string();
     checkKeys(j, {"name", "kind", "description", "source", "references", "tests", "parameters"},
               src);
@@ -170,8 +175,9 @@ static RecognitionManifest readRecognitionManifestUnchecked(const std::filesyste
     return m;
 }
 
-static DepthManifest readDepthManifestUnchecked(const std::filesystem::path& file) {
-    const json j = parseFile(file);
+static DepthManifest depthManifestUnchecked(std::string_view text,
+                                            const std::filesystem::path& file) {
+    const json j = parseText(text, file);
     const std::string src = file.string();
     checkKeys(j, {"name", "kind", "description", "source", "pairs"}, src);
     if (j.value("kind", std::string()) != "depth")
@@ -207,16 +213,25 @@ static DepthManifest readDepthManifestUnchecked(const std::filesystem::path& fil
 
 // A value of the wrong type (a string where a number belongs, ...) is named with the file.
 RecognitionManifest readRecognitionManifest(const std::filesystem::path& file) {
+    return recognitionManifestFromJson(readFile(file), file);
+}
+
+RecognitionManifest recognitionManifestFromJson(std::string_view text,
+                                                const std::filesystem::path& file) {
     try {
-        return readRecognitionManifestUnchecked(file);
+        return recognitionManifestUnchecked(text, file);
     } catch (const json::exception& e) {
         throwBadInput(file.string() + ": " + e.what());
     }
 }
 
 DepthManifest readDepthManifest(const std::filesystem::path& file) {
+    return depthManifestFromJson(readFile(file), file);
+}
+
+DepthManifest depthManifestFromJson(std::string_view text, const std::filesystem::path& file) {
     try {
-        return readDepthManifestUnchecked(file);
+        return depthManifestUnchecked(text, file);
     } catch (const json::exception& e) {
         throwBadInput(file.string() + ": " + e.what());
     }

@@ -294,8 +294,10 @@ TEST(OrdinalDepth, DeterministicAcrossThreadCounts) {
     std::mt19937 rng(42);
     std::uniform_real_distribution<float> x(0, 639), y(0, 479), u(1, 60);
     std::vector<FlowCorrespondence> c;
-    for (int i = 0; i < 2000; ++i)
-        c.push_back(moved(x(rng), y(rng), u(rng)));
+    for (int i = 0; i < 2000; ++i) {
+        const float flow = u(rng), row = y(rng), column = x(rng);  // GCC's argument order
+        c.push_back(moved(column, row, flow));
+    }
     const int threads = cv::getNumThreads();
     cv::setNumThreads(1);
     const OrdinalDepthResult one = estimateOrdinalDepth(c, kFrame, DepthParameters{});

@@ -33,15 +33,21 @@ TwoViews makeTwoViews(int count, double outlierFraction, std::uint64_t seed) {
     TwoViews v;
     v.trueF = k.inv().t() * tx * r * k.inv();
     for (int i = 0; i < count; ++i) {
-        const cv::Vec3d x(ux(rng), uy(rng), uz(rng));
+        // one draw per statement, in GCC's (right-to-left) argument order: the same
+        // points from every compiler
+        const double z = uz(rng), y = uy(rng);
+        const cv::Vec3d x(ux(rng), y, z);
         const cv::Vec3d a1 = k * x;
         const cv::Vec3d a2 = k * (r * x + t);
-        v.p1.emplace_back(a1[0] / a1[2] + noise(rng), a1[1] / a1[2] + noise(rng));
+        const double n1y = noise(rng);
+        v.p1.emplace_back(a1[0] / a1[2] + noise(rng), a1[1] / a1[2] + n1y);
         if (u01(rng) < outlierFraction) {
-            v.p2.emplace_back(imgX(rng), imgY(rng));
+            const double outlierY = imgY(rng);
+            v.p2.emplace_back(imgX(rng), outlierY);
             v.isInlier.push_back(0);
         } else {
-            v.p2.emplace_back(a2[0] / a2[2] + noise(rng), a2[1] / a2[2] + noise(rng));
+            const double n2y = noise(rng);
+            v.p2.emplace_back(a2[0] / a2[2] + noise(rng), a2[1] / a2[2] + n2y);
             v.isInlier.push_back(1);
         }
     }

@@ -51,9 +51,12 @@ struct LayeredScene {
 /// A random texture of coloured blobs of many sizes: every SURF scale and
 /// every HSV channel finds structure, and no two places look alike.
 cv::Mat randomTexture(cv::Size size, cv::RNG& rng) {
+    // one draw per statement, in the order GCC evaluated the arguments (right to left):
+    // the texture must not depend on the compiler
     auto colour = [&] {
-        cv::Mat hsv(1, 1, CV_8UC3,
-                    cv::Scalar(rng.uniform(0, 180), rng.uniform(60, 256), rng.uniform(40, 256)));
+        const int value = rng.uniform(40, 256), saturation = rng.uniform(60, 256);
+        const int hue = rng.uniform(0, 180);
+        cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(hue, saturation, value));
         cv::Mat bgr;
         cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
         const auto v = bgr.at<cv::Vec3b>(0, 0);
@@ -62,7 +65,8 @@ cv::Mat randomTexture(cv::Size size, cv::RNG& rng) {
     cv::Mat t(size, CV_8UC3, colour());
     const int blobs = size.area() / 120;
     for (int i = 0; i < blobs; ++i) {
-        const cv::Point centre(rng.uniform(0, size.width), rng.uniform(0, size.height));
+        const int cy = rng.uniform(0, size.height);
+        const cv::Point centre(rng.uniform(0, size.width), cy);
         const int r = static_cast<int>(std::exp(rng.uniform(std::log(2.0), std::log(14.0))));
         if (rng.uniform(0, 3) == 0)
             cv::rectangle(t, centre - cv::Point(r, r / 2), centre + cv::Point(r, r / 2), colour(),

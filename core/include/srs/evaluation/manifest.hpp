@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace srs {
@@ -46,5 +47,10 @@ struct DepthManifest {
 /// reference. Throws Error(BadInput) naming the file and the entry.
 [[nodiscard]] RecognitionManifest readRecognitionManifest(const std::filesystem::path& file);
 [[nodiscard]] DepthManifest readDepthManifest(const std::filesystem::path& file);
+/// The same checks on a manifest's text; `file` names it and anchors its relative frame paths.
+[[nodiscard]] RecognitionManifest recognitionManifestFromJson(std::string_view text,
+                                                              const std::filesystem::path& file);
+[[nodiscard]] DepthManifest depthManifestFromJson(std::string_view text,
+                                                  const std::filesystem::path& file);
 
 }  // namespace srs
