@@ -12,15 +12,22 @@
 
 namespace srs::fuzz {
 
-/// A folder of this process's own under the temporary directory, made once.
+/// A folder of this process's own under the temporary directory, made once and
+/// removed when the fuzzer exits normally (a crash leaves it, with the input).
 inline const std::filesystem::path& scratch() {
-    static const std::filesystem::path dir = [] {
-        auto d =
+    struct Folder {
+        std::filesystem::path dir =
             std::filesystem::temp_directory_path() / ("srs-fuzz-" + std::to_string(::getpid()));
-        std::filesystem::create_directories(d);
-        return d;
-    }();
-    return dir;
+        Folder() { std::filesystem::create_directories(dir); }
+        Folder(const Folder&) = delete;
+        Folder& operator=(const Folder&) = delete;
+        ~Folder() {
+            std::error_code ec;
+            std::filesystem::remove_all(dir, ec);
+        }
+    };
+    static const Folder folder;
+    return folder.dir;
 }
 
 inline std::filesystem::path writeScratch(const std::string& name, std::string_view bytes) {
