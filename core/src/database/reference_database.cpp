@@ -435,6 +435,10 @@ ReferenceDatabase ReferenceDatabase::open(const std::filesystem::path& file) {
         throw Error(ErrorKind::Corrupt, file.string() + ": schema version " +
                                             std::to_string(version) + " is newer than this srs (" +
                                             std::to_string(kDatabaseSchemaVersion) + ")");
+    if (version < 0)  // found by fuzz_database: it indexed the migrations with it
+        throw Error(ErrorKind::Corrupt, file.string() + ": schema version " +
+                                            std::to_string(version) +
+                                            " is not one srs writes (the header is damaged)");
     configure(raw, file);
     migrate(raw, file, version);
     return db;

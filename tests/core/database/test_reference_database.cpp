@@ -320,6 +320,31 @@ TEST(ReferenceDatabase, KillDuringBatchImportLosesNothingCommitted) {
 
 // Issue 19: tampered rows are named, never "stoull"; a damaged Scene cell is left
 // out of a query, named, instead of failing every query of the database.
+// A schema version in the header that srs never writes: negative (what
+// fuzz_database found: it indexed the migrations) or newer than this build.
+TEST(ReferenceDatabase, ASchemaVersionSrsNeverWroteIsNamed) {
+    TempDir dir;
+    const auto path = dir / "v.srsdb";
+    { auto db = srs::ReferenceDatabase::create(path); }
+    for (const int version : {-158, srs::kDatabaseSchemaVersion + 1}) {
+        sqlite3* raw = nullptr;
+        ASSERT_EQ(sqlite3_open(path.string().c_str(), &raw), SQLITE_OK);
+        const std::string sql = "PRAGMA user_version = " + std::to_string(version);
+        ASSERT_EQ(sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(raw);
+        try {
+            (void)srs::ReferenceDatabase::open(path);
+            ADD_FAILURE() << "schema version " << version << " was opened";
+        } catch (const srs::Error& e) {
+            EXPECT_EQ(e.kind(), srs::ErrorKind::Corrupt);
+            EXPECT_NE(
+                std::string(e.what()).find("v.srsdb: schema version " + std::to_string(version)),
+                std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 TEST(ReferenceDatabase, TamperedRowsAreNamedAndADamagedCellIsLeftOut) {
     TempDir dir;
     const auto path = dir / "t.srsdb";
