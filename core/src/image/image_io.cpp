@@ -6,6 +6,7 @@
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string_view>
 #include <vector>
 
 #include "srs/error.hpp"
@@ -114,7 +115,6 @@ cv::Size imageHeaderSize(const std::filesystem::path& path) {
 }
 
 LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limits) {
-    std::error_code ec;
     if (path.empty())
         throw Error(ErrorKind::Io, "an empty path is not an image");
     requireRegularFile(path, "an image");
@@ -133,26 +133,19 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
                                              megapixels(pixels) + " megapixels, more than the " +
                                              megapixels(limits.maxPixels) +
                                              " this reads (image.max_megapixels); resize it first");
-    const auto size = std::filesystem::file_size(path, ec);
-    if (!ec && size >= 4) {
-        if (isJpeg(head)) {
+    std::vector<std::string> warnings;
+    if (isJpeg(head)) {
+        // One read of the file serves both JPEG checks.
+        const std::string bytes = readWholeFile(path);
+        if (bytes.size() >= 4) {
             // a truncated JPEG decodes to a half-grey frame with only a libjpeg note on stderr
-            std::ifstream in(path, std::ios::binary);
-            std::vector<unsigned char> tail(std::min<std::uintmax_t>(size, 4096));
-            in.seekg(static_cast<std::streamoff>(size - tail.size()));
-            in.read(reinterpret_cast<char*>(tail.data()),
-                    static_cast<std::streamsize>(tail.size()));
-            bool end = false;
-            for (std::size_t k = 0; k + 1 < tail.size(); ++k)
-                end = end || (tail[k] == 0xFF && tail[k + 1] == 0xD9);
-            if (!end)
+            const std::string_view tail = std::string_view(bytes).substr(
+                bytes.size() - std::min<std::size_t>(bytes.size(), 4096));
+            if (tail.find("\xFF\xD9") == std::string_view::npos)
                 throw Error(ErrorKind::Corrupt,
                             path.string() + ": a truncated JPEG (no end-of-image marker)");
         }
-    }
-    std::vector<std::string> warnings;
-    if (isJpeg(head)) {
-        const JpegIntegrity integrity = checkJpegIntegrity(readWholeFile(path));
+        const JpegIntegrity integrity = checkJpegIntegrity(bytes);
         if (integrity.damaged) {
             const std::string what =
                 "libjpeg: " + integrity.message +
