@@ -164,11 +164,17 @@ nlohmann::ordered_json summaryJson(const SceneSummary& s) {
 }
 
 void add(const DbOptions& o) {
-    const Parameters parameters = parametersFromOption(o.params);
+    const Parameters given = parametersFromOption(o.params);
     auto db = ReferenceDatabase::open(o.db);
-    const std::string hash = encodingHashHex(parameters);
     if (!o.manifest.empty()) {
         const auto manifest = readRecognitionManifest(o.manifest);
+        // the manifest's own "parameters" apply over --params, as in srs evaluate
+        const Parameters parameters = encodingParametersOf(manifest, given);
+        const std::string hash = encodingHashHex(parameters);
+        if (!manifest.parametersJson.empty())
+            std::cerr << "srs db add: " << o.manifest
+                      << " sets parameters of its own; they apply over "
+                      << (o.params.empty() ? "the defaults" : o.params) << '\n';
         ProgressLine progress("srs db add: encoding " + manifest.name, manifest.references.size());
         std::size_t added = 0, reused = 0, reencoded = 0, done = 0;
         for (const auto& r : manifest.references) {
@@ -198,7 +204,7 @@ void add(const DbOptions& o) {
     const std::string name = o.name.empty() ? frames[0].stem().string() : o.name;
     if (name.empty())
         throwBadInput("srs db add: give --name (f1 has no base name)");
-    const auto id = db.addScene(encodeNewScene(name, o.place, frames, o.tags, parameters));
+    const auto id = db.addScene(encodeNewScene(name, o.place, frames, o.tags, given));
     const auto s = db.scene(id).summary;
     std::cout << "added scene " << id << " \"" << s.name << "\": " << s.keypoints << " keypoints"
               << (s.hasDepth ? "" : " (single frame: no depth)") << '\n';

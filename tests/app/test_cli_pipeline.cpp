@@ -435,6 +435,52 @@ class CliPipelineTest : public QObject {
                  usage.err.constData());
     }
 
+    // db add --manifest encodes with the manifest's own "parameters" over --params, as
+    // srs evaluate does: its scene carries the hash of a plain add with those parameters
+    // given as --params, and not the defaults' hash.
+    void dbAddManifestAppliesTheManifestsParameters() {
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QByteArray own = R"({"features": {"surf_hessian_threshold": 900}})";
+        QFile p(dir.filePath(QStringLiteral("p.json")));
+        QVERIFY(p.open(QIODevice::WriteOnly));
+        p.write(own);
+        p.close();
+        QFile m(dir.filePath(QStringLiteral("m.json")));
+        QVERIFY(m.open(QIODevice::WriteOnly));
+        m.write(R"({"name": "one", "kind": "recognition", "parameters": )" + own +
+                R"(, "references": [{"id": "box", "frames": [")" + sample("box.png").toUtf8() +
+                R"("]}], "tests": []})");
+        m.close();
+        auto hashOf = [&](const QString& db, const QStringList& addArgs) {
+            if (srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode != 0)
+                return QString();
+            const auto add =
+                srs(QStringList{QStringLiteral("db"), QStringLiteral("add"), db} + addArgs);
+            if (add.exitCode != 0)
+                return QString::fromUtf8(add.err);
+            const auto list = QJsonDocument::fromJson(
+                srs({QStringLiteral("db"), QStringLiteral("list"), db, QStringLiteral("--json")})
+                    .out);
+            return list.array()
+                .at(0)
+                .toObject()
+                .value(QStringLiteral("parameters_hash"))
+                .toString();
+        };
+        const QString viaManifest = hashOf(dir.filePath(QStringLiteral("a.srsdb")),
+                                           {QStringLiteral("--manifest"), m.fileName()});
+        const QString viaParams =
+            hashOf(dir.filePath(QStringLiteral("b.srsdb")),
+                   {QStringLiteral("--params"), p.fileName(), sample("box.png")});
+        const QString defaults =
+            hashOf(dir.filePath(QStringLiteral("c.srsdb")), {sample("box.png")});
+        QVERIFY2(viaManifest.size() == 16, qPrintable(viaManifest));
+        QCOMPARE(viaManifest, viaParams);
+        QVERIFY(viaManifest != defaults);
+    }
+
     void badInputExitsTwoAndWritesNothing() {
         QTemporaryDir dir;
         // a damaged database is refused and left as it was

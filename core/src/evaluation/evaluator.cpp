@@ -88,10 +88,7 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
 
 EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const Parameters& base,
                                      const EvaluationOptions& options) {
-    const Parameters parameters =
-        manifest.parametersJson.empty()
-            ? base
-            : parametersFromJson(manifest.parametersJson, manifest.file.string(), base);
+    const Parameters parameters = encodingParametersOf(manifest, base);
     EvaluationResult result;
     result.dataset = manifest.name;
     result.iterations = options.iterations;

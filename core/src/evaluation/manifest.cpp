@@ -7,6 +7,7 @@
 
 #include "srs/error.hpp"
 #include "srs/file_system.hpp"
+#include "srs/parameters.hpp"
 
 namespace srs {
 
@@ -235,6 +236,12 @@ DepthManifest depthManifestFromJson(std::string_view text, const std::filesystem
     } catch (const json::exception& e) {
         throwBadInput(file.string() + ": " + e.what());
     }
+}
+
+Parameters encodingParametersOf(const RecognitionManifest& manifest, const Parameters& base) {
+    return manifest.parametersJson.empty()
+               ? base
+               : parametersFromJson(manifest.parametersJson, manifest.file.string(), base);
 }
 
 }  // namespace srs

@@ -9,6 +9,8 @@
 
 namespace srs {
 
+struct Parameters;
+
 struct ManifestScene {
     std::string id;
     std::vector<std::filesystem::path> frames;  ///< absolute; one (no depth) or two (sideways pair)
@@ -52,5 +54,11 @@ struct DepthManifest {
                                                               const std::filesystem::path& file);
 [[nodiscard]] DepthManifest depthManifestFromJson(std::string_view text,
                                                   const std::filesystem::path& file);
+
+/// The parameters a manifest's scenes are encoded with: `base` with the manifest's own
+/// "parameters" object applied over it (`base` itself when it has none). `srs evaluate` and
+/// `srs db add --manifest` both use this. Throws Error(BadInput) naming the manifest.
+[[nodiscard]] Parameters encodingParametersOf(const RecognitionManifest& manifest,
+                                              const Parameters& base);
 
 }  // namespace srs
