@@ -26,10 +26,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// This process's own folder, removed when the test program exits (the forked child of
+// the kill test leaves by _exit, which runs no destructor).
+const fs::path& scratchFolder() {
+    struct Folder {
+        fs::path dir = fs::temp_directory_path() / ("srs-shortlist-" + std::to_string(::getpid()));
+        Folder() { fs::create_directories(dir); }
+        Folder(const Folder&) = delete;
+        Folder& operator=(const Folder&) = delete;
+        ~Folder() {
+            std::error_code ec;
+            fs::remove_all(dir, ec);
+        }
+    };
+    static const Folder folder;
+    return folder.dir;
+}
+
 fs::path tempFile(const std::string& name) {
-    const auto dir = fs::temp_directory_path() / ("srs-shortlist-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    const auto file = dir / name;
+    const auto file = scratchFolder() / name;
     for (const char* suffix : {"", "-wal", "-shm"})
         fs::remove(file.string() + suffix);
     return file;
