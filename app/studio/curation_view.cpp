@@ -1046,7 +1046,8 @@ bool CurationView::reencodeScenes(const std::vector<std::int64_t>& ids,
                     }
                     const SceneCapture capture = loadSceneCapture(
                         std::vector<std::filesystem::path>(s.frames.begin(), s.frames.end()),
-                        path.toStdString() + ": scene \"" + s.name + "\"");
+                        path.toStdString() + ": scene \"" + s.name + "\"",
+                        ImageLimits::from(parameters.image));
                     job->ids.push_back(s.id);
                     job->cells.push_back(encodeScene(capture, parameters).cell);
                 }

@@ -12,6 +12,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "srs/image/image_io.hpp"
 #include "srs/widgets/image_view.hpp"
 
 namespace srs::studio {
@@ -186,7 +187,7 @@ void InspectorView::inspect(int index) {
         try {
             const SceneCapture capture =
                 loadSceneCapture(std::vector<std::filesystem::path>(frames.begin(), frames.end()),
-                                 name.toStdString());
+                                 name.toStdString(), ImageLimits::from(parameters.image));
             const SceneEncoding encoding = encodeScene(capture, parameters);
             result->pictures = stagePictures(capture, encoding);
             result->warnings = encoding.warnings;

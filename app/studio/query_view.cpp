@@ -194,7 +194,8 @@ void QueryView::query(const QString& f1, const QString& f2) {
         try {
             if (p1.empty())
                 throwBadInput("no test frame given");
-            const SceneCapture capture = loadSceneCapture(p1, p2);
+            const SceneCapture capture =
+                loadSceneCapture(p1, p2, ImageLimits::from(parameters.image));
             QElapsedTimer clock;
             clock.start();
             const SceneEncoding encoding = encodeScene(capture, parameters);

@@ -21,6 +21,7 @@
 #include <limits>
 
 #include "srs/decision/scene_decision.hpp"
+#include "srs/image/image_io.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/widgets/decision_panel.hpp"
 
@@ -345,7 +346,8 @@ std::shared_ptr<StepperEncodings> encodeForVariant(const StudioDatabase& databas
             const SceneCapture capture =
                 loadSceneCapture(std::vector<std::filesystem::path>(scene.framePaths.begin(),
                                                                     scene.framePaths.end()),
-                                 database.path.toStdString() + ": scene \"" + scene.name + "\"");
+                                 database.path.toStdString() + ": scene \"" + scene.name + "\"",
+                                 ImageLimits::from(parameters.image));
             out->references.push_back(
                 {scene.name, scene.place, encodeScene(capture, parameters, options).cell});
         }
@@ -354,7 +356,8 @@ std::shared_ptr<StepperEncodings> encodeForVariant(const StudioDatabase& databas
         if (!step(n++, QString::fromStdString(t.id)))
             return nullptr;
         try {
-            const SceneCapture capture = loadSceneCapture(t.frames, t.id);
+            const SceneCapture capture =
+                loadSceneCapture(t.frames, t.id, ImageLimits::from(parameters.image));
             out->tests.emplace_back(encodeScene(capture, parameters, options).cell);
             out->errors.emplace_back();
         } catch (const std::exception& e) {

@@ -19,12 +19,14 @@
 #include <QTimer>
 #include <QtTest>
 #include <algorithm>
+#include <opencv2/imgcodecs.hpp>
 
 #include "demo_database.hpp"
 #include "inspector_view.hpp"
 #include "main_window.hpp"
 #include "query_view.hpp"
 #include "srs/database/reference_database.hpp"
+#include "srs/database/scene_import.hpp"
 #include "srs/decision/scene_decision.hpp"
 #include "srs/evaluation/manifest.hpp"
 #include "srs/scene/scene_encoder.hpp"
@@ -593,6 +595,38 @@ class StudioViewsTest : public QObject {
                  qPrintable(window.lastError()));
         QCOMPARE(window.queryView()->decisionPanel()->table()->model()->rowCount(),
                  int(window.database()->scenes.size()));
+    }
+
+    // The studio reads a test frame with the image.* limits of the database's parameters,
+    // as the CLI does: with image.min_side = 100 a 64x64 frame (which the default 32 takes)
+    // is refused by name, and the message names the parameter.
+    void queryReadsImagesWithTheDatabasesLimits() {
+        srs::Parameters parameters;
+        parameters.image.minSide = 100;
+        const QString strict = dir_.filePath(QStringLiteral("strict.srsdb"));
+        {
+            auto db = srs::ReferenceDatabase::create(strict.toStdString());
+            (void)db.addScene(srs::encodeNewScene(
+                "box", "box",
+                {(srs::studio::opencvSamplesDirectory() + QStringLiteral("/box.png"))
+                     .toStdString()},
+                {}, parameters));
+        }
+        const QString tiny = dir_.filePath(QStringLiteral("tiny.png"));
+        cv::Mat box = cv::imread(
+            (srs::studio::opencvSamplesDirectory() + QStringLiteral("/box.png")).toStdString());
+        QVERIFY(!box.empty());
+        QVERIFY(cv::imwrite(tiny.toStdString(), box(cv::Rect(0, 0, 64, 64)).clone()));
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.openDatabase(strict, false));
+        QVERIFY(window.showView(QStringLiteral("query")));
+        window.queryView()->query(tiny);
+        QVERIFY(window.waitUntilIdle(30000));
+        const QString error = window.queryView()->lastError();
+        QVERIFY2(error.contains(tiny) && error.contains(QStringLiteral("image.min_side")),
+                 qPrintable(error));
     }
 
     void commandLineScreenshots() {

@@ -175,7 +175,7 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
                                              std::to_string(raw.rows) + " is smaller than the " +
                                              std::to_string(limits.minSide) + "x" +
                                              std::to_string(limits.minSide) +
-                                             " pixels the pipeline needs");
+                                             " pixels the pipeline needs (image.min_side)");
     if (raw.depth() == CV_16U)
         raw.convertTo(raw, CV_8U, 1.0 / 257.0);
     if (raw.depth() == CV_32F || raw.depth() == CV_64F) {
