@@ -76,11 +76,16 @@ file(GLOB SRS_EVALUATION_SOURCES CONFIGURE_DEPENDS src/evaluation/*.cpp)
 srs_core_stage(evaluation SOURCES ${SRS_EVALUATION_SOURCES}
   PUBLIC_DEPS srs_scene srs_database PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)
 
+# The application's long tasks as Qt-free controllers (the CLI and the studio share them).
+file(GLOB SRS_SESSION_SOURCES CONFIGURE_DEPENDS src/session/*.cpp)
+srs_core_stage(session SOURCES ${SRS_SESSION_SOURCES}
+  PUBLIC_DEPS srs_scene srs_database)
+
 add_library(srs_core INTERFACE)
 add_library(srs::core ALIAS srs_core)
 set_target_properties(srs_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(srs_core INTERFACE srs_base srs_decision)
-foreach(stage features saliency depth scene database evaluation)
+foreach(stage features saliency depth scene database evaluation session)
   if(TARGET srs_${stage})
     target_link_libraries(srs_core INTERFACE srs_${stage})
   endif()

@@ -36,6 +36,7 @@ srs_add_core_tests(depth opencv_features2d opencv_calib3d opencv_video srs_decis
 srs_add_core_tests(scene srs_core)
 srs_add_core_tests(database srs_core SQLite::SQLite3)
 srs_add_core_tests(evaluation srs_core)
+srs_add_core_tests(session srs_core)
 
 add_subdirectory(bad_input)
 if(SRS_BUILD_FUZZERS)

@@ -21,6 +21,7 @@
 #include "srs/parallel_for.hpp"
 #include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_cell_file.hpp"
+#include "srs/session/import_review.hpp"
 
 namespace srs::cli {
 namespace {
@@ -29,6 +30,8 @@ struct DbOptions {
     std::string db, params, manifest, name, place, target, newName, dir;
     std::vector<std::string> frames, tags, from;
     bool json = false;
+    bool review = false;
+    bool skipMatching = false;
     bool rebuild = false;
     bool drop = false;
     std::size_t count = 0;
@@ -163,9 +166,40 @@ nlohmann::ordered_json summaryJson(const SceneSummary& s) {
             {"parameters_hash", hexOf(s.parametersHash)}};
 }
 
+/// srs db add --review: each new scene is examined against the database and the scenes of
+/// this import before it (the studio's import review, srs/session/import_review.hpp) and
+/// its verdict printed; --skip-matching leaves out the scenes that match. Nothing is added
+/// when a scene cannot be encoded.
+void addReviewed(ReferenceDatabase& db, const DbOptions& o, const std::vector<ImportItem>& items,
+                 const Parameters& parameters) {
+    const DatabaseImportReferences references(db);
+    ProgressLine progress("srs db add: examining", items.size());
+    const auto candidates =
+        ImportExaminer(&references, parameters).run(items, [&](int done, int, const std::string&) {
+            progress.update(std::size_t(done));
+            return true;
+        });
+    for (const auto& c : candidates)
+        if (!c.error.empty())
+            throwBadInput("srs db add: nothing added; " + c.error);
+    std::vector<ImportCandidate> chosen = candidates;
+    std::size_t leftOut = 0;
+    for (auto& c : chosen) {
+        c.add = !(c.matchesExisting && o.skipMatching);
+        leftOut += c.add ? 0 : 1;
+        std::cout << "review: " << c.name << ": " << c.verdict()
+                  << (c.add ? " -> added" : " -> left out (--skip-matching)") << '\n';
+    }
+    const auto ids = ImportCommitter(db.path()).run(chosen);
+    std::cout << "added " << ids.size() << ", left out " << leftOut << " (parameters "
+              << encodingHashHex(parameters) << ") -> " << o.db << '\n';
+}
+
 void add(const DbOptions& o) {
     const Parameters given = parametersFromOption(o.params);
     auto db = ReferenceDatabase::open(o.db);
+    if (o.skipMatching && !o.review)
+        throwBadInput("srs db add: --skip-matching needs --review");
     if (!o.manifest.empty()) {
         const auto manifest = readRecognitionManifest(o.manifest);
         // the manifest's own "parameters" apply over --params, as in srs evaluate
@@ -175,8 +209,12 @@ void add(const DbOptions& o) {
             std::cerr << "srs db add: " << o.manifest
                       << " sets parameters of its own; they apply over "
                       << (o.params.empty() ? "the defaults" : o.params) << '\n';
-        ProgressLine progress("srs db add: encoding " + manifest.name, manifest.references.size());
+        ProgressLine progress(
+            std::string(o.review ? "srs db add: reading " : "srs db add: encoding ") +
+                manifest.name,
+            manifest.references.size());
         std::size_t added = 0, reused = 0, reencoded = 0, done = 0;
+        std::vector<ImportItem> fresh;  // --review: the references not in the database yet
         for (const auto& r : manifest.references) {
             std::vector<std::filesystem::path> frames(r.frames.begin(), r.frames.end());
             if (const auto id = db.findScene(r.id)) {
@@ -187,11 +225,20 @@ void add(const DbOptions& o) {
                     db.updateEncoding(*id, s.cell, s.parametersJson);
                     ++reencoded;
                 }
+            } else if (o.review) {
+                fresh.push_back({r.id, r.place, frames, o.tags});
             } else {
                 db.addScene(encodeNewScene(r.id, r.place, frames, o.tags, parameters));
                 ++added;
             }
             progress.update(++done);
+        }
+        if (o.review) {
+            if (reused + reencoded > 0)
+                std::cout << "re-encoded " << reencoded << ", unchanged " << reused
+                          << " (already in the database: not reviewed)\n";
+            addReviewed(db, o, fresh, parameters);
+            return;
         }
         std::cout << "added " << added << ", re-encoded " << reencoded << ", unchanged " << reused
                   << " (parameters " << hash << ") -> " << o.db << '\n';
@@ -204,6 +251,12 @@ void add(const DbOptions& o) {
     const std::string name = o.name.empty() ? frames[0].stem().string() : o.name;
     if (name.empty())
         throwBadInput("srs db add: give --name (f1 has no base name)");
+    if (o.review) {
+        if (db.findScene(name))
+            throwBadInput(o.db + ": a scene named \"" + name + "\" exists (give another --name)");
+        addReviewed(db, o, {{name, o.place, frames, o.tags}}, given);
+        return;
+    }
     const auto id = db.addScene(encodeNewScene(name, o.place, frames, o.tags, given));
     const auto s = db.scene(id).summary;
     std::cout << "added scene " << id << " \"" << s.name << "\": " << s.keypoints << " keypoints"
@@ -289,6 +342,11 @@ void setupDb(CLI::App& app) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     addCmd->add_option("--manifest", o->manifest, "add every reference of a recognition manifest");
     addCmd->add_option("--params", o->params, "parameters JSON");
+    addCmd->add_flag("--review", o->review,
+                     "print, for each new scene, whether the SRS matches it to a scene of the "
+                     "database or to an earlier scene of this import (the studio's import review)");
+    addCmd->add_flag("--skip-matching", o->skipMatching,
+                     "with --review: leave out the scenes that match");
     addCmd->callback([o] { add(*o); });
 
     auto* listCmd = db->add_subcommand("list", "List the scenes.");

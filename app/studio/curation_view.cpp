@@ -788,17 +788,23 @@ void CurationView::startExamine(ImportItems items) {
                 if (policy != ImportPolicy::Review)
                     db.emplace(ReferenceDatabase::open(path.toStdString()));
                 int committed = 0;
-                job->candidates = examineImports(
-                    items, database.get(), parameters,
-                    [&](int done, int all, const QString& name) {
-                        promise.setProgressValueAndText(
-                            done, tr("Examining %1 (%2 of %3)…").arg(name).arg(done + 1).arg(all));
+                std::optional<StudioImportReferences> references;
+                if (database)
+                    references.emplace(*database);
+                const ImportExaminer examiner(references ? &*references : nullptr, parameters);
+                job->candidates = examiner.run(
+                    items,
+                    [&](int done, int all, const std::string& name) {
+                        promise.setProgressValueAndText(done, tr("Examining %1 (%2 of %3)…")
+                                                                  .arg(QString::fromStdString(name))
+                                                                  .arg(done + 1)
+                                                                  .arg(all));
                         return !promise.isCanceled();
                     },
                     [&](ImportCandidate& c) {
                         if (!db)
                             return;
-                        c.add = c.error.isEmpty() &&
+                        c.add = c.error.empty() &&
                                 (policy == ImportPolicy::AddAll || !c.matchesExisting);
                         if (!c.add)
                             return;
@@ -823,8 +829,8 @@ void CurationView::reportStreamedImport() {
     for (const QString& s : skipped_)
         qWarning("srs-studio: import: skipped %s", qPrintable(s));
     for (const auto& c : candidates_) {
-        if (!c.error.isEmpty())
-            qWarning("srs-studio: import: %s", qPrintable(c.error));
+        if (!c.error.empty())
+            qWarning("srs-studio: import: %s", c.error.c_str());
         else if (c.matchesExisting)
             qWarning("srs-studio: import: %s looks like the %s \"%s\" (G_cand %.3f, D_t %.3f)%s",
                      c.name.c_str(),
@@ -845,7 +851,7 @@ void CurationView::showReview() {
     for (int r = 0; r < int(candidates_.size()); ++r) {
         const auto& c = candidates_[std::size_t(r)];
         auto* add = new QTableWidgetItem;
-        add->setFlags(c.error.isEmpty()
+        add->setFlags(c.error.empty()
                           ? Qt::ItemIsUserCheckable | Qt::ItemIsEnabled | Qt::ItemIsSelectable
                           : Qt::ItemIsSelectable);
         add->setCheckState(c.add ? Qt::Checked : Qt::Unchecked);
@@ -854,12 +860,12 @@ void CurationView::showReview() {
         reviewTable_->setItem(r, Frames, new QTableWidgetItem(framesText(c.item.frames)));
         reviewTable_->setItem(
             r, Keypoints,
-            new QTableWidgetItem(c.error.isEmpty() ? QString::number(c.scene.cell.keypointCount())
-                                                   : QString()));
+            new QTableWidgetItem(c.error.empty() ? QString::number(c.scene.cell.keypointCount())
+                                                 : QString()));
         QString verdict;
         QColor colour(200, 240, 200);
-        if (!c.error.isEmpty()) {
-            verdict = tr("cannot be encoded: %1").arg(c.error);
+        if (!c.error.empty()) {
+            verdict = tr("cannot be encoded: %1").arg(QString::fromStdString(c.error));
             colour = QColor(250, 200, 200);
             ++errors;
         } else if (c.matchesExisting) {
@@ -883,7 +889,8 @@ void CurationView::showReview() {
             verdict += QStringLiteral(" ⚠ ") + QString::fromStdString(w);
         auto* v = new QTableWidgetItem(verdict);
         v->setBackground(colour);
-        v->setToolTip(c.error.isEmpty() ? QString::fromStdString(c.trace.explanation()) : c.error);
+        v->setToolTip(c.error.empty() ? QString::fromStdString(c.trace.explanation())
+                                      : QString::fromStdString(c.error));
         reviewTable_->setItem(r, Verdict, v);
     }
     reviewTable_->resizeColumnsToContents();
@@ -950,7 +957,7 @@ void CurationView::showReviewMatch(int row) {
 void CurationView::setCandidateAdded(int index, bool add) {
     if (index < 0 || index >= int(candidates_.size()))
         return;
-    candidates_[std::size_t(index)].add = add && candidates_[std::size_t(index)].error.isEmpty();
+    candidates_[std::size_t(index)].add = add && candidates_[std::size_t(index)].error.empty();
     if (auto* item = reviewTable_->item(index, Add)) {
         const QSignalBlocker block(reviewTable_);
         item->setCheckState(candidates_[std::size_t(index)].add ? Qt::Checked : Qt::Unchecked);
@@ -969,7 +976,7 @@ void CurationView::commitReview() {
         return;
     int total = 0;
     for (const auto& c : candidates_)
-        total += c.add && c.error.isEmpty() ? 1 : 0;
+        total += c.add && c.error.empty() ? 1 : 0;
     if (total == 0) {
         discardReview();
         return;
@@ -984,16 +991,20 @@ void CurationView::commitReview() {
         job->generation = generation;
         promise.setProgressRange(0, total);
         try {
-            job->ids = commitImports(
-                path, candidates,
-                [&](int done, int all, const QString& name) {
-                    promise.setProgressValueAndText(
-                        done, tr("Adding %1 (%2 of %3)…").arg(name).arg(done + 1).arg(all));
-                    return !promise.isCanceled();
-                },
-                [&, done = 0](const QString& name, std::int64_t) mutable {
-                    announceCommit(++done, total, name);
-                });
+            job->ids = ImportCommitter(path.toStdString())
+                           .run(
+                               candidates,
+                               [&](int done, int all, const std::string& name) {
+                                   promise.setProgressValueAndText(
+                                       done, tr("Adding %1 (%2 of %3)…")
+                                                 .arg(QString::fromStdString(name))
+                                                 .arg(done + 1)
+                                                 .arg(all));
+                                   return !promise.isCanceled();
+                               },
+                               [&, done = 0](const std::string& name, std::int64_t) mutable {
+                                   announceCommit(++done, total, QString::fromStdString(name));
+                               });
         } catch (const std::exception& e) {
             job->error = QString::fromStdString(e.what());
         }

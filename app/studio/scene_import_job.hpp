@@ -1,13 +1,8 @@
 #pragma once
 // Importing reference scenes into a database, in three steps:
-//  1. examine (background): encode every item with the database's parameters
-//     and query it against the database's references — the thesis's "is this
-//     a new place?" (sec 1.3, 8.3): an ACCEPT means the scene matches a
-//     reference already there;
-//  2. review (GUI): the user sees each verdict and the match, and chooses
-//     what to add (by default the new places);
-//  3. commit (background): adds the chosen scenes, one transaction each, so a
-//     kill keeps every scene committed before it and nothing half written.
+// the controllers of srs/session/import_review.hpp (examine, then commit) over the
+// studio's open database; this file turns what the user picked (files, a folder,
+// a manifest, a drop) into their import items.
 #include <QString>
 #include <QStringList>
 #include <filesystem>
@@ -20,16 +15,10 @@
 #include "srs/database/reference_database.hpp"
 #include "srs/parameters.hpp"
 #include "srs/scene/scene_query.hpp"
+#include "srs/session/import_review.hpp"
 #include "studio_database.hpp"
 
 namespace srs::studio {
-
-struct ImportItem {
-    std::string name;
-    std::string place;                          ///< empty: the name
-    std::vector<std::filesystem::path> frames;  ///< f1[, f2]
-    std::vector<std::string> tags;
-};
 
 struct ImportItems {
     std::vector<ImportItem> items;
@@ -58,40 +47,17 @@ struct ImportItems {
 /// folders and files, a file that is not an image, a path that does not exist).
 [[nodiscard]] ImportItems importItemsFromDrop(const QStringList& paths);
 
-struct ImportCandidate {
-    ImportItem item;
-    std::string name;     ///< unique in the database (item.name, or name-2, ...)
-    NewScene scene;       ///< encoded, with its thumbnail
-    QString error;        ///< could not be encoded (then never added)
-    DecisionTrace trace;  ///< the query against the database
-    /// The SRS accepted a reference: one of the database's, or a scene of
-    /// this import examined before it and to be added (matchedCandidate).
-    bool matchesExisting = false;
-    std::string matchedReference;  ///< its name
-    int matchedIndex = -1;         ///< its index in the database's scenes (-1: an import)
-    int matchedCandidate = -1;     ///< or the index of the earlier candidate it matches
-    std::optional<SceneComparison> comparison;  ///< with the matched reference (for drawing)
-    bool add = true;                            ///< to be added (default: encoded and a new place)
+/// The database's references for the import review (srs/session/import_review.hpp),
+/// from the studio's open database: its cached cells, or its shortlist when large.
+class StudioImportReferences final : public ImportReferences {
+  public:
+    explicit StudioImportReferences(const StudioDatabase& database) : database_(database) {}
+    [[nodiscard]] std::vector<std::string> sceneNames() const override;
+    [[nodiscard]] std::vector<IndexedReference> referencesFor(
+        const SceneCell& test, const Parameters& parameters) const override;
+
+  private:
+    const StudioDatabase& database_;
 };
-
-/// Step 1. Each item is queried against the database's references and the
-/// items before it that are to be added (after `each`), so two photos of one
-/// new place in one import are caught too. `step(done, total, name)` before
-/// each item; false stops (returns what was examined so far). `each` sees
-/// every candidate as soon as it is examined (an import without review
-/// commits it there: steps 1-3 streamed).
-[[nodiscard]] std::vector<ImportCandidate> examineImports(
-    const std::vector<ImportItem>& items, const StudioDatabase* database,
-    const Parameters& parameters, const std::function<bool(int, int, const QString&)>& step,
-    const std::function<void(ImportCandidate&)>& each = {});
-
-/// Step 3: adds the candidates marked `add` to the database at `path` (its own
-/// connection), one transaction each, in order. `step(done, total, name)`
-/// before each, false stops; `committed(name, id)` after each commit. Returns
-/// the ids added. Throws srs::Error naming the database or the scene.
-std::vector<std::int64_t> commitImports(
-    const QString& path, const std::vector<ImportCandidate>& candidates,
-    const std::function<bool(int, int, const QString&)>& step,
-    const std::function<void(const QString&, std::int64_t)>& committed);
 
 }  // namespace srs::studio

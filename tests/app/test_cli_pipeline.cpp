@@ -481,6 +481,62 @@ class CliPipelineTest : public QObject {
         QVERIFY(viaManifest != defaults);
     }
 
+    // srs db add --review (issue 17): graf3 is graf1's wall seen 30 degrees further round,
+    // so the review must say it matches graf1, in the database or earlier in the same
+    // import; --skip-matching leaves it out, and a scene that cannot be encoded adds nothing.
+    void dbAddReviewCatchesASecondViewOfAPlace() {
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("r.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
+        const auto first = srs({QStringLiteral("db"), QStringLiteral("add"), db,
+                                sample("graf1.png"), QStringLiteral("--review")});
+        QCOMPARE(first.exitCode, 0);
+        QVERIFY2(first.out.contains("review: graf1: new place (nothing to compare with) -> added"),
+                 first.out.constData());
+        const auto second =
+            srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("graf3.png"),
+                 QStringLiteral("--review"), QStringLiteral("--skip-matching")});
+        QCOMPARE(second.exitCode, 0);
+        QVERIFY2(second.out.contains("review: graf3: matches graf1 (in the database): ACCEPT"),
+                 second.out.constData());
+        QVERIFY2(second.out.contains("-> left out (--skip-matching)"), second.out.constData());
+        QVERIFY2(second.out.contains("added 0, left out 1"), second.out.constData());
+        // one import of both: graf3 matches the import's own graf1
+        QFile m(dir.filePath(QStringLiteral("m.json")));
+        QVERIFY(m.open(QIODevice::WriteOnly));
+        m.write(R"({"name": "g", "kind": "recognition", "references": [{"id": "g1", "frames": [")" +
+                sample("graf1.png").toUtf8() + R"("]}, {"id": "g3", "frames": [")" +
+                sample("graf3.png").toUtf8() + R"("]}, {"id": "box", "frames": [")" +
+                sample("box.png").toUtf8() + R"("]}], "tests": []})");
+        m.close();
+        const QString db2 = dir.filePath(QStringLiteral("r2.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db2}).exitCode, 0);
+        const auto both =
+            srs({QStringLiteral("db"), QStringLiteral("add"), db2, QStringLiteral("--manifest"),
+                 m.fileName(), QStringLiteral("--review")});
+        QCOMPARE(both.exitCode, 0);
+        QVERIFY2(both.out.contains("review: g3: matches g1 (earlier in this import): ACCEPT"),
+                 both.out.constData());
+        QVERIFY2(both.out.contains("review: box: new place: REJECT"), both.out.constData());
+        QVERIFY2(both.out.contains("added 3, left out 0"), both.out.constData());
+        // nothing added when a scene cannot be encoded
+        const auto bad = srs({QStringLiteral("db"), QStringLiteral("add"), db,
+                              QStringLiteral("/nonexistent/x.png"), QStringLiteral("--review")});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains("nothing added") && bad.err.contains("/nonexistent/x.png"),
+                 bad.err.constData());
+        const auto list = QJsonDocument::fromJson(
+            srs({QStringLiteral("db"), QStringLiteral("list"), db, QStringLiteral("--json")}).out);
+        QCOMPARE(list.array().size(), 1);
+        // --skip-matching alone is refused
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("box.png"),
+                      QStringLiteral("--skip-matching")})
+                     .exitCode,
+                 2);
+    }
+
     void badInputExitsTwoAndWritesNothing() {
         QTemporaryDir dir;
         // a damaged database is refused and left as it was

@@ -196,8 +196,8 @@ class StudioCurationTest : public QObject {
         QVERIFY(curation->lastError().contains(QStringLiteral("/nonexistent/folder")));
         QVERIFY(curation->importFiles({QStringLiteral("/nonexistent/a.png")}));
         QVERIFY(window.waitUntilIdle(60000));
-        QVERIFY(
-            curation->reviewCandidates()[0].error.contains(QStringLiteral("/nonexistent/a.png")));
+        QVERIFY(QString::fromStdString(curation->reviewCandidates()[0].error)
+                    .contains(QStringLiteral("/nonexistent/a.png")));
         QVERIFY(!curation->reviewCandidates()[0].add);
         curation->commitReview();  // nothing to add
         QVERIFY(window.waitUntilIdle(60000));
