@@ -39,21 +39,21 @@
 #include "srs/features/feature_drawing.hpp"
 #include "srs/image/image_io.hpp"
 #include "srs/scene/scene_encoder.hpp"
+#include "srs/session/scene_reencoding.hpp"
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
 #include "srs/widgets/scene_library_model.hpp"
 
 namespace srs::studio {
 
-struct CurationView::Job {
-    enum class Kind { Examine, Commit, Reencode } kind = Kind::Examine;
-    int generation = 0;
-    QString error;
-    std::vector<ImportCandidate> candidates;  // examine
-    std::vector<std::int64_t> ids;            // commit: added; reencode: scenes
-    std::vector<SceneCell> cells;             // reencode: the new encodings
-    std::string parametersJson;               // reencode
-    bool stopped = false;                     // cancelled part-way
+/// What an import's background work gives back: the examined candidates (with review),
+/// or the scenes committed (without review, streamed; or the review's commit).
+struct CurationView::ImportOutcome {
+    std::vector<ImportCandidate> candidates;
+    std::vector<std::int64_t> ids;
+    bool committing = false;  ///< the scenes were committed (no review, or the commit step)
+    bool stopped = false;     ///< cancelled part-way
+    QString error;            ///< a commit failed part-way (the committed scenes stay)
 };
 
 namespace {
@@ -221,78 +221,10 @@ CurationView::CurationView(QWidget* parent)
         if (item->column() == Add && item->row() < int(candidates_.size()))
             candidates_[std::size_t(item->row())].add = item->checkState() == Qt::Checked;
     });
-    using Watcher = QFutureWatcher<std::shared_ptr<Job>>;
-    connect(&watcher_, &Watcher::progressValueChanged, progress_, &QProgressBar::setValue);
-    connect(&watcher_, &Watcher::progressRangeChanged, progress_, &QProgressBar::setRange);
-    connect(&watcher_, &Watcher::progressTextChanged, this,
-            [this](const QString& text) { title_->setText(text); });
-    connect(&watcher_, &Watcher::finished, this, [this] {
-        if (watcher_.future().resultCount() == 0) {
-            stopBusy();
-            return;
-        }
-        const auto job = watcher_.result();
-        if (!job || job->generation != generation_)
-            return;
-        switch (job->kind) {
-            case Job::Kind::Examine:
-                candidates_ = job->candidates;
-                if (!job->error.isEmpty())
-                    return stopBusy(), fail(job->error);
-                if (job->stopped)
-                    return stopBusy(),
-                           void(title_->setText(tr("Import cancelled; nothing was added")));
-                examined();
-                break;
-            case Job::Kind::Commit: {
-                stopBusy();
-                if (!job->candidates.empty()) {  // an import without review
-                    candidates_ = job->candidates;
-                    reportStreamedImport();
-                }
-                std::vector<CurationSession::Handle> handles;
-                for (const auto id : job->ids)
-                    handles.push_back(session_->handle(id));
-                if (!handles.empty())
-                    session_->undoStack()->push(new SceneSetCommand(
-                        *session_, SceneSetCommand::Kind::Add, handles, true,
-                        tr("Import %n scene(s)", nullptr, int(handles.size()))));
-                candidates_.clear();
-                pages_->setCurrentIndex(0);
-                emit databaseChanged(session_->path());
-                const QString message =
-                    job->stopped ? tr("Import cancelled after %n scene(s); those are kept", nullptr,
-                                      int(job->ids.size()))
-                                 : tr("Imported %n scene(s)", nullptr, int(job->ids.size()));
-                title_->setText(message);
-                if (!job->error.isEmpty())
-                    fail(job->error);
-                else
-                    emit finished(message);
-                break;
-            }
-            case Job::Kind::Reencode: {
-                stopBusy();
-                if (!job->error.isEmpty())
-                    return fail(job->error);
-                if (job->stopped)
-                    return void(title_->setText(tr("Re-encoding cancelled; nothing was changed")));
-                std::vector<EncodingChange> changes;
-                for (std::size_t i = 0; i < job->ids.size(); ++i) {
-                    const int index = database_->indexOf(QString::number(job->ids[i]));
-                    if (index < 0)
-                        continue;
-                    changes.push_back({session_->handle(job->ids[i]),
-                                       database_->reference(index).cell, job->cells[i],
-                                       database_->parametersJson(index), job->parametersJson});
-                }
-                session_->undoStack()->push(new ReencodeCommand(*session_, std::move(changes)));
-                const QString message = tr("Re-encoded %n scene(s)", nullptr, int(job->ids.size()));
-                title_->setText(message);
-                emit finished(message);
-                break;
-            }
-        }
+    job_.attach(progress_, cancel_, title_);
+    connect(&job_, &StudioJob::failed, this, [this](const QString& message) {
+        stopBusy();
+        fail(message);
     });
     retranslate();
 }
@@ -334,10 +266,7 @@ QString CurationView::libraryTitle() const {
     return tr("%1 — %n scene(s)", nullptr, int(database_->scenes.size())).arg(database_->path);
 }
 
-CurationView::~CurationView() {
-    watcher_.cancel();
-    watcher_.waitForFinished();
-}
+CurationView::~CurationView() = default;  // job_ waits for its worker
 
 void CurationView::buildToolbar() {
     auto* bar = new QHBoxLayout;
@@ -662,27 +591,18 @@ void CurationView::fail(const QString& message) {
     emit failed(message);
 }
 
-void CurationView::startBusy(const QString& what, int total) {
+void CurationView::startBusy(const QString& what) {
     busy_ = true;
-    ++generation_;
-    progress_->setRange(0, total);
-    progress_->setValue(0);
-    progress_->show();
-    cancel_->show();
-    title_->setText(what);
     emit started(what);
 }
 
 void CurationView::stopBusy() {
     busy_ = false;
-    progress_->hide();
-    cancel_->hide();
 }
 
 void CurationView::cancel() {
-    if (!busy_)
-        return;
-    watcher_.cancel();  // the job stops at its next step; a commit keeps what it committed
+    if (busy_)
+        job_.cancel();  // the job stops at its next step; a commit keeps what it committed
 }
 
 bool CurationView::examine(const std::function<ImportItems()>& items) {
@@ -763,61 +683,88 @@ void CurationView::startExamine(ImportItems items) {
     skipped_ = items.skipped;
     committed_.clear();
     const int total = int(items.items.size());
-    startBusy(tr("Examining %n scene(s): encoding, and asking the database whether each is a new "
-                 "place…",
-                 nullptr, total),
-              total);
+    const QString title =
+        tr("Examining %n scene(s): encoding, and asking the database whether "
+           "each is a new place…",
+           nullptr, total);
+    startBusy(title);
     const auto database = database_;
     // Imports are encoded like the database's scenes (an empty database: the defaults).
     const Parameters parameters =
         database_->scenes.empty() ? Parameters{} : database_->parameters(0);
-    const int generation = generation_;
     const ImportPolicy policy = policy_;
     const QString path = session_->path();
-    watcher_.setFuture(
-        QtConcurrent::run([this, items = std::move(items.items), database, parameters, generation,
-                           policy, path, total](QPromise<std::shared_ptr<Job>>& promise) {
-            auto job = std::make_shared<Job>();
-            job->kind = policy == ImportPolicy::Review ? Job::Kind::Examine : Job::Kind::Commit;
-            job->generation = generation;
-            promise.setProgressRange(0, total);
+    job_.setStepText([](int done, int all, const QString& name) {
+        return tr("Examining %1 (%2 of %3)…").arg(name).arg(done + 1).arg(all);
+    });
+    job_.start<ImportOutcome>(
+        title,
+        [this, items = std::move(items.items), database, parameters, policy, path,
+         total](const JobStep& step) {
+            ImportOutcome out;
+            out.committing = policy != ImportPolicy::Review;
+            // Without review, each scene is committed as soon as it is examined (one
+            // transaction each): a kill keeps every scene before it.
+            ImportCommitter committer(path.toStdString());
+            int committed = 0;
+            const StudioImportReferences references(*database);
+            std::size_t examined = 0;
             try {
-                // Without review, each scene is committed as soon as it is examined
-                // (one transaction each): a kill keeps every scene before it.
-                std::optional<ReferenceDatabase> db;
-                if (policy != ImportPolicy::Review)
-                    db.emplace(ReferenceDatabase::open(path.toStdString()));
-                int committed = 0;
-                std::optional<StudioImportReferences> references;
-                if (database)
-                    references.emplace(*database);
-                const ImportExaminer examiner(references ? &*references : nullptr, parameters);
-                job->candidates = examiner.run(
-                    items,
-                    [&](int done, int all, const std::string& name) {
-                        promise.setProgressValueAndText(done, tr("Examining %1 (%2 of %3)…")
-                                                                  .arg(QString::fromStdString(name))
-                                                                  .arg(done + 1)
-                                                                  .arg(all));
-                        return !promise.isCanceled();
-                    },
-                    [&](ImportCandidate& c) {
-                        if (!db)
-                            return;
-                        c.add = c.error.empty() &&
-                                (policy == ImportPolicy::AddAll || !c.matchesExisting);
-                        if (!c.add)
-                            return;
-                        job->ids.push_back(db->addScene(c.scene));
-                        const QString name = QString::fromStdString(c.name);
-                        announceCommit(++committed, total, name);
-                    });
-                job->stopped = promise.isCanceled();
+                out.candidates =
+                    ImportExaminer(&references, parameters)
+                        .run(items, step, [&](ImportCandidate& c) {
+                            ++examined;
+                            if (!out.committing)
+                                return;
+                            c.add = c.error.empty() &&
+                                    (policy == ImportPolicy::AddAll || !c.matchesExisting);
+                            if (!c.add)
+                                return;
+                            out.ids.push_back(committer.add(c));
+                            announceCommit(++committed, total, QString::fromStdString(c.name));
+                        });
             } catch (const std::exception& e) {
-                job->error = QString::fromStdString(e.what());
+                if (!out.committing)
+                    throw;                                     // nothing was written: the job fails
+                out.error = QString::fromStdString(e.what());  // the committed scenes stay
             }
-            promise.addResult(job);
-        }));
+            out.stopped = out.error.isEmpty() && examined < items.size();
+            return out;
+        },
+        [this](ImportOutcome out) { importDone(std::move(out)); });
+}
+
+void CurationView::importDone(ImportOutcome out) {
+    stopBusy();
+    if (!out.committing) {  // examined, for the review
+        candidates_ = std::move(out.candidates);
+        if (out.stopped)
+            return void(title_->setText(tr("Import cancelled; nothing was added")));
+        examined();
+        return;
+    }
+    if (!out.candidates.empty()) {  // an import without review
+        candidates_ = std::move(out.candidates);
+        reportStreamedImport();
+    }
+    std::vector<CurationSession::Handle> handles;
+    for (const auto id : out.ids)
+        handles.push_back(session_->handle(id));
+    if (!handles.empty())
+        session_->undoStack()->push(
+            new SceneSetCommand(*session_, SceneSetCommand::Kind::Add, handles, true,
+                                tr("Import %n scene(s)", nullptr, int(handles.size()))));
+    candidates_.clear();
+    pages_->setCurrentIndex(0);
+    emit databaseChanged(session_->path());
+    const QString message = out.stopped ? tr("Import cancelled after %n scene(s); those are kept",
+                                             nullptr, int(out.ids.size()))
+                                        : tr("Imported %n scene(s)", nullptr, int(out.ids.size()));
+    title_->setText(message);
+    if (!out.error.isEmpty())
+        fail(out.error);
+    else
+        emit finished(message);
 }
 
 void CurationView::examined() {
@@ -981,36 +928,36 @@ void CurationView::commitReview() {
         discardReview();
         return;
     }
-    startBusy(tr("Adding %n scene(s), one transaction each…", nullptr, total), total);
+    const QString title = tr("Adding %n scene(s), one transaction each…", nullptr, total);
+    startBusy(title);
     const QString path = session_->path();
-    const int generation = generation_;
-    watcher_.setFuture(QtConcurrent::run([this, path, candidates = candidates_, generation,
-                                          total](QPromise<std::shared_ptr<Job>>& promise) {
-        auto job = std::make_shared<Job>();
-        job->kind = Job::Kind::Commit;
-        job->generation = generation;
-        promise.setProgressRange(0, total);
-        try {
-            job->ids = ImportCommitter(path.toStdString())
-                           .run(
-                               candidates,
-                               [&](int done, int all, const std::string& name) {
-                                   promise.setProgressValueAndText(
-                                       done, tr("Adding %1 (%2 of %3)…")
-                                                 .arg(QString::fromStdString(name))
-                                                 .arg(done + 1)
-                                                 .arg(all));
-                                   return !promise.isCanceled();
-                               },
-                               [&, done = 0](const std::string& name, std::int64_t) mutable {
-                                   announceCommit(++done, total, QString::fromStdString(name));
-                               });
-        } catch (const std::exception& e) {
-            job->error = QString::fromStdString(e.what());
-        }
-        job->stopped = promise.isCanceled();
-        promise.addResult(job);
-    }));
+    job_.setStepText([](int done, int all, const QString& name) {
+        return tr("Adding %1 (%2 of %3)…").arg(name).arg(done + 1).arg(all);
+    });
+    job_.start<ImportOutcome>(
+        title,
+        [this, path, candidates = candidates_, total](const JobStep& step) {
+            ImportOutcome out;
+            out.committing = true;
+            bool cancelled = false;
+            try {
+                out.ids = ImportCommitter(path.toStdString())
+                              .run(
+                                  candidates,
+                                  [&](int done, int all, const std::string& name) {
+                                      cancelled = !step(done, all, name);
+                                      return !cancelled;
+                                  },
+                                  [&, done = 0](const std::string& name, std::int64_t) mutable {
+                                      announceCommit(++done, total, QString::fromStdString(name));
+                                  });
+            } catch (const std::exception& e) {
+                out.error = QString::fromStdString(e.what());  // the committed scenes stay
+            }
+            out.stopped = cancelled;
+            return out;
+        },
+        [this](ImportOutcome out) { importDone(std::move(out)); });
 }
 
 bool CurationView::reencodeScenes(const std::vector<std::int64_t>& ids,
@@ -1020,54 +967,45 @@ bool CurationView::reencodeScenes(const std::vector<std::int64_t>& ids,
         emit failed(lastError_);
         return false;
     }
-    struct Source {
-        std::int64_t id;
-        std::string name;
-        std::vector<std::string> frames;
-    };
-    std::vector<Source> sources;
+    std::vector<ReencodeSource> sources;
     for (const auto id : ids) {
         const int index = database_->indexOf(QString::number(id));
         if (index < 0)
             continue;
         const auto& s = database_->scenes[std::size_t(index)];
-        sources.push_back({id, s.name, s.framePaths});
+        sources.push_back({id, s.name, {s.framePaths.begin(), s.framePaths.end()}});
     }
-    startBusy(tr("Re-encoding %n scene(s) from their frames…", nullptr, int(sources.size())),
-              int(sources.size()));
-    const int generation = generation_;
-    const QString path = database_->path;
-    watcher_.setFuture(QtConcurrent::run(
-        [sources, parameters, generation, path](QPromise<std::shared_ptr<Job>>& promise) {
-            auto job = std::make_shared<Job>();
-            job->kind = Job::Kind::Reencode;
-            job->generation = generation;
-            job->parametersJson = toJson(parameters, -1);
-            promise.setProgressRange(0, int(sources.size()));
-            try {
-                for (std::size_t i = 0; i < sources.size(); ++i) {
-                    const auto& s = sources[i];
-                    promise.setProgressValueAndText(int(i), tr("Re-encoding %1 (%2 of %3)…")
-                                                                .arg(QString::fromStdString(s.name))
-                                                                .arg(i + 1)
-                                                                .arg(sources.size()));
-                    if (promise.isCanceled()) {
-                        job->stopped = true;
-                        break;
-                    }
-                    const SceneCapture capture = loadSceneCapture(
-                        std::vector<std::filesystem::path>(s.frames.begin(), s.frames.end()),
-                        path.toStdString() + ": scene \"" + s.name + "\"",
-                        ImageLimits::from(parameters.image));
-                    job->ids.push_back(s.id);
-                    job->cells.push_back(encodeScene(capture, parameters).cell);
-                }
-            } catch (const std::exception& e) {
-                job->error = QString::fromStdString(e.what());
-            }
-            promise.addResult(job);
-        }));
+    const QString title =
+        tr("Re-encoding %n scene(s) from their frames…", nullptr, int(sources.size()));
+    startBusy(title);
+    job_.setStepText([](int done, int all, const QString& name) {
+        return tr("Re-encoding %1 (%2 of %3)…").arg(name).arg(done + 1).arg(all);
+    });
+    job_.start<ReencodeResult>(
+        title,
+        [reencoder = SceneReencoder(database_->path.toStdString(), parameters),
+         sources](const JobStep& step) { return reencoder.run(sources, step); },
+        [this](ReencodeResult result) { reencoded(std::move(result)); });
     return true;
+}
+
+void CurationView::reencoded(ReencodeResult result) {
+    stopBusy();
+    if (result.stopped)
+        return void(title_->setText(tr("Re-encoding cancelled; nothing was changed")));
+    std::vector<EncodingChange> changes;
+    for (std::size_t i = 0; i < result.ids.size(); ++i) {
+        const int index = database_->indexOf(QString::number(result.ids[i]));
+        if (index < 0)
+            continue;
+        changes.push_back({session_->handle(result.ids[i]), database_->reference(index).cell,
+                           result.cells[i], database_->parametersJson(index),
+                           result.parametersJson});
+    }
+    session_->undoStack()->push(new ReencodeCommand(*session_, std::move(changes)));
+    const QString message = tr("Re-encoded %n scene(s)", nullptr, int(result.ids.size()));
+    title_->setText(message);
+    emit finished(message);
 }
 
 // ---- the interactive front ends -------------------------------------------------

@@ -5,7 +5,6 @@
 // manifest) with the "is this a new place?" review; rename, tags, notes,
 // place, delete, re-encode the selection with other parameters — every edit
 // undoable (QUndoStack) and one database transaction.
-#include <QFutureWatcher>
 #include <QWidget>
 #include <cstdint>
 #include <functional>
@@ -14,7 +13,9 @@
 
 #include "curation_session.hpp"
 #include "scene_import_job.hpp"
+#include "srs/session/scene_reencoding.hpp"
 #include "studio_database.hpp"
+#include "studio_job.hpp"
 #include "studio_view.hpp"
 
 class QAbstractButton;
@@ -116,7 +117,7 @@ class CurationView : public StudioView {
     void dropEvent(QDropEvent* event) override;
     [[nodiscard]] QString libraryTitle() const;
     void updateDetailsTitle();
-    struct Job;
+    struct ImportOutcome;
     void buildToolbar();
     void refreshModel();
     void showDetails();
@@ -125,15 +126,16 @@ class CurationView : public StudioView {
     /// startExamine(items()); an error from items() or from starting: false, reported.
     bool examine(const std::function<ImportItems()>& items);
     void examined();
+    void importDone(ImportOutcome out);
     void reportStreamedImport();
     void committedAll();
-    void reencoded();
+    void reencoded(ReencodeResult result);
     void showReview();
     void showReviewMatch(int row);
     void fail(const QString& message);
     /// Thread-safe: queues sceneCommitted for the GUI thread.
     void announceCommit(int done, int total, const QString& name);
-    void startBusy(const QString& what, int total);
+    void startBusy(const QString& what);
     void stopBusy();
     bool editField(std::int64_t id, SceneField field, const std::string& value);
     void chooseAndImportFiles();
@@ -174,13 +176,12 @@ class CurationView : public StudioView {
         const char* tip;  ///< nullptr: none
     };
     std::vector<ButtonText> texts_;  ///< toolbar and review buttons, their source texts
-    QFutureWatcher<std::shared_ptr<Job>> watcher_;
+    StudioJob job_;  ///< every background task of the tab: examine, commit, re-encode
     std::vector<ImportCandidate> candidates_;
     ImportPolicy policy_ = ImportPolicy::Review;
     Layout layout_ = Layout::Grid;
     QStringList committed_;
     QStringList skipped_;
-    int generation_ = 0;
 };
 
 }  // namespace srs::studio

@@ -151,6 +151,14 @@ std::vector<ImportCandidate> ImportExaminer::run(
 
 ImportCommitter::ImportCommitter(std::filesystem::path database) : database_(std::move(database)) {}
 
+std::int64_t ImportCommitter::add(const ImportCandidate& candidate) {
+    if (!candidate.error.empty())
+        throwBadInput(candidate.name + ": not encoded, so not added (" + candidate.error + ")");
+    if (!open_)
+        open_.emplace(ReferenceDatabase::open(database_));
+    return open_->addScene(candidate.scene);  // one transaction
+}
+
 std::vector<std::int64_t> ImportCommitter::run(
     const std::vector<ImportCandidate>& candidates, const JobStep& step,
     const std::function<void(const std::string&, std::int64_t)>& committed) const {

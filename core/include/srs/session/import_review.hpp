@@ -112,9 +112,13 @@ class ImportCommitter {
     std::vector<std::int64_t> run(
         const std::vector<ImportCandidate>& candidates, const JobStep& step = {},
         const std::function<void(const std::string&, std::int64_t)>& committed = {}) const;
+    /// Adds one candidate now, in its own transaction, on a connection kept for the next
+    /// (an import without review commits each scene as soon as it is examined).
+    std::int64_t add(const ImportCandidate& candidate);
 
   private:
     std::filesystem::path database_;
+    std::optional<ReferenceDatabase> open_;  ///< add()'s connection
 };
 
 }  // namespace srs
