@@ -1,7 +1,7 @@
 #include "inspector_view.hpp"
 
 #include <QCheckBox>
-#include <QElapsedTimer>
+#include <QCoreApplication>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -10,9 +10,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
-#include "srs/image/image_io.hpp"
 #include "srs/widgets/image_view.hpp"
 
 namespace srs::studio {
@@ -98,8 +96,7 @@ InspectorView::InspectorView(QWidget* parent)
             [this] { synchronise(view_, compare_); });
     connect(compare_, &srs::widgets::ImageView::viewChanged, this,
             [this] { synchronise(compare_, view_); });
-    connect(&watcher_, &QFutureWatcher<std::shared_ptr<InspectionResult>>::finished, this,
-            &InspectorView::done);
+    job_.attach(progress_, nullptr);  // Cancel drops the encoding's result (cancel())
     retranslate();
 }
 
@@ -171,51 +168,32 @@ void InspectorView::inspect(int index) {
     const QString name = QString::fromStdString(summary.name);
     std::vector<std::string> frames = summary.framePaths;
     const Parameters parameters = database_->parameters(index);
-    const int generation = ++generation_;
     busy_ = true;
     lastError_.clear();
     title_->setText(tr("%1 — encoding…").arg(name));
-    progress_->show();
     cancel_->show();
     emit started(tr("Encoding %1 from its frames").arg(name));
-    watcher_.setFuture(QtConcurrent::run([frames, parameters, name, generation] {
-        auto result = std::make_shared<InspectionResult>();
-        result->generation = generation;
-        result->scene = name;
-        QElapsedTimer clock;
-        clock.start();
-        try {
-            const SceneCapture capture =
-                loadSceneCapture(std::vector<std::filesystem::path>(frames.begin(), frames.end()),
-                                 name.toStdString(), ImageLimits::from(parameters.image));
-            const SceneEncoding encoding = encodeScene(capture, parameters);
-            result->pictures = stagePictures(capture, encoding);
-            result->warnings = encoding.warnings;
-        } catch (const std::exception& e) {
-            result->error = QString::fromStdString(e.what());
-        }
-        result->milliseconds = double(clock.elapsed());
-        return result;
-    }));
+    job_.start<SceneInspection>(
+        name,
+        [frames, parameters, name](const JobStep&) {
+            return inspectScene(frames, name, parameters);
+        },
+        [this](SceneInspection result) { done(std::move(result)); });
 }
 
 void InspectorView::cancel() {
     if (!busy_)
         return;
-    ++generation_;  // the running encoding's result will be dropped
+    job_.drop();  // the running encoding's result will be dropped
     busy_ = false;
-    progress_->hide();
     cancel_->hide();
     title_->setText(tr("cancelled"));
     emit finished(tr("Encoding cancelled"));
 }
 
-void InspectorView::done() {
-    const auto result = watcher_.result();
-    if (!result || result->generation != generation_)
-        return;  // cancelled or superseded
+void InspectorView::done(SceneInspection inspection) {
+    const SceneInspection* result = &inspection;
     busy_ = false;
-    progress_->hide();
     cancel_->hide();
     if (!result->error.isEmpty()) {
         lastError_ = result->error;

@@ -2,13 +2,13 @@
 // The scene inspector: a database scene re-encoded from its stored frames in
 // a background thread, every stage as a picture in a gallery, the selected
 // one in the zoom-and-pan image view with its caption.
-#include <QFutureWatcher>
 #include <QWidget>
 #include <memory>
 #include <vector>
 
 #include "scene_stages.hpp"
 #include "studio_database.hpp"
+#include "studio_job.hpp"
 #include "studio_view.hpp"
 
 class QCheckBox;
@@ -22,15 +22,6 @@ class ImageView;
 }
 
 namespace srs::studio {
-
-struct InspectionResult {
-    int generation = 0;
-    QString scene;
-    QString error;
-    std::vector<StagePicture> pictures;
-    std::vector<std::string> warnings;
-    double milliseconds = 0;
-};
 
 class InspectorView : public StudioView {
     Q_OBJECT
@@ -62,7 +53,7 @@ class InspectorView : public StudioView {
     void changeEvent(QEvent* event) override;
     [[nodiscard]] QString sceneText(int index) const;
     void showPicture(int row);
-    void done();
+    void done(SceneInspection result);
     void synchronise(srs::widgets::ImageView* from, srs::widgets::ImageView* to);
 
     std::shared_ptr<const StudioDatabase> database_;
@@ -77,9 +68,8 @@ class InspectorView : public StudioView {
     QProgressBar* progress_;
     QPushButton* cancel_;
     QLabel* scenesLabel_;
-    QFutureWatcher<std::shared_ptr<InspectionResult>> watcher_;
+    StudioJob job_;
     std::vector<StagePicture> pictures_;
-    int generation_ = 0;
 };
 
 }  // namespace srs::studio

@@ -1,5 +1,8 @@
 #include "scene_stages.hpp"
 
+#include <QElapsedTimer>
+#include "srs/image/image_io.hpp"
+
 #include <QCoreApplication>
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
@@ -291,6 +294,26 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
             out.push_back(layers);
         }
     }
+    return out;
+}
+
+SceneInspection inspectScene(const std::vector<std::string>& frames, const QString& scene,
+                             const Parameters& parameters) {
+    SceneInspection out;
+    out.scene = scene;
+    QElapsedTimer clock;
+    clock.start();
+    try {
+        const SceneCapture capture =
+            loadSceneCapture(std::vector<std::filesystem::path>(frames.begin(), frames.end()),
+                             scene.toStdString(), ImageLimits::from(parameters.image));
+        const SceneEncoding encoding = encodeScene(capture, parameters);
+        out.pictures = stagePictures(capture, encoding);
+        out.warnings = encoding.warnings;
+    } catch (const std::exception& e) {
+        out.error = QString::fromStdString(e.what());
+    }
+    out.milliseconds = double(clock.elapsed());
     return out;
 }
 

@@ -6,6 +6,7 @@
 // flow arrows and the depth layers after AHC.
 #include <QImage>
 #include <QString>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -28,5 +29,17 @@ struct StagePicture {
 /// The pictures of one encoding (built off the GUI thread: plain data).
 [[nodiscard]] std::vector<StagePicture> stagePictures(const SceneCapture& capture,
                                                       const SceneEncoding& encoding);
+
+/// A scene encoded from its frames for the Inspector, with every stage's picture: the
+/// Inspector's background work (call it from a worker).
+struct SceneInspection {
+    QString scene;
+    QString error;  ///< the frames could not be read or encoded
+    std::vector<StagePicture> pictures;
+    std::vector<std::string> warnings;
+    double milliseconds = 0;
+};
+[[nodiscard]] SceneInspection inspectScene(const std::vector<std::string>& frames,
+                                           const QString& scene, const Parameters& parameters);
 
 }  // namespace srs::studio
