@@ -16,7 +16,6 @@
 #include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 #include "srs/error.hpp"
 #include "srs/features/feature_drawing.hpp"
@@ -111,8 +110,7 @@ QueryView::QueryView(QWidget* parent)
     connect(run_, &QPushButton::clicked, this, [this] { query(f1_->text(), f2_->text()); });
     connect(cancel_, &QPushButton::clicked, this, &QueryView::cancel);
     connect(exportReport_, &QPushButton::clicked, this, &QueryView::exportReportInteractively);
-    connect(&watcher_, &QFutureWatcher<std::shared_ptr<QueryOutcome>>::finished, this,
-            &QueryView::done);
+    job_.attach(progress_, nullptr);  // Cancel drops the query's result (cancel())
     connect(panel_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex& current) {
                 if (!current.isValid() || !outcome_ || !database_)
@@ -178,62 +176,31 @@ void QueryView::query(const QString& f1, const QString& f2) {
     f2_->setText(f2);
     const auto database = database_;
     const Parameters parameters = database_->parameters(0);
-    const int generation = ++generation_;
     busy_ = true;
     lastError_.clear();
-    progress_->show();
     cancel_->show();
     run_->setEnabled(false);
     emit started(tr("Querying %1 against %2 references").arg(f1).arg(database_->scenes.size()));
-    const std::string p1 = f1.toStdString(), p2 = f2.toStdString();
-    watcher_.setFuture(QtConcurrent::run([database, parameters, f1, f2, p1, p2, generation] {
-        auto out = std::make_shared<QueryOutcome>();
-        out->generation = generation;
-        out->f1 = f1;
-        out->f2 = f2;
-        try {
-            if (p1.empty())
-                throwBadInput("no test frame given");
-            const SceneCapture capture =
-                loadSceneCapture(p1, p2, ImageLimits::from(parameters.image));
-            QElapsedTimer clock;
-            clock.start();
-            const SceneEncoding encoding = encodeScene(capture, parameters);
-            out->encodeMs = double(clock.elapsed());
-            out->testFrame = capture.f1;
-            out->testFrame2 = capture.f2;
-            out->parametersJson = toJson(parameters);
-            DatabaseQuery q = database->query(encoding.cell, parameters);
-            out->comparisonOf.assign(database->scenes.size(), -1);
-            for (std::size_t i = 0; i < q.sceneIds.size(); ++i)
-                if (const int index = database->indexOfId(q.sceneIds[i]); index >= 0)
-                    out->comparisonOf[std::size_t(index)] = int(i);
-            out->search = q.search;
-            out->result = std::move(q.result);
-        } catch (const std::exception& e) {
-            out->error = QString::fromStdString(e.what());
-        }
-        return out;
-    }));
+    job_.start<QueryOutcome>(
+        f1,
+        [database, parameters, f1, f2](const JobStep&) {
+            return queryTestScene(*database, parameters, f1, f2);
+        },
+        [this](QueryOutcome out) { done(std::make_shared<QueryOutcome>(std::move(out))); });
 }
 
 void QueryView::cancel() {
     if (!busy_)
         return;
-    ++generation_;
+    job_.drop();
     busy_ = false;
-    progress_->hide();
     cancel_->hide();
     run_->setEnabled(true);
     emit finished(tr("Query cancelled"));
 }
 
-void QueryView::done() {
-    const auto out = watcher_.result();
-    if (!out || out->generation != generation_)
-        return;
+void QueryView::done(std::shared_ptr<QueryOutcome> out) {
     busy_ = false;
-    progress_->hide();
     cancel_->hide();
     run_->setEnabled(true);
     if (!out->error.isEmpty()) {

@@ -6,7 +6,6 @@
 // shows that reference's correspondences. "Export report…" writes the
 // one-page decision report (HTML or PDF), "Export tables…" (in the
 // DecisionPanel) Π_s, Δ_s, Ξ_s as CSV and decision.json.
-#include <QFutureWatcher>
 #include <QWidget>
 #include <array>
 #include <map>
@@ -16,7 +15,9 @@
 
 #include "srs/scene/scene_query.hpp"
 #include "studio_database.hpp"
+#include "studio_job.hpp"
 #include "studio_view.hpp"
+#include "test_query.hpp"
 
 class QCheckBox;
 class QLabel;
@@ -30,21 +31,6 @@ class ImageView;
 }  // namespace srs::widgets
 
 namespace srs::studio {
-
-struct QueryOutcome {
-    int generation = 0;
-    QString error;
-    QString f1, f2;  ///< the test frames' paths
-    cv::Mat testFrame;
-    cv::Mat testFrame2;          ///< empty for a single-frame test
-    std::string parametersJson;  ///< the Parameters of the encoding and the query
-    QueryResult result;
-    /// Per database scene, its comparison in result (-1: not compared, outside the
-    /// shortlist of a large database).
-    std::vector<int> comparisonOf;
-    std::string search;  ///< how the references were chosen (DatabaseQuery::search)
-    double encodeMs = 0;
-};
 
 class QueryView : public StudioView {
     Q_OBJECT
@@ -78,7 +64,7 @@ class QueryView : public StudioView {
     void retranslate();
     void changeEvent(QEvent* event) override;
     [[nodiscard]] QString introText() const;
-    void done();
+    void done(std::shared_ptr<QueryOutcome> out);
     void redraw();
     void exportReportInteractively();
     const cv::Mat& referenceFrame(int index);
@@ -97,12 +83,11 @@ class QueryView : public StudioView {
     QLabel* testLabel_;
     QPushButton* browse1_ = nullptr;
     QPushButton* browse2_ = nullptr;
-    QFutureWatcher<std::shared_ptr<QueryOutcome>> watcher_;
+    StudioJob job_;
     std::shared_ptr<QueryOutcome> outcome_;
     std::map<int, cv::Mat> referenceFrames_;
     int shownReference_ = -1;
     int shownLines_ = 0;
-    int generation_ = 0;
 };
 
 }  // namespace srs::studio
