@@ -1,7 +1,6 @@
 #include "query_view.hpp"
 
 #include <QCheckBox>
-#include <QElapsedTimer>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>

@@ -10,7 +10,6 @@
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -120,8 +119,6 @@ Scene3dView::Scene3dView(QWidget* parent)
     });
     connect(reset, &QPushButton::clicked, cloud_, &SceneCloudView::resetCamera);
     connect(cloud_, &SceneCloudView::keypointPicked, this, &Scene3dView::showKeypoint);
-    connect(&watcher_, &QFutureWatcher<std::shared_ptr<Scene3dMatch>>::finished, this,
-            &Scene3dView::done);
     retranslate();
 }
 
@@ -146,12 +143,10 @@ void Scene3dView::changeEvent(QEvent* event) {
     QWidget::changeEvent(event);
 }
 
-Scene3dView::~Scene3dView() {
-    watcher_.waitForFinished();
-}
+Scene3dView::~Scene3dView() = default;  // job_ waits for its worker
 
 void Scene3dView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
-    ++generation_;  // drops a comparison still running
+    job_.drop();  // drops a comparison still running
     busy_ = false;
     database_ = std::move(database);
     frames_.clear();
@@ -224,7 +219,7 @@ bool Scene3dView::showScene(const QString& name, const QString& candidate) {
         sceneCombo_->setCurrentIndex(index);
         candidateCombo_->setCurrentIndex(other + 1);
     }
-    const int generation = ++generation_;
+    job_.drop();  // a comparison of the previous pair is not shown
     const bool sameScene = index == sceneIndex_;
     sceneIndex_ = index;
     candidateIndex_ = other;
@@ -264,30 +259,17 @@ bool Scene3dView::showScene(const QString& name, const QString& candidate) {
     emit started(tr("Matching %1 with %2").arg(name, otherName));
     const Parameters parameters = database_->parameters(index);
     const ReferenceScene sceneReference = referenceOf(index), otherReference = referenceOf(other);
-    watcher_.setFuture(QtConcurrent::run([sceneReference, otherReference, parameters, generation] {
-        auto out = std::make_shared<Scene3dMatch>();
-        out->generation = generation;
-        try {
-            QElapsedTimer clock;
-            clock.start();
-            const SceneComparison comparison =
-                compareScenes(sceneReference.cell, otherReference, parameters, Variant{}, 0);
-            out->correspondences = srs::widgets::verifiedCorrespondences(comparison);
-            for (int c = 0; c < 3; ++c)
-                out->matchesPerChannel[std::size_t(c)] =
-                    int(comparison.matches[std::size_t(c)].matches.size());
-            out->milliseconds = double(clock.nsecsElapsed()) / 1e6;
-        } catch (const std::exception& e) {
-            out->error = QString::fromStdString(e.what());
-        }
-        return out;
-    }));
+    job_.start<Scene3dMatch>(
+        otherName,
+        [sceneReference, otherReference, parameters](const JobStep&) {
+            return matchForCloud(sceneReference.cell, otherReference, parameters);
+        },
+        [this](Scene3dMatch out) { done(std::make_shared<Scene3dMatch>(std::move(out))); });
     return true;
 }
 
-void Scene3dView::done() {
-    const auto out = watcher_.result();
-    if (!out || out->generation != generation_ || !database_)
+void Scene3dView::done(std::shared_ptr<Scene3dMatch> out) {
+    if (!database_)
         return;
     busy_ = false;
     if (!out->error.isEmpty()) {

@@ -4,7 +4,6 @@
 // candidate beside it with their epipolar-verified correspondences as lines
 // (compareScenes in a background thread), H/S/V toggles, colouring by channel
 // or depth layer, and the scene's frame with the picked keypoint marked.
-#include <QFutureWatcher>
 #include <QString>
 #include <QWidget>
 #include <array>
@@ -15,9 +14,11 @@
 
 #include <opencv2/core.hpp>
 
+#include "scene3d_match.hpp"
 #include "srs/scene/scene_query.hpp"
 #include "srs/widgets/scene_cloud_view.hpp"
 #include "studio_database.hpp"
+#include "studio_job.hpp"
 #include "studio_view.hpp"
 
 class QCheckBox;
@@ -30,15 +31,6 @@ class ImageView;
 }  // namespace srs::widgets
 
 namespace srs::studio {
-
-/// What the background comparison of a scene with its candidate gave.
-struct Scene3dMatch {
-    int generation = 0;
-    QString error;
-    std::vector<srs::widgets::SceneCorrespondence> correspondences;
-    std::array<int, 3> matchesPerChannel{};  ///< mutual-ratio matches before RANSAC
-    double milliseconds = 0;
-};
 
 class Scene3dView : public StudioView {
     Q_OBJECT
@@ -83,7 +75,7 @@ class Scene3dView : public StudioView {
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
     void retranslate();
     void changeEvent(QEvent* event) override;
-    void done();
+    void done(std::shared_ptr<Scene3dMatch> out);
     void fail(const QString& message);
     void showFrame(int sceneIndex, const SceneKeypoint* marked, int channel);
     const cv::Mat& frame(int sceneIndex);
@@ -105,7 +97,7 @@ class Scene3dView : public StudioView {
     QPushButton* reset_ = nullptr;
     srs::widgets::SceneCloudView* cloud_;
     srs::widgets::ImageView* image_;
-    QFutureWatcher<std::shared_ptr<Scene3dMatch>> watcher_;
+    StudioJob job_;  ///< the comparison with the candidate
     std::shared_ptr<Scene3dMatch> match_;
     std::map<int, cv::Mat> frames_;
     std::map<int, ReferenceScene> references_;
@@ -113,7 +105,6 @@ class Scene3dView : public StudioView {
     int sceneIndex_ = -1;
     int candidateIndex_ = -1;
     std::optional<Pick> picked_;
-    int generation_ = 0;
 };
 
 }  // namespace srs::studio
