@@ -14,7 +14,6 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -44,47 +43,7 @@ QString percent(double x) {
 }
 }  // namespace
 
-bool decisionIsCorrect(const SteppedTest& test) {
-    if (!test.error.isEmpty())
-        return false;
-    const bool positive = !test.expect.empty();
-    if (!positive)
-        return !test.trace.accepted();
-    const auto* match = test.trace.match();
-    if (match == nullptr)
-        return false;
-    return std::find(test.expectedPlaces.begin(), test.expectedPlaces.end(), match->place) !=
-               test.expectedPlaces.end() ||
-           std::find(test.expect.begin(), test.expect.end(), match->referenceId) !=
-               test.expect.end();
-}
-
-StepperSummary summarise(const std::vector<SteppedTest>& tests) {
-    StepperSummary s;
-    s.runs = 0;
-    for (const auto& t : tests) {
-        const bool positive = !t.expect.empty();
-        (positive ? s.positives : s.negatives) += 1;
-        (positive ? s.correctPositives : s.correctNegatives) += t.correctRuns;
-        if (t.error.isEmpty()) {
-            ++s.decided;
-            s.runs = std::max(s.runs, int(t.runs.size()));
-        }
-    }
-    s.runs = std::max(s.runs, 1);
-    // eq 7.1, 7.2 over every (test, run): a test that could not be encoded is
-    // wrong in every run.
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const double runs = s.runs;
-    s.pAcc = s.positives ? 100.0 * s.correctPositives / (s.positives * runs) : nan;
-    s.pRej = s.negatives ? 100.0 * s.correctNegatives / (s.negatives * runs) : nan;
-    const int n = s.positives + s.negatives;
-    s.pOverall = n ? 100.0 * (s.correctPositives + s.correctNegatives) / (n * runs) : nan;
-    return s;
-}
-
 struct StepperView::JobResult {
-    int generation = 0;
     std::shared_ptr<const StepperEncodings> encodings;
     bool encoded = false;  ///< this job made the encodings
     std::string matchingKey;
@@ -221,13 +180,7 @@ StepperView::StepperView(QWidget* parent)
             showCurrent();
         }
     });
-    using Watcher = QFutureWatcher<std::shared_ptr<JobResult>>;
-    connect(&watcher_, &Watcher::finished, this, &StepperView::done);
-    connect(&watcher_, &Watcher::progressValueChanged, progress_, &QProgressBar::setValue);
-    connect(&watcher_, &Watcher::progressRangeChanged, progress_, &QProgressBar::setRange);
-    connect(&watcher_, &Watcher::progressTextChanged, this, [this](const QString& text) {
-        title_->setText(tr("%1 — %2").arg(manifestPath_, text));
-    });
+    job_.attach(progress_, nullptr, title_);  // Cancel: cancel() (the title says so)
     retranslate();
 }
 
@@ -326,49 +279,6 @@ std::vector<std::string> StepperView::cachedEncodings() const {
     return keys;
 }
 
-namespace {
-/// Encodes the manifest's tests (and for an ablation the database's
-/// references, from their frames) as `variant` asks; nullptr when cancelled.
-std::shared_ptr<StepperEncodings> encodeForVariant(const StudioDatabase& database,
-                                                   const RecognitionManifest& manifest,
-                                                   const Parameters& parameters,
-                                                   const Variant& variant,
-                                                   const std::function<bool(int, QString)>& step) {
-    auto out = std::make_shared<StepperEncodings>();
-    out->key = variant.encodingKey();
-    const EncodingOptions options = EncodingOptions::fromVariant(variant);
-    int n = 0;
-    if (out->key != "srs") {
-        for (std::size_t i = 0; i < database.scenes.size(); ++i) {
-            const auto& scene = database.scenes[i];
-            if (!step(n++, QString::fromStdString(scene.name)))
-                return nullptr;
-            const SceneCapture capture =
-                loadSceneCapture(std::vector<std::filesystem::path>(scene.framePaths.begin(),
-                                                                    scene.framePaths.end()),
-                                 database.path.toStdString() + ": scene \"" + scene.name + "\"",
-                                 ImageLimits::from(parameters.image));
-            out->references.push_back(
-                {scene.name, scene.place, encodeScene(capture, parameters, options).cell});
-        }
-    }
-    for (const auto& t : manifest.tests) {
-        if (!step(n++, QString::fromStdString(t.id)))
-            return nullptr;
-        try {
-            const SceneCapture capture =
-                loadSceneCapture(t.frames, t.id, ImageLimits::from(parameters.image));
-            out->tests.emplace_back(encodeScene(capture, parameters, options).cell);
-            out->errors.emplace_back();
-        } catch (const std::exception& e) {
-            out->tests.emplace_back(std::nullopt);
-            out->errors.push_back(QString::fromStdString(e.what()));
-        }
-    }
-    return out;
-}
-}  // namespace
-
 void StepperView::startJob() {
     if (!database_ || manifest_.tests.empty())
         return;
@@ -383,10 +293,6 @@ void StepperView::startJob() {
     const int encodeSteps = cached ? 0 : nTests + (key == "srs" ? 0 : nRefs);
     const int total = encodeSteps + nTests * runs;
     busy_ = true;
-    ++generation_;
-    progress_->setRange(0, total);
-    progress_->setValue(0);
-    progress_->show();
     cancel_->show();
     const QString what =
         cached ? tr("matching %1 tests × %2 runs against %3 references (d_ratio %4, %5)…")
@@ -399,105 +305,77 @@ void StepperView::startJob() {
                      .arg(QString::fromStdString(key))
                      .arg(nTests)
                      .arg(runs);
-    title_->setText(tr("%1 — %2").arg(manifestPath_, what));
     emit started(tr("%1: %2").arg(manifestPath_, what));
     const auto database = database_;
     const RecognitionManifest manifest = manifest_;
     Parameters parameters = database_->parameters(0);
     parameters.features.dRatio = dRatio_->value();
     const Parameters encodingParameters = database_->parameters(0);
-    const int generation = generation_;
     const std::string mKey = matchingKey();
-    using Result = std::shared_ptr<JobResult>;
-    watcher_.setFuture(QtConcurrent::run([=](QPromise<Result>& promise) {
-        auto result = std::make_shared<JobResult>();
-        result->generation = generation;
-        result->matchingKey = mKey;
-        promise.setProgressRange(0, total);
-        auto step = [&promise](int done, const QString& text) {
-            promise.setProgressValueAndText(done, text);
-            return !promise.isCanceled();
-        };
-        std::shared_ptr<const StepperEncodings> encodings = cached;
-        if (!encodings) {
-            try {
-                encodings = encodeForVariant(*database, manifest, encodingParameters, v,
-                                             [&](int done, const QString& name) {
-                                                 return step(done, tr("encoding %1").arg(name));
-                                             });
-            } catch (const std::exception& e) {
-                auto failed = std::make_shared<StepperEncodings>();
-                failed->key = key;
-                for (std::size_t i = 0; i < manifest.tests.size(); ++i) {
-                    failed->tests.emplace_back(std::nullopt);
-                    failed->errors.push_back(QString::fromStdString(e.what()));
-                }
-                encodings = failed;
-            }
-            if (!encodings)
-                return;  // cancelled
-            result->encoded = true;
-        }
-        result->encodings = encodings;
-        const auto& references =
-            encodings->references.empty() ? database->references() : encodings->references;
-        for (int i = 0; i < int(manifest.tests.size()); ++i) {
-            const auto& t = manifest.tests[std::size_t(i)];
-            SteppedTest s;
-            s.id = t.id;
-            s.expect = t.expect;
-            s.expectedPlaces = manifest.expectedPlaces(t);
-            s.error = encodings->errors[std::size_t(i)];
-            if (const auto& cell = encodings->tests[std::size_t(i)]) {
-                for (int k = 0; k < runs; ++k) {
-                    if (!step(encodeSteps + i * runs + k, tr("matching %1 (run %2 of %3)")
-                                                              .arg(QString::fromStdString(t.id))
-                                                              .arg(k + 1)
-                                                              .arg(runs)))
-                        return;
-                    // All channels matched once (its rule does not matter for the
-                    // matching); every channel mask's Π_s from it, as the evaluator does.
-                    const auto comparisons = compareWithReferences(*cell, references, parameters,
-                                                                   Variant{}, std::uint64_t(k));
-                    for (std::size_t mask = 1; mask < s.runsByChannels.size(); ++mask) {
-                        const ChannelMask channels{(mask & 1) != 0, (mask & 2) != 0,
-                                                   (mask & 4) != 0};
-                        std::vector<MatchStatisticRow> pi;
-                        pi.reserve(references.size());
-                        for (std::size_t r = 0; r < references.size(); ++r)
-                            pi.push_back(statisticRow(comparisons[r].matching, *cell, references[r],
-                                                      parameters, channels));
-                        s.runsByChannels[mask].push_back(std::move(pi));
+    std::vector<StepperReference> sources;  // an ablation re-encodes the references' frames
+    if (key != "srs")
+        for (const auto& scene : database_->scenes)
+            sources.push_back({{scene.name, scene.place, {}},
+                               {scene.framePaths.begin(), scene.framePaths.end()}});
+    const StepperEncoder encoder(database_->path.toStdString(), encodingParameters, v);
+    const StepperMatcher matcher(parameters, runs);
+    job_.setStepText([this, encodeSteps, runs](int done, int, const QString& name) {
+        const QString text = done < encodeSteps ? tr("encoding %1").arg(name)
+                                                : tr("matching %1 (run %2 of %3)")
+                                                      .arg(name)
+                                                      .arg((done - encodeSteps) % runs + 1)
+                                                      .arg(runs);
+        return tr("%1 — %2").arg(manifestPath_, text);
+    });
+    job_.start<std::shared_ptr<JobResult>>(
+        tr("%1 — %2").arg(manifestPath_, what),
+        [=](const JobStep& step) -> std::shared_ptr<JobResult> {
+            auto result = std::make_shared<JobResult>();
+            result->matchingKey = mKey;
+            std::shared_ptr<const StepperEncodings> encodings = cached;
+            if (!encodings) {
+                try {
+                    encodings = encoder.run(sources, manifest, step, 0, total);
+                } catch (const std::exception& e) {  // a reference's frames: every test fails
+                    auto failed = std::make_shared<StepperEncodings>();
+                    failed->key = key;
+                    for (std::size_t i = 0; i < manifest.tests.size(); ++i) {
+                        failed->tests.emplace_back(std::nullopt);
+                        failed->errors.emplace_back(e.what());
                     }
+                    encodings = failed;
                 }
+                if (!encodings)
+                    return nullptr;  // cancelled
+                result->encoded = true;
             }
-            result->tests.push_back(std::move(s));
-        }
-        promise.setProgressValue(total);
-        promise.addResult(result);
-    }));
+            result->encodings = encodings;
+            auto tests = matcher.run(
+                *encodings,
+                encodings->references.empty() ? database->references() : encodings->references,
+                manifest, step, encodeSteps, total);
+            if (!tests)
+                return nullptr;  // cancelled
+            result->tests = std::move(*tests);
+            return result;
+        },
+        [this](std::shared_ptr<JobResult> result) { done(std::move(result)); });
 }
 
 void StepperView::cancel() {
     if (!busy_)
         return;
-    watcher_.cancel();
-    ++generation_;  // a result still on its way is dropped
+    job_.drop();  // a result still on its way is dropped
     busy_ = false;
-    progress_->hide();
     cancel_->hide();
     title_->setText(tr("%1 — cancelled").arg(manifestPath_));
     emit finished(tr("Test set cancelled"));
 }
 
-void StepperView::done() {
-    if (watcher_.isCanceled() || watcher_.future().resultCount() == 0)
-        return;
-    const auto result = watcher_.result();
-    if (!result || result->generation != generation_)
-        return;
+void StepperView::done(std::shared_ptr<JobResult> result) {
+    if (!result)
+        return;  // cancelled
     busy_ = false;
-    progress_->hide();
     cancel_->hide();
     encodings_[result->encodings->key] = result->encodings;
     (result->encoded ? encodingJobs_ : matchingJobs_) += 1;
@@ -584,7 +462,7 @@ void StepperView::decideAll() {
             t.trace = t.traces[r];
             t.pi = t.trace.pi;
         }
-        t.correct = t.error.isEmpty() && t.correctRuns == int(t.runs.size());
+        t.correct = t.error.empty() && t.correctRuns == int(t.runs.size());
     }
     summary_ = summarise(tests_);
     updateSummary();
@@ -622,7 +500,7 @@ void StepperView::refreshTable() {
     for (int r = 0; r < int(tests_.size()); ++r) {
         const auto& t = tests_[r];
         const auto* match = t.trace.match();
-        const QString decision = t.error.isEmpty()
+        const QString decision = t.error.empty()
                                      ? srs::widgets::DecisionPanel::decisionText(t.trace.accepted())
                                      : tr("error");
         const QStringList cells{
@@ -630,8 +508,8 @@ void StepperView::refreshTable() {
             joined(t.expect),
             decision,
             match ? QString::fromStdString(match->referenceId) : QString(),
-            t.error.isEmpty() ? QString::number(t.trace.gCand, 'f', 3) : QString(),
-            t.error.isEmpty() ? QString::number(t.trace.dT, 'f', 3) : QString(),
+            t.error.empty() ? QString::number(t.trace.gCand, 'f', 3) : QString(),
+            t.error.empty() ? QString::number(t.trace.dT, 'f', 3) : QString(),
             t.runs.size() > 1 ? tr("%1 (%2/%3 runs)")
                                     .arg(t.correct ? tr("right") : tr("wrong"))
                                     .arg(t.correctRuns)
@@ -639,8 +517,8 @@ void StepperView::refreshTable() {
                               : (t.correct ? tr("right") : tr("wrong"))};
         for (int c = 0; c < ColumnCount; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
-            if (!t.error.isEmpty())
-                item->setToolTip(t.error);
+            if (!t.error.empty())
+                item->setToolTip(QString::fromStdString(t.error));
             if (c == Verdict)
                 item->setBackground(t.correct ? QColor(200, 240, 200) : QColor(250, 200, 200));
             table_->setItem(r, c, item);
@@ -655,7 +533,7 @@ void StepperView::showCurrent() {
     if (current_ < 0 || current_ >= int(tests_.size()))
         return;
     const auto& t = tests_[current_];
-    if (t.error.isEmpty())
+    if (t.error.empty())
         panel_->setTrace(t.trace);
     const QSignalBlocker block(table_);
     table_->selectRow(current_);
@@ -665,7 +543,9 @@ void StepperView::showCurrent() {
             .arg(current_ + 1)
             .arg(tests_.size())
             .arg(QString::fromStdString(t.id).toHtmlEscaped())
-            .arg(t.error.isEmpty() ? QString() : QStringLiteral(" — ") + t.error.toHtmlEscaped()));
+            .arg(t.error.empty()
+                     ? QString()
+                     : QStringLiteral(" — ") + QString::fromStdString(t.error).toHtmlEscaped()));
 }
 
 void StepperView::setCurrent(int test) {

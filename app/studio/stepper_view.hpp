@@ -12,7 +12,6 @@
 //    (srs::decideScene).
 // Next/previous, right or wrong against `expect`, the running P_acc / P_rej /
 // P_overall over all runs (eq 7.1, 7.2), a filter to the wrong decisions.
-#include <QFutureWatcher>
 #include <QWidget>
 #include <array>
 #include <map>
@@ -24,7 +23,9 @@
 #include "srs/decision/decision_trace.hpp"
 #include "srs/evaluation/manifest.hpp"
 #include "srs/scene/scene_query.hpp"
+#include "srs/session/stepper_session.hpp"
 #include "studio_database.hpp"
+#include "studio_job.hpp"
 #include "studio_view.hpp"
 
 class QCheckBox;
@@ -41,39 +42,6 @@ class DecisionPanel;
 }
 
 namespace srs::studio {
-
-struct SteppedTest {
-    std::string id;
-    std::vector<std::string> expect;  ///< acceptable references; empty: a negative
-    std::vector<std::string> expectedPlaces;
-    /// Π_s of each run for every channel mask (index: H 1 + S 2 + V 4; 0
-    /// unused), all from one matching of every channel per run.
-    std::array<std::vector<std::vector<MatchStatisticRow>>, 8> runsByChannels;
-    std::vector<std::vector<MatchStatisticRow>> runs;  ///< Π_s of each run, the variant's channels
-    std::vector<DecisionTrace> traces;                 ///< each run's decision
-    int correctRuns = 0;                               ///< runs decided correctly
-    QString error;                                     ///< the test could not be encoded
-    // The run shown (StepperView::shownRun):
-    std::vector<MatchStatisticRow> pi;  ///< its Π_s
-    DecisionTrace trace;                ///< its decision under the current parameters
-    bool correct = false;               ///< every run decided correctly
-};
-
-/// The encodings the stepper matches: the tests' Scene cells and, for an
-/// ablation encoding, the references re-encoded the same way.
-struct StepperEncodings {
-    std::string key;                              ///< Variant::encodingKey()
-    std::vector<ReferenceScene> references;       ///< empty: the database's own
-    std::vector<std::optional<SceneCell>> tests;  ///< per manifest test; none: error
-    std::vector<QString> errors;                  ///< per manifest test
-};
-
-struct StepperSummary {
-    int positives = 0, negatives = 0, decided = 0;
-    int runs = 1;                                    ///< N_iter
-    int correctPositives = 0, correctNegatives = 0;  ///< correct (test, run) decisions
-    double pAcc = 0, pRej = 0, pOverall = 0;         ///< percent; NaN without positives / negatives
-};
 
 class StepperView : public StudioView {
     Q_OBJECT
@@ -128,10 +96,10 @@ class StepperView : public StudioView {
 
   private:
     struct JobResult;
+    void done(std::shared_ptr<JobResult> result);
     /// What Π_s depends on beyond the encodings: d_ratio, N_iter, channels.
     [[nodiscard]] std::string matchingKey() const;
     void startJob();
-    void done();
     void decideAll();
     void refreshTable();
     void showCurrent();
@@ -160,21 +128,15 @@ class StepperView : public StudioView {
     std::vector<std::pair<QLabel*, const char*>> labels_;  ///< control labels, source texts
     QTableWidget* table_;
     srs::widgets::DecisionPanel* panel_;
-    QFutureWatcher<std::shared_ptr<JobResult>> watcher_;
+    StudioJob job_;  ///< encoding and matching
     RecognitionManifest manifest_;
     std::map<std::string, std::shared_ptr<const StepperEncodings>> encodings_;
     std::string computedMatchingKey_;  ///< of the Π_s in tests_
     std::vector<SteppedTest> tests_;
-    int generation_ = 0;
     int encodingJobs_ = 0;
     int matchingJobs_ = 0;
     StepperSummary summary_;
     int current_ = -1;
 };
-
-/// Right or wrong (sec 7.1): a positive is right when accepted with a
-/// reference of an expected place, a negative when rejected.
-[[nodiscard]] bool decisionIsCorrect(const SteppedTest& test);
-[[nodiscard]] StepperSummary summarise(const std::vector<SteppedTest>& tests);
 
 }  // namespace srs::studio

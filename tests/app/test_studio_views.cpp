@@ -281,7 +281,7 @@ class StudioViewsTest : public QObject {
                 const auto& t = stepper->tests()[i];
                 QCOMPARE(QString::fromStdString(t.id),
                          QString::fromStdString(manifest.tests[i].id));
-                QVERIFY2(t.error.isEmpty(), qPrintable(t.error));
+                QVERIFY2(t.error.empty(), t.error.c_str());
                 QCOMPARE(int(t.pi.size()), int(window.database()->scenes.size()));
                 const auto core = srs::decideScene(t.pi, p, variant);
                 QCOMPARE(t.trace.decision, core.decision);

@@ -1,4 +1,5 @@
 #include "srs/evaluation/evaluator.hpp"
+#include "srs/evaluation/recognition_rates.hpp"
 
 #include "srs/parallel_for.hpp"
 
@@ -364,7 +365,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                     runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)];
                 const bool placeOk =
                     std::find(places.begin(), places.end(), run.candidatePlace) != places.end();
-                const bool correct = o.positive ? (run.accepted && placeOk) : !run.accepted;
+                const bool correct = runIsCorrect(o.positive, run.accepted, run.matchId,
+                                                  run.candidatePlace, test.expect, places);
                 o.accepted += run.accepted ? 1 : 0;
                 o.correct += correct ? 1 : 0;
                 if (run.accepted)
@@ -381,13 +383,11 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             (o.positive ? summary.nPos : summary.nNeg) += 1;
             summary.scenes.push_back(std::move(o));
         }
-        // eq 7.1, 7.2
-        summary.pAcc = summary.nPos ? 100.0 * correctPos / (summary.nPos * nIter) : kNaN;
-        summary.pRej = summary.nNeg ? 100.0 * correctNeg / (summary.nNeg * nIter) : kNaN;
-        const double nTest = summary.nPos + summary.nNeg;
-        summary.pOverall = ((summary.nPos ? summary.pAcc * summary.nPos : 0.0) +
-                            (summary.nNeg ? summary.pRej * summary.nNeg : 0.0)) /
-                           nTest;
+        const RecognitionRates rates =
+            recognitionRates(correctPos, summary.nPos, correctNeg, summary.nNeg, nIter);
+        summary.pAcc = rates.pAcc;  // eq 7.1
+        summary.pRej = rates.pRej;
+        summary.pOverall = rates.pOverall;  // eq 7.2
         summary.pr = precisionRecall(std::move(retrievals));
         summary.keypointsMedian = median(keypoints);
         summary.queryMsPerReferenceMedian = median(msPerRef);
