@@ -79,7 +79,7 @@ srs_core_stage(evaluation SOURCES ${SRS_EVALUATION_SOURCES}
 # The application's long tasks as Qt-free controllers (the CLI and the studio share them).
 file(GLOB SRS_SESSION_SOURCES CONFIGURE_DEPENDS src/session/*.cpp)
 srs_core_stage(session SOURCES ${SRS_SESSION_SOURCES}
-  PUBLIC_DEPS srs_scene srs_database srs_evaluation)
+  PUBLIC_DEPS srs_scene srs_database srs_evaluation PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_library(srs_core INTERFACE)
 add_library(srs::core ALIAS srs_core)

@@ -1,9 +1,10 @@
 #pragma once
-// The demo reference database built at first start from photos Debian's
-// opencv-doc package installs (/usr/share/doc/opencv-doc/examples/data), and
-// a small test manifest over the same photos for the stepper.
+// Where the studio keeps its demo database and finds the photos for it; the
+// building is srs::DemoDatabaseBuilder (srs/session/demo_database.hpp).
 #include <QString>
 #include <functional>
+
+#include "srs/session/demo_database.hpp"
 
 namespace srs::studio {
 
@@ -16,13 +17,8 @@ namespace srs::studio {
 /// How many reference scenes the demo has.
 [[nodiscard]] int demoSceneCount();
 
-/// Encodes the demo scenes into `databasePath` (via a ".part" file renamed at
-/// the end, so a cancelled or failed build leaves nothing at the path) and
-/// writes the demo manifest. `progress(done, total, name)` before each scene;
-/// `cancelled()` is polled between scenes: returns false when cancelled.
-/// Throws srs::Error naming the file for a missing sample or an unwritable path.
-bool buildDemoDatabase(const QString& databasePath,
-                       const std::function<void(int, int, const QString&)>& progress,
-                       const std::function<bool()>& cancelled);
+/// srs::DemoDatabaseBuilder (srs/session/demo_database.hpp) over the samples folder:
+/// false when `step` cancelled it (nothing is left at the path).
+bool buildDemoDatabase(const QString& databasePath, const JobStep& step = {});
 
 }  // namespace srs::studio

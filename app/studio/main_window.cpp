@@ -127,7 +127,14 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(tabs_);
     status_->setObjectName(QStringLiteral("statusLabel"));
     prepareProgress(progress_, cancel_, QStringLiteral("main"));
-    connect(cancel_, &QPushButton::clicked, this, &MainWindow::cancelDemoBuild);
+    demoJob_.attach(progress_, cancel_);  // Cancel stops the demo build at its next scene
+    connect(&demoJob_, &StudioJob::progress, this,
+            [this](int done, int total, const QString& name) {
+                if (done < total)
+                    setStatus(tr("Building the demo database: encoding %1…").arg(name));
+            });
+    connect(&demoJob_, &StudioJob::failed, this,
+            [this](const QString& message) { reportError(message, isVisible() && !headless_); });
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancel_);
@@ -407,14 +414,7 @@ void MainWindow::reportError(const QString& message, bool interactive) {
         QMessageBox::warning(this, tr("srs-studio"), message);
 }
 
-MainWindow::~MainWindow() {
-    if (demoWatcher_) {
-        demoWatcher_->cancel();
-        demoWatcher_->waitForFinished();
-    }
-    if (reloadWatcher_)
-        reloadWatcher_->waitForFinished();
-}
+MainWindow::~MainWindow() = default;  // the jobs cancel and wait for their workers
 
 void MainWindow::setStatus(const QString& message) {
     status_->setText(message);
@@ -544,39 +544,38 @@ bool MainWindow::createDatabase(const QString& path, bool interactive) {
 bool MainWindow::reloadDatabase() {
     if (!database_)
         return false;
-    if (reloadWatcher_) {
+    if (reloadJob_.busy()) {
         reloadAgain_ = true;  // read it once more when this read ends
         return true;
     }
     const QString path = database_->path;
     setStatus(tr("Reading %1 again…").arg(path));
-    reloadWatcher_ = std::make_unique<QFutureWatcher<Reloaded>>();
-    connect(reloadWatcher_.get(), &QFutureWatcher<Reloaded>::finished, this, [this, path] {
-        const Reloaded r = reloadWatcher_->result();
-        reloadWatcher_.release()->deleteLater();
-        if (database_ && database_->path == path) {  // not replaced by another database meanwhile
-            if (r.database) {
-                database_ = r.database;
-                setViewsDatabase();
-                setStatus(tr("%1: %2 reference scenes")
-                              .arg(database_->path)
-                              .arg(database_->scenes.size()));
-            } else {
-                reportError(r.error, isVisible() && !headless_);
+    reloadJob_.start<Reloaded>(
+        path,
+        [path](const JobStep&) {
+            Reloaded r;
+            try {
+                r.database = loadStudioDatabase(path);
+            } catch (const std::exception& e) {
+                r.error = databaseError(path, e);
             }
-        }
-        if (std::exchange(reloadAgain_, false))
-            (void)reloadDatabase();
-    });
-    reloadWatcher_->setFuture(QtConcurrent::run([path] {
-        Reloaded r;
-        try {
-            r.database = loadStudioDatabase(path);
-        } catch (const std::exception& e) {
-            r.error = databaseError(path, e);
-        }
-        return r;
-    }));
+            return r;
+        },
+        [this, path](Reloaded r) {
+            if (database_ && database_->path == path) {  // not replaced by another meanwhile
+                if (r.database) {
+                    database_ = r.database;
+                    setViewsDatabase();
+                    setStatus(tr("%1: %2 reference scenes")
+                                  .arg(database_->path)
+                                  .arg(database_->scenes.size()));
+                } else {
+                    reportError(r.error, isVisible() && !headless_);
+                }
+            }
+            if (std::exchange(reloadAgain_, false))
+                (void)reloadDatabase();
+        });
     return true;
 }
 
@@ -588,60 +587,25 @@ bool MainWindow::openDemoDatabase(const QString& path) {
             tabs_->setCurrentIndex(InspectorTab);
         return ok;
     }
-    if (demoWatcher_)
+    if (demoJob_.busy())
         return true;  // already building
     demoPath_ = target;
-    demoWatcher_ = std::make_unique<QFutureWatcher<QString>>();
-    progress_->setRange(0, demoSceneCount());
-    progress_->setValue(0);
-    progress_->show();
-    cancel_->show();
     setStatus(tr("Building the demo database %1 from the opencv-doc photos…").arg(target));
-    connect(demoWatcher_.get(), &QFutureWatcher<QString>::progressValueChanged, progress_,
-            &QProgressBar::setValue);
-    connect(demoWatcher_.get(), &QFutureWatcher<QString>::progressTextChanged, this,
-            [this](const QString& text) {
-                setStatus(tr("Building the demo database: encoding %1…").arg(text));
-            });
-    connect(demoWatcher_.get(), &QFutureWatcher<QString>::finished, this, [this] {
-        const bool cancelled = demoWatcher_->isCanceled();
-        const QString error = !cancelled && demoWatcher_->future().resultCount() > 0
-                                  ? demoWatcher_->result()
-                                  : QString();
-        demoWatcher_.release()->deleteLater();
-        progress_->hide();
-        cancel_->hide();
-        if (cancelled) {
-            setStatus(tr("Demo database cancelled; nothing was written to %1").arg(demoPath_));
-            return;
-        }
-        if (!error.isEmpty()) {
-            reportError(error, isVisible() && !headless_);
-            return;
-        }
-        if (openDatabase(demoPath_, isVisible() && !headless_) && !viewChosen_)
-            tabs_->setCurrentIndex(InspectorTab);
-    });
-    demoWatcher_->setFuture(QtConcurrent::run([target](QPromise<QString>& promise) {
-        try {
-            promise.setProgressRange(0, demoSceneCount());
-            const bool done = buildDemoDatabase(
-                target,
-                [&promise](int i, int, const QString& name) {
-                    promise.setProgressValueAndText(i, name);
-                },
-                [&promise] { return promise.isCanceled(); });
-            promise.addResult(done ? QString() : QStringLiteral("cancelled"));
-        } catch (const std::exception& e) {
-            promise.addResult(QString::fromStdString(e.what()));
-        }
-    }));
+    demoJob_.start<bool>(
+        target, [target](const JobStep& step) { return buildDemoDatabase(target, step); },
+        [this](bool built) {
+            if (!built) {
+                setStatus(tr("Demo database cancelled; nothing was written to %1").arg(demoPath_));
+                return;
+            }
+            if (openDatabase(demoPath_, isVisible() && !headless_) && !viewChosen_)
+                tabs_->setCurrentIndex(InspectorTab);
+        });
     return true;
 }
 
 void MainWindow::cancelDemoBuild() {
-    if (demoWatcher_)
-        demoWatcher_->cancel();
+    demoJob_.cancel();
 }
 
 bool MainWindow::openTestSet(const QString& path, bool interactive) {
@@ -674,7 +638,7 @@ bool MainWindow::showView(const QString& name) {
 
 bool MainWindow::busy() const {
     const auto all = views();
-    return demoWatcher_ != nullptr || reloadWatcher_ != nullptr || reloadAgain_ ||
+    return demoJob_.busy() || reloadJob_.busy() || reloadAgain_ ||
            std::any_of(all.begin(), all.end(), [](const StudioView* v) { return v->busy(); });
 }
 

@@ -3,7 +3,6 @@
 // views as tabs — the decision on a Π_s table or the Appendix C demo
 // decisions, the scene inspector, the query view and the decision stepper
 // over the open reference database.
-#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QString>
 #include <array>
@@ -13,6 +12,7 @@
 
 #include "srs/parameters.hpp"
 #include "studio_database.hpp"
+#include "studio_job.hpp"
 
 class QAction;
 class QActionGroup;
@@ -98,7 +98,7 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] QTabWidget* tabs() const { return tabs_; }
     [[nodiscard]] QProgressBar* progressBar() const { return progress_; }
     [[nodiscard]] QLabel* statusLabel() const { return status_; }
-    [[nodiscard]] bool buildingDemo() const { return demoWatcher_ != nullptr; }
+    [[nodiscard]] bool buildingDemo() const { return demoJob_.busy(); }
     /// File ▸ Recent: databases and test sets, newest first (QSettings "recent/files").
     [[nodiscard]] QMenu* recentMenu() const { return recentMenu_; }
     /// Opens a recent entry: "database:PATH" or "tests:PATH".
@@ -153,12 +153,12 @@ class MainWindow : public QMainWindow {
     std::vector<std::pair<QAction*, const char*>> texts_;  ///< action, its source text
     QString titleFile_;  ///< the open database's file name in the window title
     std::shared_ptr<const StudioDatabase> database_;
-    std::unique_ptr<QFutureWatcher<QString>> demoWatcher_;
     struct Reloaded {
         std::shared_ptr<const StudioDatabase> database;
         QString error;
     };
-    std::unique_ptr<QFutureWatcher<Reloaded>> reloadWatcher_;
+    StudioJob demoJob_;    ///< building the demo database (progress and Cancel in the status bar)
+    StudioJob reloadJob_;  ///< reading the database again after an edit
     bool reloadAgain_ = false;  ///< an edit came while a reload was running
     QString demoPath_;
     bool headless_ = false;

@@ -207,7 +207,7 @@ class StudioCurationTest : public QObject {
         const QString second = dir_.filePath(QStringLiteral("from_manifest.srsdb"));
         QVERIFY(window.createDatabase(second, false));
         const QString demoDb = dir_.filePath(QStringLiteral("demo.srsdb"));
-        QVERIFY(srs::studio::buildDemoDatabase(demoDb, {}, {}));
+        QVERIFY(srs::studio::buildDemoDatabase(demoDb));
         curation->setImportPolicy(CurationView::ImportPolicy::AddNewPlaces);
         QVERIFY(curation->importManifest(srs::studio::demoManifestPath(demoDb)));
         QVERIFY(window.waitUntilIdle(120000));

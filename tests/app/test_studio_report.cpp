@@ -64,8 +64,7 @@ class StudioReportTest : public QObject {
             QSKIP("opencv-doc samples absent");
         QVERIFY(dir_.isValid());
         db_ = dir_.filePath(QStringLiteral("demo.srsdb"));
-        QVERIFY(srs::studio::buildDemoDatabase(
-            db_, [](int, int, const QString&) {}, [] { return false; }));
+        QVERIFY(srs::studio::buildDemoDatabase(db_));
         const auto manifest =
             srs::readRecognitionManifest(srs::studio::demoManifestPath(db_).toStdString());
         for (const auto& test : manifest.tests)
