@@ -40,8 +40,14 @@ void writeTextFile(const std::filesystem::path& file, const std::string& text) {
         throw Error(ErrorKind::Io, file.string() + ": write failed");
 }
 
+void addJsonOption(CLI::App* sub, JsonOption& json, const std::string& what) {
+    json.option = sub->add_option("--json", json.file,
+                                  what + " as JSON: into this file, or on stdout (no file, or -)")
+                      ->expected(0, 1);
+}
+
 void emitJson(const std::string& json, const std::string& file, std::ostream& report) {
-    if (file.empty()) {
+    if (file.empty() || file == "-") {
         std::cout << json << '\n';
         return;
     }

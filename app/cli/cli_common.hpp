@@ -21,8 +21,20 @@ namespace srs::cli {
 [[nodiscard]] std::string hexOf(std::uint64_t value);
 
 /// --json handling shared by the subcommands: the JSON text on stdout when
-/// `file` is empty, else into `file` with a "json: FILE" line on `report`.
+/// `file` is empty or "-", else into `file` with a "json: FILE" line on `report`.
 void emitJson(const std::string& json, const std::string& file, std::ostream& report);
+
+/// The one --json convention of every command: `--json` or `--json -` puts the JSON on
+/// stdout, and then stdout carries nothing else; `--json FILE` writes FILE and leaves the
+/// command's report where it was. (A value right after --json is its file: give the
+/// positional arguments first.)
+struct JsonOption {
+    std::string file;
+    CLI::Option* option = nullptr;
+    [[nodiscard]] bool given() const { return option != nullptr && option->count() > 0; }
+    [[nodiscard]] bool toStdout() const { return given() && (file.empty() || file == "-"); }
+};
+void addJsonOption(CLI::App* sub, JsonOption& json, const std::string& what);
 
 /// Writes text to a file; throws Error(Io) naming the file.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);

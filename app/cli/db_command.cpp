@@ -29,7 +29,8 @@ namespace {
 struct DbOptions {
     std::string db, params, manifest, name, place, target, newName, dir;
     std::vector<std::string> frames, tags, from;
-    bool json = false;
+    JsonOption json;           ///< srs db list
+    JsonOption calibrateJson;  ///< srs db calibrate
     bool review = false;
     bool skipMatching = false;
     bool rebuild = false;
@@ -266,13 +267,14 @@ void add(const DbOptions& o) {
 void list(const DbOptions& o) {
     const auto db = ReferenceDatabase::open(o.db);
     const auto scenes = db.listScenes();
-    if (o.json) {
+    if (o.json.given()) {
         nlohmann::ordered_json j = nlohmann::ordered_json::array();
         for (const auto& s : scenes)
             j.push_back(summaryJson(s));
-        std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
-                  << '\n';
-        return;
+        emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
+                 o.json.file, std::cout);
+        if (o.json.toStdout())
+            return;
     }
     std::cout << scenes.size() << " scene" << (scenes.size() == 1 ? "" : "s") << " in " << o.db
               << '\n';
@@ -351,7 +353,7 @@ void setupDb(CLI::App& app) {
 
     auto* listCmd = db->add_subcommand("list", "List the scenes.");
     dbArg(listCmd);
-    listCmd->add_flag("--json", o->json, "as JSON");
+    addJsonOption(listCmd, o->json, "the scenes");
     listCmd->callback([o] { list(*o); });
 
     auto* showCmd = db->add_subcommand("show", "Show one scene (name or id) as JSON.");
@@ -394,7 +396,7 @@ void setupDb(CLI::App& app) {
         "cross-place comparisons and store the calibration (docs/real_photos.md).");
     dbArg(calibrateCmd);
     calibrateCmd->add_option("--params", o->params, "parameters JSON (its decision.* rate)");
-    calibrateCmd->add_flag("--json", o->json, "the calibration as JSON");
+    addJsonOption(calibrateCmd, o->calibrateJson, "the calibration");
     calibrateCmd->callback([o] {
         Parameters parameters = parametersFromOption(o->params);
         auto d = ReferenceDatabase::open(o->db);
@@ -405,11 +407,12 @@ void setupDb(CLI::App& app) {
         const DecisionCalibration& c = decision.calibration;
         for (const auto& n : notes)
             std::cerr << "srs db calibrate: " << n << '\n';
-        if (o->json) {
-            std::cout << nlohmann::ordered_json::parse(calibrationToJson(c))
-                             .dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
-                      << '\n';
-            return;
+        if (o->calibrateJson.given()) {
+            emitJson(nlohmann::ordered_json::parse(calibrationToJson(c))
+                         .dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
+                     o->calibrateJson.file, std::cout);
+            if (o->calibrateJson.toStdout())
+                return;
         }
         std::cout << c.comparisons.size() << " comparisons (" << c.crossPlace << " cross-place, "
                   << c.samePlace << " same-place; " << c.reused << " reused)\n";

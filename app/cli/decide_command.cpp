@@ -22,7 +22,7 @@ struct DecideOptions {
     std::string table;
     std::string params;
     std::string variant = "srs";
-    bool json = false;
+    JsonOption json;
 };
 
 std::string cell(double x, int decimals) {
@@ -82,16 +82,17 @@ void runDecide(const DecideOptions& o) {
                       "\" acts at encoding or retrieval, not on a Π_s table; use srs evaluate");
     auto table = readMatchStatisticsCsv(o.table);
     const DecisionTrace trace = decideScene(std::move(table.rows), parameters.decision, variant);
-    if (o.json) {
+    if (o.json.given()) {
         auto j = nlohmann::ordered_json::parse(trace.toJson());
         j["input"] = o.table;
         j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
-        std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
-                  << '\n';
-    } else {
-        printReport(trace, std::cout);
-        std::cout << "\nParameters:\n" << toJson(parameters) << '\n';
+        emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
+                 o.json.file, std::cout);
+        if (o.json.toStdout())
+            return;
     }
+    printReport(trace, std::cout);
+    std::cout << "\nParameters:\n" << toJson(parameters) << '\n';
 }
 
 void setupDecide(CLI::App& app) {
@@ -109,7 +110,7 @@ void setupDecide(CLI::App& app) {
                     "parameters JSON (partial is fine; see `srs params`)");
     sub->add_option("--variant", options->variant,
                     "srs (default), simp10, simp5, dis_x, dis_y, dis_z, en_x, en_y, en_z");
-    sub->add_flag("--json", options->json, "one JSON object instead of the report");
+    addJsonOption(sub, options->json, "the decision, one object,");
     sub->callback([options] { runDecide(*options); });
 }
 

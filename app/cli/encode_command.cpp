@@ -22,7 +22,7 @@ namespace {
 struct EncodeOptions {
     std::string f1, f2, output, params, dump;
     std::uint64_t seed = 0;
-    bool json = false;
+    JsonOption json;
 };
 
 const char* const kChannels[3] = {"H", "S", "V"};
@@ -156,10 +156,11 @@ void runEncode(const EncodeOptions& o) {
             index.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
     }
     j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
-    if (o.json) {
-        std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
-                  << '\n';
-        return;
+    if (o.json.given()) {
+        emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
+                 o.json.file, std::cout);
+        if (o.json.toStdout())
+            return;
     }
     std::cout << "Scene " << o.f1 << (o.f2.empty() ? " (single frame: no depth)" : " + " + o.f2)
               << "\n";
@@ -209,7 +210,7 @@ void setupEncode(CLI::App& app) {
     sub->add_option("--seed", o->seed, "seed of the f1→f2 RANSAC (default 0)")
         ->check(seedValidator());
     sub->add_option("--dump", o->dump, "write every intermediate as PNG plus index.json into DIR");
-    sub->add_flag("--json", o->json, "print the summary as JSON");
+    addJsonOption(sub, o->json, "the summary");
     sub->callback([o] { runEncode(*o); });
 }
 

@@ -19,7 +19,8 @@ namespace srs::cli {
 namespace {
 
 struct EvaluateOptions {
-    std::string manifest, params, json, markdown, plot, variants = "srs";
+    std::string manifest, params, markdown, plot, variants = "srs";
+    JsonOption json;
     std::string distractors;
     std::size_t distractorCount = 0;
     bool shortlist = false;
@@ -110,13 +111,16 @@ void runEvaluate(const EvaluateOptions& o) {
     options.shortlist = o.shortlist;
     const auto result = evaluateRecognition(manifest, base, options);
     // everything computed: now write (a failure above writes nothing)
-    if (!o.json.empty())
-        writeTextFile(o.json, evaluationToJson(result) + "\n");
+    if (o.json.given() && !o.json.toStdout())
+        writeTextFile(o.json.file, evaluationToJson(result) + "\n");
     if (!o.markdown.empty())
         writeTextFile(o.markdown, evaluationToMarkdown(result));
     if (!o.plot.empty())
         writeImage(o.plot, plotCurves(result));
-    std::cout << evaluationToMarkdown(result);
+    if (o.json.toStdout())
+        emitJson(evaluationToJson(result), {}, std::cerr);  // stdout: the JSON only
+    else
+        std::cout << evaluationToMarkdown(result);
 }
 
 void setupEvaluate(CLI::App& app) {
@@ -135,7 +139,7 @@ void setupEvaluate(CLI::App& app) {
         ->check(CLI::Range(1, 100000));
     sub->add_option("--variants", o->variants,
                     "comma-separated variant names, or all (default srs)");
-    sub->add_option("--json", o->json, "write the full result as JSON");
+    addJsonOption(sub, o->json, "the full result");
     sub->add_option("--markdown", o->markdown, "write the tables as Markdown");
     sub->add_option("--plot", o->plot, "write the precision-recall curves as PNG");
     sub->add_option("--threads", o->threads, "worker threads (0: all)")->check(CLI::Range(0, 256));

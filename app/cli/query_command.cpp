@@ -27,7 +27,7 @@ struct QueryOptions {
     std::string db, f1, f2, params, draw, tables, variant = "srs";
     std::uint64_t seed = 0;
     int threads = 0;
-    bool json = false;
+    JsonOption json;
     bool quiet = false;
     bool exhaustive = false;
     bool shortlist = false;
@@ -190,7 +190,7 @@ void runQuery(const QueryOptions& o) {
     }
     const Explanation explanation =
         explainQuery(encoded.cell, &encoded, references, &q.comparisons, q.trace, parameters);
-    if (o.json) {
+    if (o.json.given()) {
         auto j = nlohmann::ordered_json::parse(q.trace.toJson());
         const auto e = nlohmann::ordered_json::parse(explanationToJson(explanation));
         j["findings"] = e["findings"];
@@ -225,9 +225,10 @@ void runQuery(const QueryOptions& o) {
         if (calibration)
             j["calibration"] = nlohmann::ordered_json::parse(calibrationToJson(*calibration));
         j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
-        std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
-                  << '\n';
-        return;
+        emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
+                 o.json.file, std::cout);
+        if (o.json.toStdout())
+            return;
     }
     printAppendixD(q, parameters, references.size(), std::cout);
     std::cout << "Search: " << dq.search << "\n";
@@ -261,8 +262,7 @@ void setupQuery(CLI::App& app) {
                     "PNG: the candidate reference beside the test, cyan correspondences");
     sub->add_option("--tables", o->tables,
                     "directory: Π_s, Δ_s, Ξ_s as pi.csv, delta.csv, xi.csv and decision.json");
-    sub->add_flag("--json", o->json,
-                  "the decision trace as JSON, with findings and counterfactuals");
+    addJsonOption(sub, o->json, "the decision trace, with findings and counterfactuals,");
     sub->add_flag("--quiet", o->quiet, "only the Appendix D report and its explanation");
     auto* exhaustive = sub->add_flag(
         "--exhaustive", o->exhaustive,

@@ -118,6 +118,7 @@ class CurationView : public StudioView {
     [[nodiscard]] QString libraryTitle() const;
     void updateDetailsTitle();
     struct ImportOutcome;
+    enum ReviewColumn { Add, Name, Frames, Keypoints, Verdict, ReviewColumnCount };
     void buildToolbar();
     void refreshModel();
     void showDetails();

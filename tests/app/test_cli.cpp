@@ -1,5 +1,6 @@
 // The `srs` command line, run as a user runs it (QProcess): the Appendix C
 // decisions as JSON, the report, and bad input with exit code 2.
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -64,6 +65,42 @@ class CliTest : public QObject {
         QVERIFY(
             j.value(QStringLiteral("parameters")).toObject().contains(QStringLiteral("decision")));
         QCOMPARE(j.value(QStringLiteral("pi")).toArray().size(), 2);
+    }
+
+    // One --json convention (issue 17): no value or "-" puts only the JSON on stdout; a
+    // file gets the JSON and stdout keeps the report. Appendix C.2's D_t is 0.054 (thesis).
+    void jsonGoesToStdoutOrAFile() {
+        const auto dash = srs({QStringLiteral("decide"), demo("appendix_c2.csv"),
+                               QStringLiteral("--json"), QStringLiteral("-")});
+        QCOMPARE(dash.exitCode, 0);
+        QJsonParseError error{};
+        const auto j = QJsonDocument::fromJson(dash.out, &error).object();
+        QVERIFY2(error.error == QJsonParseError::NoError, dash.out.constData());
+        QVERIFY(std::abs(j.value(QStringLiteral("D_t")).toDouble() - 0.054) < 0.0005);
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("c2.json"));
+        const auto toFile = srs(
+            {QStringLiteral("decide"), demo("appendix_c2.csv"), QStringLiteral("--json"), file});
+        QCOMPARE(toFile.exitCode, 0);
+        QVERIFY2(toFile.out.contains("REJECT") && toFile.out.contains("json: " + file.toUtf8()),
+                 toFile.out.constData());
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const auto fromFile = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(fromFile.value(QStringLiteral("D_t")).toDouble(),
+                 j.value(QStringLiteral("D_t")).toDouble());
+        // every command that writes JSON takes the same option
+        for (const QStringList& command :
+             {QStringList{QStringLiteral("query")}, QStringList{QStringLiteral("encode")},
+              QStringList{QStringLiteral("evaluate")}, QStringList{QStringLiteral("features")},
+              QStringList{QStringLiteral("db"), QStringLiteral("list")},
+              QStringList{QStringLiteral("db"), QStringLiteral("calibrate")}}) {
+            const auto help = srs(command + QStringList{QStringLiteral("--help")});
+            QVERIFY2(help.out.contains("--json [TEXT]") || help.out.contains("--json TEXT"),
+                     qPrintable(command.join(' ') + ": " + QString::fromUtf8(help.out)));
+            QVERIFY2(help.out.contains("on stdout") || help.out.contains("to stdout"),
+                     qPrintable(command.join(' ')));
+        }
     }
 
     void appendixC1AcceptsAtDtOfPoint40() {
