@@ -20,5 +20,7 @@ if(SRS_WITH_VTK)
   # Registers the OpenGL2 object-factory overrides (vtkRenderer -> vtkOpenGLRenderer, ...).
   vtk_module_autoinit(TARGETS srs_widgets MODULES ${SRS_WIDGET_VTK_MODULES})
 endif()
-install(TARGETS srs_widgets EXPORT srsWidgetsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The widgets are installed as a library and headers for the studio's builds; they are not a
+# CMake package (no export set: find_package(srs) gives srs::core only).
+install(TARGETS srs_widgets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/srs/widgets DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srs)

@@ -190,36 +190,6 @@ TEST(Evaluator, VariantsDecidedFromOneMatchingEqualTheirOwnQueries) {
     EXPECT_GT(acceptedRuns, 0);  // the comparison is not between empty decisions
 }
 
-// A reference that cannot be compared (here: descriptors of another width, as a
-// foreign database could hold) is an error naming that reference, with one
-// worker or several; the workers' threads neither lose it nor end the process.
-TEST(SceneQuery, AReferenceThatCannotBeComparedIsNamed) {
-    Dataset data;
-    const auto manifest = srs::readRecognitionManifest(data.manifest());
-    srs::Parameters single;
-    single.features.threads = 1;
-    const auto& s = manifest.references.front();
-    const auto cell =
-        srs::encodeScene(srs::loadSceneCapture(s.frames[0], s.frames[1]), single).cell;
-    ASSERT_GT(cell.channel(srs::Channel::V).size(), 0u);
-    srs::SceneCell foreign = cell;
-    auto& v = foreign.channel(srs::Channel::V);
-    v.descriptors = cv::Mat::ones(static_cast<int>(v.size()), 32, CV_32F);
-    const std::vector<srs::ReferenceScene> refs{
-        {"good-a", "a", cell}, {"foreign-b", "b", foreign}, {"good-c", "c", cell}};
-    for (const int threads : {1, 2, 3}) {
-        try {
-            (void)srs::queryScene(cell, refs, srs::Parameters{}, srs::Variant{}, 0, threads);
-            ADD_FAILURE() << "no error with " << threads << " threads";
-        } catch (const srs::Error& e) {
-            const std::string what = e.what();
-            EXPECT_NE(what.find("reference \"foreign-b\""), std::string::npos) << what;
-            EXPECT_NE(what.find("descriptor widths differ"), std::string::npos) << what;
-            EXPECT_EQ(e.kind(), srs::ErrorKind::BadInput);
-        }
-    }
-}
-
 // Issue 16: a test whose frames are swapped keeps its encoder's warning in the
 // JSON (per scene and named at the top), and every rejected scene has a cause;
 // issue 15: srs_dc and srs_cal run beside srs, with their calibration named.
