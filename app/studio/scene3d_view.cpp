@@ -361,18 +361,21 @@ void Scene3dView::showKeypoint(int scene, int channel, int row) {
     const SceneKeypoint& k = rows[std::size_t(row)];
     showFrame(index, &k, channel);
     const auto layers = srs::widgets::depthLayersOf(cell);
-    QString text = tr("<b>%1</b> %2 row %3: x %4, y %5, d_prox %6 (layer %7 of %8), scale %9, "
-                      "strength %10")
-                       .arg(sceneName(index).toHtmlEscaped())
-                       .arg(QLatin1String(kChannelNames[channel]))
-                       .arg(row)
-                       .arg(double(k.x), 0, 'f', 1)
-                       .arg(double(k.y), 0, 'f', 1)
-                       .arg(double(k.dProx), 0, 'f', 3)
-                       .arg(layers.layer[std::size_t(channel)][std::size_t(row)] + 1)
-                       .arg(layers.count)
-                       .arg(double(k.scale), 0, 'f', 2)
-                       .arg(double(k.strength), 0, 'g', 4);
+    QString text =
+        tr("<b>%1</b> %2 row %3: x %4, y %5, d_prox %6 (layer %7 of %8), scale %9, "
+           "strength %10")
+            .arg(sceneName(index).toHtmlEscaped())
+            .arg(QLatin1String(kChannelNames[channel]))
+            .arg(row)
+            .arg(double(k.x), 0, 'f', 1)
+            .arg(double(k.y), 0, 'f', 1)
+            .arg(double(k.dProx), 0, 'f', 3)
+            .arg(layers.layer[std::size_t(channel)][std::size_t(row)] < 0
+                     ? QStringLiteral("—")  // z unknown: in no layer
+                     : QString::number(layers.layer[std::size_t(channel)][std::size_t(row)] + 1))
+            .arg(layers.count)
+            .arg(double(k.scale), 0, 'f', 2)
+            .arg(double(k.strength), 0, 'g', 4);
     if (!cell.hasDepth)
         text += tr(" — no depth in this scene");
     if (const auto e = frameErrors_.find(index); e != frameErrors_.end())

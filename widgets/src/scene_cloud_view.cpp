@@ -13,7 +13,7 @@
 #include <functional>
 #include <set>
 
-#include "srs/depth/hierarchical_clustering.hpp"
+#include "srs/features/feature_drawing.hpp"
 #include "srs/parameters.hpp"
 
 #ifdef SRS_WITH_VTK
@@ -168,70 +168,14 @@ std::vector<SceneCorrespondence> verifiedCorrespondences(const SceneComparison& 
     return out;
 }
 
-// How the encoder's layers are recovered (core/src/scene/scene_encoder.cpp,
-// core/src/depth/ordinal_depth.cpp): estimateOrdinalDepth runs AHC
-// (clusterHierarchically1d, depth.linkage) on the d_prox of the kept pass-(b)
-// flows, pooled over H, S and V, with N_clust = round(depth.cluster_fraction
-// x n) clamped to [1, n]. A Scene matrix row is written exactly when its flow
-// was kept, so the rows of the cell, pooled over the channels, are those n
-// values; and each row stores its layer's half-sample mode
-// (proximityAfterAhc), not its raw d_prox. Layers are intervals of the sorted
-// values, so their modes are distinct and keep the layers' order. Running the
-// same AHC on the stored values with k = min(N_clust, distinct values) merges
-// equal values first (zero cost under every linkage) and stops when each
-// distinct value is one cluster: the encoder's layers, numbered the same way
-// (by increasing d_prox, 0 = farthest). N_clust and the linkage come from the
-// cell's own parametersJson (defaults when it is absent or unreadable). For a
-// cell whose rows hold raw d_prox (hand-made or from another tool) this is the
-// AHC the encoder would have run on them.
-SceneDepthLayers depthLayersOf(const SceneCell& cell) {
-    SceneDepthLayers out;
-    std::vector<double> values;
-    for (const Channel c : kChannels) {
-        const auto& rows = cell.channel(c).keypoints;
-        out.layer[static_cast<std::size_t>(c)].assign(rows.size(), 0);
-        for (const auto& k : rows)
-            values.push_back(std::isfinite(k.dProx) ? double(k.dProx) : 0.0);
-    }
-    if (values.empty())
-        return out;
-    out.count = 1;
-    if (!cell.hasDepth)
-        return out;
-    DepthParameters depth;
-    if (!cell.parametersJson.empty()) {
-        try {
-            depth = parametersFromJson(cell.parametersJson, "Scene cell parameters").depth;
-        } catch (const std::exception&) {
-            // keep the defaults
-        }
-    }
-    const long n = static_cast<long>(values.size());
-    const long requested = std::clamp<long>(std::lround(depth.clusterFraction * double(n)), 1, n);
-    const long distinct = static_cast<long>(std::set<double>(values.begin(), values.end()).size());
-    const int k = static_cast<int>(std::min(requested, distinct));
-    const Clustering1d clustering = clusterHierarchically1d(values, k, depth.linkage);
-    std::size_t j = 0;
-    for (const Channel c : kChannels)
-        for (int& label : out.layer[static_cast<std::size_t>(c)])
-            label = clustering.labels[j++];
-    out.count = static_cast<int>(clustering.sizes.size());
-    return out;
-}
-
 QColor SceneCloudView::channelColour(Channel channel) {
-    switch (channel) {
-        case Channel::H:
-            return {235, 64, 52};
-        case Channel::S:
-            return {64, 200, 88};
-        case Channel::V:
-            break;
-    }
-    return {80, 140, 255};
+    const cv::Scalar bgr = srs::channelColour(channel);  // the 2-D views' palette
+    return {int(bgr[2]), int(bgr[1]), int(bgr[0])};
 }
 
 QColor SceneCloudView::layerColour(int layer, int layerCount) {
+    if (layer == kUnknownDepthLayer)
+        return {150, 150, 150};  // z unknown: grey, in no layer
     const double t = layerCount > 1 ? std::clamp(double(layer) / (layerCount - 1), 0.0, 1.0) : 0.5;
     return QColor::fromHsvF(float((1.0 - t) * 240.0 / 360.0), 0.85f, 0.95f);  // blue .. red
 }

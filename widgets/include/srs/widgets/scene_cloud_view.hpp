@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "srs/scene/scene_cell.hpp"
+#include "srs/scene/scene_depth_layers.hpp"
 #include "srs/scene/scene_query.hpp"
 #include "srs/variant.hpp"
 
@@ -53,15 +54,9 @@ struct SceneCorrespondence {
 [[nodiscard]] std::vector<SceneCorrespondence> verifiedCorrespondences(
     const SceneComparison& comparison);
 
-/// Depth layers of a Scene cell, per channel and row: 0 = farthest.
-struct SceneDepthLayers {
-    std::array<std::vector<int>, 3> layer;  ///< indexed by Channel, one entry per row
-    int count = 0;                          ///< number of layers (0 for an empty cell)
-};
-
-/// Recomputes the encoder's AHC depth layers from the rows' d_prox (see the
-/// implementation for why this reproduces them). A cell without depth has one layer.
-[[nodiscard]] SceneDepthLayers depthLayersOf(const SceneCell& cell);
+/// The encoder's AHC depth layers of a cell's rows (srs/scene/scene_depth_layers.hpp).
+using srs::depthLayersOf;
+using srs::SceneDepthLayers;
 
 class SceneCloudView : public QWidget {
     Q_OBJECT
@@ -119,7 +114,8 @@ class SceneCloudView : public QWidget {
     /// emits keypointPicked and returns true when a point is there.
     bool pickAt(QPointF widgetPoint);
 
-    /// Channel colours (H red, S green, V blue) and the depth-layer ramp
+    /// Channel colours (the 2-D views' palette, srs::channelColour: H magenta, S yellow,
+    /// V green) and the depth-layer ramp
     /// (far blue .. near red).
     [[nodiscard]] static QColor channelColour(Channel channel);
     [[nodiscard]] static QColor layerColour(int layer, int layerCount);
