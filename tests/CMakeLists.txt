@@ -38,6 +38,17 @@ srs_add_core_tests(database srs_core SQLite::SQLite3)
 srs_add_core_tests(evaluation srs_core)
 srs_add_core_tests(session srs_core)
 
+# clang-tidy over core with the committed .clang-tidy (cmake/check_tidy.cmake). It needs a
+# clang compile database and Debian's clang-tidy-14 package, which the setup does not
+# install: the test exists where both are (the sanitize tree of a machine that has it).
+find_program(SRS_RUN_CLANG_TIDY NAMES run-clang-tidy-14 run-clang-tidy)
+if(SRS_RUN_CLANG_TIDY AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_EXPORT_COMPILE_COMMANDS)
+  add_test(NAME tidy_check
+           COMMAND ${CMAKE_COMMAND} -DRUN=${SRS_RUN_CLANG_TIDY} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_tidy.cmake)
+  set_tests_properties(tidy_check PROPERTIES TIMEOUT 1800 LABELS tidy)
+endif()
+
 add_subdirectory(bad_input)
 if(SRS_BUILD_FUZZERS)
   add_subdirectory(fuzz)

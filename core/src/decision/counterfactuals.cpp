@@ -33,7 +33,7 @@ struct Range {
 
 /// The candidate closest to `current` (ties: the smaller) whose decision differs.
 void search(const DecisionTrace& t, const std::string& key, double current,
-            std::vector<double> candidates, Range range, bool integer,
+            const std::vector<double>& candidates, Range range, bool integer,
             std::vector<Counterfactual>& out) {
     Counterfactual c;
     c.parameter = key;

@@ -160,13 +160,16 @@ OrdinalDepthResult estimateOrdinalDepth(std::span<const FlowCorrespondence> corr
         absV.push_back(std::abs(v));
         const double parallax = motionSign * (u - parameters.omegaY * f);
         r.parallax[i] = parallax;
-        if (ambiguous) {
+        // Two branches give NoDisplacement, for two reasons.
+        if (ambiguous) {                               // NOLINT(bugprone-branch-clone)
             r.status[i] = FlowStatus::NoDisplacement;  // no direction, no depth
         } else if (std::hypot(u, v) > r.maxFlowPx) {
             r.status[i] = FlowStatus::FlowAboveMaximum;
         } else if (parallax < -parameters.minFlowPx) {
             r.status[i] = FlowStatus::WrongDirection;
-        } else if (parallax <= parameters.minFlowPx || parallax <= 0) {
+        } else if (parallax <= parameters.minFlowPx ||
+                   parallax <=
+                       0) {  // NOLINT(bugprone-branch-clone): another reason, the same status
             r.status[i] = FlowStatus::NoDisplacement;
         } else {
             r.depth[i] = f / parallax;  // Z_ord, eq 5.5 (in units of the baseline U)

@@ -182,6 +182,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         } else {
             progress("shortlist index (" + key + ")", 0, refs.size());
             std::vector<const SceneCell*> cells;
+            cells.reserve(refs.size());
             for (const auto& r : refs)
                 cells.push_back(&r.cell);
             const VladVocabulary vocabulary = VladVocabulary::train(cells, parameters.shortlist);

@@ -155,8 +155,8 @@ cv::Matx33d readHomography(const std::filesystem::path& file) {
             if (!fs.isOpened()) {
                 throw Error(ErrorKind::Io, file.string() + ": cannot open the homography file");
             }
-            for (cv::FileNodeIterator it = fs.root().begin(); it != fs.root().end(); ++it) {
-                (*it) >> m;
+            for (const cv::FileNode node : fs.root()) {
+                node >> m;
                 if (!m.empty()) {
                     break;
                 }

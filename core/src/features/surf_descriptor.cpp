@@ -58,6 +58,9 @@ const std::array<double, kDescriptorSamples * kDescriptorSamples>& descriptorWei
 
 // Rounds half away from zero, like std::lround, without the library call.
 int roundToInt(double v) noexcept {
+    // Kept as it is, so that the descriptors stay bit for bit what they were; it differs
+    // from lround only within an ulp below a half.
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings)
     return v >= 0.0 ? static_cast<int>(v + 0.5) : -static_cast<int>(-v + 0.5);
 }
 

@@ -46,7 +46,7 @@ ChannelKeypoints channelKeypointsOf(const SceneCell& cell, Channel channel) {
         s.scale = k.scale;
         s.response = k.strength;
         s.orientation = k.orientation;
-        s.laplacian = k.laplacian;
+        s.laplacian = k.laplacian;  // NOLINT(bugprone-signed-char-misuse): the sign is the value
         out.channels[c].keypoints.push_back(s);
     }
     return out;

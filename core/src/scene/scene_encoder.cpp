@@ -124,6 +124,7 @@ RefinedFlows readDenseFlows(std::span<const FlowCorrespondence> candidates,
     std::vector<DenseFlowSample> samples(todo.size());
     if (dense.tracked) {
         std::vector<FlowCorrespondence> some;
+        some.reserve(todo.size());
         for (std::size_t i : todo)
             some.push_back(candidates[i]);
         samples = trackFlows(*dense.grey1, *dense.grey2, some, dense.tracking);

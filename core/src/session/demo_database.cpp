@@ -64,7 +64,7 @@ std::filesystem::path DemoDatabaseBuilder::manifestPathFor(const std::filesystem
 
 bool DemoDatabaseBuilder::run(const JobStep& step) const {
     auto sample = [&](const char* name) {
-        const auto path = samples_ / name;
+        auto path = samples_ / name;
         if (!std::filesystem::exists(path))
             throwBadInput(path.string() +
                           ": demo photo not found (install the opencv-doc package, or set "

@@ -73,8 +73,8 @@ std::string ImportCandidate::verdict() const {
     return std::string("new place: REJECT, ") + numbers;
 }
 
-ImportExaminer::ImportExaminer(const ImportReferences* references, Parameters parameters)
-    : references_(references), parameters_(std::move(parameters)) {}
+ImportExaminer::ImportExaminer(const ImportReferences* references, const Parameters& parameters)
+    : references_(references), parameters_(parameters) {}
 
 std::vector<ImportCandidate> ImportExaminer::run(
     const std::vector<ImportItem>& items, const JobStep& step,

@@ -5,8 +5,8 @@
 
 namespace srs {
 
-SceneReencoder::SceneReencoder(std::string database, Parameters parameters)
-    : database_(std::move(database)), parameters_(std::move(parameters)) {}
+SceneReencoder::SceneReencoder(std::string database, const Parameters& parameters)
+    : database_(std::move(database)), parameters_(parameters) {}
 
 ReencodeResult SceneReencoder::run(const std::vector<ReencodeSource>& sources,
                                    const JobStep& step) const {

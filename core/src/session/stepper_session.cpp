@@ -8,10 +8,8 @@
 
 namespace srs {
 
-StepperEncoder::StepperEncoder(std::string database, Parameters parameters, Variant variant)
-    : database_(std::move(database)),
-      parameters_(std::move(parameters)),
-      variant_(std::move(variant)) {}
+StepperEncoder::StepperEncoder(std::string database, const Parameters& parameters, Variant variant)
+    : database_(std::move(database)), parameters_(parameters), variant_(std::move(variant)) {}
 
 int StepperEncoder::steps(std::size_t references, const RecognitionManifest& manifest) const {
     return int(manifest.tests.size()) + (variant_.encodingKey() == "srs" ? 0 : int(references));
@@ -51,8 +49,8 @@ std::shared_ptr<StepperEncodings> StepperEncoder::run(
     return out;
 }
 
-StepperMatcher::StepperMatcher(Parameters parameters, int runs)
-    : parameters_(std::move(parameters)), runs_(std::max(runs, 1)) {}
+StepperMatcher::StepperMatcher(const Parameters& parameters, int runs)
+    : parameters_(parameters), runs_(std::max(runs, 1)) {}
 
 std::optional<std::vector<SteppedTest>> StepperMatcher::run(
     const StepperEncodings& encodings, const std::vector<ReferenceScene>& databaseReferences,

@@ -92,7 +92,7 @@ struct ImportCandidate {
 /// it there: steps 1-3 streamed).
 class ImportExaminer {
   public:
-    ImportExaminer(const ImportReferences* references, Parameters parameters);
+    ImportExaminer(const ImportReferences* references, const Parameters& parameters);
     [[nodiscard]] std::vector<ImportCandidate> run(
         const std::vector<ImportItem>& items, const JobStep& step = {},
         const std::function<void(ImportCandidate&)>& each = {}) const;

@@ -29,7 +29,7 @@ struct ReencodeResult {
 class SceneReencoder {
   public:
     /// `database` names the scenes' database in error messages.
-    SceneReencoder(std::string database, Parameters parameters);
+    SceneReencoder(std::string database, const Parameters& parameters);
     /// Encodes each source's frames, reading them with the parameters' image limits.
     /// `step(done, total, name)` before each scene and (total, total, "") at the end;
     /// false cancels. Throws srs::Error naming the database and the scene whose frames

@@ -66,7 +66,7 @@ struct StepperSummary {
 class StepperEncoder {
   public:
     /// `parameters` are the database's encoding parameters; `database` names it in errors.
-    StepperEncoder(std::string database, Parameters parameters, Variant variant);
+    StepperEncoder(std::string database, const Parameters& parameters, Variant variant);
     /// One step per re-encoded reference and per test (what: its name), numbered from
     /// `firstStep` of `totalSteps` (0: steps()); nullptr when cancelled. A test that
     /// cannot be encoded keeps its error; a reference that cannot be throws srs::Error.
@@ -85,7 +85,7 @@ class StepperEncoder {
 class StepperMatcher {
   public:
     /// `parameters`: the database's, with the stepper's d_ratio.
-    StepperMatcher(Parameters parameters, int runs);
+    StepperMatcher(const Parameters& parameters, int runs);
     /// One step per (test, run) (what: the test's id), numbered from `firstStep` of
     /// `totalSteps`, and (total, total) at the end; nullopt when cancelled. `databaseReferences`
     /// are used when the encodings keep no references of their own.
