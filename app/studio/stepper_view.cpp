@@ -234,6 +234,17 @@ void StepperView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
     database_ = std::move(database);
     encodings_.clear();  // the references changed
     computedMatchingKey_.clear();
+    // The rows shown were decided against the old references (a scene renamed, deleted,
+    // re-encoded, added): marked stale, and matched again against the new ones.
+    if (!tests_.empty())
+        setStale(true);
+    if (database_ && !manifest_.tests.empty())
+        startJob();
+}
+
+void StepperView::setStale(bool stale) {
+    table_->setEnabled(!stale);
+    panel_->setEnabled(!stale);
 }
 
 bool StepperView::openManifest(const QString& path) {
@@ -294,6 +305,7 @@ void StepperView::startJob() {
     const int total = encodeSteps + nTests * runs;
     busy_ = true;
     cancel_->show();
+    setStale(true);  // the rows shown are the previous matching's until this one ends
     const QString what =
         cached ? tr("matching %1 tests × %2 runs against %3 references (d_ratio %4, %5)…")
                      .arg(nTests)
@@ -368,19 +380,22 @@ void StepperView::cancel() {
     job_.drop();  // a result still on its way is dropped
     busy_ = false;
     cancel_->hide();
+    // the previous rows are current again unless the references changed since
+    setStale(computedMatchingKey_.empty() || computedMatchingKey_ != matchingKey());
     title_->setText(tr("%1 — cancelled").arg(manifestPath_));
     emit finished(tr("Test set cancelled"));
 }
 
 void StepperView::done(std::shared_ptr<JobResult> result) {
-    if (!result)
-        return;  // cancelled
     busy_ = false;
     cancel_->hide();
+    if (!result)
+        return;  // cancelled
     encodings_[result->encodings->key] = result->encodings;
     (result->encoded ? encodingJobs_ : matchingJobs_) += 1;
     computedMatchingKey_ = result->matchingKey;
     tests_ = result->tests;
+    setStale(false);
     if (current_ < 0 || current_ >= int(tests_.size()))
         current_ = tests_.empty() ? -1 : 0;
     {

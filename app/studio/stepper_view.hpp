@@ -100,6 +100,9 @@ class StepperView : public StudioView {
     /// What Π_s depends on beyond the encodings: d_ratio, N_iter, channels.
     [[nodiscard]] std::string matchingKey() const;
     void startJob();
+    /// Greys out the table and the decision panel: what they show is not the current
+    /// parameters' and references' (a job is running, or the database changed).
+    void setStale(bool stale);
     void decideAll();
     void refreshTable();
     void showCurrent();

@@ -370,6 +370,38 @@ class StudioViewsTest : public QObject {
     /// variants are decided from the cached matching at once; no_roi re-encodes
     /// tests and references; every Π_s equals the core's on the same input, and
     /// P over the runs is counted by hand.
+    // Issue 16: a database change (here: another database without "graffiti") makes the
+    // stepper match its tests again, its rows greyed out until then; no Π_s row names a
+    // scene the database no longer has.
+    void stepperMatchesAgainWhenTheDatabaseChanges() {
+        const QString fewer = dir_.filePath(QStringLiteral("fewer.srsdb"));
+        QFile::remove(fewer);
+        QVERIFY(QFile::copy(db_, fewer));
+        {
+            auto db = srs::ReferenceDatabase::open(fewer.toStdString());
+            db.removeScene(*db.findScene("graffiti"));
+        }
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY2(window.prepareView(QStringLiteral("stepper"), QString(), manifest_),
+                 qPrintable(window.lastError()));
+        auto* stepper = window.stepper();
+        QVERIFY(stepper->table()->isEnabled());
+        QCOMPARE(int(stepper->tests().front().pi.size()), srs::studio::demoSceneCount());
+        QVERIFY(window.openDatabase(fewer, false));
+        QVERIFY(stepper->busy());
+        QVERIFY(!stepper->table()->isEnabled());  // stale until matched again
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY(stepper->table()->isEnabled());
+        for (const auto& t : stepper->tests()) {
+            QCOMPARE(int(t.pi.size()), srs::studio::demoSceneCount() - 1);
+            for (const auto& row : t.pi)
+                QVERIFY(row.referenceId != "graffiti");
+        }
+    }
+
     void stepperRematchesAndReencodes() {
         MainWindow window;
         window.setHeadless(true);
