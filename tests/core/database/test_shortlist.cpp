@@ -15,6 +15,7 @@
 #include <random>
 #include <thread>
 
+#include "../../support/scratch_folder.hpp"
 #include "srs/database/distractors.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/shortlist.hpp"
@@ -26,21 +27,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// This process's own folder, removed when the test program exits (the forked child of
-// the kill test leaves by _exit, which runs no destructor).
+// This program's own folder, removed at exit.
 const fs::path& scratchFolder() {
-    struct Folder {
-        fs::path dir = fs::temp_directory_path() / ("srs-shortlist-" + std::to_string(::getpid()));
-        Folder() { fs::create_directories(dir); }
-        Folder(const Folder&) = delete;
-        Folder& operator=(const Folder&) = delete;
-        ~Folder() {
-            std::error_code ec;
-            fs::remove_all(dir, ec);
-        }
-    };
-    static const Folder folder;
-    return folder.dir;
+    static const srs::testing::ScratchFolder folder("srs-shortlist-");
+    return folder.path();
 }
 
 fs::path tempFile(const std::string& name) {

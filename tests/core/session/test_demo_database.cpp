@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "../../support/scratch_folder.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
@@ -14,19 +15,10 @@
 namespace fs = std::filesystem;
 
 namespace {
+// This program's own folder, removed at exit.
 const fs::path& scratch() {
-    struct Folder {
-        fs::path dir = fs::temp_directory_path() / ("srs-demo-" + std::to_string(::getpid()));
-        Folder() { fs::create_directories(dir); }
-        Folder(const Folder&) = delete;
-        Folder& operator=(const Folder&) = delete;
-        ~Folder() {
-            std::error_code ec;
-            fs::remove_all(dir, ec);
-        }
-    };
-    static const Folder folder;
-    return folder.dir;
+    static const srs::testing::ScratchFolder folder("srs-demo-");
+    return folder.path();
 }
 bool haveSamples() {
     return fs::exists(fs::path(SRS_OPENCV_SAMPLES) / "aloeL.jpg");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../../support/scratch_folder.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/error.hpp"
 #include "srs/session/import_review.hpp"
@@ -28,20 +29,10 @@ bool haveSamples() {
            fs::exists(sample("box.png"));
 }
 
-// This process's own folder, removed at exit.
+// This program's own folder, removed at exit.
 const fs::path& scratch() {
-    struct Folder {
-        fs::path dir = fs::temp_directory_path() / ("srs-session-" + std::to_string(::getpid()));
-        Folder() { fs::create_directories(dir); }
-        Folder(const Folder&) = delete;
-        Folder& operator=(const Folder&) = delete;
-        ~Folder() {
-            std::error_code ec;
-            fs::remove_all(dir, ec);
-        }
-    };
-    static const Folder folder;
-    return folder.dir;
+    static const srs::testing::ScratchFolder folder("srs-session-");
+    return folder.path();
 }
 
 fs::path freshDatabase(const std::string& name) {
