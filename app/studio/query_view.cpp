@@ -280,12 +280,16 @@ void QueryView::redraw() {
     }
     pairView_->setImage(
         widgets::matToImage(drawCorrespondences(outcome_->testFrame, reference, p1, p2)));
+    QString warnings;  // the test encoder's (frames in the other order, no depth, ...)
+    for (const auto& w : outcome_->warnings)
+        warnings += QStringLiteral("<br>⚠ ") + QString::fromStdString(w).toHtmlEscaped();
     pairCaption_->setText(
         tr("test (left) | <b>%1</b> (right): %2 verified matches shown, N% = %3, G_c = %4")
             .arg(name.toHtmlEscaped())
             .arg(shownLines_)
             .arg(row.nPercent, 0, 'f', 1)
-            .arg(row.gc, 0, 'f', 3));
+            .arg(row.gc, 0, 'f', 3) +
+        warnings);
 }
 
 }  // namespace srs::studio

@@ -55,6 +55,8 @@ class QueryView : public StudioView {
     [[nodiscard]] srs::widgets::ImageView* correspondenceView() const { return pairView_; }
     [[nodiscard]] QCheckBox* channelToggle(int channel) const { return channels_[channel]; }
     [[nodiscard]] const QueryOutcome* outcome() const { return outcome_.get(); }
+    /// The caption under the correspondences (the shown pair's figures, the test's warnings).
+    [[nodiscard]] QLabel* pairCaption() const { return pairCaption_; }
     [[nodiscard]] int shownReference() const { return shownReference_; }
     [[nodiscard]] int shownLines() const { return shownLines_; }
     [[nodiscard]] QPushButton* exportReportButton() const { return exportReport_; }

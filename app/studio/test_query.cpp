@@ -22,6 +22,7 @@ QueryOutcome queryTestScene(const StudioDatabase& database, const Parameters& pa
         clock.start();
         const SceneEncoding encoding = encodeScene(capture, parameters);
         out.encodeMs = double(clock.elapsed());
+        out.warnings = encoding.warnings;
         out.testFrame = capture.f1;
         out.testFrame2 = capture.f2;
         out.parametersJson = toJson(parameters);

@@ -25,6 +25,7 @@ struct QueryOutcome {
     std::vector<int> comparisonOf;
     std::string search;  ///< how the references were chosen (DatabaseQuery::search)
     double encodeMs = 0;
+    std::vector<std::string> warnings;  ///< the test encoder's (e.g. frames in the other order)
 };
 
 /// Reads f1 (and f2) with the parameters' image limits, encodes them and queries

@@ -259,6 +259,28 @@ class StudioViewsTest : public QObject {
         QCOMPARE(panel->table()->model()->rowCount(), nRef);  // the previous decision stays
     }
 
+    // Issue 16: the Query tab shows the test encoder's warnings, as srs query prints them:
+    // the aloe pair given right frame first is read in the other order, and says so.
+    void queryShowsTheTestsWarnings() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY(window.showView(QStringLiteral("query")));
+        const QString samples = srs::studio::opencvSamplesDirectory();
+        window.queryView()->query(samples + QStringLiteral("/aloeR.jpg"),
+                                  samples + QStringLiteral("/aloeL.jpg"));
+        QVERIFY(window.waitUntilIdle(60000));
+        const auto* outcome = window.queryView()->outcome();
+        QVERIFY2(outcome != nullptr, qPrintable(window.queryView()->lastError()));
+        QVERIFY(std::any_of(outcome->warnings.begin(), outcome->warnings.end(), [](const auto& w) {
+            return w.find("frames in the other order") != std::string::npos;
+        }));
+        QVERIFY2(window.queryView()->pairCaption()->text().contains(
+                     QStringLiteral("frames in the other order")),
+                 qPrintable(window.queryView()->pairCaption()->text()));
+    }
+
     void stepperRedecidesFromTheCachedRows() {
         MainWindow window;
         window.resize(1280, 820);
