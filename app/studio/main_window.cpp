@@ -154,6 +154,13 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 void MainWindow::buildMenus() {
+    buildFileMenu();
+    buildEditMenu();
+    buildViewMenu();
+    buildHelpMenu();
+}
+
+void MainWindow::buildFileMenu() {
     auto* file = textMenu(menuBar(), QT_TR_NOOP("&File"));
     auto* open = textAction(file, QT_TR_NOOP("&Open Π_s table…"));
     open->setShortcut(QKeySequence::Open);
@@ -206,7 +213,9 @@ void MainWindow::buildMenus() {
     auto* quit = textAction(file, QT_TR_NOOP("&Quit"));
     quit->setShortcut(QKeySequence::Quit);
     connect(quit, &QAction::triggered, qApp, &QApplication::quit);
+}
 
+void MainWindow::buildEditMenu() {
     auto* edit = textMenu(menuBar(), QT_TR_NOOP("&Edit"));
     auto* undo = textAction(edit, QT_TR_NOOP("&Undo"));
     undo->setObjectName(QStringLiteral("undoAction"));
@@ -231,7 +240,9 @@ void MainWindow::buildMenus() {
         redo->setText(stack && stack->canRedo() ? tr("&Redo %1").arg(stack->redoText())
                                                 : tr("&Redo"));
     });
+}
 
+void MainWindow::buildViewMenu() {
     auto* view = textMenu(menuBar(), QT_TR_NOOP("&View"));
     auto* decision = textAction(view, QT_TR_NOOP("&Decision"));
     connect(decision, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(DecisionTab); });
@@ -252,7 +263,9 @@ void MainWindow::buildMenus() {
     connect(cloud, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(Scene3dTab); });
     view->addSeparator();
     buildLanguageMenu(textMenu(view, QT_TR_NOOP("&Language")));
+}
 
+void MainWindow::buildHelpMenu() {
     auto* help = textMenu(menuBar(), QT_TR_NOOP("&Help"));
     auto* about = textAction(help, QT_TR_NOOP("&About srs-studio"));
     connect(about, &QAction::triggered, this, &MainWindow::showAbout);
@@ -656,17 +669,18 @@ bool MainWindow::waitUntilIdle(int timeoutMs) {
     return true;
 }
 
+bool MainWindow::failPreparing(const QString& message) {
+    lastError_ = message;
+    setStatus(message);
+    return false;
+}
+
 bool MainWindow::prepareView(const QString& view, const QString& scene, const QString& testsPath,
                              const QString& candidate, int timeoutMs) {
     headless_ = true;
-    auto fail = [this](const QString& message) {
-        lastError_ = message;
-        setStatus(message);
-        return false;
-    };
     lastError_.clear();
     if (!waitUntilIdle(timeoutMs))
-        return fail(tr("timed out building the database"));
+        return failPreparing(tr("timed out building the database"));
     if (!lastError_.isEmpty() && !database_)
         return false;  // the demo build failed
     if (!showView(view))
@@ -674,82 +688,95 @@ bool MainWindow::prepareView(const QString& view, const QString& scene, const QS
     const QString v = view.toLower();
     if (v == QLatin1String("decision"))
         return true;
-    if (v == QLatin1String("scene3d")) {
-        if (!database_)
-            return fail(tr("no reference database is open (--db FILE)"));
-        const QString name = scene.isEmpty() && !database_->scenes.empty()
-                                 ? QString::fromStdString(database_->scenes.front().name)
-                                 : scene;
-        if (!scene3d_->showScene(name, candidate))
-            return fail(scene3d_->lastError());
-        if (!waitUntilIdle(timeoutMs))
-            return fail(tr("timed out comparing %1 with %2").arg(name, candidate));
-        return scene3d_->lastError().isEmpty() || fail(scene3d_->lastError());
-    }
-    if (v == QLatin1String("curation")) {
-        if (!database_)
-            return fail(tr("no reference database is open (--db FILE)"));
-        if (!scene.isEmpty()) {
-            const int index = database_->indexOf(scene);
-            if (index < 0)
-                return fail(tr("%1: no scene \"%2\" in the database").arg(database_->path, scene));
-            curation_->select({database_->scenes[std::size_t(index)].id});
-        }
-        return true;
-    }
     if (!database_)
-        return fail(tr("no reference database is open (--db FILE)"));
+        return failPreparing(tr("no reference database is open (--db FILE)"));
     lastError_.clear();
-    if (v == QLatin1String("inspector")) {
-        const QString name =
-            scene.isEmpty()
-                ? QString::fromStdString(database_->scenes.empty() ? std::string()
-                                                                   : database_->scenes.front().name)
-                : scene;
-        if (!inspector_->inspect(name))
-            return fail(tr("%1: no scene \"%2\" in the database").arg(database_->path, name));
-        if (!waitUntilIdle(timeoutMs))
-            return fail(tr("timed out encoding %1").arg(name));
-        return inspector_->lastError().isEmpty() || fail(inspector_->lastError());
+    if (v == QLatin1String("scene3d"))
+        return prepareScene3d(scene, candidate, timeoutMs);
+    if (v == QLatin1String("curation"))
+        return prepareCuration(scene);
+    if (v == QLatin1String("inspector"))
+        return prepareInspector(scene, timeoutMs);
+    if (v == QLatin1String("query"))
+        return prepareQuery(scene, testsPath, timeoutMs);
+    return prepareStepper(scene, testsPath, timeoutMs);
+}
+
+bool MainWindow::prepareScene3d(const QString& scene, const QString& candidate, int timeoutMs) {
+    const QString name = scene.isEmpty() && !database_->scenes.empty()
+                             ? QString::fromStdString(database_->scenes.front().name)
+                             : scene;
+    if (!scene3d_->showScene(name, candidate))
+        return failPreparing(scene3d_->lastError());
+    if (!waitUntilIdle(timeoutMs))
+        return failPreparing(tr("timed out comparing %1 with %2").arg(name, candidate));
+    return scene3d_->lastError().isEmpty() || failPreparing(scene3d_->lastError());
+}
+
+bool MainWindow::prepareCuration(const QString& scene) {
+    if (!scene.isEmpty()) {
+        const int index = database_->indexOf(scene);
+        if (index < 0)
+            return failPreparing(
+                tr("%1: no scene \"%2\" in the database").arg(database_->path, scene));
+        curation_->select({database_->scenes[std::size_t(index)].id});
     }
-    if (v == QLatin1String("query")) {
-        QStringList frames;
-        if (!testsPath.isEmpty()) {
-            try {
-                const auto manifest = readRecognitionManifest(testsPath.toStdString());
-                for (const auto& t : manifest.tests)
-                    if (scene.isEmpty() || QString::fromStdString(t.id) == scene) {
-                        for (const auto& f : t.frames)
-                            frames << QString::fromStdString(f.string());
-                        break;
-                    }
-            } catch (const std::exception& e) {
-                return fail(QString::fromStdString(e.what()));
-            }
+    return true;
+}
+
+bool MainWindow::prepareInspector(const QString& scene, int timeoutMs) {
+    const QString name =
+        scene.isEmpty()
+            ? QString::fromStdString(database_->scenes.empty() ? std::string()
+                                                               : database_->scenes.front().name)
+            : scene;
+    if (!inspector_->inspect(name))
+        return failPreparing(tr("%1: no scene \"%2\" in the database").arg(database_->path, name));
+    if (!waitUntilIdle(timeoutMs))
+        return failPreparing(tr("timed out encoding %1").arg(name));
+    return inspector_->lastError().isEmpty() || failPreparing(inspector_->lastError());
+}
+
+bool MainWindow::prepareQuery(const QString& scene, const QString& testsPath, int timeoutMs) {
+    QStringList frames;  // a test of --tests by name, else a reference's own frames
+    if (!testsPath.isEmpty()) {
+        try {
+            const auto manifest = readRecognitionManifest(testsPath.toStdString());
+            for (const auto& t : manifest.tests)
+                if (scene.isEmpty() || QString::fromStdString(t.id) == scene) {
+                    for (const auto& f : t.frames)
+                        frames << QString::fromStdString(f.string());
+                    break;
+                }
+        } catch (const std::exception& e) {
+            return failPreparing(QString::fromStdString(e.what()));
         }
-        if (frames.isEmpty() && !scene.isEmpty()) {
-            const int index = database_->indexOf(scene);
-            if (index >= 0)
-                for (const auto& f : database_->scenes[index].framePaths)
-                    frames << QString::fromStdString(f);
-        }
-        if (frames.isEmpty())
-            return fail(tr("no test scene \"%1\" (--scene names a test of --tests, or a reference)")
-                            .arg(scene));
-        query_->query(frames[0], frames.size() > 1 ? frames[1] : QString());
-        if (!waitUntilIdle(timeoutMs))
-            return fail(tr("timed out querying %1").arg(frames[0]));
-        return query_->lastError().isEmpty() || fail(query_->lastError());
     }
-    // stepper
+    if (frames.isEmpty() && !scene.isEmpty()) {
+        const int index = database_->indexOf(scene);
+        if (index >= 0)
+            for (const auto& f : database_->scenes[index].framePaths)
+                frames << QString::fromStdString(f);
+    }
+    if (frames.isEmpty())
+        return failPreparing(
+            tr("no test scene \"%1\" (--scene names a test of --tests, or a reference)")
+                .arg(scene));
+    query_->query(frames[0], frames.size() > 1 ? frames[1] : QString());
+    if (!waitUntilIdle(timeoutMs))
+        return failPreparing(tr("timed out querying %1").arg(frames[0]));
+    return query_->lastError().isEmpty() || failPreparing(query_->lastError());
+}
+
+bool MainWindow::prepareStepper(const QString& scene, const QString& testsPath, int timeoutMs) {
     const QString manifest = testsPath.isEmpty() ? demoManifestPath(database_->path) : testsPath;
     if (!stepper_->openManifest(manifest))
-        return fail(stepper_->lastError());
+        return failPreparing(stepper_->lastError());
     tabs_->setCurrentIndex(StepperTab);
     if (!waitUntilIdle(timeoutMs))
-        return fail(tr("timed out deciding %1").arg(manifest));
+        return failPreparing(tr("timed out deciding %1").arg(manifest));
     if (!scene.isEmpty() && !stepper_->setCurrent(scene))
-        return fail(tr("%1: no test \"%2\"").arg(manifest, scene));
+        return failPreparing(tr("%1: no test \"%2\"").arg(manifest, scene));
     return true;
 }
 

@@ -116,6 +116,18 @@ class MainWindow : public QMainWindow {
     void viewFailed(const QString& message);
 
   private:
+    // buildMenus' parts, one per menu
+    void buildFileMenu();
+    void buildEditMenu();
+    void buildViewMenu();
+    void buildHelpMenu();
+    // prepareView's parts, one per view (the database is open)
+    bool failPreparing(const QString& message);
+    bool prepareScene3d(const QString& scene, const QString& candidate, int timeoutMs);
+    bool prepareCuration(const QString& scene);
+    bool prepareInspector(const QString& scene, int timeoutMs);
+    bool prepareQuery(const QString& scene, const QString& testsPath, int timeoutMs);
+    bool prepareStepper(const QString& scene, const QString& testsPath, int timeoutMs);
     void buildMenus();
     void buildLanguageMenu(QMenu* menu);
     void checkLanguageAction(const QString& code);
