@@ -877,6 +877,14 @@
         <source>Reading %1 again…</source>
         <translation>%1 wird erneut gelesen…</translation>
     </message>
+    <message>
+        <source>&amp;Guide</source>
+        <translation>&amp;Anleitung</translation>
+    </message>
+    <message>
+        <source>srs-studio guide</source>
+        <translation>srs-studio-Anleitung</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::QueryView</name>

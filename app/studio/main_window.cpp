@@ -1,5 +1,9 @@
 #include "main_window.hpp"
 
+#include <QTextBrowser>
+
+#include <QDialog>
+
 #include <algorithm>
 #include <array>
 #include <utility>
@@ -267,6 +271,10 @@ void MainWindow::buildViewMenu() {
 
 void MainWindow::buildHelpMenu() {
     auto* help = textMenu(menuBar(), QT_TR_NOOP("&Help"));
+    auto* guide = textAction(help, QT_TR_NOOP("&Guide"));
+    guide->setObjectName(QStringLiteral("guideAction"));
+    guide->setShortcut(QKeySequence::HelpContents);
+    connect(guide, &QAction::triggered, this, &MainWindow::showGuide);
     auto* about = textAction(help, QT_TR_NOOP("&About srs-studio"));
     connect(about, &QAction::triggered, this, &MainWindow::showAbout);
     connect(textAction(help, QT_TR_NOOP("About &Qt")), &QAction::triggered, qApp,
@@ -369,6 +377,25 @@ void MainWindow::showAbout() {
            "Coefficient and the adaptive decision threshold.</p><p>See why a scene is accepted "
            "or rejected.</p>")
             .arg(QString::fromLatin1(srs::kVersion)));
+}
+
+void MainWindow::showGuide() {
+    if (!guide_) {  // docs/studio.md, embedded (resources/srs.qrc)
+        guide_ = new QDialog(this);
+        guide_->setObjectName(QStringLiteral("guide"));
+        guide_->setWindowTitle(tr("srs-studio guide"));
+        auto* layout = new QVBoxLayout(guide_);
+        auto* text = new QTextBrowser(guide_);
+        text->setObjectName(QStringLiteral("guideText"));
+        QFile file(QStringLiteral(":/srs/guide/studio.md"));
+        if (file.open(QIODevice::ReadOnly))
+            text->setMarkdown(QString::fromUtf8(file.readAll()));
+        text->setOpenExternalLinks(true);
+        layout->addWidget(text);
+        guide_->resize(900, 700);
+    }
+    guide_->show();
+    guide_->raise();
 }
 
 bool MainWindow::showDemo(const QString& name) {

@@ -27,6 +27,8 @@ namespace srs::widgets {
 class DecisionPanel;
 }
 
+class QDialog;
+
 namespace srs::studio {
 
 class CurationView;
@@ -58,6 +60,8 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] srs::widgets::DecisionPanel* decisionPanel() const { return panel_; }
     [[nodiscard]] QString lastError() const { return lastError_; }
     void showAbout();
+    /// Help ▸ Guide (F1): docs/studio.md in a window of its own.
+    void showGuide();
 
     /// Opens a reference database (.srsdb); a missing, damaged or foreign file
     /// gives a message naming it and leaves the previous database open.
@@ -162,6 +166,7 @@ class MainWindow : public QMainWindow {
     QMenu* languageMenu_ = nullptr;
     QActionGroup* languageGroup_ = nullptr;
     QLabel* demoLabel_ = nullptr;
+    QDialog* guide_ = nullptr;  ///< Help ▸ Guide, made on first use (a child of the window)
     std::vector<std::pair<QAction*, const char*>> texts_;  ///< action, its source text
     QString titleFile_;  ///< the open database's file name in the window title
     std::shared_ptr<const StudioDatabase> database_;

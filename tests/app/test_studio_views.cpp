@@ -3,6 +3,7 @@
 // query view with a decision equal to the core's, the decision stepper and
 // its re-decisions, bad input reported by name, the GUI thread responsive
 // while encodings run, and the --view/--screenshot command line.
+#include <QAction>
 #include <QCheckBox>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -16,6 +17,7 @@
 #include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QTimer>
 #include <QtTest>
 #include <algorithm>
@@ -261,6 +263,24 @@ class StudioViewsTest : public QObject {
 
     // Issue 16: the Query tab shows the test encoder's warnings, as srs query prints them:
     // the aloe pair given right frame first is read in the other order, and says so.
+    // Help ▸ Guide shows docs/studio.md, embedded in the studio.
+    void helpGuideShowsTheStudioDocs() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        auto* guide = window.findChild<QAction*>(QStringLiteral("guideAction"));
+        QVERIFY(guide != nullptr);
+        QCOMPARE(guide->shortcut(), QKeySequence(QKeySequence::HelpContents));
+        guide->trigger();
+        auto* text = window.findChild<QTextBrowser*>(QStringLiteral("guideText"));
+        QVERIFY(text != nullptr);
+        QVERIFY(text->isVisible());
+        const QString shown = text->toPlainText();
+        QVERIFY2(shown.contains(QStringLiteral("Headless screenshots")),
+                 qPrintable(shown.left(200)));
+        QVERIFY(shown.contains(QStringLiteral("srs-studio")));
+    }
+
     void queryShowsTheTestsWarnings() {
         MainWindow window;
         window.setHeadless(true);
