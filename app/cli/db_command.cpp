@@ -175,7 +175,7 @@ void addReviewed(ReferenceDatabase& db, const DbOptions& o, const std::vector<Im
                  const Parameters& parameters) {
     const DatabaseImportReferences references(db);
     ProgressLine progress("srs db add: examining", items.size());
-    const auto candidates =
+    auto candidates =
         ImportExaminer(&references, parameters).run(items, [&](int done, int, const std::string&) {
             progress.update(std::size_t(done));
             return true;
@@ -183,15 +183,14 @@ void addReviewed(ReferenceDatabase& db, const DbOptions& o, const std::vector<Im
     for (const auto& c : candidates)
         if (!c.error.empty())
             throwBadInput("srs db add: nothing added; " + c.error);
-    std::vector<ImportCandidate> chosen = candidates;
     std::size_t leftOut = 0;
-    for (auto& c : chosen) {
+    for (auto& c : candidates) {
         c.add = !(c.matchesExisting && o.skipMatching);
         leftOut += c.add ? 0 : 1;
         std::cout << "review: " << c.name << ": " << c.verdict()
                   << (c.add ? " -> added" : " -> left out (--skip-matching)") << '\n';
     }
-    const auto ids = ImportCommitter(db.path()).run(chosen);
+    const auto ids = ImportCommitter(db.path()).run(candidates);
     std::cout << "added " << ids.size() << ", left out " << leftOut << " (parameters "
               << encodingHashHex(parameters) << ") -> " << o.db << '\n';
 }

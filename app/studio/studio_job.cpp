@@ -30,7 +30,6 @@ std::shared_ptr<StudioJob::State> StudioJob::begin(const QString& title) {
         current_->cancel = true;  // superseded: let it stop early, its result is dropped
     current_ = std::make_shared<State>();
     current_->generation = ++generation_;
-    busy_ = true;
     lastDone_ = 0;
     stepText_ = std::move(nextStepText_);
     nextStepText_ = {};
@@ -75,7 +74,7 @@ void StudioJob::watch(QFuture<void> future, const std::shared_ptr<State>& state,
                 current_.reset();
                 end();
                 onFinished();
-                if (!busy_)  // deliver may have started the next job
+                if (!busy())  // deliver may have started the next job
                     emit idle();
             });
     watcher_->setFuture(future);
@@ -96,7 +95,6 @@ void StudioJob::showProgress(int generation, int done, int total, const QString&
 }
 
 void StudioJob::end() {
-    busy_ = false;
     if (bar_)
         bar_->hide();
     if (cancelButton_)
@@ -112,13 +110,12 @@ void StudioJob::cancel() {
 
 void StudioJob::drop() {
     ++generation_;
-    if (current_)
-        current_->cancel = true;
+    if (!current_)
+        return;
+    current_->cancel = true;
     current_.reset();
-    if (busy_) {
-        end();
-        emit idle();
-    }
+    end();
+    emit idle();
 }
 
 bool StudioJob::cancelRequested() const {
@@ -128,7 +125,7 @@ bool StudioJob::cancelRequested() const {
 bool StudioJob::waitUntilIdle(int timeoutMs) {
     QElapsedTimer clock;
     clock.start();
-    while (busy_) {
+    while (busy()) {
         if (clock.elapsed() > timeoutMs)
             return false;
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);

@@ -78,7 +78,7 @@ class StudioJob : public QObject {
     void cancel();
     /// The running work's result will not be delivered (its view moved on).
     void drop();
-    [[nodiscard]] bool busy() const { return busy_; }
+    [[nodiscard]] bool busy() const { return current_ != nullptr; }
     /// Cancel was pressed for the running work.
     [[nodiscard]] bool cancelRequested() const;
     /// Waits (turning the event loop) until no work runs; false on timeout.
@@ -106,8 +106,7 @@ class StudioJob : public QObject {
     void end();
 
     int generation_ = 0;
-    bool busy_ = false;
-    std::shared_ptr<State> current_;
+    std::shared_ptr<State> current_;      ///< the running work's; none: idle
     std::vector<QFuture<void>> running_;  ///< every worker not yet finished, superseded too
     std::unique_ptr<QFutureWatcher<void>> watcher_;
     QPointer<QProgressBar> bar_;
