@@ -398,6 +398,9 @@ ReferenceDatabase ReferenceDatabase::open(const std::filesystem::path& file) {
     ReferenceDatabase db(file, raw);
     if (rc != SQLITE_OK)
         fail(raw, file, "cannot open the database");
+    // Before the first read: a connection that meets another one closing (its WAL
+    // checkpoint) or recovering the WAL index waits instead of failing "locked" at once.
+    sqlite3_busy_timeout(raw, kBusyTimeoutMs);
     // Read-only checks first: nothing is written to a damaged or foreign file.
     int appId = 0;
     try {

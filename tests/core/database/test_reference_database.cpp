@@ -455,6 +455,52 @@ TEST(ReferenceDatabase, ConcurrentWritersInSeveralProcessesAllCommit) {
     EXPECT_EQ(db.listScenes().size(), static_cast<std::size_t>(kWriters * kScenesEach));
 }
 
+// Issue 19: `srs query` in two processes on one database failed now and then
+// with "locked by another process" at once: the opening reads (application id,
+// quick_check) ran before the busy timeout was set, so a connection that met
+// another one closing (its WAL checkpoint) gave up without waiting. Readers that
+// open and close the database over and over, beside a writer, all succeed.
+TEST(ReferenceDatabase, ReadersOpeningBesideOthersNeverFailLocked) {
+    TempDir dir;
+    const auto path = dir / "readers.srsdb";
+    {
+        auto db = srs::ReferenceDatabase::create(path);
+        db.addScene(makeScene("first", 50, 1));
+    }
+    constexpr int kProcesses = 4, kRounds = 60;
+    std::vector<pid_t> children;
+    for (int w = 0; w < kProcesses; ++w) {
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            int code = 0;
+            try {
+                for (int i = 0; i < kRounds; ++i) {
+                    auto db = srs::ReferenceDatabase::open(path);
+                    if (w == 0 && i % 10 == 0)  // one of them writes now and then
+                        db.addScene(makeScene("w" + std::to_string(i), 50,
+                                              static_cast<std::uint64_t>(100 + i)));
+                    if (db.listScenes().empty())
+                        code = 2;
+                }
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "process %d: %s\n", w, e.what());
+                code = 1;
+            }
+            ::_exit(code);
+        }
+        children.push_back(child);
+    }
+    for (const pid_t child : children) {
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        ASSERT_TRUE(WIFEXITED(status));
+        EXPECT_EQ(WEXITSTATUS(status), 0) << "a reader failed (its message is on stderr)";
+    }
+    auto db = srs::ReferenceDatabase::open(path);
+    EXPECT_EQ(db.listScenes().size(), 1u + kRounds / 10);
+}
+
 // A write lock another process holds longer than the busy timeout is named as
 // such (before: 'database is locked in "BEGIN IMMEDIATE"'), and nothing is lost.
 TEST(ReferenceDatabase, AWriteLockHeldElsewhereIsNamedAfterTheWait) {
