@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "srs/error.hpp"
+#include "srs/session/time_left.hpp"
 
 namespace srs::cli {
 
@@ -59,7 +60,19 @@ ProgressLine::ProgressLine(std::string label, std::size_t total)
     : label_(std::move(label)), total_(total) {}
 
 void ProgressLine::update(std::size_t done) {
-    std::cerr << '\r' << label_ << ": " << done << '/' << total_ << std::flush;
+    const auto now = std::chrono::steady_clock::now();
+    if (shown_ && done < total_ && now - lastShown_ < std::chrono::milliseconds(200))
+        return;
+    lastShown_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    std::string line = label_ + ": " + progressText(done, total_, elapsed);
+    if (const auto left = secondsLeft(done, total_, elapsed); left && *left > 60.0)
+        line += " (Ctrl-C stops)";
+    const std::size_t width = line.size();
+    if (line.size() < width_)
+        line.append(width_ - line.size(), ' ');
+    width_ = width;
+    std::cerr << '\r' << line << std::flush;
     shown_ = true;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the subcommands of `srs`.
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <ostream>
@@ -39,7 +40,9 @@ void addJsonOption(CLI::App* sub, JsonOption& json, const std::string& what);
 /// Writes text to a file; throws Error(Io) naming the file.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);
 
-/// A progress line on stderr ("label: k/n"), rewritten in place.
+/// A progress line on stderr, rewritten in place: "label: k/n", and once the rate is known
+/// the time so far and an estimate of the time left (srs::progressText); past a minute left
+/// it adds that Ctrl-C stops the command. Rewritten at most five times a second.
 class ProgressLine {
   public:
     explicit ProgressLine(std::string label, std::size_t total);
@@ -51,6 +54,9 @@ class ProgressLine {
   private:
     std::string label_;
     std::size_t total_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point lastShown_{};
+    std::size_t width_ = 0;  ///< of the last line shown, to blank what a shorter one leaves
     bool shown_ = false;
 };
 

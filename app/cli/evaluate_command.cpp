@@ -86,11 +86,19 @@ void runEvaluate(const EvaluateOptions& o) {
     options.variants = variantsFromList(o.variants);
     options.iterations = o.iterations > 0 ? o.iterations : base.evaluation.iterations;
     options.threads = o.threads;
-    options.progress = [](const std::string& stage, std::size_t done, std::size_t total) {
-        std::cerr << "\rsrs evaluate: " << stage << " " << done << "/" << total << "      "
-                  << std::flush;
+    // one progress line per stage (encoding, matching, deciding), each with its estimate
+    auto line = std::make_shared<std::unique_ptr<ProgressLine>>();
+    auto lineStage = std::make_shared<std::string>();
+    options.progress = [line, lineStage](const std::string& stage, std::size_t done,
+                                         std::size_t total) {
+        if (!*line || *lineStage != stage) {
+            line->reset();  // ends the previous stage's line
+            *line = std::make_unique<ProgressLine>("srs evaluate: " + stage, total);
+            *lineStage = stage;
+        }
+        (*line)->update(done);
         if (done == total)
-            std::cerr << '\n';
+            line->reset();
     };
     if (!o.distractors.empty()) {
         // the distractor scenes of a database (srs db add-distractors), in id order

@@ -60,6 +60,7 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
     Parameters single = parameters;
     single.features.threads = 1;  // parallel over scenes instead
     std::atomic<std::size_t> finished{0};
+    const auto caller = std::this_thread::get_id();  // progress is told from here only
     parallelFor(scenes.size(), threads, [&](std::size_t i) {
         const auto& s = *scenes[i];
         const auto start = std::chrono::steady_clock::now();
@@ -78,7 +79,9 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
         out[i].ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
-        ++finished;
+        const std::size_t now = ++finished;
+        if (done && std::this_thread::get_id() == caller && now < scenes.size())
+            done(now);
     });
     if (done)
         done(finished);
@@ -213,6 +216,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         (void)comparedFor(key, enc, refs);  // before the workers start
         const Variant everyChannel;         // its rule does not matter for the matching
         std::atomic<std::size_t> done{0};
+        const auto caller = std::this_thread::get_id();  // progress is told from here only
         parallelFor(nRuns, options.threads, [&](std::size_t i) {
             const std::size_t t = i / static_cast<std::size_t>(nIter);
             const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
@@ -231,7 +235,9 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             for (auto& c : comparisons)
                 matched[i].perReference.push_back(std::move(c.matching));
             matched[i].msPerRef = which.empty() ? kNaN : ms / static_cast<double>(which.size());
-            ++done;
+            const std::size_t now = ++done;
+            if (std::this_thread::get_id() == caller && now < nRuns)
+                progress("matching (" + key + ")", now, nRuns);
         });
         progress("matching (" + key + ")", done, nRuns);
         return matchings.emplace(key, std::move(matched)).first->second;
