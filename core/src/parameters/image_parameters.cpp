@@ -8,6 +8,10 @@ void describe(ImageParameters& p, FieldVisitor& v) {
     v.field("min_side", p.minSide, 32, 65536,
             "frames narrower or lower than this many pixels are refused (32: the pipeline's "
             "minimum)");
+    v.field("max_memory_mb", p.maxMemoryMb, 256, 1048576,
+            "scenes whose encoding would take more memory (estimated from the frame and "
+            "working sizes and the workers, srs/scene/encoding_memory.hpp) are refused before "
+            "any work");
     visitChoice(v, "damaged_jpeg", p.damagedJpeg, {"refuse", "warn"},
                 "a JPEG whose data libjpeg reports as corrupt: refused, or decoded with a "
                 "warning");

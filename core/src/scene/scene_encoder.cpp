@@ -14,6 +14,7 @@
 #include "srs/error.hpp"
 #include "srs/image/image_io.hpp"
 #include "srs/parallel_for.hpp"
+#include "srs/scene/encoding_memory.hpp"
 #include "srs/stage_timer.hpp"
 
 namespace srs {
@@ -517,6 +518,9 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     if (input.isPair() && input.f2.size() != input.f1.size())
         throwBadInput("encode: frames of different sizes (" + input.f1Path.string() + ", " +
                       input.f2Path.string() + ")");
+    requireEncodingMemory(
+        input.f1.size(), input.isPair(), parameters,
+        input.f1Path.string() + (input.isPair() ? " + " + input.f2Path.string() : std::string()));
     SceneEncoding e;
     e.options = options;
     e.warnings = input.warnings;  // what reading the frames accepted with a warning

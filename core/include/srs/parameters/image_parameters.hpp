@@ -14,6 +14,7 @@ enum class DamagedJpeg {
 struct ImageParameters {
     double maxMegapixels = 50.0;  ///< larger images are refused from their header, undecoded
     int minSide = 32;             ///< frames narrower or lower than this are refused
+    int maxMemoryMb = 8192;       ///< scenes whose encoding would take more are refused
     DamagedJpeg damagedJpeg = DamagedJpeg::Refuse;
 };
 
