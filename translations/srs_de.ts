@@ -1646,4 +1646,95 @@ Bilder: %3
         <translation>angelegt</translation>
     </message>
 </context>
+<context>
+    <name>srs::widgets::WhyPanel</name>
+    <message>
+        <source>test encoding</source>
+        <translation>Kodierung des Tests</translation>
+    </message>
+    <message>
+        <source>reference encoding</source>
+        <translation>Kodierung der Referenz</translation>
+    </message>
+    <message>
+        <source>matching</source>
+        <translation>Zuordnung</translation>
+    </message>
+    <message>
+        <source>decision</source>
+        <translation>Entscheidung</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>Info</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>Warnung</translation>
+    </message>
+    <message>
+        <source>cause</source>
+        <translation>Ursache</translation>
+    </message>
+    <message>
+        <source>Severity</source>
+        <translation>Schwere</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>Stufe</translation>
+    </message>
+    <message>
+        <source>Finding</source>
+        <translation>Befund</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Now</source>
+        <translation>Jetzt</translation>
+    </message>
+    <message>
+        <source>Flips at</source>
+        <translation>Kippt bei</translation>
+    </message>
+    <message>
+        <source>Then</source>
+        <translation>Dann</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Findings&lt;/b&gt; (click one to see its evidence)</source>
+        <translation>&lt;b&gt;Befunde&lt;/b&gt; (einen anklicken, um seine Belege zu sehen)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;What would flip it&lt;/b&gt; (the same Π_s re-decided; no re-encoding)</source>
+        <translation>&lt;b&gt;Was sie kippen würde&lt;/b&gt; (dieselbe Π_s neu entschieden; ohne Neukodierung)</translation>
+    </message>
+    <message>
+        <source>none in range</source>
+        <translation>keiner im Bereich</translation>
+    </message>
+    <message>
+        <source>ACCEPT</source>
+        <translation>AKZEPTIERT</translation>
+    </message>
+    <message>
+        <source>REJECT</source>
+        <translation>ABGELEHNT</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Cause:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Ursache:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>No decision shown yet.</source>
+        <translation>Noch keine Entscheidung angezeigt.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No single cause:&lt;/b&gt; the findings below say what the decision rests on.</source>
+        <translation>&lt;b&gt;Keine einzelne Ursache:&lt;/b&gt; die Befunde unten sagen, worauf die Entscheidung beruht.</translation>
+    </message>
+</context>
 </TS>

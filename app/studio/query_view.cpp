@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QTableView>
@@ -26,6 +27,7 @@
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
 #include "srs/widgets/match_statistics_model.hpp"
+#include "srs/widgets/why_panel.hpp"
 
 namespace srs::studio {
 
@@ -39,6 +41,7 @@ QueryView::QueryView(QWidget* parent)
       pairCaption_(new QLabel(this)),
       exportReport_(new QPushButton(this)),
       panel_(new srs::widgets::DecisionPanel(this)),
+      why_(new srs::widgets::WhyPanel(this)),
       pairView_(new srs::widgets::ImageView(this)),
       testLabel_(new QLabel(this)) {
     setObjectName(QStringLiteral("queryView"));
@@ -88,8 +91,13 @@ QueryView::QueryView(QWidget* parent)
     toggles->addWidget(exportReport_);
     rightLayout->addLayout(toggles);
     rightLayout->addWidget(pairView_, 1);
+    auto* left = new QSplitter(Qt::Vertical, this);  // the decision above, why below
+    left->addWidget(panel_);
+    left->addWidget(why_);
+    left->setStretchFactor(0, 3);
+    left->setStretchFactor(1, 2);
     auto* splitter = new QSplitter(Qt::Horizontal, this);
-    splitter->addWidget(panel_);
+    splitter->addWidget(left);
     splitter->addWidget(right);
     splitter->setStretchFactor(0, 2);
     splitter->setStretchFactor(1, 3);
@@ -122,6 +130,7 @@ QueryView::QueryView(QWidget* parent)
                     return;
                 showReference(database_->indexOf(QString::fromStdString(pi[row].referenceId)));
             });
+    connect(why_, &srs::widgets::WhyPanel::findingActivated, this, &QueryView::showFinding);
     retranslate();
 }
 
@@ -159,6 +168,7 @@ void QueryView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
     database_ = std::move(database);
     referenceFrames_.clear();
     outcome_.reset();
+    why_->clear();
     exportReport_->setEnabled(false);
     shownReference_ = -1;
     pairView_->setImage({});
@@ -210,6 +220,7 @@ void QueryView::done(std::shared_ptr<QueryOutcome> out) {
     }
     outcome_ = out;
     panel_->setTrace(out->result.trace, QString::fromStdString(out->parametersJson));
+    why_->setExplanation(out->explanation);
     exportReport_->setEnabled(true);
     const auto& trace = out->result.trace;
     int shown = 0;
@@ -244,6 +255,35 @@ void QueryView::showReference(int referenceIndex) {
         return;
     shownReference_ = referenceIndex;
     redraw();
+}
+
+void QueryView::showFinding(int index) {
+    if (!outcome_ || !database_ || index < 0 || index >= int(outcome_->explanation.findings.size()))
+        return;
+    const Finding& finding = outcome_->explanation.findings[std::size_t(index)];
+    const auto& trace = outcome_->result.trace;
+    std::string reference = finding.reference;
+    if (reference.empty() && finding.stage == FindingStage::Decision && trace.candidate)
+        reference = trace.pi[*trace.candidate].referenceId;
+    if (finding.channel >= 0 && finding.channel < 3)
+        for (int c = 0; c < 3; ++c) {
+            const QSignalBlocker quiet(channels_[c]);  // one redraw below, not three
+            channels_[c]->setChecked(c == finding.channel);
+        }
+    if (reference.empty()) {
+        redraw();
+        return;
+    }
+    // its Π_s row, selected (which shows its correspondences, as a click on the row does)
+    for (int row = 0; row < int(trace.pi.size()); ++row) {
+        if (trace.pi[std::size_t(row)].referenceId != reference)
+            continue;
+        const auto* proxy = qobject_cast<const QSortFilterProxyModel*>(panel_->table()->model());
+        const QModelIndex source = panel_->model()->index(row, 0);
+        panel_->table()->setCurrentIndex(proxy ? proxy->mapFromSource(source) : source);
+        break;
+    }
+    showReference(database_->indexOf(QString::fromStdString(reference)));
 }
 
 void QueryView::redraw() {

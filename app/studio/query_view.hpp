@@ -28,6 +28,7 @@ class QPushButton;
 namespace srs::widgets {
 class DecisionPanel;
 class ImageView;
+class WhyPanel;
 }  // namespace srs::widgets
 
 namespace srs::studio {
@@ -52,6 +53,12 @@ class QueryView : public StudioView {
     bool exportTables(const QString& directory);
 
     [[nodiscard]] srs::widgets::DecisionPanel* decisionPanel() const { return panel_; }
+    /// The Why panel: the decision's findings and counterfactuals.
+    [[nodiscard]] srs::widgets::WhyPanel* whyPanel() const { return why_; }
+    /// Shows the evidence of finding `index` of the explanation: its reference's
+    /// correspondences and Π_s row (the candidate's for a decision finding), in its
+    /// channel alone when it names one.
+    void showFinding(int index);
     [[nodiscard]] srs::widgets::ImageView* correspondenceView() const { return pairView_; }
     [[nodiscard]] QCheckBox* channelToggle(int channel) const { return channels_[channel]; }
     [[nodiscard]] const QueryOutcome* outcome() const { return outcome_.get(); }
@@ -81,6 +88,7 @@ class QueryView : public StudioView {
     QLabel* pairCaption_;
     QPushButton* exportReport_;
     srs::widgets::DecisionPanel* panel_;
+    srs::widgets::WhyPanel* why_;
     srs::widgets::ImageView* pairView_;
     QLabel* testLabel_;
     QPushButton* browse1_ = nullptr;

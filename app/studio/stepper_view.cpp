@@ -23,6 +23,7 @@
 #include "srs/image/image_io.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/widgets/decision_panel.hpp"
+#include "srs/widgets/why_panel.hpp"
 
 namespace srs::studio {
 
@@ -68,7 +69,8 @@ StepperView::StepperView(QWidget* parent)
       next_(new QPushButton(this)),
       summaryLabel_(new QLabel(this)),
       table_(new QTableWidget(this)),
-      panel_(new srs::widgets::DecisionPanel(this)) {
+      panel_(new srs::widgets::DecisionPanel(this)),
+      why_(new srs::widgets::WhyPanel(this)) {
     setObjectName(QStringLiteral("stepperView"));
     title_->setObjectName(QStringLiteral("stepperTitle"));
     prepareProgress(progress_, cancel_, QStringLiteral("stepper"));
@@ -154,7 +156,12 @@ StepperView::StepperView(QWidget* parent)
     leftLayout->addWidget(table_, 1);
     leftLayout->addWidget(summaryLabel_);
     splitter->addWidget(left);
-    splitter->addWidget(panel_);
+    auto* right = new QSplitter(Qt::Vertical, this);  // the decision above, why below
+    right->addWidget(panel_);
+    right->addWidget(why_);
+    right->setStretchFactor(0, 3);
+    right->setStretchFactor(1, 2);
+    splitter->addWidget(right);
     splitter->setStretchFactor(0, 2);
     splitter->setStretchFactor(1, 3);
     splitter->setSizes({540, 740});
@@ -245,6 +252,7 @@ void StepperView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
 void StepperView::setStale(bool stale) {
     table_->setEnabled(!stale);
     panel_->setEnabled(!stale);
+    why_->setEnabled(!stale);
 }
 
 bool StepperView::openManifest(const QString& path) {
@@ -548,8 +556,12 @@ void StepperView::showCurrent() {
     if (current_ < 0 || current_ >= int(tests_.size()))
         return;
     const auto& t = tests_[current_];
-    if (t.error.empty())
+    if (t.error.empty()) {
         panel_->setTrace(t.trace);
+        why_->setExplanation(explanationOf(current_));
+    } else {
+        why_->clear();
+    }
     const QSignalBlocker block(table_);
     table_->selectRow(current_);
     title_->setText(
@@ -561,6 +573,27 @@ void StepperView::showCurrent() {
             .arg(t.error.empty()
                      ? QString()
                      : QStringLiteral(" — ") + QString::fromStdString(t.error).toHtmlEscaped()));
+}
+
+Explanation StepperView::explanationOf(int test) const {
+    if (!database_ || test < 0 || test >= int(tests_.size()))
+        return {};
+    const auto it = encodings_.find(variant().encodingKey());
+    if (it == encodings_.end() || std::size_t(test) >= it->second->tests.size() ||
+        !it->second->tests[std::size_t(test)])
+        return {};
+    const StepperEncodings& encodings = *it->second;
+    Parameters parameters = database_->parameters(0);
+    parameters.features.dRatio = dRatio_->value();
+    parameters.decision = decisionParameters();
+    try {
+        return explainQuery(
+            *encodings.tests[std::size_t(test)], nullptr,
+            encodings.references.empty() ? database_->references() : encodings.references, nullptr,
+            tests_[std::size_t(test)].trace, parameters);
+    } catch (const std::exception&) {
+        return {};  // a damaged reference: the matching already said so
+    }
 }
 
 void StepperView::setCurrent(int test) {

@@ -22,6 +22,7 @@
 
 #include "srs/decision/decision_trace.hpp"
 #include "srs/evaluation/manifest.hpp"
+#include "srs/scene/explanation.hpp"
 #include "srs/scene/scene_query.hpp"
 #include "srs/session/stepper_session.hpp"
 #include "studio_database.hpp"
@@ -39,7 +40,8 @@ class QTableWidget;
 
 namespace srs::widgets {
 class DecisionPanel;
-}
+class WhyPanel;
+}  // namespace srs::widgets
 
 namespace srs::studio {
 
@@ -90,6 +92,8 @@ class StepperView : public StudioView {
     [[nodiscard]] QTableWidget* table() const { return table_; }
     [[nodiscard]] QLabel* summaryLabel() const { return summaryLabel_; }
     [[nodiscard]] srs::widgets::DecisionPanel* decisionPanel() const { return panel_; }
+    /// Why the shown test's run was decided so (findings, counterfactuals).
+    [[nodiscard]] srs::widgets::WhyPanel* whyPanel() const { return why_; }
     [[nodiscard]] QString manifestPath() const { return manifestPath_; }
     /// Visible (not filtered out) table rows.
     [[nodiscard]] int visibleRows() const;
@@ -106,6 +110,9 @@ class StepperView : public StudioView {
     void decideAll();
     void refreshTable();
     void showCurrent();
+    /// The explanation of test `test`'s shown run (its findings without the per-channel
+    /// matching, which the stepper does not keep; empty when the test has no encoding).
+    [[nodiscard]] Explanation explanationOf(int test) const;
     void updateSummary();
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
     void retranslate();
@@ -131,6 +138,7 @@ class StepperView : public StudioView {
     std::vector<std::pair<QLabel*, const char*>> labels_;  ///< control labels, source texts
     QTableWidget* table_;
     srs::widgets::DecisionPanel* panel_;
+    srs::widgets::WhyPanel* why_;
     StudioJob job_;  ///< encoding and matching
     RecognitionManifest manifest_;
     std::map<std::string, std::shared_ptr<const StepperEncodings>> encodings_;

@@ -32,6 +32,8 @@ QueryOutcome queryTestScene(const StudioDatabase& database, const Parameters& pa
             if (const int index = database.indexOfId(q.sceneIds[i]); index >= 0)
                 out.comparisonOf[std::size_t(index)] = int(i);
         out.search = q.search;
+        out.explanation = explainQuery(encoding.cell, &encoding, q.references,
+                                       &q.result.comparisons, q.result.trace, parameters);
         out.result = std::move(q.result);
     } catch (const std::exception& e) {
         out.error = QString::fromStdString(e.what());

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "srs/parameters.hpp"
+#include "srs/scene/explanation.hpp"
 #include "srs/scene/scene_query.hpp"
 #include "studio_database.hpp"
 
@@ -26,10 +27,13 @@ struct QueryOutcome {
     std::string search;  ///< how the references were chosen (DatabaseQuery::search)
     double encodeMs = 0;
     std::vector<std::string> warnings;  ///< the test encoder's (e.g. frames in the other order)
+    /// Why it was decided so: findings and counterfactuals, as `srs query` has them.
+    Explanation explanation;
 };
 
-/// Reads f1 (and f2) with the parameters' image limits, encodes them and queries
-/// `database`; an error (a missing frame, frames of different sizes) is in `error`.
+/// Reads f1 (and f2) with the parameters' image limits, encodes them, queries
+/// `database` and explains the decision (explainQuery); an error (a missing frame, frames of
+/// different sizes) is in `error`.
 [[nodiscard]] QueryOutcome queryTestScene(const StudioDatabase& database,
                                           const Parameters& parameters, const QString& f1,
                                           const QString& f2);

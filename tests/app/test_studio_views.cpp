@@ -4,6 +4,7 @@
 // its re-decisions, bad input reported by name, the GUI thread responsive
 // while encodings run, and the --view/--screenshot command line.
 #include <QAction>
+#include <QApplication>
 #include <QCheckBox>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -21,8 +22,10 @@
 #include <QTimer>
 #include <QtTest>
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cli_runner.hpp"
 #include "demo_database.hpp"
 #include "inspector_view.hpp"
 #include "main_window.hpp"
@@ -35,6 +38,7 @@
 #include "srs/widgets/decision_panel.hpp"
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
+#include "srs/widgets/why_panel.hpp"
 #include "stepper_view.hpp"
 #include "studio_test_support.hpp"
 
@@ -299,6 +303,130 @@ class StudioViewsTest : public QObject {
         QVERIFY2(window.queryView()->pairCaption()->text().contains(
                      QStringLiteral("frames in the other order")),
                  qPrintable(window.queryView()->pairCaption()->text()));
+    }
+
+    // Issue 16: the Query tab's Why panel holds what `srs query --json` says (run here as a
+    // separate process): the same findings in the same order, the same cause, the same
+    // counterfactuals; the cause's row is painted in the cause colour, and clicking a
+    // finding about a reference and a channel shows that reference in that channel alone.
+    void queryWhyPanelIsTheCommandLinesExplanation() {
+        MainWindow window;
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY(window.showView(QStringLiteral("query")));
+        // baboon is no place of the demo database: rejected, with a cause
+        const QString f1 = srs::studio::opencvSamplesDirectory() + QStringLiteral("/baboon.jpg");
+        auto* view = window.queryView();
+        view->query(f1);
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY2(view->outcome() != nullptr, qPrintable(view->lastError()));
+
+        const CliRun cli = runSrs({QStringLiteral("query"), db_, f1, QStringLiteral("--json")});
+        QCOMPARE(cli.exitCode, 0);
+        const auto json = nlohmann::json::parse(cli.out.toStdString());
+        const auto* why = view->whyPanel();
+        const auto* findings = why->findingsTable();
+        QCOMPARE(findings->rowCount(), int(json["findings"].size()));
+        QVERIFY(findings->rowCount() > 0);
+        int causeRow = -1, referenceRow = -1;
+        for (int r = 0; r < findings->rowCount(); ++r) {
+            const auto& f = json["findings"][std::size_t(r)];
+            QCOMPARE(findings->item(r, 0)->data(Qt::UserRole).toString().toStdString(),
+                     f["code"].get<std::string>());
+            QCOMPARE(findings->item(r, 2)->text().toStdString(), f["message"].get<std::string>());
+            if (causeRow < 0 && f["severity"] == "cause")
+                causeRow = r;
+            if (referenceRow < 0 && f.contains("reference") && f.contains("channel"))
+                referenceRow = r;
+        }
+        QVERIFY(json["cause"].is_string());
+        QVERIFY(causeRow >= 0);
+        QCOMPARE(findings->item(causeRow, 0)->data(Qt::UserRole).toString().toStdString(),
+                 json["cause"].get<std::string>());
+        QVERIFY2(why->causeLabel()->text().contains(
+                     QString::fromStdString(
+                         json["findings"][std::size_t(causeRow)]["message"].get<std::string>())
+                         .toHtmlEscaped()),
+                 qPrintable(why->causeLabel()->text()));
+        const auto* counterfactuals = why->counterfactualsTable();
+        QCOMPARE(counterfactuals->rowCount(), int(json["counterfactuals"].size()));
+        for (int r = 0; r < counterfactuals->rowCount(); ++r)
+            QCOMPARE(counterfactuals->item(r, 0)->text().toStdString(),
+                     json["counterfactuals"][std::size_t(r)]["parameter"].get<std::string>());
+
+        // what the screen shows: the cause's row in the cause colour
+        QTableWidget* table = why->findingsTable();
+        table->scrollToItem(table->item(causeRow, 2));
+        QApplication::processEvents();
+        const QRect cell = table->visualItemRect(table->item(causeRow, 2));
+        const QImage shot = table->viewport()->grab().toImage();
+        const QColor inside = shot.pixelColor(cell.right() - 3, cell.center().y());
+        const QColor cause = srs::widgets::WhyPanel::causeColour();
+        QVERIFY2(std::abs(inside.red() - cause.red()) < 12 &&
+                     std::abs(inside.green() - cause.green()) < 12 &&
+                     std::abs(inside.blue() - cause.blue()) < 12,
+                 qPrintable(inside.name()));
+        saveShot(window, QStringLiteral("studio_why.png"));
+
+        // clicking a finding about a reference and a channel shows its evidence
+        QVERIFY2(referenceRow >= 0, "no finding names a reference and a channel");
+        const auto& f = json["findings"][std::size_t(referenceRow)];
+        const std::string channelName = f["channel"].get<std::string>();
+        const int channel = channelName == "H" ? 0 : channelName == "S" ? 1 : 2;
+        view->showFinding(referenceRow);
+        QCOMPARE(view->shownReference(),
+                 window.database()->indexOf(QString::fromStdString(f["reference"])));
+        for (int c = 0; c < 3; ++c)
+            QCOMPARE(view->channelToggle(c)->isChecked(), c == channel);
+    }
+
+    // The stepper's Why panel: for baboon (a negative of the demo set), run 0, the cause and
+    // the counterfactuals that `srs query --json` (seed 0) gives; a new D*_min re-explains.
+    void stepperWhyPanelExplainsTheShownRun() {
+        MainWindow window;
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY2(window.prepareView(QStringLiteral("stepper"), QString(), manifest_),
+                 qPrintable(window.lastError()));
+        auto* stepper = window.stepper();
+        QVERIFY(stepper->setCurrent(QStringLiteral("baboon")));
+        const auto* why = stepper->whyPanel();
+        const CliRun cli =
+            runSrs({QStringLiteral("query"), db_,
+                    srs::studio::opencvSamplesDirectory() + QStringLiteral("/baboon.jpg"),
+                    QStringLiteral("--json")});
+        QCOMPARE(cli.exitCode, 0);
+        const auto json = nlohmann::json::parse(cli.out.toStdString());
+        QVERIFY(json["cause"].is_string());
+        const auto& findings = why->explanation().findings;
+        QVERIFY(why->explanation().cause() != nullptr);
+        QCOMPARE(why->explanation().cause()->code, json["cause"].get<std::string>());
+        const auto& counterfactuals = why->explanation().counterfactuals;
+        QCOMPARE(int(counterfactuals.size()), int(json["counterfactuals"].size()));
+        for (std::size_t i = 0; i < counterfactuals.size(); ++i) {
+            const auto& c = json["counterfactuals"][i];
+            QCOMPARE(counterfactuals[i].parameter, c["parameter"].get<std::string>());
+            QCOMPARE(counterfactuals[i].flipAt.has_value(), !c["flip_at"].is_null());
+            if (counterfactuals[i].flipAt)
+                QCOMPARE(*counterfactuals[i].flipAt, c["flip_at"].get<double>());
+        }
+        QCOMPARE(why->findingsTable()->rowCount(), int(findings.size()));
+        saveShot(window, QStringLiteral("studio_stepper_why.png"));
+        // lower D*_min below G_cand: accepted, so the cause of a reject is gone
+        const double gCand = json["G_cand"].get<double>();
+        stepper->setDecisionParameters([&] {
+            auto p = stepper->decisionParameters();
+            p.dMinAmbiguous = gCand / 2;
+            p.dMin = gCand / 2;
+            return p;
+        }());
+        QVERIFY(stepper->tests()[std::size_t(stepper->current())].trace.accepted());
+        QVERIFY(why->explanation().cause() == nullptr ||
+                why->explanation().cause()->code != json["cause"].get<std::string>());
     }
 
     void stepperRedecidesFromTheCachedRows() {
