@@ -885,6 +885,30 @@
         <source>srs-studio guide</source>
         <translation>srs-studio-Anleitung</translation>
     </message>
+    <message>
+        <source>&amp;Inspect image(s)…</source>
+        <translation>Bild(er) &amp;inspizieren…</translation>
+    </message>
+    <message>
+        <source>Inspect a test scene: one frame, or f1 and f2 of a sideways pair</source>
+        <translation>Eine Testszene inspizieren: ein Bild, oder f1 und f2 eines seitlichen Paares</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.ppm);;All files (*)</source>
+        <translation>Bilder (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.ppm);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>no scene &quot;%1&quot; in the database or in %2</source>
+        <translation>keine Szene &quot;%1&quot; in der Datenbank oder in %2</translation>
+    </message>
+    <message>
+        <source>test %1</source>
+        <translation>Test %1</translation>
+    </message>
+    <message>
+        <source>Inspect image(s): choose one frame, or f1 and f2 of a sideways pair (%1 chosen)</source>
+        <translation>Bild(er) inspizieren: ein Bild wählen, oder f1 und f2 eines seitlichen Paares (%1 gewählt)</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::QueryView</name>
@@ -1015,6 +1039,14 @@
     <message>
         <source>Report written to %1</source>
         <translation>Bericht nach %1 geschrieben</translation>
+    </message>
+    <message>
+        <source>Inspect test</source>
+        <translation>Test inspizieren</translation>
+    </message>
+    <message>
+        <source>Every stage of the test scene&apos;s encoding in the Inspector</source>
+        <translation>Jede Stufe der Kodierung der Testszene im Inspektor</translation>
     </message>
 </context>
 <context>
@@ -1447,6 +1479,18 @@
     <message>
         <source>%1 — test %2 of %3: &lt;b&gt;%4&lt;/b&gt;%5</source>
         <translation>%1 — Test %2 von %3: &lt;b&gt;%4&lt;/b&gt;%5</translation>
+    </message>
+    <message>
+        <source>test %1</source>
+        <translation>Test %1</translation>
+    </message>
+    <message>
+        <source>Inspect test</source>
+        <translation>Test inspizieren</translation>
+    </message>
+    <message>
+        <source>Every stage of the shown test&apos;s encoding in the Inspector</source>
+        <translation>Jede Stufe der Kodierung des gezeigten Tests im Inspektor</translation>
     </message>
 </context>
 <context>

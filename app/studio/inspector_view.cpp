@@ -165,9 +165,27 @@ void InspectorView::inspect(int index) {
     if (!database_ || index < 0 || index >= int(database_->scenes.size()))
         return;
     const auto& summary = database_->scenes[index];
-    const QString name = QString::fromStdString(summary.name);
-    std::vector<std::string> frames = summary.framePaths;
-    const Parameters parameters = database_->parameters(index);
+    startInspection(summary.framePaths, QString::fromStdString(summary.name),
+                    database_->parameters(index));
+}
+
+void InspectorView::inspectFrames(const QStringList& frames, const QString& label) {
+    std::vector<std::string> paths;
+    for (const auto& f : frames)
+        if (!f.isEmpty())
+            paths.push_back(f.toStdString());
+    {
+        const QSignalBlocker block(scenes_);
+        scenes_->clearSelection();  // not a reference of the list
+        scenes_->setCurrentRow(-1);
+    }
+    startInspection(
+        std::move(paths), label,
+        database_ && !database_->scenes.empty() ? database_->parameters(0) : Parameters{});
+}
+
+void InspectorView::startInspection(std::vector<std::string> frames, const QString& name,
+                                    const Parameters& parameters) {
     busy_ = true;
     lastError_.clear();
     title_->setText(tr("%1 — encoding…").arg(name));

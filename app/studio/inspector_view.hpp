@@ -1,7 +1,8 @@
 #pragma once
-// The scene inspector: a database scene re-encoded from its stored frames in
-// a background thread, every stage as a picture in a gallery, the selected
-// one in the zoom-and-pan image view with its caption.
+// The scene inspector: a database scene re-encoded from its stored frames, or a test
+// scene from its image files (File ▸ Inspect image(s)…, the Query tab, a stepper row),
+// in a background thread, every stage as a picture in a gallery, the selected one in
+// the zoom-and-pan image view with its caption.
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -34,6 +35,9 @@ class InspectorView : public StudioView {
     /// Re-encodes scene `index` of the database in the background.
     void inspect(int index);
     bool inspect(const QString& name);
+    /// Encodes a test scene from its frames (f1[, f2]) with the database's parameters
+    /// (the thesis defaults without a database), shown as `label`.
+    void inspectFrames(const QStringList& frames, const QString& label);
     void cancel();
 
     [[nodiscard]] QListWidget* sceneList() const { return scenes_; }
@@ -54,6 +58,8 @@ class InspectorView : public StudioView {
     [[nodiscard]] QString sceneText(int index) const;
     void showPicture(int row);
     void done(SceneInspection result);
+    void startInspection(std::vector<std::string> frames, const QString& name,
+                         const Parameters& parameters);
     void synchronise(srs::widgets::ImageView* from, srs::widgets::ImageView* to);
 
     std::shared_ptr<const StudioDatabase> database_;

@@ -193,6 +193,16 @@ void MainWindow::buildFileMenu() {
         if (!path.isEmpty())
             openDatabase(path);
     });
+    auto* inspectFiles = textAction(file, QT_TR_NOOP("&Inspect image(s)…"));
+    inspectFiles->setObjectName(QStringLiteral("inspectImagesAction"));
+    inspectFiles->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+    connect(inspectFiles, &QAction::triggered, this, [this] {
+        const QStringList files = QFileDialog::getOpenFileNames(
+            this, tr("Inspect a test scene: one frame, or f1 and f2 of a sideways pair"), {},
+            tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.ppm);;All files (*)"));
+        if (!files.isEmpty())
+            (void)inspectImages(files);
+    });
     auto* demoDb = textAction(file, QT_TR_NOOP("Open d&emo database"));
     connect(demoDb, &QAction::triggered, this, [this] { openDemoDatabase(); });
     auto* tests = textAction(file, QT_TR_NOOP("Open &test set…"));
@@ -468,6 +478,10 @@ void MainWindow::connectView(StudioView* view) {
     connect(view, &StudioView::started, status_, &QLabel::setText);
     connect(view, &StudioView::finished, status_, &QLabel::setText);
     connect(view, &StudioView::failed, this, &MainWindow::viewFailed);
+    connect(view, &StudioView::inspectRequested, this,
+            [this](const QStringList& frames, const QString& label) {
+                (void)inspectImages(frames, label);
+            });
 }
 
 void MainWindow::viewFailed(const QString& message) {
@@ -723,7 +737,7 @@ bool MainWindow::prepareView(const QString& view, const QString& scene, const QS
     if (v == QLatin1String("curation"))
         return prepareCuration(scene);
     if (v == QLatin1String("inspector"))
-        return prepareInspector(scene, timeoutMs);
+        return prepareInspector(scene, testsPath, timeoutMs);
     if (v == QLatin1String("query"))
         return prepareQuery(scene, testsPath, timeoutMs);
     return prepareStepper(scene, testsPath, timeoutMs);
@@ -751,17 +765,50 @@ bool MainWindow::prepareCuration(const QString& scene) {
     return true;
 }
 
-bool MainWindow::prepareInspector(const QString& scene, int timeoutMs) {
+bool MainWindow::prepareInspector(const QString& scene, const QString& testsPath, int timeoutMs) {
     const QString name =
         scene.isEmpty()
             ? QString::fromStdString(database_->scenes.empty() ? std::string()
                                                                : database_->scenes.front().name)
             : scene;
-    if (!inspector_->inspect(name))
+    if (database_->indexOf(name) < 0 && !testsPath.isEmpty()) {  // a test scene by its id
+        QStringList frames;
+        try {
+            for (const auto& t : readRecognitionManifest(testsPath.toStdString()).tests)
+                if (QString::fromStdString(t.id) == name)
+                    for (const auto& f : t.frames)
+                        frames << QString::fromStdString(f.string());
+        } catch (const std::exception& e) {
+            return failPreparing(QString::fromStdString(e.what()));
+        }
+        if (frames.isEmpty())
+            return failPreparing(
+                tr("no scene \"%1\" in the database or in %2").arg(name, testsPath));
+        if (!inspectImages(frames, tr("test %1").arg(name)))
+            return failPreparing(lastError_);
+    } else if (!inspector_->inspect(name)) {
         return failPreparing(tr("%1: no scene \"%2\" in the database").arg(database_->path, name));
+    }
     if (!waitUntilIdle(timeoutMs))
         return failPreparing(tr("timed out encoding %1").arg(name));
     return inspector_->lastError().isEmpty() || failPreparing(inspector_->lastError());
+}
+
+bool MainWindow::inspectImages(const QStringList& frames, const QString& label) {
+    if (frames.isEmpty() || frames.size() > 2) {
+        lastError_ = tr("Inspect image(s): choose one frame, or f1 and f2 of a sideways pair "
+                        "(%1 chosen)")
+                         .arg(frames.size());
+        reportError(lastError_, isVisible() && !headless_);
+        return false;
+    }
+    QStringList names;
+    for (const auto& f : frames)
+        names << QFileInfo(f).fileName();
+    tabs_->setCurrentIndex(InspectorTab);
+    inspector_->inspectFrames(
+        frames, label.isEmpty() ? tr("test %1").arg(names.join(QStringLiteral(" + "))) : label);
+    return true;
 }
 
 bool MainWindow::prepareQuery(const QString& scene, const QString& testsPath, int timeoutMs) {

@@ -79,11 +79,16 @@ class MainWindow : public QMainWindow {
     void cancelDemoBuild();
     /// Opens a test manifest in the stepper (encoded in the background).
     bool openTestSet(const QString& path, bool interactive = true);
+    /// File ▸ Inspect image(s)…: a test scene (one frame, or f1 and f2 of a sideways pair)
+    /// encoded in the Inspector with the open database's parameters; also what the Query
+    /// tab's and the stepper's "Inspect test" ask for. False (lastError) for no or more
+    /// than two frames.
+    bool inspectImages(const QStringList& frames, const QString& label = {});
     /// "decision", "inspector", "query", "stepper", "curation" or "scene3d".
     bool showView(const QString& name);
-    /// For headless use: shows `view` with `scene` (a database reference for
-    /// the inspector; a test of `testsPath`, or a reference, for the query and
-    /// the stepper) and waits until it is computed. False: lastError says why.
+    /// For headless use: shows `view` with `scene` (a database reference, or a test of
+    /// `testsPath`, for the inspector; a test of `testsPath`, or a reference, for the
+    /// query and the stepper) and waits until it is computed. False: lastError says why.
     /// scene3d: `scene` shown with `candidate` (a database scene, optional) beside it.
     bool prepareView(const QString& view, const QString& scene, const QString& testsPath,
                      const QString& candidate = {}, int timeoutMs = 300000);
@@ -129,7 +134,7 @@ class MainWindow : public QMainWindow {
     bool failPreparing(const QString& message);
     bool prepareScene3d(const QString& scene, const QString& candidate, int timeoutMs);
     bool prepareCuration(const QString& scene);
-    bool prepareInspector(const QString& scene, int timeoutMs);
+    bool prepareInspector(const QString& scene, const QString& testsPath, int timeoutMs);
     bool prepareQuery(const QString& scene, const QString& testsPath, int timeoutMs);
     bool prepareStepper(const QString& scene, const QString& testsPath, int timeoutMs);
     void buildMenus();

@@ -40,6 +40,7 @@ QueryView::QueryView(QWidget* parent)
       cancel_(new QPushButton(this)),
       pairCaption_(new QLabel(this)),
       exportReport_(new QPushButton(this)),
+      inspectTest_(new QPushButton(this)),
       panel_(new srs::widgets::DecisionPanel(this)),
       why_(new srs::widgets::WhyPanel(this)),
       pairView_(new srs::widgets::ImageView(this)),
@@ -60,6 +61,8 @@ QueryView::QueryView(QWidget* parent)
     pairCaption_->setWordWrap(true);
     exportReport_->setObjectName(QStringLiteral("exportReport"));
     exportReport_->setEnabled(false);
+    inspectTest_->setObjectName(QStringLiteral("inspectTest"));
+    inspectTest_->setEnabled(false);
 
     auto* browse1 = new QPushButton(QStringLiteral("…"), this);
     auto* browse2 = new QPushButton(QStringLiteral("…"), this);
@@ -88,6 +91,7 @@ QueryView::QueryView(QWidget* parent)
         toggles->addWidget(channels_[c]);
         connect(channels_[c], &QCheckBox::toggled, this, &QueryView::redraw);
     }
+    toggles->addWidget(inspectTest_);
     toggles->addWidget(exportReport_);
     rightLayout->addLayout(toggles);
     rightLayout->addWidget(pairView_, 1);
@@ -117,6 +121,14 @@ QueryView::QueryView(QWidget* parent)
     connect(run_, &QPushButton::clicked, this, [this] { query(f1_->text(), f2_->text()); });
     connect(cancel_, &QPushButton::clicked, this, &QueryView::cancel);
     connect(exportReport_, &QPushButton::clicked, this, &QueryView::exportReportInteractively);
+    connect(inspectTest_, &QPushButton::clicked, this, [this] {
+        if (!outcome_)
+            return;
+        QStringList frames{outcome_->f1};
+        if (!outcome_->f2.isEmpty())
+            frames << outcome_->f2;
+        emit inspectRequested(frames, {});
+    });
     job_.attach(progress_, nullptr);  // Cancel drops the query's result (cancel())
     connect(panel_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex& current) {
@@ -138,6 +150,8 @@ void QueryView::retranslate() {
     run_->setText(tr("&Query"));
     cancel_->setText(tr("Cancel"));
     exportReport_->setText(tr("Export report…"));
+    inspectTest_->setText(tr("Inspect test"));
+    inspectTest_->setToolTip(tr("Every stage of the test scene's encoding in the Inspector"));
     exportReport_->setToolTip(
         tr("A one-page report of this decision: the test frames, the correspondences shown, "
            "Π_s, Δ_s, Ξ_s, the explanation and the parameters (HTML or PDF)"));
@@ -170,6 +184,7 @@ void QueryView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
     outcome_.reset();
     why_->clear();
     exportReport_->setEnabled(false);
+    inspectTest_->setEnabled(false);
     shownReference_ = -1;
     pairView_->setImage({});
     pairCaption_->setText(database_ ? introText() : QString());
@@ -222,6 +237,7 @@ void QueryView::done(std::shared_ptr<QueryOutcome> out) {
     panel_->setTrace(out->result.trace, QString::fromStdString(out->parametersJson));
     why_->setExplanation(out->explanation);
     exportReport_->setEnabled(true);
+    inspectTest_->setEnabled(true);
     const auto& trace = out->result.trace;
     int shown = 0;
     if (trace.candidate)

@@ -67,6 +67,8 @@ class QueryView : public StudioView {
     [[nodiscard]] int shownReference() const { return shownReference_; }
     [[nodiscard]] int shownLines() const { return shownLines_; }
     [[nodiscard]] QPushButton* exportReportButton() const { return exportReport_; }
+    /// Opens the shown test scene in the Inspector (inspectRequested).
+    [[nodiscard]] QPushButton* inspectTestButton() const { return inspectTest_; }
 
   private:
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
@@ -87,6 +89,7 @@ class QueryView : public StudioView {
     std::array<QCheckBox*, 3> channels_{};
     QLabel* pairCaption_;
     QPushButton* exportReport_;
+    QPushButton* inspectTest_;
     srs::widgets::DecisionPanel* panel_;
     srs::widgets::WhyPanel* why_;
     srs::widgets::ImageView* pairView_;

@@ -67,6 +67,7 @@ StepperView::StepperView(QWidget* parent)
       onlyWrong_(new QCheckBox(this)),
       previous_(new QPushButton(this)),
       next_(new QPushButton(this)),
+      inspectTest_(new QPushButton(this)),
       summaryLabel_(new QLabel(this)),
       table_(new QTableWidget(this)),
       panel_(new srs::widgets::DecisionPanel(this)),
@@ -113,6 +114,7 @@ StepperView::StepperView(QWidget* parent)
     previous_->setObjectName(QStringLiteral("previousTest"));
     previous_->setShortcut(QKeySequence(Qt::Key_PageUp));
     next_->setObjectName(QStringLiteral("nextTest"));
+    inspectTest_->setObjectName(QStringLiteral("stepperInspectTest"));
     next_->setShortcut(QKeySequence(Qt::Key_PageDown));
     summaryLabel_->setObjectName(QStringLiteral("stepperSummary"));
     summaryLabel_->setTextFormat(Qt::RichText);
@@ -149,6 +151,7 @@ StepperView::StepperView(QWidget* parent)
     controls->addStretch(1);
     controls->addWidget(previous_);
     controls->addWidget(next_);
+    controls->addWidget(inspectTest_);
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
@@ -180,6 +183,15 @@ StepperView::StepperView(QWidget* parent)
     connect(onlyWrong_, &QCheckBox::toggled, this, &StepperView::setOnlyWrong);
     connect(previous_, &QPushButton::clicked, this, &StepperView::previous);
     connect(next_, &QPushButton::clicked, this, &StepperView::next);
+    connect(inspectTest_, &QPushButton::clicked, this, [this] {
+        if (current_ < 0 || current_ >= int(manifest_.tests.size()))
+            return;
+        const auto& test = manifest_.tests[std::size_t(current_)];
+        QStringList frames;
+        for (const auto& f : test.frames)
+            frames << QString::fromStdString(f.string());
+        emit inspectRequested(frames, tr("test %1").arg(QString::fromStdString(test.id)));
+    });
     connect(cancel_, &QPushButton::clicked, this, &StepperView::cancel);
     connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) {
         if (row >= 0 && row != current_) {
@@ -196,6 +208,8 @@ void StepperView::retranslate() {
     onlyWrong_->setText(tr("only wrong decisions"));
     previous_->setText(tr("◀ Previous"));
     next_->setText(tr("Next ▶"));
+    inspectTest_->setText(tr("Inspect test"));
+    inspectTest_->setToolTip(tr("Every stage of the shown test's encoding in the Inspector"));
     variant_->setToolTip(
         tr("The variants of sec 7.3 and the ablations: decision-only ones decide again at "
            "once, channel variants re-match, no_roi and no_depth_weight re-encode"));

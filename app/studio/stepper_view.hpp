@@ -94,6 +94,8 @@ class StepperView : public StudioView {
     [[nodiscard]] srs::widgets::DecisionPanel* decisionPanel() const { return panel_; }
     /// Why the shown test's run was decided so (findings, counterfactuals).
     [[nodiscard]] srs::widgets::WhyPanel* whyPanel() const { return why_; }
+    /// Opens the shown test scene in the Inspector (inspectRequested).
+    [[nodiscard]] QPushButton* inspectTestButton() const { return inspectTest_; }
     [[nodiscard]] QString manifestPath() const { return manifestPath_; }
     /// Visible (not filtered out) table rows.
     [[nodiscard]] int visibleRows() const;
@@ -134,6 +136,7 @@ class StepperView : public StudioView {
     QCheckBox* onlyWrong_;
     QPushButton* previous_;
     QPushButton* next_;
+    QPushButton* inspectTest_;
     QLabel* summaryLabel_;
     std::vector<std::pair<QLabel*, const char*>> labels_;  ///< control labels, source texts
     QTableWidget* table_;

@@ -6,6 +6,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 
 namespace srs::studio {
@@ -22,6 +23,8 @@ class StudioView : public QWidget {
     void started(const QString& what);
     void finished(const QString& message);
     void failed(const QString& message);
+    /// The view asks for a test scene (its frames f1[, f2]) to be shown in the Inspector.
+    void inspectRequested(const QStringList& frames, const QString& label);
 
   protected:
     bool busy_ = false;

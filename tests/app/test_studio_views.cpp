@@ -429,6 +429,64 @@ class StudioViewsTest : public QObject {
                 why->explanation().cause()->code != json["cause"].get<std::string>());
     }
 
+    // Issue 16: a test scene can be inspected, not only references: from the Query tab, from
+    // a stepper row, and by File ▸ Inspect image(s)… (inspectImages). The Inspector's first
+    // picture is then the test's own frame, pixel for pixel as OpenCV reads the file.
+    void inspectorOpensTestScenes() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(window.openDatabase(db_, false));
+        const QString samples = srs::studio::opencvSamplesDirectory();
+        const auto firstPictureIs = [&](const QString& file) {
+            const auto& pictures = window.inspector()->pictures();
+            if (pictures.empty())
+                return false;
+            const QImage expected =
+                srs::widgets::matToImage(cv::imread(file.toStdString(), cv::IMREAD_COLOR))
+                    .convertToFormat(QImage::Format_RGB32);
+            return pictures.front().image.convertToFormat(QImage::Format_RGB32) == expected;
+        };
+        // from the Query tab
+        QVERIFY(window.showView(QStringLiteral("query")));
+        auto* query = window.queryView();
+        QVERIFY(!query->inspectTestButton()->isEnabled());
+        query->query(samples + QStringLiteral("/baboon.jpg"));
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY(query->inspectTestButton()->isEnabled());
+        query->inspectTestButton()->click();
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(window.tabs()->currentIndex(), int(MainWindow::InspectorTab));
+        QVERIFY2(window.inspector()->lastError().isEmpty(),
+                 qPrintable(window.inspector()->lastError()));
+        QVERIFY(firstPictureIs(samples + QStringLiteral("/baboon.jpg")));
+        QVERIFY(window.inspector()->sceneList()->selectedItems().isEmpty());
+        QVERIFY(window.inspector()->showStage(QStringLiteral("S_dm")));
+        // from a stepper row
+        QVERIFY2(window.prepareView(QStringLiteral("stepper"), QString(), manifest_),
+                 qPrintable(window.lastError()));
+        QVERIFY(window.stepper()->setCurrent(QStringLiteral("box_in_scene")));
+        window.stepper()->inspectTestButton()->click();
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(window.tabs()->currentIndex(), int(MainWindow::InspectorTab));
+        QVERIFY(firstPictureIs(samples + QStringLiteral("/box_in_scene.png")));
+        // File ▸ Inspect image(s)…: one frame or a pair, nothing else
+        QVERIFY(window.inspectImages(
+            {samples + QStringLiteral("/aloeL.jpg"), samples + QStringLiteral("/aloeR.jpg")}));
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY(firstPictureIs(samples + QStringLiteral("/aloeL.jpg")));
+        QVERIFY(!window.inspectImages(
+            {QStringLiteral("a.png"), QStringLiteral("b.png"), QStringLiteral("c.png")}));
+        QVERIFY2(window.lastError().contains(QStringLiteral("3 chosen")),
+                 qPrintable(window.lastError()));
+        // headless: --view inspector --tests T --scene baboon inspects the test
+        QVERIFY2(
+            window.prepareView(QStringLiteral("inspector"), QStringLiteral("baboon"), manifest_),
+            qPrintable(window.lastError()));
+        QVERIFY(firstPictureIs(samples + QStringLiteral("/baboon.jpg")));
+    }
+
     void stepperRedecidesFromTheCachedRows() {
         MainWindow window;
         window.resize(1280, 820);
