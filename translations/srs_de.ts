@@ -575,6 +575,10 @@
         <source>Encoded %1 (%2 ms)</source>
         <translation>%1 kodiert (%2 ms)</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::Language</name>
@@ -909,6 +913,26 @@
         <source>Inspect image(s): choose one frame, or f1 and f2 of a sideways pair (%1 chosen)</source>
         <translation>Bild(er) inspizieren: ein Bild wählen, oder f1 und f2 eines seitlichen Paares (%1 gewählt)</translation>
     </message>
+    <message>
+        <source>&amp;Log</source>
+        <translation>&amp;Protokoll</translation>
+    </message>
+    <message>
+        <source>studio</source>
+        <translation>Studio</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <source>Log: %1 ⚠, %2 ✖</source>
+        <translation>Protokoll: %1 ⚠, %2 ✖</translation>
+    </message>
+    <message>
+        <source>The session&apos;s log: every warning and error of the views</source>
+        <translation>Das Protokoll der Sitzung: jede Warnung und jeder Fehler der Ansichten</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::QueryView</name>
@@ -1048,6 +1072,10 @@
         <source>Every stage of the test scene&apos;s encoding in the Inspector</source>
         <translation>Jede Stufe der Kodierung der Testszene im Inspektor</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::Scene3dView</name>
@@ -1138,6 +1166,13 @@
     <message>
         <source> — frame unreadable (%1)</source>
         <translation> — Bild nicht lesbar (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>srs::studio::SessionLog</name>
+    <message>
+        <source>Clear</source>
+        <translation>Leeren</translation>
     </message>
 </context>
 <context>
@@ -1491,6 +1526,10 @@
     <message>
         <source>Every stage of the shown test&apos;s encoding in the Inspector</source>
         <translation>Jede Stufe der Kodierung des gezeigten Tests im Inspektor</translation>
+    </message>
+    <message>
+        <source>test %1: %2</source>
+        <translation>Test %1: %2</translation>
     </message>
 </context>
 <context>

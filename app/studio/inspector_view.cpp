@@ -231,8 +231,10 @@ void InspectorView::done(SceneInspection inspection) {
         stages_->addItem(item);
     }
     QString warnings;
-    for (const auto& w : result->warnings)
+    for (const auto& w : result->warnings) {
         warnings += QStringLiteral("<br>⚠ ") + QString::fromStdString(w).toHtmlEscaped();
+        emit warned(tr("%1: %2").arg(result->scene, QString::fromStdString(w)));
+    }
     title_->setText(tr("%1 — %2 stages, encoded in %3 ms")
                         .arg(result->scene)
                         .arg(pictures_.size())

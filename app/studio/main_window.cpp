@@ -3,6 +3,7 @@
 #include <QTextBrowser>
 
 #include <QDialog>
+#include <QDockWidget>
 
 #include <algorithm>
 #include <array>
@@ -41,6 +42,7 @@
 #include "language.hpp"
 #include "query_view.hpp"
 #include "scene3d_view.hpp"
+#include "session_log.hpp"
 #include "srs/decision/match_statistics_csv.hpp"
 #include "srs/decision/scene_decision.hpp"
 #include "srs/error.hpp"
@@ -106,7 +108,10 @@ MainWindow::MainWindow(QWidget* parent)
       scene3d_(new Scene3dView(this)),
       status_(new QLabel(this)),
       progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(this)) {
+      cancel_(new QPushButton(this)),
+      log_(new SessionLog(this)),
+      logDock_(new QDockWidget(this)),
+      logButton_(new QPushButton(this)) {
     initialiseStudioResources();
     setWindowIcon(QIcon(QStringLiteral(":/srs/icons/srs.svg")));
     resize(1100, 760);
@@ -142,6 +147,7 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancel_);
+    buildLog();
     for (StudioView* view : views())
         connectView(view);
     connect(curation_, &CurationView::databaseChanged, this, [this] { (void)reloadDatabase(); });
@@ -260,6 +266,11 @@ void MainWindow::buildViewMenu() {
     auto* view = textMenu(menuBar(), QT_TR_NOOP("&View"));
     auto* decision = textAction(view, QT_TR_NOOP("&Decision"));
     connect(decision, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(DecisionTab); });
+    auto* log = textAction(view, QT_TR_NOOP("&Log"));
+    log->setObjectName(QStringLiteral("logAction"));
+    log->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    connect(log, &QAction::triggered, this,
+            [this] { logDock_->setVisible(!logDock_->isVisible()); });
     auto* inspector = textAction(view, QT_TR_NOOP("&Inspector"));
     inspector->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
     connect(inspector, &QAction::triggered, this, [this] { tabs_->setCurrentIndex(InspectorTab); });
@@ -370,6 +381,7 @@ void MainWindow::retranslate() {
     for (int i = 0; i < int(std::size(tabTitles)) && i < tabs_->count(); ++i)
         tabs_->setTabText(i, tr(tabTitles[i]));
     cancel_->setText(tr("Cancel"));
+    updateLogButton();
     for (const auto& [action, text] : texts_)
         action->setText(tr(text));
     if (languageGroup_)
@@ -457,6 +469,12 @@ bool MainWindow::decideRows(const QString& source, const QByteArray& csv,
 
 void MainWindow::reportError(const QString& message, bool interactive) {
     lastError_ = message;
+    if (!log_->entries().empty() && log_->entries().back().kind == SessionLog::Kind::Error &&
+        log_->entries().back().message == message) {
+        // a view's failure, logged under its name already
+    } else {
+        log_->add(SessionLog::Kind::Error, tr("studio"), message);
+    }
     setStatus(message);
     if (!headless_)
         qWarning("srs-studio: %s", qPrintable(message));
@@ -474,7 +492,44 @@ std::array<StudioView*, 5> MainWindow::views() const {
     return {inspector_, query_, stepper_, curation_, scene3d_};
 }
 
+void MainWindow::buildLog() {
+    logDock_->setObjectName(QStringLiteral("logDock"));  // saveState keeps it by this name
+    logDock_->setWidget(log_);
+    logDock_->setAllowedAreas(Qt::BottomDockWidgetArea | Qt::RightDockWidgetArea);
+    addDockWidget(Qt::BottomDockWidgetArea, logDock_);
+    logDock_->hide();
+    logButton_->setObjectName(QStringLiteral("logButton"));
+    logButton_->setFlat(true);
+    statusBar()->addPermanentWidget(logButton_);
+    connect(logButton_, &QPushButton::clicked, this,
+            [this] { logDock_->setVisible(!logDock_->isVisible()); });
+    connect(log_, &SessionLog::changed, this, &MainWindow::updateLogButton);
+}
+
+void MainWindow::updateLogButton() {
+    const int warnings = log_->count(SessionLog::Kind::Warning);
+    const int errors = log_->count(SessionLog::Kind::Error);
+    logButton_->setText(warnings + errors == 0 ? tr("Log")
+                                               : tr("Log: %1 ⚠, %2 ✖").arg(warnings).arg(errors));
+    logButton_->setToolTip(tr("The session's log: every warning and error of the views"));
+    logDock_->setWindowTitle(tr("Log"));
+}
+
 void MainWindow::connectView(StudioView* view) {
+    const auto source = [this, view] {
+        const int tab = tabs_->indexOf(view);
+        return tab >= 0 ? tabs_->tabText(tab).remove(QLatin1Char('&')) : tr("studio");
+    };
+    // the log first: a failure is logged under the view's name before viewFailed reports it
+    connect(view, &StudioView::started, this,
+            [this, source](const QString& m) { log_->add(SessionLog::Kind::Info, source(), m); });
+    connect(view, &StudioView::finished, this,
+            [this, source](const QString& m) { log_->add(SessionLog::Kind::Info, source(), m); });
+    connect(view, &StudioView::warned, this, [this, source](const QString& m) {
+        log_->add(SessionLog::Kind::Warning, source(), m);
+    });
+    connect(view, &StudioView::failed, this,
+            [this, source](const QString& m) { log_->add(SessionLog::Kind::Error, source(), m); });
     connect(view, &StudioView::started, status_, &QLabel::setText);
     connect(view, &StudioView::finished, status_, &QLabel::setText);
     connect(view, &StudioView::failed, this, &MainWindow::viewFailed);

@@ -17,6 +17,7 @@
 class QAction;
 class QActionGroup;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -36,6 +37,7 @@ class Scene3dView;
 class StudioView;
 class InspectorView;
 class QueryView;
+class SessionLog;
 class StepperView;
 
 class MainWindow : public QMainWindow {
@@ -107,6 +109,11 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] QTabWidget* tabs() const { return tabs_; }
     [[nodiscard]] QProgressBar* progressBar() const { return progress_; }
     [[nodiscard]] QLabel* statusLabel() const { return status_; }
+    /// The session's log (View ▸ Log): every view's warnings, errors and steps.
+    [[nodiscard]] SessionLog* sessionLog() const { return log_; }
+    [[nodiscard]] QDockWidget* logDock() const { return logDock_; }
+    /// The status bar's button that counts the log's warnings and errors and shows it.
+    [[nodiscard]] QPushButton* logButton() const { return logButton_; }
     [[nodiscard]] bool buildingDemo() const { return demoJob_.busy(); }
     /// File ▸ Recent: databases and test sets, newest first (QSettings "recent/files").
     [[nodiscard]] QMenu* recentMenu() const { return recentMenu_; }
@@ -151,6 +158,9 @@ class MainWindow : public QMainWindow {
     void setStatus(const QString& message);
     [[nodiscard]] std::array<StudioView*, 5> views() const;
     void connectView(StudioView* view);
+    /// The log's dock and the status bar's button that counts it.
+    void buildLog();
+    void updateLogButton();
     void setViewsDatabase();
     void rememberRecent(const QString& key, const QString& path);
     void rebuildRecentMenu();
@@ -167,6 +177,9 @@ class MainWindow : public QMainWindow {
     QLabel* status_;
     QProgressBar* progress_;
     QPushButton* cancel_;
+    SessionLog* log_;
+    QDockWidget* logDock_;
+    QPushButton* logButton_;
     QMenu* recentMenu_ = nullptr;
     QMenu* languageMenu_ = nullptr;
     QActionGroup* languageGroup_ = nullptr;

@@ -234,6 +234,8 @@ void QueryView::done(std::shared_ptr<QueryOutcome> out) {
         return;
     }
     outcome_ = out;
+    for (const auto& w : out->warnings)
+        emit warned(tr("%1: %2").arg(QFileInfo(out->f1).fileName(), QString::fromStdString(w)));
     panel_->setTrace(out->result.trace, QString::fromStdString(out->parametersJson));
     why_->setExplanation(out->explanation);
     exportReport_->setEnabled(true);

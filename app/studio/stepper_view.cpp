@@ -417,6 +417,10 @@ void StepperView::done(std::shared_ptr<JobResult> result) {
     (result->encoded ? encodingJobs_ : matchingJobs_) += 1;
     computedMatchingKey_ = result->matchingKey;
     tests_ = result->tests;
+    for (const auto& t : tests_)
+        if (!t.error.empty())
+            emit warned(tr("test %1: %2")
+                            .arg(QString::fromStdString(t.id), QString::fromStdString(t.error)));
     setStale(false);
     if (current_ < 0 || current_ >= int(tests_.size()))
         current_ = tests_.empty() ? -1 : 0;

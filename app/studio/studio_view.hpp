@@ -23,6 +23,9 @@ class StudioView : public QWidget {
     void started(const QString& what);
     void finished(const QString& message);
     void failed(const QString& message);
+    /// Something worth a look that did not stop the work (an encoder's warning, a test
+    /// that could not be encoded): the session's log collects these.
+    void warned(const QString& message);
     /// The view asks for a test scene (its frames f1[, f2]) to be shown in the Inspector.
     void inspectRequested(const QStringList& frames, const QString& label);
 

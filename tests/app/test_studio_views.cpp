@@ -6,6 +6,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
@@ -30,6 +31,7 @@
 #include "inspector_view.hpp"
 #include "main_window.hpp"
 #include "query_view.hpp"
+#include "session_log.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/scene_import.hpp"
 #include "srs/decision/scene_decision.hpp"
@@ -485,6 +487,65 @@ class StudioViewsTest : public QObject {
             window.prepareView(QStringLiteral("inspector"), QStringLiteral("baboon"), manifest_),
             qPrintable(window.lastError()));
         QVERIFY(firstPictureIs(samples + QStringLiteral("/baboon.jpg")));
+    }
+
+    // Issue 16: the session's log collects every view's warnings and errors, named by the
+    // view; the status bar's button counts them and opens the log, whose rows show them.
+    void sessionLogCollectsTheWarnings() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY(window.showView(QStringLiteral("query")));
+        auto* log = window.sessionLog();
+        log->clear();
+        QCOMPARE(window.logButton()->text(), QStringLiteral("Log"));
+        const QString samples = srs::studio::opencvSamplesDirectory();
+        window.queryView()->query(samples + QStringLiteral("/aloeR.jpg"),
+                                  samples + QStringLiteral("/aloeL.jpg"));
+        QVERIFY(window.waitUntilIdle(60000));
+        const auto has = [&](srs::studio::SessionLog::Kind kind, const QString& text) {
+            return int(
+                std::count_if(log->entries().begin(), log->entries().end(), [&](const auto& e) {
+                    return e.kind == kind && e.source == QLatin1String("Query") &&
+                           e.message.contains(text);
+                }));
+        };
+        using Kind = srs::studio::SessionLog::Kind;
+        QVERIFY(has(Kind::Warning, QStringLiteral("frames in the other order")) >= 1);
+        QVERIFY(has(Kind::Warning, QStringLiteral("aloeR.jpg")) >= 1);
+        const QString missing = dir_.filePath(QStringLiteral("no_such_frame.png"));
+        window.queryView()->query(missing);
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(has(Kind::Error, missing), 1);  // once, under the view's name
+        QCOMPARE(window.logButton()->text(), QStringLiteral("Log: %1 ⚠, %2 ✖")
+                                                 .arg(log->count(Kind::Warning))
+                                                 .arg(log->count(Kind::Error)));
+        // the button opens the log; its rows are the entries, a warning in its colour
+        QVERIFY(!window.logDock()->isVisible());
+        window.logButton()->click();
+        QApplication::processEvents();
+        QVERIFY(window.logDock()->isVisible());
+        QCOMPARE(log->list()->count(), int(log->entries().size()));
+        int warningRow = -1;
+        for (int r = 0; r < int(log->entries().size()) && warningRow < 0; ++r)
+            if (log->entries()[std::size_t(r)].kind == Kind::Warning)
+                warningRow = r;
+        QVERIFY(warningRow >= 0);
+        auto* row = log->list()->item(warningRow);
+        log->list()->scrollToItem(row);
+        QApplication::processEvents();
+        const QRect rect = log->list()->visualItemRect(row);
+        const QImage shot = log->list()->viewport()->grab().toImage();
+        const QColor seen = shot.pixelColor(rect.right() - 4, rect.center().y());
+        const QColor want = srs::studio::SessionLog::warningColour();
+        QVERIFY2(std::abs(seen.red() - want.red()) < 12 &&
+                     std::abs(seen.green() - want.green()) < 12 &&
+                     std::abs(seen.blue() - want.blue()) < 12,
+                 qPrintable(seen.name()));
+        saveShot(window, QStringLiteral("studio_log.png"));
     }
 
     void stepperRedecidesFromTheCachedRows() {
