@@ -169,7 +169,8 @@ void InspectorView::inspect(int index) {
                     database_->parameters(index));
 }
 
-void InspectorView::inspectFrames(const QStringList& frames, const QString& label) {
+void InspectorView::inspectFrames(const QStringList& frames, const QString& label,
+                                  const QString& stage) {
     std::vector<std::string> paths;
     for (const auto& f : frames)
         if (!f.isEmpty())
@@ -182,10 +183,12 @@ void InspectorView::inspectFrames(const QStringList& frames, const QString& labe
     startInspection(
         std::move(paths), label,
         database_ && !database_->scenes.empty() ? database_->parameters(0) : Parameters{});
+    pendingStage_ = stage;  // after startInspection, which clears it
 }
 
 void InspectorView::startInspection(std::vector<std::string> frames, const QString& name,
                                     const Parameters& parameters) {
+    pendingStage_.clear();
     busy_ = true;
     lastError_.clear();
     title_->setText(tr("%1 — encoding…").arg(name));
@@ -239,8 +242,10 @@ void InspectorView::done(SceneInspection inspection) {
                         .arg(result->scene)
                         .arg(pictures_.size())
                         .arg(result->milliseconds, 0, 'f', 0));
-    if (!showStage(QStringLiteral("S_dm")))
+    if (!(!pendingStage_.isEmpty() && showStage(pendingStage_)) &&
+        !showStage(QStringLiteral("S_dm")))
         stages_->setCurrentRow(0);
+    pendingStage_.clear();
     if (!warnings.isEmpty())
         caption_->setText(caption_->text() + warnings);
     emit finished(tr("Encoded %1 (%2 ms)").arg(result->scene).arg(result->milliseconds, 0, 'f', 0));

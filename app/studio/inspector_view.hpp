@@ -36,8 +36,9 @@ class InspectorView : public StudioView {
     void inspect(int index);
     bool inspect(const QString& name);
     /// Encodes a test scene from its frames (f1[, f2]) with the database's parameters
-    /// (the thesis defaults without a database), shown as `label`.
-    void inspectFrames(const QStringList& frames, const QString& label);
+    /// (the thesis defaults without a database), shown as `label`, at stage picture `stage`
+    /// when it has one (else S_dm).
+    void inspectFrames(const QStringList& frames, const QString& label, const QString& stage = {});
     void cancel();
 
     [[nodiscard]] QListWidget* sceneList() const { return scenes_; }
@@ -76,6 +77,7 @@ class InspectorView : public StudioView {
     QLabel* scenesLabel_;
     StudioJob job_;
     std::vector<StagePicture> pictures_;
+    QString pendingStage_;  ///< the stage to show when the running inspection ends
 };
 
 }  // namespace srs::studio

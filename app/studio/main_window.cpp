@@ -534,8 +534,8 @@ void MainWindow::connectView(StudioView* view) {
     connect(view, &StudioView::finished, status_, &QLabel::setText);
     connect(view, &StudioView::failed, this, &MainWindow::viewFailed);
     connect(view, &StudioView::inspectRequested, this,
-            [this](const QStringList& frames, const QString& label) {
-                (void)inspectImages(frames, label);
+            [this](const QStringList& frames, const QString& label, const QString& stage) {
+                (void)inspectImages(frames, label, stage);
             });
 }
 
@@ -849,7 +849,8 @@ bool MainWindow::prepareInspector(const QString& scene, const QString& testsPath
     return inspector_->lastError().isEmpty() || failPreparing(inspector_->lastError());
 }
 
-bool MainWindow::inspectImages(const QStringList& frames, const QString& label) {
+bool MainWindow::inspectImages(const QStringList& frames, const QString& label,
+                               const QString& stage) {
     if (frames.isEmpty() || frames.size() > 2) {
         lastError_ = tr("Inspect image(s): choose one frame, or f1 and f2 of a sideways pair "
                         "(%1 chosen)")
@@ -862,7 +863,8 @@ bool MainWindow::inspectImages(const QStringList& frames, const QString& label) 
         names << QFileInfo(f).fileName();
     tabs_->setCurrentIndex(InspectorTab);
     inspector_->inspectFrames(
-        frames, label.isEmpty() ? tr("test %1").arg(names.join(QStringLiteral(" + "))) : label);
+        frames, label.isEmpty() ? tr("test %1").arg(names.join(QStringLiteral(" + "))) : label,
+        stage);
     return true;
 }
 

@@ -85,7 +85,8 @@ class MainWindow : public QMainWindow {
     /// encoded in the Inspector with the open database's parameters; also what the Query
     /// tab's and the stepper's "Inspect test" ask for. False (lastError) for no or more
     /// than two frames.
-    bool inspectImages(const QStringList& frames, const QString& label = {});
+    bool inspectImages(const QStringList& frames, const QString& label = {},
+                       const QString& stage = {});
     /// "decision", "inspector", "query", "stepper", "curation" or "scene3d".
     bool showView(const QString& name);
     /// For headless use: shows `view` with `scene` (a database reference, or a test of

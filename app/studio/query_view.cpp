@@ -17,6 +17,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include "scene_stages.hpp"
 #include "srs/error.hpp"
 #include "srs/features/feature_drawing.hpp"
 #include "srs/image/image_io.hpp"
@@ -127,7 +128,7 @@ QueryView::QueryView(QWidget* parent)
         QStringList frames{outcome_->f1};
         if (!outcome_->f2.isEmpty())
             frames << outcome_->f2;
-        emit inspectRequested(frames, {});
+        emit inspectRequested(frames, {}, {});
     });
     job_.attach(progress_, nullptr);  // Cancel drops the query's result (cancel())
     connect(panel_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
@@ -279,6 +280,13 @@ void QueryView::showFinding(int index) {
     if (!outcome_ || !database_ || index < 0 || index >= int(outcome_->explanation.findings.size()))
         return;
     const Finding& finding = outcome_->explanation.findings[std::size_t(index)];
+    if (finding.stage == FindingStage::TestEncoding) {  // its stage map, in the Inspector
+        QStringList frames{outcome_->f1};
+        if (!outcome_->f2.isEmpty())
+            frames << outcome_->f2;
+        emit inspectRequested(frames, {}, stageTitleFor(finding));
+        return;
+    }
     const auto& trace = outcome_->result.trace;
     std::string reference = finding.reference;
     if (reference.empty() && finding.stage == FindingStage::Decision && trace.candidate)

@@ -297,6 +297,22 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
     return out;
 }
 
+QString stageTitleFor(const Finding& finding) {
+    if (finding.stage != FindingStage::TestEncoding)
+        return {};
+    const bool oneChannel = finding.channel >= 0 && finding.channel < 3;
+    const QLatin1String channel(oneChannel ? kChannelNames[finding.channel] : "V");
+    if (finding.code == "encoding.channel_empty")
+        return Stages::tr("SURF %1 (all)").arg(channel);
+    if (finding.code == "encoding.keypoints" || finding.code == "encoding.too_few_keypoints")
+        return Stages::tr("salient SURF %1").arg(channel);
+    if (finding.code == "encoding.frames_reversed")
+        return Stages::tr("flow f1→f2 (pass a)");
+    if (finding.code == "encoding.no_depth")
+        return QStringLiteral("D̂_prox");
+    return QStringLiteral("S_dm");
+}
+
 SceneInspection inspectScene(const std::vector<std::string>& frames, const QString& scene,
                              const Parameters& parameters) {
     SceneInspection out;

@@ -11,6 +11,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "srs/scene/explanation.hpp"
 #include "srs/scene/scene_encoder.hpp"
 
 namespace srs::studio {
@@ -25,6 +26,12 @@ struct StagePicture {
     int colourMap = -1;  ///< legend: cv::COLORMAP_* (-1: no legend)
     double minimum = 0, maximum = 1;
 };
+
+/// The title of the stage picture that shows a test-encoding finding's evidence (the
+/// salient keypoints of its channel, that channel's whole-frame SURF for an empty one,
+/// the pass-(a) flows for reversed frames, D̂_prox for depth, S_dm otherwise); empty for
+/// findings of other stages.
+[[nodiscard]] QString stageTitleFor(const Finding& finding);
 
 /// The pictures of one encoding (built off the GUI thread: plain data).
 [[nodiscard]] std::vector<StagePicture> stagePictures(const SceneCapture& capture,

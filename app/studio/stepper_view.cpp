@@ -190,7 +190,7 @@ StepperView::StepperView(QWidget* parent)
         QStringList frames;
         for (const auto& f : test.frames)
             frames << QString::fromStdString(f.string());
-        emit inspectRequested(frames, tr("test %1").arg(QString::fromStdString(test.id)));
+        emit inspectRequested(frames, tr("test %1").arg(QString::fromStdString(test.id)), {});
     });
     connect(cancel_, &QPushButton::clicked, this, &StepperView::cancel);
     connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) {

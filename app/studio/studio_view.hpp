@@ -26,8 +26,9 @@ class StudioView : public QWidget {
     /// Something worth a look that did not stop the work (an encoder's warning, a test
     /// that could not be encoded): the session's log collects these.
     void warned(const QString& message);
-    /// The view asks for a test scene (its frames f1[, f2]) to be shown in the Inspector.
-    void inspectRequested(const QStringList& frames, const QString& label);
+    /// The view asks for a test scene (its frames f1[, f2]) to be shown in the Inspector,
+    /// at stage picture `stage` (its title; empty: S_dm).
+    void inspectRequested(const QStringList& frames, const QString& label, const QString& stage);
 
   protected:
     bool busy_ = false;

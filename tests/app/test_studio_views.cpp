@@ -31,6 +31,7 @@
 #include "inspector_view.hpp"
 #include "main_window.hpp"
 #include "query_view.hpp"
+#include "scene_stages.hpp"
 #include "session_log.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/scene_import.hpp"
@@ -382,6 +383,23 @@ class StudioViewsTest : public QObject {
                  window.database()->indexOf(QString::fromStdString(f["reference"])));
         for (int c = 0; c < 3; ++c)
             QCOMPARE(view->channelToggle(c)->isChecked(), c == channel);
+
+        // a finding of the test's encoding shows its stage map: the keypoint counts are
+        // evidenced by the test's salient keypoints, in the Inspector
+        int keypointsRow = -1;
+        for (int r = 0; r < findings->rowCount() && keypointsRow < 0; ++r)
+            if (json["findings"][std::size_t(r)]["code"] == "encoding.keypoints")
+                keypointsRow = r;
+        QVERIFY(keypointsRow >= 0);
+        view->showFinding(keypointsRow);
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(window.tabs()->currentIndex(), int(MainWindow::InspectorTab));
+        auto* stages = window.inspector()->stageList();
+        QVERIFY(stages->currentItem() != nullptr);
+        QCOMPARE(stages->currentItem()->text(),
+                 srs::studio::stageTitleFor(
+                     view->outcome()->explanation.findings[std::size_t(keypointsRow)]));
+        QVERIFY(stages->currentItem()->text().startsWith(QStringLiteral("salient SURF")));
     }
 
     // The stepper's Why panel: for baboon (a negative of the demo set), run 0, the cause and
