@@ -402,6 +402,52 @@ class StudioViewsTest : public QObject {
         QVERIFY(stages->currentItem()->text().startsWith(QStringLiteral("salient SURF")));
     }
 
+    // The cases of issue 16 in the studio as on the command line: box_in_scene is greyscale
+    // (H and S empty), the aloe pair given right frame first (frames in the other order),
+    // stereo_pair's frames as a single frame (no depth). Each query's Why panel holds the
+    // codes and messages of `srs query --json`, in order, and the findings named.
+    void queryWhyPanelHasEachCaseAsTheCommandLine() {
+        MainWindow window;
+        window.setHeadless(true);
+        window.show();
+        QVERIFY(window.openDatabase(db_, false));
+        QVERIFY(window.showView(QStringLiteral("query")));
+        const QString samples = srs::studio::opencvSamplesDirectory();
+        struct Case {
+            QStringList frames;
+            const char* mustHave;
+        };
+        const Case cases[] = {
+            {{samples + QStringLiteral("/box_in_scene.png")}, "encoding.channel_empty"},
+            {{samples + QStringLiteral("/aloeR.jpg"), samples + QStringLiteral("/aloeL.jpg")},
+             "encoding.frames_reversed"},
+            {{samples + QStringLiteral("/left.jpg")}, "encoding.no_depth"},
+        };
+        for (const auto& c : cases) {
+            auto* view = window.queryView();
+            view->query(c.frames.value(0), c.frames.value(1));
+            QVERIFY(window.waitUntilIdle(60000));
+            QVERIFY2(view->outcome() != nullptr, qPrintable(view->lastError()));
+            QStringList args{QStringLiteral("query"), db_};
+            args << c.frames << QStringLiteral("--json");
+            const CliRun cli = runSrs(args);
+            QCOMPARE(cli.exitCode, 0);
+            const auto json = nlohmann::json::parse(cli.out.toStdString());
+            const auto* findings = view->whyPanel()->findingsTable();
+            QCOMPARE(findings->rowCount(), int(json["findings"].size()));
+            bool found = false;
+            for (int r = 0; r < findings->rowCount(); ++r) {
+                const auto& f = json["findings"][std::size_t(r)];
+                QCOMPARE(findings->item(r, 0)->data(Qt::UserRole).toString().toStdString(),
+                         f["code"].get<std::string>());
+                QCOMPARE(findings->item(r, 2)->text().toStdString(),
+                         f["message"].get<std::string>());
+                found = found || f["code"] == c.mustHave;
+            }
+            QVERIFY2(found, c.mustHave);
+        }
+    }
+
     // The stepper's Why panel: for baboon (a negative of the demo set), run 0, the cause and
     // the counterfactuals that `srs query --json` (seed 0) gives; a new D*_min re-explains.
     void stepperWhyPanelExplainsTheShownRun() {
