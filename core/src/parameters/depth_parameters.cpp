@@ -72,9 +72,12 @@ void describe(DepthParameters& p, FieldVisitor& v) {
             "half, ...; -1: the preset's own)");
     v.field("dense_flow_patch_stride", p.denseFlowPatchStride, -1, 64,
             "dense flow: pixels between DIS patches (-1: the preset's)");
-    v.field("dense_flow_descent_iterations", p.denseFlowDescentIterations, -1, 1000,
+    // at most 100 each (4x the 25 descent steps of OpenCV's MEDIUM preset): 1000 of each with a
+    // stride of 1 took 87 s on one 640x480 pair, 100 take 12 s (docs/reliability.md, "Parameter
+    // ranges")
+    v.field("dense_flow_descent_iterations", p.denseFlowDescentIterations, -1, 100,
             "dense flow: DIS gradient-descent steps per patch (-1: the preset's)");
-    v.field("dense_flow_refinement_iterations", p.denseFlowRefinementIterations, -1, 1000,
+    v.field("dense_flow_refinement_iterations", p.denseFlowRefinementIterations, -1, 100,
             "dense flow: DIS variational refinement steps (0: none; -1: the preset's)");
     v.field("dense_forward_backward_px", p.denseForwardBackwardPx, 0.0, 1e4,
             "dense flow: a forward-backward error above this many pixels leaves the depth unknown");

@@ -16,9 +16,10 @@
 namespace srs {
 
 struct EncodingMemoryEstimate {
-    std::int64_t bytes = 0;  ///< the estimated peak
-    cv::Size workingSize;    ///< the size the stages run at (features.working_long_side)
-    int workers = 1;         ///< the encoder's workers counted
+    std::int64_t bytes = 0;          ///< the estimated peak
+    std::int64_t saliencyBytes = 0;  ///< of it, the saliency stage's (its own working size)
+    cv::Size workingSize;            ///< the size the stages run at (features.working_long_side)
+    int workers = 1;                 ///< the encoder's workers counted
 };
 
 /// The estimate for a frame of `frame` pixels (two of them when `pair`).
@@ -26,7 +27,9 @@ struct EncodingMemoryEstimate {
                                                             const Parameters& parameters);
 
 /// Throws Error(BadInput) naming `what` (the frames), the estimate, image.max_memory_mb and
-/// the two ways out (features.working_long_side, a larger cap) when the estimate exceeds it.
+/// the ways out when the estimate exceeds it: features.working_long_side and fewer threads
+/// when the frames' stages take the most, saliency's working size and ROI passes when that
+/// stage does, or a larger cap.
 void requireEncodingMemory(cv::Size frame, bool pair, const Parameters& parameters,
                            const std::string& what);
 
