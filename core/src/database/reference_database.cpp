@@ -26,6 +26,12 @@ constexpr int kApplicationId = 0x53525344;  // "SRSD"
 // v5: the scenes table rebuilt with the summary columns before the thumbnail and the
 //     Scene cell (place came last, after the cell, so that listing the scenes read every
 //     cell's overflow pages: 0.85 s at 10,000 scenes).
+// v6: each shortlist vector names the scene it was made from (scene_key, sceneKeyOf: a
+//     hash of the scene's id, creation time, parameters hash, keypoint count, depth and
+//     the FNV-1a hash of its Scene cell's bytes, kept in cell_hashes, a table of its own so
+//     that reading it never walks a cell's overflow pages), so that a vector copied in
+//     from another database is recomputed, never trusted. The vectors of older schemas
+//     have no key and are recomputed once; their scenes' cell hash is empty until written.
 const char* const kMigrations[] = {
     // 0 -> 1
     "CREATE TABLE scenes ("
@@ -83,9 +89,14 @@ const char* const kMigrations[] = {
     "  parameters, thumbnail, cell FROM scenes;"
     "DROP TABLE scenes;"
     "ALTER TABLE scenes_v5 RENAME TO scenes;",
+    // 5 -> 6
+    "ALTER TABLE shortlist_vectors ADD COLUMN scene_key TEXT NOT NULL DEFAULT '';"
+    "CREATE TABLE cell_hashes ("
+    "  scene_id INTEGER PRIMARY KEY REFERENCES scenes(id) ON DELETE CASCADE,"
+    "  hash TEXT NOT NULL);",
 };
 /// Migrations that rebuild a table another one references: run with foreign keys off.
-constexpr bool kRebuildsTable[] = {false, false, false, false, true};
+constexpr bool kRebuildsTable[] = {false, false, false, false, true, false};
 static_assert(sizeof(kRebuildsTable) / sizeof(kRebuildsTable[0]) == kDatabaseSchemaVersion);
 static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kDatabaseSchemaVersion);
 
@@ -330,12 +341,64 @@ std::string storedVocabularyHash(sqlite3* db, const std::filesystem::path& file)
     return s.step() ? s.text(0) : std::string();
 }
 
+/// The key a shortlist vector of scene row (id, created, parameters_hash, keypoints,
+/// has_depth) carries: FNV-1a over the five, 16 hex digits. Another database's row of the
+/// same id differs in at least its creation time.
+std::string sceneKeyOf(std::int64_t id, const std::string& created,
+                       const std::string& parametersHash, std::int64_t keypoints, bool hasDepth,
+                       const std::string& cellHash) {
+    std::uint64_t h = 1469598103934665603ULL;
+    const auto mix = [&h](const std::string& text) {
+        for (const unsigned char c : text + '\x1f') {
+            h ^= c;
+            h *= 1099511628211ULL;
+        }
+    };
+    mix(std::to_string(id));
+    mix(created);
+    mix(parametersHash);
+    mix(std::to_string(keypoints));
+    mix(hasDepth ? "1" : "0");
+    mix(cellHash);
+    return hashHex(h);
+}
+
+/// FNV-1a of a serialised Scene cell, 16 hex digits.
+std::string cellHashOf(const std::string& bytes) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (const unsigned char c : bytes) {
+        h ^= c;
+        h *= 1099511628211ULL;
+    }
+    return hashHex(h);
+}
+
+void writeCellHash(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
+                   const std::string& bytes) {
+    Statement s(db, file, "INSERT OR REPLACE INTO cell_hashes(scene_id, hash) VALUES (?,?)");
+    s.bind(1, id).bind(2, cellHashOf(bytes));
+    s.step();
+}
+
+/// The key of scene `id` as its row stands now (empty when there is no such scene).
+std::string sceneKey(sqlite3* db, const std::filesystem::path& file, std::int64_t id) {
+    Statement s(db, file,
+                "SELECT s.created, s.parameters_hash, s.keypoints, s.has_depth, c.hash FROM "
+                "scenes AS s LEFT JOIN cell_hashes AS c ON c.scene_id = s.id WHERE s.id = ?");
+    s.bind(1, id);
+    if (!s.step())
+        return {};
+    return sceneKeyOf(id, s.text(0), s.text(1), s.integer(2), s.integer(3) != 0, s.text(4));
+}
+
 void writeShortlistVector(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
                           const std::string& vocabularyHash, const std::vector<float>& vector) {
+    const std::string key = sceneKey(db, file, id);
     Statement s(db, file,
-                "INSERT OR REPLACE INTO shortlist_vectors(scene_id, vocabulary_hash, vector) "
-                "VALUES (?,?,?)");
+                "INSERT OR REPLACE INTO shortlist_vectors(scene_id, vocabulary_hash, vector, "
+                "scene_key) VALUES (?,?,?,?)");
     s.bind(1, id).bind(2, vocabularyHash).bindBlob(3, vector.data(), vector.size() * sizeof(float));
+    s.bind(4, key);
     s.step();
 }
 
@@ -490,6 +553,7 @@ std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
     s.step();
     id = sqlite3_last_insert_rowid(db_.get());
     writeTags(db_.get(), path_, id, scene.tags);
+    writeCellHash(db_.get(), path_, id, cell);
     updateShortlistVector(id, scene.cell);
     t.commit();
     return id;
@@ -571,6 +635,7 @@ void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell,
         .bind(6, id);
     s.step();
     requireChanged(db_.get(), path_, id);
+    writeCellHash(db_.get(), path_, id, bytes);
     updateShortlistVector(id, cell);
     t.commit();
 }
@@ -749,14 +814,20 @@ StoredShortlistVectors ReferenceDatabase::shortlistVectors(const VladVocabulary&
     out.ids.reserve(scenes);
     out.data.reserve(scenes * vocabulary.dimension());  // one allocation, no regrowth
     Statement s(db_.get(), path_,
-                "SELECT scenes.id, v.vocabulary_hash, v.vector FROM scenes LEFT JOIN "
-                "shortlist_vectors AS v ON v.scene_id = scenes.id ORDER BY scenes.id");
+                "SELECT scenes.id, v.vocabulary_hash, v.vector, v.scene_key, scenes.created, "
+                "scenes.parameters_hash, scenes.keypoints, scenes.has_depth, c.hash FROM scenes "
+                "LEFT JOIN shortlist_vectors AS v ON v.scene_id = scenes.id LEFT JOIN "
+                "cell_hashes AS c ON c.scene_id = scenes.id ORDER BY scenes.id");
     while (s.step()) {
         const std::int64_t id = s.integer(0);
         const auto* p = static_cast<const char*>(sqlite3_column_blob(s.raw(), 2));
         const auto n = static_cast<std::size_t>(sqlite3_column_bytes(s.raw(), 2));
-        if (s.text(1) != hash || !p || n != bytes) {
-            out.stale.push_back(id);  // missing, of another vocabulary, or damaged
+        if (s.text(1) != hash || !p || n != bytes ||
+            s.text(3) !=
+                sceneKeyOf(id, s.text(4), s.text(5), s.integer(6), s.integer(7) != 0, s.text(8))) {
+            // missing, of another vocabulary, damaged, or made for another scene row
+            // (copied in from another database, or from before schema 6)
+            out.stale.push_back(id);
             continue;
         }
         const std::size_t at = out.data.size();

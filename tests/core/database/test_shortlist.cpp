@@ -245,6 +245,50 @@ TEST(DatabaseShortlist, StoredWithTheScenesAndKeptUpToDate) {
     }
 }
 
+// Issue 18: an index copied in from another database is never trusted. B's scenes have the
+// same ids, names, creation second, parameters and keypoint counts as A's, but other cells;
+// A's vocabulary and vectors copied into B (as a tool merging files might) are all
+// recomputed from B's own cells, and a search then finds B's scenes, not A's.
+TEST(DatabaseShortlist, AnIndexCopiedFromAnotherDatabaseIsRecomputed) {
+    const auto fileA = tempFile("foreign_a.srsdb");
+    const auto fileB = tempFile("foreign_b.srsdb");
+    srs::ShortlistParameters parameters;
+    parameters.vocabularySize = 16;
+    for (const auto& [file, offset] : {std::pair{fileA, 0}, std::pair{fileB, 40}}) {
+        auto db = srs::ReferenceDatabase::create(file);
+        for (int p = 0; p < 6; ++p)
+            db.addScene(newScene("place" + std::to_string(p),
+                                 cellOf(placeDescriptors(p + offset, 150, 1))));
+        (void)srs::buildShortlistIndex(db, parameters, 1);
+    }
+    {
+        auto b = srs::ReferenceDatabase::open(fileB);
+        EXPECT_TRUE(b.shortlistVectors(*b.shortlistVocabulary()).stale.empty());
+    }
+    {  // A's index into B
+        sqlite3* raw = nullptr;
+        ASSERT_EQ(sqlite3_open(fileB.c_str(), &raw), SQLITE_OK);
+        const std::string sql = "ATTACH '" + fileA.string() +
+                                "' AS a; DELETE FROM shortlist_vectors; DELETE FROM "
+                                "shortlist_vocabulary; INSERT INTO shortlist_vocabulary SELECT * "
+                                "FROM a.shortlist_vocabulary; INSERT INTO shortlist_vectors "
+                                "SELECT * FROM a.shortlist_vectors; DETACH a;";
+        ASSERT_EQ(sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(raw);
+    }
+    auto b = srs::ReferenceDatabase::open(fileB);
+    const auto vocabulary = *b.shortlistVocabulary();
+    EXPECT_EQ(b.shortlistVectors(vocabulary).stale.size(), 6u);  // every copied vector
+    std::vector<std::string> notes;
+    const auto searcher = srs::ShortlistSearcher::open(b, parameters, true, 1, &notes);
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes[0].find("6 scene(s)"), std::string::npos) << notes[0];
+    EXPECT_TRUE(b.shortlistVectors(vocabulary).stale.empty());  // stored back, keyed to B
+    // a revisit of B's place 3 is found as B's place 3
+    const auto revisit = cellOf(placeDescriptors(3 + 40, 150, 7));
+    EXPECT_EQ(searcher.search(revisit, 1).at(0).sceneId, *b.findScene("place3"));
+}
+
 TEST(DatabaseShortlist, StaleAndDamagedVectorsAreRecomputedNeverTrusted) {
     const auto file = tempFile("stale.srsdb");
     srs::ShortlistParameters parameters;

@@ -19,7 +19,7 @@ struct sqlite3;
 
 namespace srs {
 
-inline constexpr int kDatabaseSchemaVersion = 5;
+inline constexpr int kDatabaseSchemaVersion = 6;
 
 /// What a new reference scene brings.
 struct NewScene {
