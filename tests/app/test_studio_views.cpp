@@ -378,7 +378,10 @@ class StudioViewsTest : public QObject {
         const auto& f = json["findings"][std::size_t(referenceRow)];
         const std::string channelName = f["channel"].get<std::string>();
         const int channel = channelName == "H" ? 0 : channelName == "S" ? 1 : 2;
-        view->showFinding(referenceRow);
+        table->scrollToItem(table->item(referenceRow, 2));
+        QApplication::processEvents();
+        QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
+                          table->visualItemRect(table->item(referenceRow, 2)).center());
         QCOMPARE(view->shownReference(),
                  window.database()->indexOf(QString::fromStdString(f["reference"])));
         for (int c = 0; c < 3; ++c)

@@ -84,9 +84,9 @@ WhyPanel::WhyPanel(QWidget* parent)
     layout->addWidget(findings_, 3);
     layout->addWidget(counterfactualsHeading_);
     layout->addWidget(counterfactuals_, 1);
+    // a click only: where the style activates on a single click, cellActivated would come
+    // with it and show the evidence twice (for a test-encoding finding, encode twice)
     connect(findings_, &QTableWidget::cellClicked, this,
-            [this](int row, int) { emit findingActivated(row); });
-    connect(findings_, &QTableWidget::cellActivated, this,
             [this](int row, int) { emit findingActivated(row); });
     retranslate();
 }

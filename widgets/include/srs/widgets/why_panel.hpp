@@ -3,7 +3,7 @@
 // cause on top, every finding of the test's encoding, the matching and the decision in
 // order (causes highlighted, warnings marked), and the counterfactuals: for each
 // decision parameter, the nearest value that flips the decision and what it becomes.
-// Activating a finding emits findingActivated, so that a view can show its evidence
+// Clicking a finding emits findingActivated, so that a view can show its evidence
 // (the reference's correspondences in that channel, its Π_s row).
 #include <QWidget>
 
@@ -36,7 +36,7 @@ class WhyPanel : public QWidget {
     static QColor warningColour() { return {252, 240, 200}; }
 
   signals:
-    /// A finding was clicked or activated: its index in explanation().findings.
+    /// A finding was clicked: its index in explanation().findings.
     void findingActivated(int index);
 
   private:
