@@ -9,6 +9,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "../scene/fnv1a.hpp"
 #include "srs/database/vlad_vocabulary.hpp"
 #include "srs/error.hpp"
 #include "srs/scene/scene_cell_file.hpp"
@@ -342,35 +343,25 @@ std::string storedVocabularyHash(sqlite3* db, const std::filesystem::path& file)
 }
 
 /// The key a shortlist vector of scene row (id, created, parameters_hash, keypoints,
-/// has_depth) carries: FNV-1a over the five, 16 hex digits. Another database's row of the
-/// same id differs in at least its creation time.
+/// has_depth) and of its cell's hash carries: FNV-1a over the six, 16 hex digits.
 std::string sceneKeyOf(std::int64_t id, const std::string& created,
                        const std::string& parametersHash, std::int64_t keypoints, bool hasDepth,
                        const std::string& cellHash) {
-    std::uint64_t h = 1469598103934665603ULL;
-    const auto mix = [&h](const std::string& text) {
-        for (const unsigned char c : text + '\x1f') {
-            h ^= c;
-            h *= 1099511628211ULL;
-        }
-    };
-    mix(std::to_string(id));
-    mix(created);
-    mix(parametersHash);
-    mix(std::to_string(keypoints));
-    mix(hasDepth ? "1" : "0");
-    mix(cellHash);
-    return hashHex(h);
+    detail::Fnv1a h;
+    h.value(id);
+    h.text(created);
+    h.text(parametersHash);
+    h.value(keypoints);
+    h.value(hasDepth);
+    h.text(cellHash);
+    return hashHex(h.get());
 }
 
 /// FNV-1a of a serialised Scene cell, 16 hex digits.
 std::string cellHashOf(const std::string& bytes) {
-    std::uint64_t h = 1469598103934665603ULL;
-    for (const unsigned char c : bytes) {
-        h ^= c;
-        h *= 1099511628211ULL;
-    }
-    return hashHex(h);
+    detail::Fnv1a h;
+    h.bytes(bytes.data(), bytes.size());
+    return hashHex(h.get());
 }
 
 void writeCellHash(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
