@@ -267,14 +267,9 @@ bool MainWindow::decideRows(const QString& source, const QByteArray& csv,
     }
 }
 
-void MainWindow::reportError(const QString& message, bool interactive) {
+void MainWindow::reportError(const QString& message, bool interactive, const QString& source) {
     lastError_ = message;
-    if (!log_->entries().empty() && log_->entries().back().kind == SessionLog::Kind::Error &&
-        log_->entries().back().message == message) {
-        // a view's failure, logged under its name already
-    } else {
-        log_->add(SessionLog::Kind::Error, tr("studio"), message);
-    }
+    log_->add(SessionLog::Kind::Error, source.isEmpty() ? tr("studio") : source, message);
     setStatus(message);
     if (!headless_)
         qWarning("srs-studio: %s", qPrintable(message));
@@ -320,7 +315,6 @@ void MainWindow::connectView(StudioView* view) {
         const int tab = tabs_->indexOf(view);
         return tab >= 0 ? tabs_->tabText(tab).remove(QLatin1Char('&')) : tr("studio");
     };
-    // the log first: a failure is logged under the view's name before viewFailed reports it
     connect(view, &StudioView::started, this,
             [this, source](const QString& m) { log_->add(SessionLog::Kind::Info, source(), m); });
     connect(view, &StudioView::finished, this,
@@ -328,19 +322,15 @@ void MainWindow::connectView(StudioView* view) {
     connect(view, &StudioView::warned, this, [this, source](const QString& m) {
         log_->add(SessionLog::Kind::Warning, source(), m);
     });
-    connect(view, &StudioView::failed, this,
-            [this, source](const QString& m) { log_->add(SessionLog::Kind::Error, source(), m); });
+    connect(view, &StudioView::failed, this, [this, source](const QString& m) {
+        reportError(m, isVisible() && !headless_, source());
+    });
     connect(view, &StudioView::started, status_, &QLabel::setText);
     connect(view, &StudioView::finished, status_, &QLabel::setText);
-    connect(view, &StudioView::failed, this, &MainWindow::viewFailed);
     connect(view, &StudioView::inspectRequested, this,
             [this](const QStringList& frames, const QString& label, const QString& stage) {
                 (void)inspectImages(frames, label, stage);
             });
-}
-
-void MainWindow::viewFailed(const QString& message) {
-    reportError(message, isVisible() && !headless_);
 }
 
 void MainWindow::rememberRecent(const QString& key, const QString& path) {

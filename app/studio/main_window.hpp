@@ -129,9 +129,6 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] QAction* languageAction(const QString& code) const;
     [[nodiscard]] QMenu* languageMenu() const { return languageMenu_; }
 
-  private slots:
-    void viewFailed(const QString& message);
-
   private:
     // buildMenus' parts, one per menu
     void buildFileMenu();
@@ -155,7 +152,9 @@ class MainWindow : public QMainWindow {
     void retranslate();
     void changeEvent(QEvent* event) override;
     bool decideRows(const QString& source, const QByteArray& csv, const Parameters& parameters);
-    void reportError(const QString& message, bool interactive);
+    /// An error: logged (under `source`; empty: "studio"), in the status bar and, when
+    /// interactive, in a message box.
+    void reportError(const QString& message, bool interactive, const QString& source = {});
     void setStatus(const QString& message);
     [[nodiscard]] std::array<StudioView*, 5> views() const;
     void connectView(StudioView* view);
