@@ -16,6 +16,23 @@
 
 namespace srs::studio {
 
+namespace {
+
+/// The frames of test `id` of the recognition manifest at `testsPath` (the first test when
+/// `id` is empty; none when no test has that id). Throws srs::Error for a bad manifest.
+QStringList testFrames(const QString& testsPath, const QString& id) {
+    QStringList frames;
+    for (const auto& t : readRecognitionManifest(testsPath.toStdString()).tests)
+        if (id.isEmpty() || QString::fromStdString(t.id) == id) {
+            for (const auto& f : t.frames)
+                frames << QString::fromStdString(f.string());
+            break;
+        }
+    return frames;
+}
+
+}  // namespace
+
 bool MainWindow::failPreparing(const QString& message) {
     lastError_ = message;
     setStatus(message);
@@ -80,10 +97,7 @@ bool MainWindow::prepareInspector(const QString& scene, const QString& testsPath
     if (database_->indexOf(name) < 0 && !testsPath.isEmpty()) {  // a test scene by its id
         QStringList frames;
         try {
-            for (const auto& t : readRecognitionManifest(testsPath.toStdString()).tests)
-                if (QString::fromStdString(t.id) == name)
-                    for (const auto& f : t.frames)
-                        frames << QString::fromStdString(f.string());
+            frames = testFrames(testsPath, name);
         } catch (const std::exception& e) {
             return failPreparing(QString::fromStdString(e.what()));
         }
@@ -104,13 +118,7 @@ bool MainWindow::prepareQuery(const QString& scene, const QString& testsPath, in
     QStringList frames;  // a test of --tests by name, else a reference's own frames
     if (!testsPath.isEmpty()) {
         try {
-            const auto manifest = readRecognitionManifest(testsPath.toStdString());
-            for (const auto& t : manifest.tests)
-                if (scene.isEmpty() || QString::fromStdString(t.id) == scene) {
-                    for (const auto& f : t.frames)
-                        frames << QString::fromStdString(f.string());
-                    break;
-                }
+            frames = testFrames(testsPath, scene);
         } catch (const std::exception& e) {
             return failPreparing(QString::fromStdString(e.what()));
         }
