@@ -46,8 +46,10 @@
 #include "studio_test_support.hpp"
 
 using srs::studio::MainWindow;
+using srs::test::closeTo;
 using srs::test::cyanPixels;
 using srs::test::output;
+using srs::test::paintedAt;
 using srs::test::saveShot;
 
 namespace {
@@ -69,6 +71,26 @@ struct Heartbeat {
         timer.start();
     }
 };
+
+/// Where the Why panel's findings table differs from `srs query --json`'s findings (their
+/// number, or a row's code or message, in order); empty when it holds exactly them.
+QString findingsDiffer(const QTableWidget* table, const nlohmann::json& json) {
+    const auto& findings = json["findings"];
+    if (table->rowCount() != int(findings.size()))
+        return QStringLiteral("%1 rows, %2 findings").arg(table->rowCount()).arg(findings.size());
+    for (int r = 0; r < table->rowCount(); ++r) {
+        const auto& f = findings[std::size_t(r)];
+        const QString code = table->item(r, 0)->data(Qt::UserRole).toString();
+        const QString message = table->item(r, 2)->text();
+        if (code.toStdString() != f["code"].get<std::string>() ||
+            message.toStdString() != f["message"].get<std::string>())
+            return QStringLiteral("row %1: %2 \"%3\", the CLI has %4 \"%5\"")
+                .arg(r)
+                .arg(code, message, QString::fromStdString(f["code"].get<std::string>()),
+                     QString::fromStdString(f["message"].get<std::string>()));
+    }
+    return {};
+}
 
 }  // namespace
 
@@ -331,14 +353,12 @@ class StudioViewsTest : public QObject {
         const auto json = nlohmann::json::parse(cli.out.toStdString());
         const auto* why = view->whyPanel();
         const auto* findings = why->findingsTable();
-        QCOMPARE(findings->rowCount(), int(json["findings"].size()));
+        const QString differs = findingsDiffer(findings, json);
+        QVERIFY2(differs.isEmpty(), qPrintable(differs));
         QVERIFY(findings->rowCount() > 0);
         int causeRow = -1, referenceRow = -1;
         for (int r = 0; r < findings->rowCount(); ++r) {
             const auto& f = json["findings"][std::size_t(r)];
-            QCOMPARE(findings->item(r, 0)->data(Qt::UserRole).toString().toStdString(),
-                     f["code"].get<std::string>());
-            QCOMPARE(findings->item(r, 2)->text().toStdString(), f["message"].get<std::string>());
             if (causeRow < 0 && f["severity"] == "cause")
                 causeRow = r;
             if (referenceRow < 0 && f.contains("reference") && f.contains("channel"))
@@ -364,12 +384,8 @@ class StudioViewsTest : public QObject {
         table->scrollToItem(table->item(causeRow, 2));
         QApplication::processEvents();
         const QRect cell = table->visualItemRect(table->item(causeRow, 2));
-        const QImage shot = table->viewport()->grab().toImage();
-        const QColor inside = shot.pixelColor(cell.right() - 3, cell.center().y());
-        const QColor cause = srs::widgets::WhyPanel::causeColour();
-        QVERIFY2(std::abs(inside.red() - cause.red()) < 12 &&
-                     std::abs(inside.green() - cause.green()) < 12 &&
-                     std::abs(inside.blue() - cause.blue()) < 12,
+        const QColor inside = paintedAt(table->viewport(), {cell.right() - 3, cell.center().y()});
+        QVERIFY2(closeTo(inside, srs::widgets::WhyPanel::causeColour(), 12),
                  qPrintable(inside.name()));
         saveShot(window, QStringLiteral("studio_why.png"));
 
@@ -437,17 +453,11 @@ class StudioViewsTest : public QObject {
             QCOMPARE(cli.exitCode, 0);
             const auto json = nlohmann::json::parse(cli.out.toStdString());
             const auto* findings = view->whyPanel()->findingsTable();
-            QCOMPARE(findings->rowCount(), int(json["findings"].size()));
-            bool found = false;
-            for (int r = 0; r < findings->rowCount(); ++r) {
-                const auto& f = json["findings"][std::size_t(r)];
-                QCOMPARE(findings->item(r, 0)->data(Qt::UserRole).toString().toStdString(),
-                         f["code"].get<std::string>());
-                QCOMPARE(findings->item(r, 2)->text().toStdString(),
-                         f["message"].get<std::string>());
-                found = found || f["code"] == c.mustHave;
-            }
-            QVERIFY2(found, c.mustHave);
+            const QString differs = findingsDiffer(findings, json);
+            QVERIFY2(differs.isEmpty(), qPrintable(differs));
+            QVERIFY2(std::any_of(json["findings"].begin(), json["findings"].end(),
+                                 [&](const auto& f) { return f["code"] == c.mustHave; }),
+                     c.mustHave);
         }
     }
 
@@ -605,12 +615,9 @@ class StudioViewsTest : public QObject {
         log->list()->scrollToItem(row);
         QApplication::processEvents();
         const QRect rect = log->list()->visualItemRect(row);
-        const QImage shot = log->list()->viewport()->grab().toImage();
-        const QColor seen = shot.pixelColor(rect.right() - 4, rect.center().y());
-        const QColor want = srs::studio::SessionLog::warningColour();
-        QVERIFY2(std::abs(seen.red() - want.red()) < 12 &&
-                     std::abs(seen.green() - want.green()) < 12 &&
-                     std::abs(seen.blue() - want.blue()) < 12,
+        const QColor seen =
+            paintedAt(log->list()->viewport(), {rect.right() - 4, rect.center().y()});
+        QVERIFY2(closeTo(seen, srs::studio::SessionLog::warningColour(), 12),
                  qPrintable(seen.name()));
         saveShot(window, QStringLiteral("studio_log.png"));
     }

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <thread>
 
@@ -74,6 +75,34 @@ srs::ErrorKind openErrorKind(const fs::path& p, std::string* message = nullptr) 
         return e.kind();
     }
     return srs::ErrorKind::Internal;  // no error
+}
+
+/// Runs body(w) in `processes` forked children at once, w = 0 .. processes - 1; each
+/// child exits with body's result, or 1 after printing what it threw. Returns the exit
+/// codes in order (-1 for a child that did not exit normally or could not be forked).
+std::vector<int> exitCodesOfProcesses(int processes, const std::function<int(int)>& body) {
+    std::vector<pid_t> children;
+    for (int w = 0; w < processes; ++w) {
+        const pid_t child = ::fork();
+        if (child == 0) {
+            int code = 0;
+            try {
+                code = body(w);
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "process %d: %s\n", w, e.what());
+                code = 1;
+            }
+            ::_exit(code);
+        }
+        children.push_back(child);
+    }
+    std::vector<int> codes;
+    for (const pid_t child : children) {
+        int status = 0;
+        const bool exited = child > 0 && ::waitpid(child, &status, 0) == child && WIFEXITED(status);
+        codes.push_back(exited ? WEXITSTATUS(status) : -1);
+    }
+    return codes;
 }
 
 }  // namespace
@@ -426,31 +455,15 @@ TEST(ReferenceDatabase, ConcurrentWritersInSeveralProcessesAllCommit) {
     const auto path = dir / "shared.srsdb";
     { auto db = srs::ReferenceDatabase::create(path); }
     constexpr int kWriters = 4, kScenesEach = 6;
-    std::vector<pid_t> children;
-    for (int w = 0; w < kWriters; ++w) {
-        const pid_t child = ::fork();
-        ASSERT_GE(child, 0);
-        if (child == 0) {
-            int code = 0;
-            try {
-                auto db = srs::ReferenceDatabase::open(path);
-                for (int i = 0; i < kScenesEach; ++i)
-                    db.addScene(makeScene("w" + std::to_string(w) + "_" + std::to_string(i), 200,
-                                          static_cast<std::uint64_t>(w * 100 + i)));
-            } catch (const std::exception& e) {
-                std::fprintf(stderr, "writer %d: %s\n", w, e.what());
-                code = 1;
-            }
-            ::_exit(code);
-        }
-        children.push_back(child);
-    }
-    for (const pid_t child : children) {
-        int status = 0;
-        ::waitpid(child, &status, 0);
-        ASSERT_TRUE(WIFEXITED(status));
-        EXPECT_EQ(WEXITSTATUS(status), 0) << "a writer failed (its message is on stderr)";
-    }
+    const auto codes = exitCodesOfProcesses(kWriters, [&](int w) {
+        auto db = srs::ReferenceDatabase::open(path);
+        for (int i = 0; i < kScenesEach; ++i)
+            db.addScene(makeScene("w" + std::to_string(w) + "_" + std::to_string(i), 200,
+                                  static_cast<std::uint64_t>(w * 100 + i)));
+        return 0;
+    });
+    for (const int code : codes)
+        EXPECT_EQ(code, 0) << "a writer failed (its message is on stderr)";
     auto db = srs::ReferenceDatabase::open(path);  // runs quick_check
     EXPECT_EQ(db.listScenes().size(), static_cast<std::size_t>(kWriters * kScenesEach));
 }
@@ -468,35 +481,20 @@ TEST(ReferenceDatabase, ReadersOpeningBesideOthersNeverFailLocked) {
         db.addScene(makeScene("first", 50, 1));
     }
     constexpr int kProcesses = 4, kRounds = 60;
-    std::vector<pid_t> children;
-    for (int w = 0; w < kProcesses; ++w) {
-        const pid_t child = ::fork();
-        ASSERT_GE(child, 0);
-        if (child == 0) {
-            int code = 0;
-            try {
-                for (int i = 0; i < kRounds; ++i) {
-                    auto db = srs::ReferenceDatabase::open(path);
-                    if (w == 0 && i % 10 == 0)  // one of them writes now and then
-                        db.addScene(makeScene("w" + std::to_string(i), 50,
-                                              static_cast<std::uint64_t>(100 + i)));
-                    if (db.listScenes().empty())
-                        code = 2;
-                }
-            } catch (const std::exception& e) {
-                std::fprintf(stderr, "process %d: %s\n", w, e.what());
-                code = 1;
-            }
-            ::_exit(code);
+    const auto codes = exitCodesOfProcesses(kProcesses, [&](int w) {
+        int code = 0;
+        for (int i = 0; i < kRounds; ++i) {
+            auto db = srs::ReferenceDatabase::open(path);
+            if (w == 0 && i % 10 == 0)  // one of them writes now and then
+                db.addScene(
+                    makeScene("w" + std::to_string(i), 50, static_cast<std::uint64_t>(100 + i)));
+            if (db.listScenes().empty())
+                code = 2;
         }
-        children.push_back(child);
-    }
-    for (const pid_t child : children) {
-        int status = 0;
-        ::waitpid(child, &status, 0);
-        ASSERT_TRUE(WIFEXITED(status));
-        EXPECT_EQ(WEXITSTATUS(status), 0) << "a reader failed (its message is on stderr)";
-    }
+        return code;
+    });
+    for (const int code : codes)
+        EXPECT_EQ(code, 0) << "a reader failed (its message is on stderr)";
     auto db = srs::ReferenceDatabase::open(path);
     EXPECT_EQ(db.listScenes().size(), 1u + kRounds / 10);
 }
