@@ -182,13 +182,12 @@ void InspectorView::inspectFrames(const QStringList& frames, const QString& labe
     }
     startInspection(
         std::move(paths), label,
-        database_ && !database_->scenes.empty() ? database_->parameters(0) : Parameters{});
-    pendingStage_ = stage;  // after startInspection, which clears it
+        database_ && !database_->scenes.empty() ? database_->parameters(0) : Parameters{}, stage);
 }
 
 void InspectorView::startInspection(std::vector<std::string> frames, const QString& name,
-                                    const Parameters& parameters) {
-    pendingStage_.clear();
+                                    const Parameters& parameters, const QString& stage) {
+    pendingStage_ = stage;
     busy_ = true;
     lastError_.clear();
     title_->setText(tr("%1 — encoding…").arg(name));

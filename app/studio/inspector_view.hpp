@@ -59,8 +59,9 @@ class InspectorView : public StudioView {
     [[nodiscard]] QString sceneText(int index) const;
     void showPicture(int row);
     void done(SceneInspection result);
+    /// Encodes `frames` in the background; `stage` (a picture's title) is shown when done.
     void startInspection(std::vector<std::string> frames, const QString& name,
-                         const Parameters& parameters);
+                         const Parameters& parameters, const QString& stage = {});
     void synchronise(srs::widgets::ImageView* from, srs::widgets::ImageView* to);
 
     std::shared_ptr<const StudioDatabase> database_;
