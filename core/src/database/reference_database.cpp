@@ -382,27 +382,27 @@ std::string sceneKey(sqlite3* db, const std::filesystem::path& file, std::int64_
     return sceneKeyOf(id, s.text(0), s.text(1), s.integer(2), s.integer(3) != 0, s.text(4));
 }
 
-void writeShortlistVector(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
+/// Stores scene `id`'s vector; false (nothing stored) when there is no such scene.
+bool writeShortlistVector(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
                           const std::string& vocabularyHash, const std::vector<float>& vector) {
     const std::string key = sceneKey(db, file, id);
+    if (key.empty())
+        return false;
     Statement s(db, file,
                 "INSERT OR REPLACE INTO shortlist_vectors(scene_id, vocabulary_hash, vector, "
                 "scene_key) VALUES (?,?,?,?)");
     s.bind(1, id).bind(2, vocabularyHash).bindBlob(3, vector.data(), vector.size() * sizeof(float));
     s.bind(4, key);
     s.step();
+    return true;
 }
 
 /// The vectors of the scenes that (still) exist; a removed scene's vector is skipped.
 void writeVectorsOfExistingScenes(sqlite3* db, const std::filesystem::path& file,
                                   const std::string& vocabularyHash,
                                   const std::vector<ShortlistVector>& vectors) {
-    for (const auto& v : vectors) {
-        Statement exists(db, file, "SELECT 1 FROM scenes WHERE id = ?");
-        exists.bind(1, v.sceneId);
-        if (exists.step())
-            writeShortlistVector(db, file, v.sceneId, vocabularyHash, v.vector);
-    }
+    for (const auto& v : vectors)
+        (void)writeShortlistVector(db, file, v.sceneId, vocabularyHash, v.vector);
 }
 
 }  // namespace
@@ -738,8 +738,8 @@ void ReferenceDatabase::updateShortlistVector(std::int64_t id, const SceneCell& 
         return;  // a damaged index never blocks a scene; the query rebuilds or refuses it
     }
     if (vocabulary)
-        writeShortlistVector(db_.get(), path_, id, hashHex(vocabulary->hash()),
-                             vocabulary->describe(cell));
+        (void)writeShortlistVector(db_.get(), path_, id, hashHex(vocabulary->hash()),
+                                   vocabulary->describe(cell));
 }
 
 std::optional<VladVocabulary> ReferenceDatabase::shortlistVocabulary() const {
