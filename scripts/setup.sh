@@ -27,7 +27,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev libeigen3-dev libvtk9-dev libsqlite3-dev
   libglew-dev libegl-dev libgl1-mesa-dri fonts-dejavu-core xvfb xauth opencv-doc
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
-  libjpeg62-turbo-dev clang libclang-rt-14-dev
+  libjpeg62-turbo-dev clang libclang-rt-14-dev clang-tidy
 )
 
 missing=()

@@ -39,8 +39,8 @@ srs_add_core_tests(evaluation srs_core)
 srs_add_core_tests(session srs_core)
 
 # clang-tidy over core with the committed .clang-tidy (cmake/check_tidy.cmake). It needs a
-# clang compile database and Debian's clang-tidy-14 package, which the setup does not
-# install: the test exists where both are (the sanitize tree of a machine that has it).
+# clang compile database and Debian's clang-tidy package, which scripts/setup.sh installs:
+# the test exists where both are (the sanitize tree of the test command).
 find_program(SRS_RUN_CLANG_TIDY NAMES run-clang-tidy-14 run-clang-tidy)
 if(SRS_RUN_CLANG_TIDY AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_EXPORT_COMPILE_COMMANDS)
   add_test(NAME tidy_check

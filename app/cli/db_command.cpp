@@ -91,23 +91,13 @@ void addDistractors(const DbOptions& o) {
     Parameters parameters = parametersFromOption(o.params);
     parameters.features.threads = 1;  // one scene per worker
     auto db = ReferenceDatabase::open(o.db);
-    std::vector<std::filesystem::path> roots(o.from.begin(), o.from.end());
-    std::vector<cv::Mat> sources;
-    std::vector<std::string> sourceNames;
-    for (const auto& f : imageFilesUnder(roots)) {
-        try {
-            sources.push_back(readImage(f, ImageLimits::from(parameters.image)).bgr);
-            sourceNames.push_back(f.string());
-        } catch (const Error& e) {
-            std::cerr << "srs db add-distractors: warning: skipped " << e.what() << '\n';
-        }
-    }
-    if (sources.empty())
-        throwBadInput("srs db add-distractors: no readable image under the --from folders");
-    const std::string prefix = "distractor-" + std::to_string(o.seed) + "-";
+    const auto sources =
+        readDistractorSources({o.from.begin(), o.from.end()}, ImageLimits::from(parameters.image));
+    for (const auto& s : sources.skipped)
+        std::cerr << "srs db add-distractors: warning: " << s << '\n';
     std::vector<std::size_t> todo;
     for (std::size_t i = 0; i < o.count; ++i)
-        if (!db.findScene(prefix + std::to_string(i)))
+        if (!db.findScene(distractorName(o.seed, i)))
             todo.push_back(i);
     ProgressLine progress("srs db add-distractors: encoding", todo.size());
     const int workers = resolveThreadCount(o.threads);
@@ -118,13 +108,12 @@ void addDistractors(const DbOptions& o) {
         std::vector<NewScene> scenes(n);
         detail::parallelFor(n, workers, [&](std::size_t j) {
             const std::size_t i = todo[start + j];
-            auto view = distractorView(sources, o.seed, i);
+            auto view = distractorView(sources.images, o.seed, i);
             SceneCapture capture;
             capture.f1 = view.image;
             const auto encoded = encodeScene(capture, parameters);
-            const std::string name = prefix + std::to_string(i);
-            const std::filesystem::path source = sourceNames[view.source];
-            scenes[j] = newSceneOf(name, "distractor:" + source.stem().string(), capture,
+            const std::filesystem::path& source = sources.files[view.source];
+            scenes[j] = newSceneOf(distractorName(o.seed, i), distractorPlace(source), capture,
                                    encoded.cell, {"distractor"}, parameters);
             scenes[j].notes = "distractor " + std::to_string(i) + " of seed " +
                               std::to_string(o.seed) + ": " + source.string() + ", " + view.recipe;
@@ -135,7 +124,7 @@ void addDistractors(const DbOptions& o) {
         }
     }
     std::cout << "added " << todo.size() << " distractors (" << o.count - todo.size()
-              << " there already) from " << sources.size() << " images -> " << o.db << " ("
+              << " there already) from " << sources.images.size() << " images -> " << o.db << " ("
               << db.sceneCount() << " scenes)\n";
 }
 

@@ -1,14 +1,20 @@
 // srs evaluate <manifest.json> [--iterations N] [--variants LIST|all] [--json out.json]
 //   [--markdown out.md] [--plot out.png] [--threads T] [--params p.json]:
 // the experiments of thesis chapter 7 on a recognition manifest.
+#include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "srs/database/distractors.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
@@ -23,9 +29,12 @@ struct EvaluateOptions {
     JsonOption json;
     std::string distractors;
     std::size_t distractorCount = 0;
+    std::vector<std::string> distractorsFrom;
+    std::uint64_t distractorSeed = 7;
     bool shortlist = false;
     int iterations = -1;
     int threads = 0;
+    double maxMinutes = 0;  ///< 0: no deadline
 };
 
 cv::Mat plotCurves(const EvaluationResult& r) {
@@ -79,6 +88,13 @@ cv::Mat plotCurves(const EvaluationResult& r) {
     return img;
 }
 
+/// --distractors N (digits, and no such file): a count of distractors to make.
+bool isCount(const std::string& s) {
+    return !s.empty() && s.size() <= 9 &&
+           std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); }) &&
+           !std::filesystem::exists(s);
+}
+
 void runEvaluate(const EvaluateOptions& o) {
     const Parameters base = parametersFromOption(o.params);
     const auto manifest = readRecognitionManifest(o.manifest);
@@ -100,7 +116,22 @@ void runEvaluate(const EvaluateOptions& o) {
         if (done == total)
             line->reset();
     };
-    if (!o.distractors.empty()) {
+    if (isCount(o.distractors)) {
+        // N distractors made now, as srs db add-distractors would add them
+        if (o.distractorsFrom.empty())
+            throwBadInput("srs evaluate: --distractors " + o.distractors +
+                          " makes the distractors from images: give them with --distractors-from "
+                          "DIR...");
+        const auto sources = readDistractorSources(
+            {o.distractorsFrom.begin(), o.distractorsFrom.end()}, ImageLimits::from(base.image));
+        for (const auto& s : sources.skipped)
+            std::cerr << "srs evaluate: warning: " << s << '\n';
+        const std::size_t count = std::stoull(o.distractors);
+        ProgressLine progress("srs evaluate: encoding distractors", count);
+        options.distractors = encodeDistractorReferences(
+            sources, o.distractorSeed, count, base, o.threads,
+            [&](std::size_t done, std::size_t) { progress.update(done); });
+    } else if (!o.distractors.empty()) {
         // the distractor scenes of a database (srs db add-distractors), in id order
         const auto db = ReferenceDatabase::open(o.distractors);
         std::vector<std::string> skipped;
@@ -117,7 +148,25 @@ void runEvaluate(const EvaluateOptions& o) {
                           std::to_string(o.distractorCount));
     }
     options.shortlist = o.shortlist;
-    const auto result = evaluateRecognition(manifest, base, options);
+    if (o.maxMinutes > 0) {
+        const auto deadline = std::chrono::steady_clock::now() +
+                              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double, std::ratio<60>>(o.maxMinutes));
+        options.stopRequested = [deadline] { return std::chrono::steady_clock::now() > deadline; };
+    }
+    const auto result = [&] {
+        try {
+            return evaluateRecognition(manifest, base, options);
+        } catch (const Error& e) {
+            if (options.stopRequested && options.stopRequested()) {
+                std::ostringstream message;
+                message << "srs evaluate: --max-minutes " << o.maxMinutes << " passed: " << e.what()
+                        << " (nothing written)";
+                throwBadInput(message.str());
+            }
+            throw;
+        }
+    }();
     // everything computed: now write (a failure above writes nothing)
     if (o.json.given() && !o.json.toStdout())
         writeTextFile(o.json.file, evaluationToJson(result) + "\n");
@@ -152,10 +201,21 @@ void setupEvaluate(CLI::App& app) {
     sub->add_option("--plot", o->plot, "write the precision-recall curves as PNG");
     sub->add_option("--threads", o->threads, "worker threads (0: all)")->check(CLI::Range(0, 256));
     sub->add_option("--distractors", o->distractors,
-                    "a database whose scenes are added to the references as distractors (srs db "
-                    "add-distractors; encoded with the same parameters)");
+                    "DB: a database whose scenes are added to the references as distractors (srs "
+                    "db add-distractors; encoded with the same parameters); or N: N distractors "
+                    "made now from the images of --distractors-from, as add-distractors makes "
+                    "them");
     sub->add_option("--distractor-count", o->distractorCount,
-                    "only the first N scenes of --distractors (default: all)");
+                    "only the first N scenes of the --distractors database (default: all)");
+    sub->add_option("--distractors-from", o->distractorsFrom,
+                    "folders or image files to take the views of --distractors N from");
+    sub->add_option("--distractor-seed", o->distractorSeed,
+                    "seed of the views of --distractors N (default 7)")
+        ->check(seedValidator());
+    sub->add_option("--max-minutes", o->maxMinutes,
+                    "stop when the evaluation has run this long, with exit 2 and no output "
+                    "(default: no limit)")
+        ->check(CLI::Range(0.0, 1e6));
     sub->add_flag("--shortlist", o->shortlist,
                   "compare each test only with the shortlist.k references its VLAD vector ranks "
                   "first (docs/scale.md)");

@@ -286,6 +286,66 @@ class CliPipelineTest : public QObject {
                     .exitCode != 0);
     }
 
+    void evaluateMakesDistractorsAsAddDistractorsDoes() {
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        const QString manifest = dir.filePath(QStringLiteral("m.json"));
+        {
+            QFile m(manifest);
+            QVERIFY(m.open(QIODevice::WriteOnly));
+            m.write(QStringLiteral(R"({"kind": "recognition",
+                "references": [{"id": "box", "frames": ["%1"]}, {"id": "graf", "frames": ["%2"]}],
+                "tests": [{"id": "t1", "frames": ["%3"], "expect": "box"},
+                          {"id": "t2", "frames": ["%4"], "expect": null}]})")
+                        .arg(sample("box.png"), sample("graf1.png"), sample("box_in_scene.png"),
+                             sample("fruits.jpg"))
+                        .toUtf8());
+        }
+        // views of the tests' own images: a distractor can win, so its name must agree too
+        const QStringList from = {QStringLiteral("--distractors-from"), sample("box_in_scene.png"),
+                                  sample("fruits.jpg")};
+        const QString db = dir.filePath(QStringLiteral("d.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add-distractors"), db,
+                      QStringLiteral("--count"), QStringLiteral("4"), QStringLiteral("--seed"),
+                      QStringLiteral("7"), QStringLiteral("--from"), sample("box_in_scene.png"),
+                      sample("fruits.jpg")})
+                     .exitCode,
+                 0);
+        const auto evaluate = [&](QStringList extra) {
+            const auto r = srs(QStringList{QStringLiteral("evaluate"), manifest,
+                                           QStringLiteral("--iterations"), QStringLiteral("2"),
+                                           QStringLiteral("--json")} +
+                               extra);
+            return std::make_pair(r, QJsonDocument::fromJson(r.out).object());
+        };
+        const auto [made, madeJson] =
+            evaluate(QStringList{QStringLiteral("--distractors"), QStringLiteral("4")} + from);
+        QVERIFY2(made.exitCode == 0, made.err.constData());
+        QVERIFY(made.err.contains("encoding distractors"));
+        QCOMPARE(madeJson.value("distractors").toInt(), 4);
+        const auto [stored, storedJson] = evaluate({QStringLiteral("--distractors"), db});
+        QCOMPARE(stored.exitCode, 0);
+        QCOMPARE(storedJson.value("distractors").toInt(), 4);
+        // the same four scenes: every test decided and matched alike, with the same scores
+        const auto scenes = madeJson.value("scenes").toArray();
+        QCOMPARE(scenes.size(), 2);
+        QCOMPARE(scenes, storedJson.value("scenes").toArray());
+        const auto variant = [](const QJsonObject& j) {
+            return j.value("variants").toObject().value("srs").toObject();
+        };
+        QVERIFY(!variant(madeJson).isEmpty());
+        for (const char* key : {"P_acc", "P_rej", "P_overall", "auc"})
+            QCOMPARE(variant(madeJson).value(QLatin1String(key)),
+                     variant(storedJson).value(QLatin1String(key)));
+        // a count needs images to make the distractors from
+        const auto [none, noneJson] =
+            evaluate({QStringLiteral("--distractors"), QStringLiteral("4")});
+        QCOMPARE(none.exitCode, 2);
+        QVERIFY2(none.err.contains("--distractors-from"), none.err.constData());
+    }
+
     void queryExplainsItsCauseAndCounterfactuals() {
         if (!haveSamples())
             QSKIP("opencv-doc samples are not installed");

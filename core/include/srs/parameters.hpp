@@ -55,6 +55,12 @@ void validate(const Parameters& p);
 /// features.ransac_max_trials): at most a few seconds of fits per encoding (docs/reliability.md).
 inline constexpr long long kMaxRansacTrials = 100000;
 
+/// The most saliency work per frame: saliency.working_width × working_height ×
+/// (n2_iterations + roi_max_iterations), the working pixels times the passes over them
+/// (N2's iterations and the ROI search's). 24 passes at 4096×4096, a few seconds per
+/// frame (docs/reliability.md); the thesis's 512×384 × (3 + 12) is 0.7 % of it.
+inline constexpr long long kMaxSaliencyPassPixels = 24LL * 4096 * 4096;
+
 /// 64-bit FNV-1a hash of the parameters that change an encoding (saliency,
 /// features except threads, depth): equal hashes mean a cached encoding is reusable.
 [[nodiscard]] std::uint64_t encodingHash(const Parameters& p);

@@ -7,7 +7,12 @@
 #include <random>
 #include <set>
 
+#include <mutex>
+
 #include "srs/error.hpp"
+#include "srs/features/surf.hpp"
+#include "srs/parallel_for.hpp"
+#include "srs/scene/scene_encoder.hpp"
 #include "srs/seed_mixing.hpp"
 
 namespace srs {
@@ -79,6 +84,53 @@ std::vector<std::filesystem::path> imageFilesUnder(
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+DistractorSources readDistractorSources(const std::vector<std::filesystem::path>& roots,
+                                        const ImageLimits& limits) {
+    DistractorSources sources;
+    for (const auto& f : imageFilesUnder(roots)) {
+        try {
+            sources.images.push_back(readImage(f, limits).bgr);
+            sources.files.push_back(f);
+        } catch (const Error& e) {
+            sources.skipped.push_back(std::string("skipped ") + e.what());
+        }
+    }
+    if (sources.images.empty())
+        throwBadInput("distractors: no readable image under the --from folders");
+    return sources;
+}
+
+std::string distractorName(std::uint64_t seed, std::size_t index) {
+    return "distractor-" + std::to_string(seed) + "-" + std::to_string(index);
+}
+
+std::string distractorPlace(const std::filesystem::path& sourceFile) {
+    return "distractor:" + sourceFile.stem().string();
+}
+
+std::vector<ReferenceScene> encodeDistractorReferences(
+    const DistractorSources& sources, std::uint64_t seed, std::size_t count,
+    const Parameters& parameters, int threads,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
+    Parameters single = parameters;
+    single.features.threads = 1;  // one scene per worker
+    std::vector<ReferenceScene> out(count);
+    std::size_t done = 0;
+    std::mutex progressMutex;
+    detail::parallelFor(count, resolveThreadCount(threads), [&](std::size_t i) {
+        const auto view = distractorView(sources.images, seed, i);
+        SceneCapture capture;
+        capture.f1 = view.image;
+        out[i] = {distractorName(seed, i), distractorPlace(sources.files[view.source]),
+                  encodeScene(capture, single).cell};
+        const std::lock_guard lock(progressMutex);
+        ++done;
+        if (progress)
+            progress(done, count);
+    });
     return out;
 }
 

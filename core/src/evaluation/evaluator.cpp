@@ -53,15 +53,25 @@ void parallelFor(std::size_t n, int threads, F f) {
     detail::parallelFor(n, resolveThreadCount(threads), f);
 }
 
+/// Throws the Error of a stopped evaluation when `stop` says so.
+void throwIfStopped(const std::function<bool()>& stop, const std::string& stage,
+                    const std::atomic<std::size_t>& done, std::size_t total) {
+    if (stop && stop())
+        throwBadInput("the evaluation was stopped while " + stage + ", after " +
+                      std::to_string(done.load()) + " of " + std::to_string(total) + "; no result");
+}
+
 std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& scenes,
                                     const Parameters& parameters, const EncodingOptions& options,
-                                    int threads, const std::function<void(std::size_t)>& done) {
+                                    int threads, const std::function<void(std::size_t)>& done,
+                                    const std::function<bool()>& stop) {
     std::vector<EncodedScene> out(scenes.size());
     Parameters single = parameters;
     single.features.threads = 1;  // parallel over scenes instead
     std::atomic<std::size_t> finished{0};
     const auto caller = std::this_thread::get_id();  // progress is told from here only
     parallelFor(scenes.size(), threads, [&](std::size_t i) {
+        throwIfStopped(stop, "encoding", finished, scenes.size());
         const auto& s = *scenes[i];
         const auto start = std::chrono::steady_clock::now();
         SceneCapture capture;
@@ -148,7 +158,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         encodings[key] = encodeAll(
             scenes, v.rule == DecisionRule::BagOfWords ? parameters : variantParametersOf[vi], eo,
             options.threads,
-            [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); });
+            [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); },
+            options.stopRequested);
         std::vector<double> ms;
         for (const auto& e : encodings[key])
             ms.push_back(e.ms);
@@ -218,6 +229,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         std::atomic<std::size_t> done{0};
         const auto caller = std::this_thread::get_id();  // progress is told from here only
         parallelFor(nRuns, options.threads, [&](std::size_t i) {
+            throwIfStopped(options.stopRequested, "matching (" + key + ")", done, nRuns);
             const std::size_t t = i / static_cast<std::size_t>(nIter);
             const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
             const auto start = std::chrono::steady_clock::now();
@@ -316,6 +328,8 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             std::atomic<std::size_t> done{0};
             const std::size_t total = runs.size();
             parallelFor(total, options.threads, [&](std::size_t i) {
+                throwIfStopped(options.stopRequested, "deciding (" + variant.name + ")", done,
+                               total);
                 const std::size_t t = i / static_cast<std::size_t>(nIter);
                 const SceneCell& test = enc[nRef + t].cell;
                 const auto& which = comparedOf.at(encodingKey)[t];

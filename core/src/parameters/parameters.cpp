@@ -342,6 +342,18 @@ void validate(const Parameters& p) {
                                      p.features.ransacMaxTrials) +
                       ") must not exceed " + std::to_string(kMaxRansacTrials) +
                       ": more does not finish in seconds");
+    // saliency's work, capped likewise: working pixels x the passes of N2 and the ROI search
+    const long long saliencyWork = static_cast<long long>(s.workingWidth) * s.workingHeight *
+                                   (s.n2Iterations + s.roiMaxIterations);
+    if (saliencyWork > kMaxSaliencyPassPixels)
+        throwBadInput(
+            "parameters: saliency.working_width × working_height × (n2_iterations + "
+            "roi_max_iterations) (" +
+            std::to_string(s.workingWidth) + " × " + std::to_string(s.workingHeight) + " × " +
+            std::to_string(s.n2Iterations + s.roiMaxIterations) + " = " +
+            std::to_string(saliencyWork) + ") must not exceed " +
+            std::to_string(kMaxSaliencyPassPixels) +
+            " (24 passes at 4096 × 4096): more does not finish in seconds");
     if (p.features.keypointBudgetMin > 0 && p.features.keypointBudgetMax > 0 &&
         p.features.keypointBudgetMin > p.features.keypointBudgetMax)
         throwBadInput("parameters: features.keypoint_budget_min (" +

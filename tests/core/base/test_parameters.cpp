@@ -136,6 +136,30 @@ TEST(Parameters, RansacWorkIsCapped) {
     }
 }
 
+// Saliency's passes over its working pixels are capped like RANSAC's trials: 24 passes at
+// 4096 x 4096 are allowed (3.4-6 s a frame here, docs/reliability.md), 25 are not, and the
+// thesis's 512 x 384 may take every N2 iteration and ROI pass their ranges allow (100 + 1000).
+TEST(Parameters, SaliencyWorkIsCapped) {
+    EXPECT_NO_THROW((void)srs::parametersFromJson(
+        R"({"saliency": {"working_width": 4096, "working_height": 4096, "n2_iterations": 12,
+                         "roi_max_iterations": 12}})",
+        "p.json"));
+    EXPECT_NO_THROW((void)srs::parametersFromJson(
+        R"({"saliency": {"n2_iterations": 100, "roi_max_iterations": 1000}})", "p.json"));
+    try {
+        (void)srs::parametersFromJson(
+            R"({"saliency": {"working_width": 4096, "working_height": 4096, "n2_iterations": 13,
+                             "roi_max_iterations": 12}})",
+            "p.json");
+        FAIL() << "accepted 25 passes at 4096 x 4096";
+    } catch (const srs::Error& e) {
+        const std::string m = e.what();
+        for (const char* part :
+             {"n2_iterations", "roi_max_iterations", "4096 × 4096 × 25", "419430400", "402653184"})
+            EXPECT_NE(m.find(part), std::string::npos) << part << " not in: " << m;
+    }
+}
+
 // The SURF-flow profile (the depth of the thesis, and of srs before issue 20)
 // differs from the defaults in exactly the flow source, the unreliable rows and the
 // descriptors' storage (float32, as before issue 18).

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <atomic>
 
 #include <filesystem>
 #include <fstream>
@@ -133,6 +134,45 @@ TEST(Evaluator, FramesOfDifferentSizesNameTheScene) {
         EXPECT_NE(std::string(e.what()).find("\"odd\""), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("different sizes"), std::string::npos) << e.what();
     }
+}
+
+// A stop request (srs evaluate --max-minutes) ends the evaluation in the stage it
+// comes in, naming the stage and how far it got, and gives no result.
+TEST(Evaluator, AStopRequestEndsTheStageItComesIn) {
+    Dataset data;
+    const auto manifest = srs::readRecognitionManifest(data.manifest());
+    const std::size_t scenes = manifest.references.size() + manifest.tests.size();
+    srs::EvaluationOptions options;
+    options.iterations = 2;
+    options.threads = 1;
+    std::atomic<std::size_t> asked{0};
+    const auto stopAfter = [&](std::size_t n) {
+        asked = 0;
+        options.stopRequested = [&asked, n] { return ++asked > n; };
+    };
+    const auto message = [&] {
+        try {
+            (void)srs::evaluateRecognition(manifest, srs::Parameters{}, options);
+        } catch (const srs::Error& e) {
+            EXPECT_EQ(e.kind(), srs::ErrorKind::BadInput);
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    stopAfter(0);  // at once: before the first scene is encoded
+    EXPECT_EQ(message(), "the evaluation was stopped while encoding, after 0 of " +
+                             std::to_string(scenes) + "; no result");
+    stopAfter(2);  // one thread: two scenes encoded, then the stop
+    EXPECT_EQ(message(), "the evaluation was stopped while encoding, after 2 of " +
+                             std::to_string(scenes) + "; no result");
+    // every scene encoded and one (test, run) matched: the stop comes in the matching
+    stopAfter(scenes + 1);
+    EXPECT_EQ(message(), "the evaluation was stopped while matching (srs), after 1 of " +
+                             std::to_string(manifest.tests.size() * 2) + "; no result");
+    // asked once per scene, (test, run) and decision, and never stopping: the full result
+    stopAfter(1000000);
+    EXPECT_EQ(srs::evaluateRecognition(manifest, srs::Parameters{}, options).variants.size(), 1U);
+    EXPECT_EQ(asked.load(), scenes + 2 * 2 * manifest.tests.size());
 }
 
 // The evaluator matches each (test, run) once per encoding and decides every

@@ -5,9 +5,14 @@
 // single-frame scene. Distractor i depends only on (the source list, seed, i).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
+
+#include "srs/image/image_io.hpp"
+#include "srs/parameters.hpp"
+#include "srs/scene/scene_query.hpp"
 
 namespace srs {
 
@@ -29,5 +34,29 @@ struct DistractorView {
 /// Throws Error(BadInput) naming a root that does not exist.
 [[nodiscard]] std::vector<std::filesystem::path> imageFilesUnder(
     const std::vector<std::filesystem::path>& roots);
+
+/// The readable images of imageFilesUnder(roots), to take distractor views of.
+struct DistractorSources {
+    std::vector<cv::Mat> images;               ///< BGR
+    std::vector<std::filesystem::path> files;  ///< the file of images[i]
+    std::vector<std::string> skipped;          ///< a sentence naming each unreadable file
+};
+/// Throws Error(BadInput) when no image under `roots` can be read.
+[[nodiscard]] DistractorSources readDistractorSources(
+    const std::vector<std::filesystem::path>& roots, const ImageLimits& limits);
+
+/// Distractors 0 .. count-1 of `seed`, encoded with `parameters` as single-frame
+/// references in memory (for srs evaluate --distractors N): named
+/// distractor-SEED-i with the place distractor:<source stem>, the same names and
+/// cells as srs db add-distractors gives. One scene per worker; `progress(done,
+/// count)` after each.
+[[nodiscard]] std::vector<ReferenceScene> encodeDistractorReferences(
+    const DistractorSources& sources, std::uint64_t seed, std::size_t count,
+    const Parameters& parameters, int threads,
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The name and the place of distractor `index` of `seed` from `sourceFile`.
+[[nodiscard]] std::string distractorName(std::uint64_t seed, std::size_t index);
+[[nodiscard]] std::string distractorPlace(const std::filesystem::path& sourceFile);
 
 }  // namespace srs

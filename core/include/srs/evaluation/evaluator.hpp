@@ -29,6 +29,10 @@ struct EvaluationOptions {
     bool shortlist = false;
     /// progress(stage, done, total), from the calling thread
     std::function<void(const std::string&, std::size_t, std::size_t)> progress;
+    /// Asked before each scene's encoding, each (test, run)'s matching and each decision,
+    /// from any worker: true stops the evaluation, which then throws Error(BadInput)
+    /// naming the stage and how far it got (srs evaluate --max-minutes). Empty: never.
+    std::function<bool()> stopRequested;
 };
 
 struct SceneOutcome {
