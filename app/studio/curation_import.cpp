@@ -220,7 +220,9 @@ void CurationView::importDone(ImportOutcome out) {
                                 tr("Import %n scene(s)", nullptr, int(handles.size()))));
     candidates_.clear();
     pages_->setCurrentIndex(0);
-    emit databaseChanged(session_->path());
+    std::vector<std::int64_t> changed = session_->takeTouched();
+    changed.insert(changed.end(), out.ids.begin(), out.ids.end());
+    emit databaseChanged(session_->path(), changed);
     const QString message = out.stopped ? tr("Import cancelled after %n scene(s); those are kept",
                                              nullptr, int(out.ids.size()))
                                         : tr("Imported %n scene(s)", nullptr, int(out.ids.size()));

@@ -28,7 +28,14 @@ CurationSession::Handle CurationSession::handle(std::int64_t id) {
     return h;
 }
 
+std::vector<std::int64_t> CurationSession::takeTouched() {
+    std::vector<std::int64_t> out(touched_.begin(), touched_.end());
+    touched_.clear();
+    return out;
+}
+
 void CurationSession::setField(const Handle& scene, SceneField field, const std::string& value) {
+    touched_.insert(*scene);
     switch (field) {
         case SceneField::Name:
             database_.renameScene(*scene, value);
@@ -46,22 +53,21 @@ void CurationSession::setField(const Handle& scene, SceneField field, const std:
 }
 
 std::string CurationSession::field(const Handle& scene, SceneField field) const {
-    for (const auto& s : database_.listScenes()) {
-        if (s.id != *scene)
-            continue;
-        switch (field) {
-            case SceneField::Name:
-                return s.name;
-            case SceneField::Place:
-                return s.place;
-            case SceneField::Notes:
-                return s.notes;
-            case SceneField::Tags:
-                return joinTags(s.tags).toStdString();
-        }
+    const auto s = database_.sceneSummary(*scene);
+    if (!s)
+        throw Error(ErrorKind::BadInput,
+                    path_.toStdString() + ": no scene with id " + std::to_string(*scene));
+    switch (field) {
+        case SceneField::Name:
+            return s->name;
+        case SceneField::Place:
+            return s->place;
+        case SceneField::Notes:
+            return s->notes;
+        case SceneField::Tags:
+            return joinTags(s->tags).toStdString();
     }
-    throw Error(ErrorKind::BadInput,
-                path_.toStdString() + ": no scene with id " + std::to_string(*scene));
+    return {};
 }
 
 std::vector<NewScene> CurationSession::remove(const std::vector<Handle>& scenes) {
@@ -70,6 +76,7 @@ std::vector<NewScene> CurationSession::remove(const std::vector<Handle>& scenes)
     try {
         for (const auto& h : scenes) {
             NewScene scene = newSceneOf(database_.scene(*h));
+            touched_.insert(*h);
             database_.removeScene(*h);
             handles_.erase(*h);
             removed.push_back(std::move(scene));
@@ -87,12 +94,14 @@ void CurationSession::add(const std::vector<Handle>& handles, const std::vector<
     try {
         for (std::size_t i = 0; i < scenes.size(); ++i) {
             const std::int64_t id = database_.addScene(scenes[i]);
+            touched_.insert(id);
             *handles[i] = id;
             handles_[id] = handles[i];
             done.push_back(handles[i]);
         }
     } catch (...) {
         for (const auto& h : done) {  // all or nothing: take out what came
+            touched_.insert(*h);
             database_.removeScene(*h);
             handles_.erase(*h);
         }
@@ -102,6 +111,7 @@ void CurationSession::add(const std::vector<Handle>& handles, const std::vector<
 
 void CurationSession::updateEncoding(const Handle& scene, const SceneCell& cell,
                                      const std::string& parametersJson) {
+    touched_.insert(*scene);
     database_.updateEncoding(*scene, cell, parametersJson);
 }
 

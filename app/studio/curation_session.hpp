@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,10 @@ class CurationSession : public QObject {
         }
     }
     [[nodiscard]] QString lastError() const { return lastError_; }
+    /// The ids of the scenes edited, removed or added since the last call (a removed
+    /// scene's old id, an added one's new id), in id order; the studio reads only
+    /// these rows again (StudioDatabase's incremental update).
+    [[nodiscard]] std::vector<std::int64_t> takeTouched();
 
   signals:
     /// The database changed (after every edit, undo and redo).
@@ -76,6 +81,7 @@ class CurationSession : public QObject {
     ReferenceDatabase database_;
     QUndoStack undo_;
     std::map<std::int64_t, Handle> handles_;  ///< scenes now in the database
+    std::set<std::int64_t> touched_;          ///< since the last takeTouched()
     QString lastError_;
 };
 

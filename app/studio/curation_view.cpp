@@ -324,7 +324,7 @@ void CurationView::setDatabase(std::shared_ptr<const StudioDatabase> database) {
         try {
             session_ = std::make_unique<CurationSession>(database_->path);
             connect(session_.get(), &CurationSession::changed, this,
-                    [this] { emit databaseChanged(session_->path()); });
+                    [this] { emit databaseChanged(session_->path(), session_->takeTouched()); });
             connect(session_.get(), &CurationSession::failed, this, &CurationView::fail);
         } catch (const std::exception& e) {
             session_.reset();
@@ -529,7 +529,9 @@ bool CurationView::renameScene(std::int64_t id, const QString& name) {
 }
 
 bool CurationView::setSceneTags(std::int64_t id, const QString& tags) {
-    return editField(id, SceneField::Tags, joinTags(splitTags(tags)).toStdString());
+    auto sorted = splitTags(tags);  // the database keeps tags sorted
+    std::sort(sorted.begin(), sorted.end());
+    return editField(id, SceneField::Tags, joinTags(sorted).toStdString());
 }
 
 bool CurationView::setSceneNotes(std::int64_t id, const QString& notes) {

@@ -104,8 +104,9 @@ class CurationView : public StudioView {
     [[nodiscard]] QStringList lastCommitted() const { return committed_; }
 
   signals:
-    /// The database file changed: the views should reload it.
-    void databaseChanged(const QString& path);
+    /// The database at `path` changed: the scenes `ids` were edited, removed or added
+    /// (their rows are all the studio reads again).
+    void databaseChanged(const QString& path, const std::vector<std::int64_t>& ids);
     /// An imported scene was committed (one transaction), `done` of `total`.
     void sceneCommitted(int done, int total, const QString& name);
 

@@ -150,7 +150,11 @@ MainWindow::MainWindow(QWidget* parent)
     buildLog();
     for (StudioView* view : views())
         connectView(view);
-    connect(curation_, &CurationView::databaseChanged, this, [this] { (void)reloadDatabase(); });
+    connect(curation_, &CurationView::databaseChanged, this,
+            [this](const QString&, const std::vector<std::int64_t>& ids) {
+                // an edit that names no scene (none known) reads the whole database
+                (void)reloadDatabase(ids);
+            });
     buildMenus();
     retranslate();
     {
@@ -398,21 +402,30 @@ bool MainWindow::createDatabase(const QString& path, bool interactive) {
     return true;
 }
 
-bool MainWindow::reloadDatabase() {
+bool MainWindow::reloadDatabase(const std::vector<std::int64_t>& changedIds) {
     if (!database_)
         return false;
     if (reloadJob_.busy()) {
         reloadAgain_ = true;  // read it once more when this read ends
+        if (changedIds.empty())
+            reloadAll_ = true;
+        reloadIds_.insert(changedIds.begin(), changedIds.end());
         return true;
     }
     const QString path = database_->path;
     setStatus(tr("Reading %1 again…").arg(path));
+    // incremental: the previous database with the changed rows read again
+    std::shared_ptr<const StudioDatabase> previous;
+    if (!changedIds.empty())
+        previous = database_;
     reloadJob_.start<Reloaded>(
         path,
-        [path](const JobStep&) {
+        [path, previous, changedIds](const JobStep&) {
             Reloaded r;
             try {
-                r.database = loadStudioDatabase(path);
+                r.database = previous
+                                 ? std::make_shared<const StudioDatabase>(*previous, changedIds)
+                                 : loadStudioDatabase(path);
             } catch (const std::exception& e) {
                 r.error = databaseError(path, e);
             }
@@ -430,8 +443,12 @@ bool MainWindow::reloadDatabase() {
                     reportError(r.error, isVisible() && !headless_);
                 }
             }
-            if (std::exchange(reloadAgain_, false))
-                (void)reloadDatabase();
+            if (std::exchange(reloadAgain_, false)) {
+                const bool all = std::exchange(reloadAll_, false);
+                const std::vector<std::int64_t> ids(reloadIds_.begin(), reloadIds_.end());
+                reloadIds_.clear();
+                (void)reloadDatabase(all ? std::vector<std::int64_t>{} : ids);
+            }
         });
     return true;
 }

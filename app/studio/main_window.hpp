@@ -7,6 +7,7 @@
 #include <QString>
 #include <array>
 #include <memory>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -73,8 +74,10 @@ class MainWindow : public QMainWindow {
     bool createDatabase(const QString& path, bool interactive = true);
     /// Reads the open database again after an edit, in the background (the
     /// views keep the previous one meanwhile; busy() until it is read), and
-    /// hands it to every view. A reload asked for while one runs follows it.
-    bool reloadDatabase();
+    /// hands it to every view. With `changedIds`, only those scenes' rows are read
+    /// again and the rest is kept (StudioDatabase's incremental update); empty: all.
+    /// A reload asked for while one runs follows it, with every id asked for meanwhile.
+    bool reloadDatabase(const std::vector<std::int64_t>& changedIds = {});
     /// Opens the demo database at `path` (default: AppDataLocation/demo.srsdb),
     /// building it first in the background when it does not exist.
     bool openDemoDatabase(const QString& path = {});
@@ -194,7 +197,9 @@ class MainWindow : public QMainWindow {
     };
     StudioJob demoJob_;    ///< building the demo database (progress and Cancel in the status bar)
     StudioJob reloadJob_;  ///< reading the database again after an edit
-    bool reloadAgain_ = false;  ///< an edit came while a reload was running
+    bool reloadAgain_ = false;          ///< an edit came while a reload was running
+    bool reloadAll_ = false;            ///< ... and it asked for the whole database
+    std::set<std::int64_t> reloadIds_;  ///< ... or for these scenes
     QString demoPath_;
     bool headless_ = false;
     bool viewChosen_ = false;  ///< a view was asked for: opening the demo does not switch tabs

@@ -2,16 +2,59 @@
 
 #include <QFileInfo>
 #include <algorithm>
+#include <set>
 
 #include "srs/error.hpp"
 
 namespace srs::studio {
 
+StudioDatabase::Connection::Connection(const QString& path)
+    : db(ReferenceDatabase::open(path.toStdString())) {}
+
 StudioDatabase::StudioDatabase(const QString& p) : path(p) {
     if (!QFileInfo::exists(path))
         throw Error(ErrorKind::Io, path.toStdString() + ": no such database file");
-    db_ = std::make_unique<ReferenceDatabase>(ReferenceDatabase::open(path.toStdString()));
-    scenes = db_->listScenes();
+    connection_ = std::make_shared<Connection>(path);
+    scenes = connection_->db.listScenes();
+}
+
+StudioDatabase::StudioDatabase(const StudioDatabase& previous,
+                               const std::vector<std::int64_t>& changed)
+    : path(previous.path), connection_(previous.connection_) {
+    const std::set<std::int64_t> ids(changed.begin(), changed.end());
+    std::map<std::int64_t, SceneSummary> fresh;  // the changed scenes that exist now
+    {
+        const std::lock_guard lock(connection_->mutex);
+        for (const std::int64_t id : ids)
+            if (auto s = connection_->db.sceneSummary(id))
+                fresh.emplace(id, std::move(*s));
+    }
+    // merge in id order: the unchanged summaries as they were, the changed ones read now
+    scenes.reserve(previous.scenes.size() + fresh.size());
+    auto next = fresh.begin();
+    for (const auto& s : previous.scenes) {
+        for (; next != fresh.end() && next->first < s.id; ++next)
+            scenes.push_back(next->second);
+        if (!ids.count(s.id))
+            scenes.push_back(s);
+    }
+    for (; next != fresh.end(); ++next)
+        scenes.push_back(next->second);
+    const std::lock_guard lock(previous.mutex_);
+    for (const auto& [id, image] : previous.thumbnails_)
+        if (!ids.count(id))
+            thumbnails_.emplace(id, image);
+    if (previous.referencesRead_) {
+        references_.reserve(scenes.size());
+        const std::lock_guard connectionLock(connection_->mutex);
+        for (const auto& s : scenes) {
+            const int before = ids.count(s.id) ? -1 : previous.indexOfId(s.id);
+            references_.push_back(
+                before >= 0 ? previous.references_[std::size_t(before)]
+                            : ReferenceScene{s.name, s.place, connection_->db.scene(s.id).cell});
+        }
+        referencesRead_ = true;
+    }
 }
 
 int StudioDatabase::indexOf(const QString& name) const {
@@ -31,9 +74,9 @@ int StudioDatabase::indexOfId(std::int64_t id) const {
 std::string StudioDatabase::parametersJson(int index) const {
     if (index < 0 || index >= int(scenes.size()))
         return {};
-    const std::lock_guard lock(mutex_);
+    const std::lock_guard lock(connection_->mutex);
     try {
-        return db_->parametersJsonOf(scenes[std::size_t(index)].id);
+        return connection_->db.parametersJsonOf(scenes[std::size_t(index)].id);
     } catch (const Error&) {
         return {};
     }
@@ -53,18 +96,20 @@ Parameters StudioDatabase::parameters(int index) const {
 QImage StudioDatabase::thumbnail(int index) const {
     if (index < 0 || index >= int(scenes.size()))
         return {};
+    const std::int64_t id = scenes[std::size_t(index)].id;
     const std::lock_guard lock(mutex_);
-    if (const auto it = thumbnails_.find(index); it != thumbnails_.end())
+    if (const auto it = thumbnails_.find(id); it != thumbnails_.end())
         return it->second;
     QImage image;
     try {
-        const auto png = db_->thumbnail(scenes[std::size_t(index)].id);
+        const std::lock_guard connectionLock(connection_->mutex);
+        const auto png = connection_->db.thumbnail(id);
         if (!png.empty())
             (void)image.loadFromData(png.data(), int(png.size()), "PNG");
     } catch (const Error&) {
         // no thumbnail: the view shows none
     }
-    thumbnails_[index] = image;
+    thumbnails_[id] = image;
     return image;
 }
 
@@ -73,7 +118,8 @@ ReferenceScene StudioDatabase::reference(int index) const {
     const std::lock_guard lock(mutex_);
     if (referencesRead_)
         return references_[std::size_t(index)];
-    return {summary.name, summary.place, db_->scene(summary.id).cell};
+    const std::lock_guard connectionLock(connection_->mutex);
+    return {summary.name, summary.place, connection_->db.scene(summary.id).cell};
 }
 
 const std::vector<ReferenceScene>& StudioDatabase::references() const {
@@ -81,8 +127,9 @@ const std::vector<ReferenceScene>& StudioDatabase::references() const {
     if (!referencesRead_) {
         std::vector<ReferenceScene> out;
         out.reserve(scenes.size());
+        const std::lock_guard connectionLock(connection_->mutex);
         for (const auto& summary : scenes)
-            out.push_back({summary.name, summary.place, db_->scene(summary.id).cell});
+            out.push_back({summary.name, summary.place, connection_->db.scene(summary.id).cell});
         references_ = std::move(out);
         referencesRead_ = true;
     }

@@ -23,6 +23,12 @@ class StudioDatabase {
     /// Opens a database and reads its summaries; throws srs::Error naming the file
     /// (missing, damaged, foreign).
     explicit StudioDatabase(const QString& path);
+    /// `previous` after an edit of the scenes `changed` (edited, removed or added since
+    /// it was read): only their rows are read again. The other summaries, the cached
+    /// thumbnails and Scene cells are kept, and the connection is shared, so an edit at
+    /// 10,000 scenes costs the changed rows, not a reopen and a listing. Equal to a
+    /// fresh StudioDatabase(path) when nothing else wrote to the file meanwhile.
+    StudioDatabase(const StudioDatabase& previous, const std::vector<std::int64_t>& changed);
 
     QString path;
     std::vector<SceneSummary> scenes;
@@ -53,9 +59,15 @@ class StudioDatabase {
                                                             const Parameters& parameters) const;
 
   private:
-    std::unique_ptr<ReferenceDatabase> db_;
-    mutable std::mutex mutex_;  ///< guards db_'s use and the caches
-    mutable std::map<int, QImage> thumbnails_;
+    /// The reading connection, shared with the databases made from this one.
+    struct Connection {
+        explicit Connection(const QString& path);
+        std::mutex mutex;  ///< guards db's use
+        ReferenceDatabase db;
+    };
+    std::shared_ptr<Connection> connection_;
+    mutable std::mutex mutex_;  ///< guards the caches (taken before connection_->mutex)
+    mutable std::map<std::int64_t, QImage> thumbnails_;  ///< by scene id
     mutable std::vector<ReferenceScene> references_;
     mutable bool referencesRead_ = false;
     mutable std::mutex queryMutex_;  ///< guards queryDb_

@@ -365,6 +365,69 @@ class StudioCurationTest : public QObject {
         QVERIFY2(window.lastError().contains(path), qPrintable(window.lastError()));
     }
 
+    /// An edit reads only the scenes it changed again (StudioDatabase's incremental
+    /// update): after each edit the window's database equals one read afresh from the
+    /// file (summaries, Scene cells, thumbnails), while an unchanged scene's cached
+    /// thumbnail is the very image read before (the same QImage data, not a re-read).
+    void anEditReadsOnlyTheChangedScenesAgain() {
+        const QString path = dir_.filePath(QStringLiteral("incremental.srsdb"));
+        const auto owned = windowWithBox(QStringLiteral("incremental.srsdb"));
+        QVERIFY(owned);
+        MainWindow& window = *owned;
+        auto* curation = window.curation();
+        for (const char* f : {"graf1.png", "fruits.jpg"}) {
+            QVERIFY(curation->importFiles({samples_ + QLatin1Char('/') + QLatin1String(f)}));
+            QVERIFY(window.waitUntilIdle(120000));
+        }
+        QCOMPARE(int(window.database()->scenes.size()), 3);
+        const auto sameAsFresh = [&](const srs::studio::StudioDatabase& d) {
+            const srs::studio::StudioDatabase fresh(path);
+            QCOMPARE(d.scenes.size(), fresh.scenes.size());
+            for (std::size_t i = 0; i < d.scenes.size(); ++i) {
+                const auto &a = d.scenes[i], &b = fresh.scenes[i];
+                QCOMPARE(a.id, b.id);
+                QCOMPARE(a.name, b.name);
+                QCOMPARE(a.place, b.place);
+                QCOMPARE(a.tags, b.tags);
+                QCOMPARE(a.notes, b.notes);
+                QCOMPARE(a.created, b.created);
+                QCOMPARE(a.keypoints, b.keypoints);
+                QCOMPARE(a.parametersHash, b.parametersHash);
+                QCOMPARE(d.thumbnail(int(i)), fresh.thumbnail(int(i)));
+                QCOMPARE(d.references()[i].id, fresh.references()[i].id);
+                QCOMPARE(d.references()[i].place, fresh.references()[i].place);
+                QVERIFY(srs::identical(d.references()[i].cell, fresh.references()[i].cell));
+            }
+        };
+        const auto start = window.database();
+        const std::int64_t box = start->scenes[0].id, graf = start->scenes[1].id,
+                           fruits = start->scenes[2].id;
+        const qint64 fruitsThumbnail = start->thumbnail(2).cacheKey();
+        (void)start->references();  // the cells read once
+        QVERIFY(curation->renameScene(box, QStringLiteral("box renamed")));
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY(window.database() != start);
+        sameAsFresh(*window.database());
+        QCOMPARE(window.database()->thumbnail(2).cacheKey(), fruitsThumbnail);
+        QVERIFY(curation->setSceneTags(graf, QStringLiteral("wall, painted")));
+        QVERIFY(window.waitUntilIdle(60000));
+        sameAsFresh(*window.database());
+        QVERIFY(curation->removeScenes({graf}));
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(int(window.database()->scenes.size()), 2);
+        sameAsFresh(*window.database());
+        QCOMPARE(window.database()->thumbnail(1).cacheKey(), fruitsThumbnail);
+        curation->undoStack()->undo();  // graf comes back under its id
+        QVERIFY(window.waitUntilIdle(60000));
+        QCOMPARE(int(window.database()->scenes.size()), 3);
+        QCOMPARE(window.database()->scenes[1].id, graf);
+        sameAsFresh(*window.database());
+        QCOMPARE(window.database()->thumbnail(2).cacheKey(), fruitsThumbnail);
+        QCOMPARE(window.database()->scenes[2].id, fruits);
+        // the curation view shows the edits
+        QCOMPARE(curation->model()->entries().front().name, QStringLiteral("box renamed"));
+    }
+
     /// Dropping onto the library imports: drag events carrying local files are
     /// accepted (others not); images, a folder (its pattern found) and a
     /// manifest each make their import; anything else is refused, named.

@@ -639,6 +639,14 @@ std::vector<SceneSummary> ReferenceDatabase::listScenes() const {
     return out;
 }
 
+std::optional<SceneSummary> ReferenceDatabase::sceneSummary(std::int64_t id) const {
+    Statement s(db_.get(), path_, (std::string(kSummaryColumns) + " WHERE id = ?").c_str());
+    s.bind(1, id);
+    if (!s.step())
+        return std::nullopt;
+    return summaryFrom(db_.get(), path_, s);
+}
+
 std::optional<std::int64_t> ReferenceDatabase::findScene(const std::string& name) const {
     Statement s(db_.get(), path_, "SELECT id FROM scenes WHERE name = ?");
     s.bind(1, name);

@@ -138,6 +138,19 @@ TEST(ReferenceDatabase, AddListShowAndEdit) {
     EXPECT_EQ(edited.tags, (std::vector<std::string>{"indoor", "museum"}));
     EXPECT_EQ(edited.notes, "view 1 and 5");
     EXPECT_EQ(edited.place, "Gallery");
+    // one scene's summary, as the list has it, without the list
+    const auto one = db.sceneSummary(id);
+    ASSERT_TRUE(one.has_value());
+    const auto listed = db.listScenes();
+    EXPECT_EQ(one->name, listed[0].name);
+    EXPECT_EQ(one->place, listed[0].place);
+    EXPECT_EQ(one->tags, listed[0].tags);
+    EXPECT_EQ(one->notes, listed[0].notes);
+    EXPECT_EQ(one->created, listed[0].created);
+    EXPECT_EQ(one->framePaths, listed[0].framePaths);
+    EXPECT_EQ(one->keypoints, listed[0].keypoints);
+    EXPECT_EQ(db.sceneSummary(listed[1].id)->name, "Books");
+    EXPECT_FALSE(db.sceneSummary(id + 100).has_value());
 
     auto changed = a.cell;
     changed.parametersHash = 43;

@@ -106,6 +106,8 @@ class ReferenceDatabase {
     void updateEncoding(std::int64_t id, const SceneCell& cell, const std::string& parametersJson);
 
     [[nodiscard]] std::vector<SceneSummary> listScenes() const;
+    /// One scene's summary, as listScenes gives it, or nullopt when no scene has the id.
+    [[nodiscard]] std::optional<SceneSummary> sceneSummary(std::int64_t id) const;
     [[nodiscard]] std::optional<std::int64_t> findScene(const std::string& name) const;
     [[nodiscard]] SceneRecord scene(std::int64_t id) const;
     [[nodiscard]] std::size_t sceneCount() const;
