@@ -1,7 +1,10 @@
 #include "srs/image/image_io.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
@@ -43,15 +46,130 @@ bool isJpeg(const std::vector<unsigned char>& b) {
     return b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF;
 }
 
-/// The size a PNG IHDR or the first JPEG start-of-frame in `b` claims; 0 x 0 otherwise.
-cv::Size headerSizeOf(const std::vector<unsigned char>& b) {
+unsigned littleEndian(const std::vector<unsigned char>& b, std::size_t at, int bytes) {
+    unsigned v = 0;
+    for (int i = bytes - 1; i >= 0; --i)
+        v = (v << 8) | b[at + static_cast<std::size_t>(i)];
+    return v;
+}
+
+/// The formats readImage decodes, told by their first bytes. OpenCV's imread tries every
+/// decoder it was built with (DICOM through GDCM, OpenEXR, Radiance HDR, Sun raster,
+/// PFM, ...); a 154-byte file that GDCM takes for DICOM made it allocate 2.9 GB
+/// (fuzz_image). Only these are handed to it.
+enum class ImageFormat { Png, Jpeg, Bmp, Pnm, Tiff, Webp, Other };
+
+ImageFormat formatOf(const std::vector<unsigned char>& b) {
     static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    if (b.size() >= 24 && std::equal(png, png + 8, b.begin()) && b[12] == 'I' && b[13] == 'H' &&
-        b[14] == 'D' && b[15] == 'R')
-        return {static_cast<int>(std::min<unsigned>(bigEndian(b, 16, 4), 1u << 30)),
-                static_cast<int>(std::min<unsigned>(bigEndian(b, 20, 4), 1u << 30))};
-    if (!isJpeg(b))
+    if (b.size() >= 8 && std::equal(png, png + 8, b.begin()))
+        return ImageFormat::Png;
+    if (isJpeg(b))
+        return ImageFormat::Jpeg;
+    if (b.size() >= 26 && b[0] == 'B' && b[1] == 'M')
+        return ImageFormat::Bmp;
+    if (b.size() >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6' && std::isspace(b[2]))
+        return ImageFormat::Pnm;
+    if (b.size() >= 8 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
+                          (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42)))
+        return ImageFormat::Tiff;
+    if (b.size() >= 16 && std::equal(b.begin(), b.begin() + 4, "RIFF") &&
+        std::equal(b.begin() + 8, b.begin() + 12, "WEBP"))
+        return ImageFormat::Webp;
+    return ImageFormat::Other;
+}
+
+/// PNM: "P6 <width> <height> ..." with # comments between the fields.
+cv::Size pnmSizeOf(const std::vector<unsigned char>& b) {
+    std::size_t i = 2;
+    std::array<long long, 2> field{0, 0};
+    for (auto& f : field) {
+        while (i < b.size() && (std::isspace(b[i]) || b[i] == '#')) {
+            if (b[i] == '#')
+                while (i < b.size() && b[i] != '\n')
+                    ++i;
+            else
+                ++i;
+        }
+        if (i >= b.size() || !std::isdigit(b[i]))
+            return {};
+        for (; i < b.size() && std::isdigit(b[i]); ++i)
+            f = std::min<long long>(f * 10 + (b[i] - '0'), 1 << 30);
+    }
+    return {static_cast<int>(field[0]), static_cast<int>(field[1])};
+}
+
+/// TIFF: ImageWidth (256) and ImageLength (257) of the first IFD, when it is in `b`.
+cv::Size tiffSizeOf(const std::vector<unsigned char>& b) {
+    const bool little = b[0] == 'I';
+    const auto read = [&](std::size_t at, int bytes) {
+        return little ? littleEndian(b, at, bytes) : bigEndian(b, at, bytes);
+    };
+    const std::size_t ifd = read(4, 4);
+    if (ifd + 2 > b.size())
         return {};
+    const unsigned entries = read(ifd, 2);
+    cv::Size size;
+    for (unsigned e = 0; e < entries && ifd + 2 + 12 * (e + 1) <= b.size(); ++e) {
+        const std::size_t at = ifd + 2 + 12 * e;
+        const unsigned tag = read(at, 2), type = read(at + 2, 2);
+        const unsigned value = type == 3 ? read(at + 8, 2) : read(at + 8, 4);  // SHORT or LONG
+        const int v = static_cast<int>(std::min<unsigned>(value, 1u << 30));
+        if (tag == 256)
+            size.width = v;
+        else if (tag == 257)
+            size.height = v;
+    }
+    return size;
+}
+
+/// WebP: the canvas of VP8X, or the frame of a lone VP8 or VP8L chunk.
+cv::Size webpSizeOf(const std::vector<unsigned char>& b) {
+    if (b.size() < 30)
+        return {};
+    const auto chunk = [&](const char* name) {
+        return std::equal(b.begin() + 12, b.begin() + 16, name);
+    };
+    if (chunk("VP8X"))
+        return {static_cast<int>(littleEndian(b, 24, 3) + 1),
+                static_cast<int>(littleEndian(b, 27, 3) + 1)};
+    if (chunk("VP8L")) {
+        const unsigned bits = littleEndian(b, 21, 4);
+        return {static_cast<int>((bits & 0x3FFF) + 1),
+                static_cast<int>(((bits >> 14) & 0x3FFF) + 1)};
+    }
+    if (chunk("VP8 "))
+        return {static_cast<int>(littleEndian(b, 26, 2) & 0x3FFF),
+                static_cast<int>(littleEndian(b, 28, 2) & 0x3FFF)};
+    return {};
+}
+
+/// The size the header of a PNG (IHDR), a JPEG (its first start-of-frame), a BMP, a PNM,
+/// a TIFF (its first IFD) or a WebP in `b` claims; 0 x 0 otherwise.
+cv::Size headerSizeOf(const std::vector<unsigned char>& b) {
+    switch (formatOf(b)) {
+        case ImageFormat::Png:
+            if (b.size() >= 24 && b[12] == 'I' && b[13] == 'H' && b[14] == 'D' && b[15] == 'R')
+                return {static_cast<int>(std::min<unsigned>(bigEndian(b, 16, 4), 1u << 30)),
+                        static_cast<int>(std::min<unsigned>(bigEndian(b, 20, 4), 1u << 30))};
+            return {};
+        case ImageFormat::Bmp: {  // BITMAPINFOHEADER: signed width and height (negative: top-down)
+            const auto side = [&](std::size_t at) {
+                const auto v = static_cast<std::int32_t>(littleEndian(b, at, 4));
+                return static_cast<int>(std::min<std::int64_t>(std::abs(std::int64_t{v}), 1 << 30));
+            };
+            return {side(18), side(22)};
+        }
+        case ImageFormat::Pnm:
+            return pnmSizeOf(b);
+        case ImageFormat::Tiff:
+            return tiffSizeOf(b);
+        case ImageFormat::Webp:
+            return webpSizeOf(b);
+        case ImageFormat::Jpeg:
+            break;
+        case ImageFormat::Other:
+            return {};
+    }
     // walk the JPEG segments to the first start-of-frame marker (SOF0-15 but DHT, JPG, DAC)
     std::size_t i = 2;
     while (i + 4 <= b.size()) {
@@ -123,8 +241,13 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
         if (!probe)
             throw Error(ErrorKind::Io, path.string() + ": cannot be opened for reading");
     }
-    // Check the size the header claims before decoding anything.
+    // Check the format and the size the header claims before decoding anything.
     const std::vector<unsigned char> head = readPrefix(path, kHeaderBytes);
+    if (formatOf(head) == ImageFormat::Other)
+        throw Error(ErrorKind::Corrupt,
+                    path.string() +
+                        ": not an image srs reads (PNG, JPEG, BMP, PNM, TIFF or WebP, told by "
+                        "the file's first bytes; other formats are not handed to a decoder)");
     const cv::Size claimed = headerSizeOf(head);
     const std::int64_t pixels = static_cast<std::int64_t>(claimed.width) * claimed.height;
     if (pixels > limits.maxPixels)

@@ -185,4 +185,70 @@ TEST(ImageIo, TheCapsAreParameters) {
     EXPECT_EQ(srs::readImage(d.path / "a.png", srs::ImageLimits::from(p)).bgr.cols, 400);
 }
 
+std::string le32(unsigned v) {
+    return {static_cast<char>(v), static_cast<char>(v >> 8), static_cast<char>(v >> 16),
+            static_cast<char>(v >> 24)};
+}
+
+// Only PNG, JPEG, BMP, PNM, TIFF and WebP reach OpenCV's decoders, told by their first
+// bytes. fuzz_image found a 154-byte file that OpenCV's DICOM decoder (GDCM) read as a
+// 2.9 GB element; it is refused by name now, as is any other format (PFM here, which
+// OpenCV itself writes and reads). The six formats are read as before.
+TEST(ImageIo, OnlyTheFormatsSrsReadsReachADecoder) {
+    Dir d;
+    std::string dicom(154, '\0');
+    dicom.replace(0, 3, ":BM");
+    dicom.replace(128, 4, "DICM");
+    writeBytes(d.path / "fuzzed", dicom);
+    srs::ErrorKind kind{};
+    EXPECT_NE(errorOf(d.path / "fuzzed", &kind).find("fuzzed: not an image srs reads"),
+              std::string::npos);
+    EXPECT_EQ(kind, srs::ErrorKind::Corrupt);
+    cv::Mat m(37, 53, CV_8UC3);
+    cv::randu(m, 0, 255);
+    if (cv::imwrite((d.path / "a.pfm").string(), m) &&
+        !cv::imread((d.path / "a.pfm").string()).empty()) {
+        EXPECT_NE(errorOf(d.path / "a.pfm").find("a.pfm: not an image srs reads"),
+                  std::string::npos);
+    }
+    for (const char* name : {"a.png", "a.jpg", "a.bmp", "a.ppm", "a.tiff", "a.webp"}) {
+        const fs::path file = d.path / name;
+        if (!cv::imwrite(file.string(), m))
+            continue;  // no writer for it in this OpenCV
+        EXPECT_EQ(srs::imageHeaderSize(file), cv::Size(53, 37)) << name;
+        EXPECT_EQ(srs::readImage(file).bgr.size(), m.size()) << name;
+    }
+}
+
+// The header's size is checked before decoding in BMP, PNM, TIFF and WebP too: headers
+// that claim 30000 x 30000 (900 megapixels) are refused by name, as PNG and JPEG are.
+TEST(ImageIo, HeaderBombsOfEveryFormatAreRefused) {
+    Dir d;
+    const std::string side = le32(30000);
+    std::string bmp = "BM" + le32(0) + le32(0) + le32(54) + le32(40) + side + side;
+    bmp += std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0');
+    const std::string pnm = "P6\n# a comment\n30000 30000\n255\n" + std::string(64, '\x7f');
+    std::string tiff = std::string("II*\0", 4) + le32(8) + std::string("\x02\x00", 2);
+    for (const unsigned tag : {256u, 257u})  // ImageWidth, ImageLength: LONG, 1 value
+        tiff +=
+            std::string{static_cast<char>(tag), static_cast<char>(tag >> 8), 4, 0} + le32(1) + side;
+    tiff += le32(0);
+    const unsigned minusOne = 30000 - 1;  // VP8X stores width - 1 and height - 1 in 24 bits
+    const std::string three{static_cast<char>(minusOne), static_cast<char>(minusOne >> 8),
+                            static_cast<char>(minusOne >> 16)};
+    const std::string webp =
+        "RIFF" + le32(22) + "WEBP" + "VP8X" + le32(10) + std::string(4, '\0') + three + three;
+    for (const auto& [name, bytes] : std::vector<std::pair<std::string, std::string>>{
+             {"bomb.bmp", bmp}, {"bomb.ppm", pnm}, {"bomb.tiff", tiff}, {"bomb.webp", webp}}) {
+        writeBytes(d.path / name, bytes);
+        EXPECT_EQ(srs::imageHeaderSize(d.path / name), cv::Size(30000, 30000)) << name;
+        srs::ErrorKind kind{};
+        EXPECT_NE(errorOf(d.path / name, &kind)
+                      .find(name + ": 30000x30000 is 900 megapixels, more than the 50"),
+                  std::string::npos)
+            << name;
+        EXPECT_EQ(kind, srs::ErrorKind::BadInput) << name;
+    }
+}
+
 }  // namespace
