@@ -101,6 +101,8 @@ class StepperView : public StudioView {
     [[nodiscard]] int visibleRows() const;
 
   private:
+    /// The table's columns.
+    enum Column { TestId, Expect, Decision, Matched, GCand, DT, Verdict, ColumnCount };
     struct JobResult;
     void done(std::shared_ptr<JobResult> result);
     /// What Π_s depends on beyond the encodings: d_ratio, N_iter, channels.

@@ -217,6 +217,29 @@ double meanDistanceFromCentroid(const std::vector<FlowCorrespondence>& c, bool s
     return d / static_cast<double>(c.size());
 }
 
+/// One channel's flows, matched in parallel with the other channels.
+struct ChannelOutput {
+    std::vector<FlowCorrespondence> correspondences;
+    std::vector<Channel> channels;
+    std::vector<std::string> warnings;
+};
+
+/// What pass (b) reads besides one channel's keypoints and pass-(a) flows: the same
+/// for the three channels.
+struct SalientFlowContext {
+    const FeatureParameters& features;
+    /// every channel's pass-(a) flows, the neighbours a flow is checked against
+    std::span<const FlowCorrespondence> consistencySupport;
+    FlowConsistencyParameters consistency;
+    const cv::Mat& grey1;
+    const cv::Mat& grey2;
+    FlowRefinementParameters refinement;
+    bool replaceInconsistent = false;  ///< depth.replace_inconsistent_flows
+    bool keepWithoutDepth = false;     ///< depth.keep_unreliable_without_depth
+    int rowFromNeighbours = 0;         ///< depth.refine_row_neighbours
+    const DenseFlowReading& dense;
+};
+
 /// Pass (b) for one channel: the salient f1 keypoints `rows1` against all of f2
 /// (mutual-ratio matching), each pair kept only if its f2 keypoint's best f1
 /// keypoint among ALL of f1 is the same (a one-to-one check as strong as
@@ -225,16 +248,17 @@ double meanDistanceFromCentroid(const std::vector<FlowCorrespondence>& c, bool s
 /// Hartley-normalised units, here converted with pass (a)'s point scale). When
 /// pass (a) found no F, RANSAC runs on these matches.
 void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::vector<int>& rows1,
-                       Channel channel, const FeatureParameters& fp, std::uint64_t seed,
-                       const ChannelFlow& passA,
+                       Channel channel, std::uint64_t seed, const ChannelFlow& passA,
                        const std::vector<FlowCorrespondence>& passACorrespondences,
-                       std::span<const FlowCorrespondence> consistencySupport,
-                       const FlowConsistencyParameters& consistency, const cv::Mat& grey1,
-                       const cv::Mat& grey2, const FlowRefinementParameters& refinement,
-                       bool replaceInconsistent, bool keepWithoutDepth, int rowFromNeighbours,
-                       const DenseFlowReading& dense, ChannelFlow& flow,
-                       std::vector<FlowCorrespondence>& correspondences,
-                       std::vector<Channel>& channels, std::vector<std::string>& warnings) {
+                       const SalientFlowContext& context, ChannelFlow& flow, ChannelOutput& out) {
+    const FeatureParameters& fp = context.features;
+    const std::span<const FlowCorrespondence> consistencySupport = context.consistencySupport;
+    const FlowConsistencyParameters& consistency = context.consistency;
+    const DenseFlowReading& dense = context.dense;
+    const int rowFromNeighbours = context.rowFromNeighbours;
+    std::vector<FlowCorrespondence>& correspondences = out.correspondences;
+    std::vector<Channel>& channels = out.channels;
+    std::vector<std::string>& warnings = out.warnings;
     flow.correspondenceOf.assign(k1.keypoints.size(), -1);
     if (rows1.empty() || k2.keypoints.empty())
         return;
@@ -302,7 +326,7 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
     std::vector<FlowCorrespondence> candidates;
     for (std::size_t i = 0; i < kept.size(); ++i)
         candidates.push_back({p1[i].x, p1[i].y, p2[i].x, p2[i].y, kept[i].index1});
-    FlowRefinementParameters salientRefinement = refinement;
+    FlowRefinementParameters salientRefinement = context.refinement;
     if (rowFromNeighbours > 0) {
         // y2 from the vertical flow of the pass-(a) flows around it: SURF's y2
         // of one keypoint is less precise, and on a near-horizontal edge a
@@ -323,7 +347,7 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
         refined = readDenseFlows(candidates, flow.epipolar.inliers, dense);
         consistent.assign(candidates.size(), 1);
     } else {
-        refined = refineFlows(grey1, grey2, candidates, salientRefinement);
+        refined = refineFlows(context.grey1, context.grey2, candidates, salientRefinement);
         consistent = consistentFlows(refined.flows, consistencySupport, consistency);
     }
     for (std::size_t i = 0; i < kept.size(); ++i) {
@@ -336,13 +360,14 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
             // Its own flow is unreliable: give it the median flow of its
             // verified neighbours (replace), keep it with its depth unknown
             // (keepWithoutDepth), or drop it.
-            const float u = replaceInconsistent ? neighbourhoodFlow(p1[i].x, p1[i].y,
-                                                                    consistencySupport, consistency)
-                                                : std::numeric_limits<float>::quiet_NaN();
+            const float u =
+                context.replaceInconsistent
+                    ? neighbourhoodFlow(p1[i].x, p1[i].y, consistencySupport, consistency)
+                    : std::numeric_limits<float>::quiet_NaN();
             if (std::isnan(u)) {
                 flow.epipolar.inliers[i] = 0;  // reported as not verified
                 --flow.epipolar.inlierCount;
-                if (keepWithoutDepth) {
+                if (context.keepWithoutDepth) {
                     flow.correspondenceOf[static_cast<std::size_t>(kept[i].index1)] =
                         ChannelFlow::kWithoutDepth;
                     ++flow.keptWithoutDepth;
@@ -360,13 +385,6 @@ void matchSalientFlows(const SurfResult& k1, const SurfResult& k2, const std::ve
         channels.push_back(channel);
     }
 }
-
-/// One channel's flows, matched in parallel with the other channels.
-struct ChannelOutput {
-    std::vector<FlowCorrespondence> correspondences;
-    std::vector<Channel> channels;
-    std::vector<std::string> warnings;
-};
 
 /// Appends a channel's flows to the pooled ones; its correspondenceOf indices
 /// were into its own buffer and now point into the pool.
@@ -753,19 +771,25 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     consistency.tolerancePx = parameters.depth.consistencyTolerancePx;
     consistency.gradient = parameters.depth.consistencyGradient;
     if (pairUsable) {
+        const SalientFlowContext context{fp,
+                                         e.proximityCorrespondences,
+                                         consistency,
+                                         grey1,
+                                         grey2,
+                                         refinement,
+                                         parameters.depth.replaceInconsistentFlows,
+                                         parameters.depth.keepUnreliableWithoutDepth,
+                                         parameters.depth.refineRowNeighbours,
+                                         denseB};
         std::array<ChannelOutput, 3> passB;
         detail::parallelFor(3, workers, [&](int c) {
             const auto cu = static_cast<std::size_t>(c);
             if (!e.keypoints1.computed[cu])
                 return;
             matchSalientFlows(e.keypoints1.channels[cu], e.keypoints2.channels[cu], salient[cu],
-                              static_cast<Channel>(c), fp, channelSeed(options.seed, c + 3),
-                              e.proximityFlows[cu], passA[cu].correspondences,
-                              e.proximityCorrespondences, consistency, grey1, grey2, refinement,
-                              parameters.depth.replaceInconsistentFlows,
-                              parameters.depth.keepUnreliableWithoutDepth,
-                              parameters.depth.refineRowNeighbours, denseB, e.flows[cu],
-                              passB[cu].correspondences, passB[cu].channels, passB[cu].warnings);
+                              static_cast<Channel>(c), channelSeed(options.seed, c + 3),
+                              e.proximityFlows[cu], passA[cu].correspondences, context, e.flows[cu],
+                              passB[cu]);
         });
         for (std::size_t c = 0; c < 3; ++c)
             mergeChannel(passB[c], e.flows[c], e.correspondences, &e.correspondenceChannel,
