@@ -1341,6 +1341,22 @@
         <source>%1 layers, blue far … red near</source>
         <translation>%1 Schichten, blau fern … rot nah</translation>
     </message>
+    <message>
+        <source>dense flow u (DIS)</source>
+        <translation>dichter Fluss u (DIS)</translation>
+    </message>
+    <message>
+        <source>u = x1 − x2 of DIS f1→f2 at every pixel, px</source>
+        <translation>u = x1 − x2 des DIS-Flusses f1→f2 an jedem Pixel, px</translation>
+    </message>
+    <message>
+        <source>forward-backward error</source>
+        <translation>Vorwärts-Rückwärts-Fehler</translation>
+    </message>
+    <message>
+        <source>|forward + backward| at every pixel, px (shown up to %1); %2 % within 0.5 px, where the default trusts a keypoint&apos;s depth</source>
+        <translation>|vorwärts + rückwärts| an jedem Pixel, px (dargestellt bis %1); %2 % innerhalb von 0,5 px, wo die Voreinstellung der Tiefe eines Keypoints vertraut</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::StepperView</name>

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "srs/depth/dense_flow.hpp"
 #include "srs/features/feature_drawing.hpp"
 #include "srs/image/pictures.hpp"
 #include "srs/widgets/mat_image.hpp"
@@ -23,6 +24,7 @@ struct Stages {
 };
 
 const char* const kChannelNames[3] = {"H", "S", "V"};
+constexpr float kShownErrorPx = 5.0f;  ///< the forward-backward error map's colour scale ends here
 
 QString qs(const std::string& s) {
     return QString::fromStdString(s);
@@ -280,6 +282,25 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
              -1,
              0,
              0});
+        if (e.denseFlow && !e.denseFlow->forward.empty() && !e.denseFlow->backward.empty()) {
+            // the dense flow the salient keypoints read, and its forward-backward check
+            std::vector<cv::Mat> uv;
+            cv::split(e.denseFlow->forward, uv);
+            const cv::Mat u = -uv[0];  // x1 - x2: larger = nearer for a camera moving right
+            out.push_back(mapPicture(depth, Stages::tr("dense flow u (DIS)"),
+                                     Stages::tr("u = x1 − x2 of DIS f1→f2 at every pixel, px"), u,
+                                     QStringLiteral("u")));
+            cv::Mat error = forwardBackwardErrorMap(*e.denseFlow);
+            const double trusted = double(cv::countNonZero(error <= 0.5)) / double(error.total());
+            cv::min(error, kShownErrorPx, error);  // +inf (leaves the frame) and large: the cap
+            out.push_back(mapPicture(
+                depth, Stages::tr("forward-backward error"),
+                Stages::tr("|forward + backward| at every pixel, px (shown up to %1); %2 % within "
+                           "0.5 px, where the default trusts a keypoint's depth")
+                    .arg(kShownErrorPx)
+                    .arg(100.0 * trusted, 0, 'f', 1),
+                error, QStringLiteral("error")));
+        }
         if (e.depth && e.depth->hasDepth()) {
             StagePicture layers{
                 depth,

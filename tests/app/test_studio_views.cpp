@@ -188,10 +188,31 @@ class StudioViewsTest : public QObject {
         QStringList titles;
         for (const auto& p : pictures)
             titles << p.title;
-        for (const char* t :
-             {"f1", "f2", "C_f^int", "S_m", "D_prox", "D̂_prox", "S_dm", "L_m", "SURF V (all)",
-              "salient SURF V", "flow f1→f2 (salient)", "depth layers (AHC)"})
+        for (const char* t : {"f1", "f2", "C_f^int", "S_m", "D_prox", "D̂_prox", "S_dm", "L_m",
+                              "SURF V (all)", "salient SURF V", "flow f1→f2 (salient)",
+                              "dense flow u (DIS)", "forward-backward error", "depth layers (AHC)"})
             QVERIFY2(titles.contains(QString::fromUtf8(t)), t);
+        // the dense flow of aloe, a left/right stereo pair: the scene moves left in f2, so
+        // u = x1 − x2 > 0 almost everywhere, and most pixels come back within 0.5 px
+        for (const auto& p : pictures) {
+            if (p.title == QStringLiteral("dense flow u (DIS)")) {
+                QCOMPARE(p.values.cols, pictures.front().image.width());
+                QCOMPARE(p.values.rows, pictures.front().image.height());
+                QVERIFY2(cv::countNonZero(p.values > 0) > 0.9 * double(p.values.total()),
+                         "u > 0 at fewer than 90 % of the pixels");
+            }
+            if (p.title == QStringLiteral("forward-backward error")) {
+                double lo = 0, hi = 0;
+                cv::minMaxLoc(p.values, &lo, &hi);
+                QVERIFY(lo >= 0.0 && hi <= 5.0);
+                const double within =
+                    double(cv::countNonZero(p.values <= 0.5)) / double(p.values.total());
+                QVERIFY2(within > 0.5, qPrintable(QString::number(within)));
+                QVERIFY2(p.caption.contains(QString::number(100.0 * within, 'f', 1) +
+                                            QStringLiteral(" %")),
+                         qPrintable(p.caption));
+            }
+        }
         int conspicuity = 0;
         for (const auto& p : pictures) {
             if (p.title.startsWith(QStringLiteral("C^"))) {
@@ -207,6 +228,13 @@ class StudioViewsTest : public QObject {
             QVERIFY(window.inspector()->showStage(QString::fromUtf8(t)));
             QVERIFY2(srs::widgets::hasContent(window.inspector()->imageView()->image()), t);
         }
+        QVERIFY(window.inspector()->showStage(QStringLiteral("forward-backward error")));
+        QVERIFY(srs::widgets::hasContent(window.inspector()->imageView()->image()));
+        QVERIFY(window.inspector()
+                    ->imageView()
+                    ->describePoint(QPointF(10, 10))
+                    .contains(QStringLiteral("error = ")));
+        saveShot(window, QStringLiteral("studio_inspector_fb_error.png"));
         QVERIFY(window.inspector()->showStage(QStringLiteral("S_dm")));
         auto* view = window.inspector()->imageView();
         QVERIFY(view->legendVisible());

@@ -83,6 +83,22 @@ DenseFlowField computeDenseFlow(const cv::Mat& grey1, const cv::Mat& grey2,
     return {denseFlowOneWay(grey1, grey2, parameters), denseFlowOneWay(grey2, grey1, parameters)};
 }
 
+cv::Mat forwardBackwardErrorMap(const DenseFlowField& field) {
+    if (field.forward.empty() || field.forward.type() != CV_32FC2 ||
+        field.backward.size() != field.forward.size() || field.backward.type() != CV_32FC2)
+        throwBadInput("forward-backward error: two CV_32FC2 flow fields of equal size are needed");
+    cv::Mat error(field.forward.size(), CV_32F);
+    for (int y = 0; y < error.rows; ++y) {
+        const auto* forward = field.forward.ptr<cv::Point2f>(y);
+        auto* out = error.ptr<float>(y);
+        for (int x = 0; x < error.cols; ++x) {
+            cv::Point2f f = forward[x];
+            out[x] = roundTripError(field, static_cast<float>(x), static_cast<float>(y), f);
+        }
+    }
+    return error;
+}
+
 DenseFlowSample sampleDenseFlow(const DenseFlowField& field, float x1, float y1,
                                 const DenseFlowParameters& parameters) {
     DenseFlowSample s;

@@ -98,6 +98,34 @@ TEST(DenseFlow, ForwardBackwardCheckFailsWhereTheBackgroundIsCovered) {
     EXPECT_LT(covered, 0.2) << "the covered background is not trusted";
 }
 
+// The error map the studio shows is the per-pixel round trip, computed by hand here on
+// fields made by hand: forward (3, 0) and backward (-2, 0) give |3 - 2| = 1 wherever
+// x + 3 stays inside the frame (+inf beyond), and it is what sampleDenseFlow reads.
+TEST(DenseFlow, ForwardBackwardErrorMapIsTheRoundTripOfEveryPixel) {
+    srs::DenseFlowField field;
+    field.forward = cv::Mat(20, 30, CV_32FC2, cv::Scalar(3.0f, 0.0f));
+    field.backward = cv::Mat(20, 30, CV_32FC2, cv::Scalar(-2.0f, 0.0f));
+    field.backward(cv::Rect(10, 5, 1, 1)).setTo(cv::Scalar(-3.0f, 4.0f));  // (7, 5) -> (10, 5)
+    const cv::Mat error = srs::forwardBackwardErrorMap(field);
+    ASSERT_EQ(error.type(), CV_32F);
+    ASSERT_EQ(error.size(), cv::Size(30, 20));
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 30; ++x) {
+            const float e = error.at<float>(y, x);
+            if (x + 3 > 29) {
+                EXPECT_TRUE(std::isinf(e)) << x << "," << y;
+            } else if (x == 7 && y == 5) {
+                EXPECT_FLOAT_EQ(e, 4.0f);  // |(3, 0) + (-3, 4)|
+            } else {                       // at whole pixels the bilinear read is the pixel itself
+                EXPECT_FLOAT_EQ(e, 1.0f) << x << "," << y;
+            }
+            const auto sample =
+                srs::sampleDenseFlow(field, static_cast<float>(x), static_cast<float>(y), {});
+            EXPECT_EQ(sample.forwardBackwardError, e) << x << "," << y;
+        }
+    EXPECT_THROW((void)srs::forwardBackwardErrorMap({}), srs::Error);
+}
+
 TEST(DenseFlow, SameValuesForAnyThreadCountAndWhenReused) {
     const cv::Mat f1 = texture({200, 160}, 4);
     const cv::Mat f2 = shifted(f1, -3.7f, 0.0f);

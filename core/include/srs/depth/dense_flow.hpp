@@ -48,6 +48,12 @@ struct DenseFlowField {
 [[nodiscard]] cv::Mat denseFlowOneWay(const cv::Mat& from, const cv::Mat& to,
                                       const DenseFlowParameters& parameters);
 
+/// The forward-backward error of every f1 pixel p, |forward(p) + backward(p + forward(p))|
+/// in px (CV_32F, f1's size), as sampleDenseFlow reads it at one position (bilinear);
+/// +inf where p + forward(p) leaves the frame. What the studio shows as the dense
+/// flow's check (docs/depth.md).
+[[nodiscard]] cv::Mat forwardBackwardErrorMap(const DenseFlowField& field);
+
 /// The dense flow read at one f1 position.
 struct DenseFlowSample {
     float x2 = 0, y2 = 0;            ///< the end point in f2
