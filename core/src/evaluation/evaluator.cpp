@@ -98,6 +98,178 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
     return out;
 }
 
+/// Each variant's parameters (the run's, with its overlay laid over them: srs_cal & co)
+/// and the encoding it needs (its encoding setting under those parameters' encoding hash).
+struct VariantSettings {
+    std::vector<Parameters> parameters;
+    std::vector<std::string> encodingKey;
+};
+
+VariantSettings variantSettingsOf(const std::vector<Variant>& variants,
+                                  const Parameters& parameters) {
+    VariantSettings out{std::vector<Parameters>(variants.size(), parameters),
+                        std::vector<std::string>(variants.size())};
+    for (std::size_t vi = 0; vi < variants.size(); ++vi) {
+        const Variant& v = variants[vi];
+        Parameters& p = out.parameters[vi];
+        if (!v.parametersOverlay.empty()) {
+            p = parametersFromJson(v.parametersOverlay, "variant " + v.name, parameters);
+            validate(p);
+        }
+        if (v.rule == DecisionRule::BagOfWords)
+            out.encodingKey[vi] = "srs";
+        else if (encodingHash(p) == encodingHash(parameters))
+            out.encodingKey[vi] = v.encodingKey();
+        else
+            out.encodingKey[vi] = v.encodingKey() + "@" + encodingHashHex(p);
+    }
+    return out;
+}
+
+/// One decided (test, run).
+struct EvaluatedRun {
+    bool accepted = false;
+    std::string matchId, candidatePlace;
+    double score = kNaN, dT = kNaN, msPerRef = kNaN;
+    std::string cause;  ///< run 0's first finding of severity cause
+};
+
+/// The references of a variant: the manifest's, encoded with its setting, then the
+/// distractors, which must have been encoded as the run's own encoding.
+std::vector<ReferenceScene> referencesOf(const RecognitionManifest& manifest,
+                                         const std::vector<EncodedScene>& enc,
+                                         const std::vector<ReferenceScene>& distractors,
+                                         const std::string& encodingKey, const Variant& variant,
+                                         const Parameters& variantParameters) {
+    std::vector<ReferenceScene> refs;
+    for (std::size_t r = 0; r < manifest.references.size(); ++r)
+        refs.push_back({manifest.references[r].id, manifest.references[r].place, enc[r].cell});
+    if (distractors.empty())
+        return refs;
+    if (encodingKey != "srs" || variant.rule == DecisionRule::BagOfWords)
+        throwBadInput("variant " + variant.name +
+                      " encodes or decides otherwise than the distractors were encoded; "
+                      "evaluate it without distractors");
+    for (const auto& d : distractors) {
+        if (d.cell.parametersHash != enc[0].cell.parametersHash)
+            throwBadInput("distractor " + d.id +
+                          " was encoded with other parameters than the evaluation's "
+                          "(encoding hash " +
+                          encodingHashHex(variantParameters) +
+                          "); add the distractors again with these parameters");
+        refs.push_back(d);
+    }
+    return refs;
+}
+
+/// The bag-of-words peer: every test scored against the references' words once (the
+/// same for every run: it is deterministic).
+std::vector<EvaluatedRun> bagOfWordsRuns(const std::vector<EncodedScene>& enc, std::size_t nRef,
+                                         std::size_t nTests, int nIter,
+                                         const std::vector<ReferenceScene>& refs,
+                                         const EvaluationParameters& evaluation) {
+    std::vector<EvaluatedRun> runs(nTests * static_cast<std::size_t>(nIter));
+    std::vector<cv::Mat> refDescriptors;
+    for (std::size_t r = 0; r < nRef; ++r)
+        refDescriptors.push_back(enc[r].bowDescriptors);
+    const BagOfWords bow(refDescriptors, evaluation.bowVocabularySize,
+                         evaluation.bowKmeansIterations, 0);
+    for (std::size_t t = 0; t < nTests; ++t) {
+        const auto s = bow.scores(enc[nRef + t].bowDescriptors);
+        const auto best =
+            static_cast<std::size_t>(std::max_element(s.begin(), s.end()) - s.begin());
+        EvaluatedRun run;
+        run.score = s[best];
+        run.candidatePlace = refs[best].place;
+        run.accepted = s[best] > evaluation.bowScoreThreshold;
+        if (run.accepted)
+            run.matchId = refs[best].id;
+        for (int k = 0; k < nIter; ++k)
+            runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)] = run;
+    }
+    return runs;
+}
+
+/// Each test's shortlist: the shortlist.k references whose VLAD vectors (a vocabulary
+/// trained on the references) are nearest its own, as indices into `refs`.
+std::vector<std::vector<std::size_t>> shortlistsOf(const std::vector<EncodedScene>& enc,
+                                                   std::size_t nRef, std::size_t nTests,
+                                                   const std::vector<ReferenceScene>& refs,
+                                                   const ShortlistParameters& shortlist,
+                                                   int threads) {
+    const auto k = static_cast<std::size_t>(shortlist.k);
+    std::vector<const SceneCell*> cells;
+    cells.reserve(refs.size());
+    for (const auto& r : refs)
+        cells.push_back(&r.cell);
+    const VladVocabulary vocabulary = VladVocabulary::train(cells, shortlist);
+    std::vector<std::vector<float>> vectors(refs.size());
+    parallelFor(refs.size(), threads,
+                [&](std::size_t r) { vectors[r] = vocabulary.describe(refs[r].cell); });
+    ExactInnerProductIndex index(vocabulary.dimension());
+    for (std::size_t r = 0; r < refs.size(); ++r)
+        index.add(static_cast<std::int64_t>(r), vectors[r]);
+    std::vector<std::vector<std::size_t>> compared(nTests);
+    parallelFor(nTests, threads, [&](std::size_t t) {
+        for (const auto& hit : index.search(vocabulary.describe(enc[nRef + t].cell), k))
+            compared[t].push_back(static_cast<std::size_t>(hit.sceneId));
+    });
+    return compared;
+}
+
+/// The per-test outcomes and the rates of eq 7.1 and 7.2 from a variant's runs.
+void summariseRuns(const RecognitionManifest& manifest, const std::vector<EncodedScene>& enc,
+                   const Variant& variant, const std::vector<EvaluatedRun>& runs, int nIter,
+                   VariantSummary& summary) {
+    const std::size_t nRef = manifest.references.size();
+    std::vector<Retrieval> retrievals;
+    std::vector<double> msPerRef, keypoints;
+    double correctPos = 0, correctNeg = 0;
+    for (std::size_t t = 0; t < manifest.tests.size(); ++t) {
+        const auto& test = manifest.tests[t];
+        const auto places = manifest.expectedPlaces(test);
+        SceneOutcome o;
+        o.id = test.id;
+        o.positive = !test.expect.empty();
+        o.expect = test.expect;
+        o.keypoints = enc[nRef + t].cell.keypointCount(variant.channels);
+        o.warnings = enc[nRef + t].cell.warnings;
+        o.cause = runs[t * static_cast<std::size_t>(nIter)].cause;
+        keypoints.push_back(static_cast<double>(o.keypoints));
+        std::vector<double> scores, dts;
+        for (int k = 0; k < nIter; ++k) {
+            const auto& run =
+                runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)];
+            const bool placeOk =
+                std::find(places.begin(), places.end(), run.candidatePlace) != places.end();
+            const bool correct = runIsCorrect(o.positive, run.accepted, run.matchId,
+                                              run.candidatePlace, test.expect, places);
+            o.accepted += run.accepted ? 1 : 0;
+            o.correct += correct ? 1 : 0;
+            if (run.accepted)
+                ++o.matched[run.matchId];
+            scores.push_back(run.score);
+            dts.push_back(run.dT);
+            msPerRef.push_back(run.msPerRef);
+            retrievals.push_back(
+                {std::isnan(run.score) ? -1.0 : run.score, o.positive, o.positive && placeOk});
+        }
+        o.gCandMedian = median(scores);
+        o.dTMedian = median(dts);
+        (o.positive ? correctPos : correctNeg) += o.correct;
+        (o.positive ? summary.nPos : summary.nNeg) += 1;
+        summary.scenes.push_back(std::move(o));
+    }
+    const RecognitionRates rates =
+        recognitionRates(correctPos, summary.nPos, correctNeg, summary.nNeg, nIter);
+    summary.pAcc = rates.pAcc;  // eq 7.1
+    summary.pRej = rates.pRej;
+    summary.pOverall = rates.pOverall;  // eq 7.2
+    summary.pr = precisionRecall(std::move(retrievals));
+    summary.keypointsMedian = median(keypoints);
+    summary.queryMsPerReferenceMedian = median(msPerRef);
+}
+
 }  // namespace
 
 EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const Parameters& base,
@@ -123,25 +295,10 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         scenes.push_back(&t);
     const std::size_t nRef = manifest.references.size();
 
-    // Each variant's parameters (the run's, with its overlay laid over them: srs_cal & co)
-    // and the encoding it needs (its encoding setting under those parameters' encoding hash).
     const std::size_t nVariants = options.variants.size();
-    std::vector<Parameters> variantParametersOf(nVariants, parameters);
-    std::vector<std::string> encodingKeyOf(nVariants);
-    for (std::size_t vi = 0; vi < nVariants; ++vi) {
-        const Variant& v = options.variants[vi];
-        Parameters& p = variantParametersOf[vi];
-        if (!v.parametersOverlay.empty()) {
-            p = parametersFromJson(v.parametersOverlay, "variant " + v.name, parameters);
-            validate(p);
-        }
-        if (v.rule == DecisionRule::BagOfWords)
-            encodingKeyOf[vi] = "srs";
-        else if (encodingHash(p) == encodingHash(parameters))
-            encodingKeyOf[vi] = v.encodingKey();
-        else
-            encodingKeyOf[vi] = v.encodingKey() + "@" + encodingHashHex(p);
-    }
+    const VariantSettings settings = variantSettingsOf(options.variants, parameters);
+    const std::vector<Parameters>& variantParametersOf = settings.parameters;
+    const std::vector<std::string>& encodingKeyOf = settings.encodingKey;
     // One encoding per encoding setting, reused across iterations and variants.
     std::map<std::string, std::vector<EncodedScene>> encodings;
     std::map<std::string, double> encodeMsByKey;
@@ -195,21 +352,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             }
         } else {
             progress("shortlist index (" + key + ")", 0, refs.size());
-            std::vector<const SceneCell*> cells;
-            cells.reserve(refs.size());
-            for (const auto& r : refs)
-                cells.push_back(&r.cell);
-            const VladVocabulary vocabulary = VladVocabulary::train(cells, parameters.shortlist);
-            std::vector<std::vector<float>> vectors(refs.size());
-            parallelFor(refs.size(), options.threads,
-                        [&](std::size_t r) { vectors[r] = vocabulary.describe(refs[r].cell); });
-            ExactInnerProductIndex index(vocabulary.dimension());
-            for (std::size_t r = 0; r < refs.size(); ++r)
-                index.add(static_cast<std::int64_t>(r), vectors[r]);
-            parallelFor(nTests, options.threads, [&](std::size_t t) {
-                for (const auto& hit : index.search(vocabulary.describe(enc[nRef + t].cell), k))
-                    compared[t].push_back(static_cast<std::size_t>(hit.sceneId));
-            });
+            compared = shortlistsOf(enc, nRef, nTests, refs, parameters.shortlist, options.threads);
         }
         return comparedOf.emplace(key, std::move(compared)).first->second;
     };
@@ -262,51 +405,11 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
         const auto& enc = encodings[encodingKey];
         const Parameters& variantParameters = variantParametersOf[vi];
         summary.encodeMsMedian = encodeMsByKey[encodingKey];
-        std::vector<ReferenceScene> refs;
-        for (std::size_t r = 0; r < nRef; ++r)
-            refs.push_back({manifest.references[r].id, manifest.references[r].place, enc[r].cell});
-        if (!options.distractors.empty()) {
-            if (encodingKey != "srs" || variant.rule == DecisionRule::BagOfWords)
-                throwBadInput("variant " + variant.name +
-                              " encodes or decides otherwise than the distractors were encoded; "
-                              "evaluate it without distractors");
-            for (const auto& d : options.distractors) {
-                if (d.cell.parametersHash != enc[0].cell.parametersHash)
-                    throwBadInput("distractor " + d.id +
-                                  " was encoded with other parameters than the evaluation's "
-                                  "(encoding hash " +
-                                  encodingHashHex(variantParameters) +
-                                  "); add the distractors again with these parameters");
-                refs.push_back(d);
-            }
-        }
-        struct Run {
-            bool accepted = false;
-            std::string matchId, candidatePlace;
-            double score = kNaN, dT = kNaN, msPerRef = kNaN;
-            std::string cause;  ///< run 0's first finding of severity cause
-        };
-        std::vector<Run> runs(nTests * static_cast<std::size_t>(nIter));
+        const std::vector<ReferenceScene> refs = referencesOf(
+            manifest, enc, options.distractors, encodingKey, variant, variantParameters);
+        std::vector<EvaluatedRun> runs(nTests * static_cast<std::size_t>(nIter));
         if (variant.rule == DecisionRule::BagOfWords) {
-            std::vector<cv::Mat> refDescriptors;
-            for (std::size_t r = 0; r < nRef; ++r)
-                refDescriptors.push_back(enc[r].bowDescriptors);
-            const BagOfWords bow(refDescriptors, parameters.evaluation.bowVocabularySize,
-                                 parameters.evaluation.bowKmeansIterations, 0);
-            for (std::size_t t = 0; t < nTests; ++t) {
-                const auto s = bow.scores(enc[nRef + t].bowDescriptors);
-                const auto best =
-                    static_cast<std::size_t>(std::max_element(s.begin(), s.end()) - s.begin());
-                Run run;
-                run.score = s[best];
-                run.candidatePlace = refs[best].place;
-                run.accepted = s[best] > parameters.evaluation.bowScoreThreshold;
-                if (run.accepted)
-                    run.matchId = refs[best].id;
-                for (int k = 0; k < nIter; ++k)
-                    runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)] =
-                        run;  // deterministic
-            }
+            runs = bagOfWordsRuns(enc, nRef, nTests, nIter, refs, parameters.evaluation);
         } else {
             const std::vector<Matched>& matched =
                 matchingFor(encodingKey, enc, refs, variantParameters);
@@ -344,7 +447,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                     for (const std::size_t r : which)
                         subset.push_back(refs[r]);
                 const DecisionTrace trace = decideScene(std::move(pi), decisionParameters, variant);
-                Run run;
+                EvaluatedRun run;
                 run.accepted = trace.accepted();
                 if (const auto* m = trace.match())
                     run.matchId = m->referenceId;
@@ -366,52 +469,7 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
             });
             progress("deciding (" + variant.name + ")", done, total);
         }
-        std::vector<Retrieval> retrievals;
-        std::vector<double> msPerRef, keypoints;
-        double correctPos = 0, correctNeg = 0;
-        for (std::size_t t = 0; t < nTests; ++t) {
-            const auto& test = manifest.tests[t];
-            const auto places = manifest.expectedPlaces(test);
-            SceneOutcome o;
-            o.id = test.id;
-            o.positive = !test.expect.empty();
-            o.expect = test.expect;
-            o.keypoints = enc[nRef + t].cell.keypointCount(variant.channels);
-            o.warnings = enc[nRef + t].cell.warnings;
-            o.cause = runs[t * static_cast<std::size_t>(nIter)].cause;
-            keypoints.push_back(static_cast<double>(o.keypoints));
-            std::vector<double> scores, dts;
-            for (int k = 0; k < nIter; ++k) {
-                const auto& run =
-                    runs[t * static_cast<std::size_t>(nIter) + static_cast<std::size_t>(k)];
-                const bool placeOk =
-                    std::find(places.begin(), places.end(), run.candidatePlace) != places.end();
-                const bool correct = runIsCorrect(o.positive, run.accepted, run.matchId,
-                                                  run.candidatePlace, test.expect, places);
-                o.accepted += run.accepted ? 1 : 0;
-                o.correct += correct ? 1 : 0;
-                if (run.accepted)
-                    ++o.matched[run.matchId];
-                scores.push_back(run.score);
-                dts.push_back(run.dT);
-                msPerRef.push_back(run.msPerRef);
-                retrievals.push_back(
-                    {std::isnan(run.score) ? -1.0 : run.score, o.positive, o.positive && placeOk});
-            }
-            o.gCandMedian = median(scores);
-            o.dTMedian = median(dts);
-            (o.positive ? correctPos : correctNeg) += o.correct;
-            (o.positive ? summary.nPos : summary.nNeg) += 1;
-            summary.scenes.push_back(std::move(o));
-        }
-        const RecognitionRates rates =
-            recognitionRates(correctPos, summary.nPos, correctNeg, summary.nNeg, nIter);
-        summary.pAcc = rates.pAcc;  // eq 7.1
-        summary.pRej = rates.pRej;
-        summary.pOverall = rates.pOverall;  // eq 7.2
-        summary.pr = precisionRecall(std::move(retrievals));
-        summary.keypointsMedian = median(keypoints);
-        summary.queryMsPerReferenceMedian = median(msPerRef);
+        summariseRuns(manifest, enc, variant, runs, nIter, summary);
         result.variants.push_back(std::move(summary));
     }
     for (const auto& [key, enc] : encodings)
