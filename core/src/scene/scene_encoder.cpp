@@ -527,6 +527,147 @@ cv::Size workingSizeFor(cv::Size frame, int longSide) {
             std::max(1, static_cast<int>(std::lround(frame.height * scale)))};
 }
 
+namespace {
+
+/// The encoder's concurrent stage as a task graph: whole-frame SURF per channel of f1
+/// (and f2), S_m of f1, the dense flow both ways; then pass (a) of each channel, after
+/// its two frames' SURF (and the dense flow when pass (a) reads it). The larger tasks
+/// come first: V and S hold the most keypoints, H the fewest.
+enum class TaskKind { Surf, SaliencyMap, DenseFlow, PassA };
+struct EncodingTask {
+    TaskKind kind;
+    int frame;    ///< Surf, DenseFlow (0: f1 → f2)
+    int channel;  ///< Surf, PassA
+};
+struct EncodingTaskGraph {
+    std::vector<EncodingTask> tasks;
+    std::vector<std::vector<std::size_t>> after;  ///< parallelForAfter's dependencies
+    int concurrentTasks = 0;                      ///< the tasks before the pass-(a) ones
+};
+
+EncodingTaskGraph encodingTaskGraph(const EncodingOptions& options, const HsvChannels& hsv1,
+                                    int frameCount, bool denseFlow, bool isPair,
+                                    bool passAReadsDenseFlow) {
+    EncodingTaskGraph g;
+    std::array<std::vector<std::size_t>, 3> surfTasksOf;  // per channel
+    for (const int c : {2, 1, 0}) {
+        const auto cu = static_cast<std::size_t>(c);
+        if (!options.channels[cu] || !hsv1.has(static_cast<Channel>(c)))
+            continue;
+        for (int f = 0; f < frameCount; ++f) {
+            surfTasksOf[cu].push_back(g.tasks.size());
+            g.tasks.push_back({TaskKind::Surf, f, c});
+            g.after.emplace_back();
+        }
+    }
+    g.tasks.push_back({TaskKind::SaliencyMap, 0, -1});
+    g.after.emplace_back();
+    std::vector<std::size_t> denseTasks;
+    if (denseFlow)
+        for (int f = 0; f < 2; ++f) {
+            denseTasks.push_back(g.tasks.size());
+            g.tasks.push_back({TaskKind::DenseFlow, f, -1});
+            g.after.emplace_back();
+        }
+    g.concurrentTasks = static_cast<int>(g.tasks.size());
+    if (isPair)
+        for (const int c : {2, 1, 0})
+            if (!surfTasksOf[static_cast<std::size_t>(c)].empty()) {
+                g.tasks.push_back({TaskKind::PassA, 0, c});
+                g.after.push_back(surfTasksOf[static_cast<std::size_t>(c)]);
+                if (passAReadsDenseFlow)
+                    g.after.back().insert(g.after.back().end(), denseTasks.begin(),
+                                          denseTasks.end());
+            }
+    return g;
+}
+
+/// How pass (b) reads the salient keypoints' flow from the dense flow (or from LK
+/// tracking), as depth.flow_source and the dense_* parameters say; the field is set later.
+DenseFlowReading denseFlowReadingOf(const DepthParameters& dp, const cv::Mat& grey1,
+                                    const cv::Mat& grey2) {
+    DenseFlowReading r;
+    r.parameters.preset = dp.denseFlowPreset;
+    r.parameters.finestScale = dp.denseFlowFinestScale;
+    r.parameters.patchStride = dp.denseFlowPatchStride;
+    r.parameters.descentIterations = dp.denseFlowDescentIterations;
+    r.parameters.refinementIterations = dp.denseFlowRefinementIterations;
+    r.parameters.forwardBackwardTolerancePx = dp.denseForwardBackwardPx;
+    r.parameters.sampleRadius = dp.denseSampleRadius;
+    r.withSurf = dp.flowSource == FlowSource::SurfAndDense;
+    r.agreementPx = static_cast<float>(dp.denseAgreementPx);
+    r.grey1 = &grey1;
+    r.grey2 = &grey2;
+    r.tracked = dp.flowSource == FlowSource::Tracked;
+    r.tracking.forwardBackwardTolerancePx = dp.denseForwardBackwardPx;
+    return r;
+}
+
+/// The warning when more than half of the verified salient keypoints' dense flows were not
+/// trusted (their depth is then unknown), or nothing.
+std::optional<std::string> untrustedDenseFlowWarning(const std::array<ChannelFlow, 3>& flows,
+                                                     const DenseFlowReading& dense) {
+    int untrusted = 0, verified = 0;
+    for (const auto& f : flows) {
+        untrusted += f.denseUntrusted;
+        verified += f.denseUntrusted + f.epipolar.inlierCount;
+    }
+    if (verified == 0 || 2 * untrusted <= verified)
+        return std::nullopt;
+    return "the dense flow " + std::string(dense.tracked ? "tracking" : "(DIS, both ways)") +
+           " failed its forward-backward check" +
+           (dense.withSurf ? " or disagreed with the SURF match" : "") + " at " +
+           std::to_string(untrusted) + " of " + std::to_string(verified) +
+           " verified salient keypoints: their depth is unknown" +
+           (untrusted == verified ? " (flows too long for the dense flow: a baseline "
+                                    "too wide, or a surface without texture?)"
+                                  : "");
+}
+
+/// The Scene matrices m_s^c (eq 6.1): the salient keypoints of each channel with their
+/// d_prox after AHC (NaN: kept with the depth unknown; a keypoint whose flow was dropped is
+/// left out of a scene with depth), and their descriptors in the cell's storage.
+void fillSceneMatrices(SceneEncoding& e, const std::array<std::vector<int>, 3>& salient,
+                       bool hasDepth, DescriptorStorage storage) {
+    for (int c = 0; c < 3; ++c) {
+        const auto cu = static_cast<std::size_t>(c);
+        const auto& k1 = e.keypoints1.channels[cu];
+        auto& matrix = e.cell.channels[cu];
+        std::vector<int> rows;
+        for (int i : salient[cu]) {
+            const auto& k = k1.keypoints[static_cast<std::size_t>(i)];
+            float dProx = 0.0f;
+            if (hasDepth) {
+                const int j = e.flows[cu].correspondenceOf.empty()
+                                  ? -1
+                                  : e.flows[cu].correspondenceOf[static_cast<std::size_t>(i)];
+                if (j == ChannelFlow::kWithoutDepth) {
+                    dProx = std::numeric_limits<float>::quiet_NaN();  // its flow is unreliable: z
+                                                                      // unknown
+                } else {
+                    if (j < 0 || e.depth->status[static_cast<std::size_t>(j)] != FlowStatus::Kept)
+                        continue;
+                    dProx =
+                        static_cast<float>(e.depth->proximityAfterAhc[static_cast<std::size_t>(j)]);
+                }
+            }
+            rows.push_back(i);
+            e.sceneKeypointIndex[cu].push_back(i);
+            matrix.keypoints.push_back({k.x, k.y, dProx, k.scale, k.response, k.orientation,
+                                        static_cast<std::int8_t>(k.laplacian >= 0 ? 1 : -1)});
+        }
+        if (!rows.empty()) {
+            matrix.descriptors = descriptorRows(k1.descriptors, rows);
+            roundDescriptors(matrix.descriptors, storage);
+        }
+        e.keypointCounts[cu] = {static_cast<int>(k1.keypoints.size()),
+                                static_cast<int>(salient[cu].size()),
+                                static_cast<int>(matrix.keypoints.size())};
+    }
+}
+
+}  // namespace
+
 SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameters,
                           const EncodingOptions& options) {
     if (input.f1.empty())
@@ -592,19 +733,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     if (capture.isPair() && dp.flowSource != FlowSource::Surf) {
         cv::cvtColor(capture.f1, grey8[0], cv::COLOR_BGR2GRAY);
         cv::cvtColor(capture.f2, grey8[1], cv::COLOR_BGR2GRAY);
-        denseB.parameters.preset = dp.denseFlowPreset;
-        denseB.parameters.finestScale = dp.denseFlowFinestScale;
-        denseB.parameters.patchStride = dp.denseFlowPatchStride;
-        denseB.parameters.descentIterations = dp.denseFlowDescentIterations;
-        denseB.parameters.refinementIterations = dp.denseFlowRefinementIterations;
-        denseB.parameters.forwardBackwardTolerancePx = dp.denseForwardBackwardPx;
-        denseB.parameters.sampleRadius = dp.denseSampleRadius;
-        denseB.withSurf = dp.flowSource == FlowSource::SurfAndDense;
-        denseB.agreementPx = static_cast<float>(dp.denseAgreementPx);
-        denseB.grey1 = &grey8[0];
-        denseB.grey2 = &grey8[1];
-        denseB.tracked = dp.flowSource == FlowSource::Tracked;
-        denseB.tracking.forwardBackwardTolerancePx = dp.denseForwardBackwardPx;
+        denseB = denseFlowReadingOf(dp, grey8[0], grey8[1]);
         if (!denseB.tracked) {
             e.denseFlow.emplace();  // both ways, in the task graph below
             denseB.field = &*e.denseFlow;
@@ -613,45 +742,10 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
             denseA = denseB;
     }
 
-    enum class Kind { Surf, SaliencyMap, DenseFlow, PassA };
-    struct Task {
-        Kind kind;
-        int frame;    // Surf
-        int channel;  // Surf, PassA
-    };
-    std::vector<Task> tasks;
-    std::vector<std::vector<std::size_t>> after;
-    std::array<std::vector<std::size_t>, 3> surfTasksOf;  // per channel
-    for (const int c : {2, 1, 0}) {  // V and S hold the most keypoints, H the fewest
-        const auto cu = static_cast<std::size_t>(c);
-        if (!options.channels[cu] || !hsv[0].has(static_cast<Channel>(c)))
-            continue;
-        for (int f = 0; f < frameCount; ++f) {
-            surfTasksOf[cu].push_back(tasks.size());
-            tasks.push_back({Kind::Surf, f, c});
-            after.emplace_back();
-        }
-    }
-    tasks.push_back({Kind::SaliencyMap, 0, -1});
-    after.emplace_back();
-    // The dense flow, f1 → f2 and f2 → f1, beside the rest; pass (a) waits for
-    // it when it reads it (dense_pass_a).
-    std::vector<std::size_t> denseTasks;
-    if (e.denseFlow)
-        for (int f = 0; f < 2; ++f) {
-            denseTasks.push_back(tasks.size());
-            tasks.push_back({Kind::DenseFlow, f, -1});
-            after.emplace_back();
-        }
-    const int concurrentTasks = static_cast<int>(tasks.size());  // before the pass-(a) tasks
-    if (capture.isPair())
-        for (const int c : {2, 1, 0})
-            if (!surfTasksOf[static_cast<std::size_t>(c)].empty()) {
-                tasks.push_back({Kind::PassA, 0, c});
-                after.push_back(surfTasksOf[static_cast<std::size_t>(c)]);
-                if (denseA.active())
-                    after.back().insert(after.back().end(), denseTasks.begin(), denseTasks.end());
-            }
+    const EncodingTaskGraph graph = encodingTaskGraph(
+        options, hsv[0], frameCount, e.denseFlow.has_value(), capture.isPair(), denseA.active());
+    const std::vector<EncodingTask>& tasks = graph.tasks;
+    const int concurrentTasks = graph.concurrentTasks;
     FeatureParameters taskFeatures = fp;  // the threads left over go inside each SURF task
     taskFeatures.threads = std::max(1, (workers + concurrentTasks - 1) / concurrentTasks);
     if (fp.keypointBudgetMin > 0)  // the budget: enough whole-frame keypoints for the ROIs
@@ -660,17 +754,17 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     std::array<ChannelKeypoints*, 2> frameKeypoints{&e.keypoints1, &e.keypoints2};
     std::array<ChannelOutput, 3> passA;
     std::vector<double> taskMs(tasks.size(), 0.0);
-    detail::parallelForAfter(after, workers, [&](std::size_t t) {
+    detail::parallelForAfter(graph.after, workers, [&](std::size_t t) {
         const auto start = std::chrono::steady_clock::now();
-        const Task& task = tasks[t];
+        const EncodingTask& task = tasks[t];
         const auto c = static_cast<std::size_t>(task.channel);
-        if (task.kind == Kind::SaliencyMap) {
+        if (task.kind == TaskKind::SaliencyMap) {
             e.saliency = computeSaliencyMap(capture.f1, parameters.saliency);
-        } else if (task.kind == Kind::DenseFlow) {
+        } else if (task.kind == TaskKind::DenseFlow) {
             const auto from = static_cast<std::size_t>(task.frame);
             (from == 0 ? e.denseFlow->forward : e.denseFlow->backward) =
                 denseFlowOneWay(grey8[from], grey8[1 - from], denseB.parameters);
-        } else if (task.kind == Kind::Surf) {
+        } else if (task.kind == TaskKind::Surf) {
             const auto f = static_cast<std::size_t>(task.frame);
             frameKeypoints[f]->channels[c] =
                 detectChannel(hsv[f], static_cast<Channel>(task.channel), taskFeatures);
@@ -699,12 +793,12 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
                 k.channels[c].descriptors = cv::Mat(0, kSurfDescriptorSize, CV_32F);
     }
     for (std::size_t t = 0; t < tasks.size(); ++t) {
-        const Task& task = tasks[t];
-        e.taskMs[task.kind == Kind::SaliencyMap ? "saliency_map"
-                 : task.kind == Kind::DenseFlow ? "dense_flow"
-                 : task.kind == Kind::PassA     ? "match_pass_a"
-                 : task.frame == 0              ? "surf_f1"
-                                                : "surf_f2"] += taskMs[t];
+        const EncodingTask& task = tasks[t];
+        e.taskMs[task.kind == TaskKind::SaliencyMap ? "saliency_map"
+                 : task.kind == TaskKind::DenseFlow ? "dense_flow"
+                 : task.kind == TaskKind::PassA     ? "match_pass_a"
+                 : task.frame == 0                  ? "surf_f1"
+                                                    : "surf_f2"] += taskMs[t];
     }
     timer.lap("surf_saliency_map_pass_a");
 
@@ -794,24 +888,9 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
         for (std::size_t c = 0; c < 3; ++c)
             mergeChannel(passB[c], e.flows[c], e.correspondences, &e.correspondenceChannel,
                          e.warnings);
-        if (denseB.active()) {
-            int untrusted = 0, verified = 0;
-            for (const auto& f : e.flows) {
-                untrusted += f.denseUntrusted;
-                verified += f.denseUntrusted + f.epipolar.inlierCount;
-            }
-            if (verified > 0 && 2 * untrusted > verified)
-                e.warnings.push_back(
-                    "the dense flow " +
-                    std::string(denseB.tracked ? "tracking" : "(DIS, both ways)") +
-                    " failed its forward-backward check" +
-                    (denseB.withSurf ? " or disagreed with the SURF match" : "") + " at " +
-                    std::to_string(untrusted) + " of " + std::to_string(verified) +
-                    " verified salient keypoints: their depth is unknown" +
-                    (untrusted == verified ? " (flows too long for the dense flow: a baseline "
-                                             "too wide, or a surface without texture?)"
-                                           : ""));
-        }
+        if (denseB.active())
+            if (auto warning = untrustedDenseFlowWarning(e.flows, denseB))
+                e.warnings.push_back(std::move(*warning));
         timer.lap("match_pass_b");
         e.depth = estimateOrdinalDepth(e.correspondences, frameSize, salientDepth);
         timer.lap("depth_pass_b");
@@ -833,41 +912,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     cell.parametersHash = encodingHash(parameters);
     cell.parametersJson = toJson(parameters, -1);
     cell.descriptorStorage = fp.descriptorStorage;
-    for (int c = 0; c < 3; ++c) {
-        const auto cu = static_cast<std::size_t>(c);
-        const auto& k1 = e.keypoints1.channels[cu];
-        auto& matrix = cell.channels[cu];
-        std::vector<int> rows;
-        for (int i : salient[cu]) {
-            const auto& k = k1.keypoints[static_cast<std::size_t>(i)];
-            float dProx = 0.0f;
-            if (hasDepth) {
-                const int j = e.flows[cu].correspondenceOf.empty()
-                                  ? -1
-                                  : e.flows[cu].correspondenceOf[static_cast<std::size_t>(i)];
-                if (j == ChannelFlow::kWithoutDepth) {
-                    dProx = std::numeric_limits<float>::quiet_NaN();  // its flow is unreliable: z
-                                                                      // unknown
-                } else {
-                    if (j < 0 || e.depth->status[static_cast<std::size_t>(j)] != FlowStatus::Kept)
-                        continue;
-                    dProx =
-                        static_cast<float>(e.depth->proximityAfterAhc[static_cast<std::size_t>(j)]);
-                }
-            }
-            rows.push_back(i);
-            e.sceneKeypointIndex[cu].push_back(i);
-            matrix.keypoints.push_back({k.x, k.y, dProx, k.scale, k.response, k.orientation,
-                                        static_cast<std::int8_t>(k.laplacian >= 0 ? 1 : -1)});
-        }
-        if (!rows.empty()) {
-            matrix.descriptors = descriptorRows(k1.descriptors, rows);
-            roundDescriptors(matrix.descriptors, fp.descriptorStorage);
-        }
-        e.keypointCounts[cu] = {static_cast<int>(k1.keypoints.size()),
-                                static_cast<int>(salient[cu].size()),
-                                static_cast<int>(matrix.keypoints.size())};
-    }
+    fillSceneMatrices(e, salient, hasDepth, fp.descriptorStorage);
     timer.lap("scene_matrix");
     if (e.workingSize != originalSize) {
         mapToOriginalPixels(e, originalSize);
