@@ -106,10 +106,8 @@ cv::Mat depthLayers(const cv::Mat& f1, const std::vector<FlowCorrespondence>& fl
     }
     return out;
 }
-}  // namespace
-
-std::vector<StagePicture> stagePictures(const SceneCapture& capture, const SceneEncoding& e) {
-    std::vector<StagePicture> out;
+/// f1 and f2 as read.
+void appendFramePictures(std::vector<StagePicture>& out, const SceneCapture& capture) {
     const QString frames = Stages::tr("Frames");
     out.push_back({frames,
                    QStringLiteral("f1"),
@@ -130,7 +128,12 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
                        -1,
                        0,
                        0});
+}
 
+/// The saliency stages (chapter 4): C_f^j, the pyramid levels, P_diff^j(c, s), C^j with
+/// their entropy, S_m, D_prox and D̂_prox, S_dm.
+void appendSaliencyPictures(std::vector<StagePicture>& out, const SceneCapture& capture,
+                            const SceneEncoding& e) {
     const auto& s = e.saliency;
     const QString features = Stages::tr("Composite features");
     for (const auto& f : s.features) {
@@ -189,7 +192,12 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
                                  ? Stages::tr("depth-weighted saliency D̂_prox × S_m (eq 4.5)")
                                  : Stages::tr("single frame: S_dm = S_m"),
                              s.depthWeightedFrame, QStringLiteral("S_dm")));
+}
 
+/// The ROI steps: S_dm as 8 bits, each pass's edges, dilation and fill, the kept mask, L_m.
+void appendRoiPictures(std::vector<StagePicture>& out, const SceneCapture& capture,
+                       const SceneEncoding& e) {
+    (void)capture;
     const QString rois = Stages::tr("ROI extraction");
     const auto& r = e.rois;
     out.push_back(mapPicture(rois, Stages::tr("S_dm (8 bit)"), Stages::tr("input of the ROI steps"),
@@ -225,7 +233,11 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
             r.labels.convertTo(lm.values, CV_32F);
         out.push_back(lm);
     }
+}
 
+/// The whole-frame and the salient SURF keypoints of each channel.
+void appendKeypointPictures(std::vector<StagePicture>& out, const SceneCapture& capture,
+                            const SceneEncoding& e) {
     const QString keypoints = Stages::tr("Keypoints");
     for (int c = 0; c < 3; ++c) {
         if (!e.keypoints1.computed[c])
@@ -258,7 +270,12 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
                        0,
                        0});
     }
+}
 
+/// The pair's flows (pass (a), the salient keypoints'), the dense flow and its check, and
+/// the AHC depth layers.
+void appendDepthPictures(std::vector<StagePicture>& out, const SceneCapture& capture,
+                         const SceneEncoding& e) {
     if (capture.isPair()) {
         const QString depth = Stages::tr("Depth");
         out.push_back({depth,
@@ -315,6 +332,17 @@ std::vector<StagePicture> stagePictures(const SceneCapture& capture, const Scene
             out.push_back(layers);
         }
     }
+}
+
+}  // namespace
+
+std::vector<StagePicture> stagePictures(const SceneCapture& capture, const SceneEncoding& e) {
+    std::vector<StagePicture> out;
+    appendFramePictures(out, capture);
+    appendSaliencyPictures(out, capture, e);
+    appendRoiPictures(out, capture, e);
+    appendKeypointPictures(out, capture, e);
+    appendDepthPictures(out, capture, e);
     return out;
 }
 
