@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QTimer>
 #include <cstdio>
+#include <optional>
 #include <string_view>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -39,6 +40,161 @@ bool chooseOffscreenWithoutDisplay(int argc, char** argv) {
     return false;
 }
 
+/// The command line: what each option means, in the order --help lists them.
+struct StudioOptions {
+    const QCommandLineOption demo{QStringLiteral("demo"),
+                                  QStringLiteral("Show a built-in decision: c1, c2, c31, c32."),
+                                  QStringLiteral("case"), QStringLiteral("c1")};
+    const QCommandLineOption table{QStringLiteral("table"),
+                                   QStringLiteral("Decide a Π_s table (CSV)."),
+                                   QStringLiteral("file")};
+    const QCommandLineOption db{QStringLiteral("db"),
+                                QStringLiteral("Open a reference database (.srsdb)."),
+                                QStringLiteral("file")};
+    const QCommandLineOption demoDb{
+        QStringLiteral("demo-db"),
+        QStringLiteral("Open (building it first if absent) the demo database at PATH."),
+        QStringLiteral("path")};
+    const QCommandLineOption tests{
+        QStringLiteral("tests"),
+        QStringLiteral("A test manifest for the stepper (and the query's --scene)."),
+        QStringLiteral("manifest.json")};
+    const QCommandLineOption scene{
+        QStringLiteral("scene"),
+        QStringLiteral("A reference of the database (inspector) or a test of the "
+                       "manifest (query, stepper)."),
+        QStringLiteral("id")};
+    const QCommandLineOption view{
+        QStringLiteral("view"),
+        QStringLiteral("decision, inspector, query, stepper, curation or scene3d."),
+        QStringLiteral("name")};
+    const QCommandLineOption newDb{
+        QStringLiteral("new-db"),
+        QStringLiteral(
+            "Create a new, empty reference database at FILE (never overwrites) and open it."),
+        QStringLiteral("file")};
+    const QCommandLineOption import{
+        QStringLiteral("import"),
+        QStringLiteral("Import into the open database, through the curation view: a folder "
+                       "(with --pattern), a manifest's references (.json), or one or two images "
+                       "(repeat the option). Every scene is added, one transaction each; a line "
+                       "on stderr says each commit."),
+        QStringLiteral("source")};
+    const QCommandLineOption pattern{
+        QStringLiteral("pattern"),
+        QStringLiteral(
+            "The folder import's naming pattern, \"f1;f2\" (default \"*_left.*;*_right.*\"; "
+            "\"*.png\" alone: single frames)."),
+        QStringLiteral("globs"), QStringLiteral("*_left.*;*_right.*")};
+    const QCommandLineOption candidate{
+        QStringLiteral("candidate"),
+        QStringLiteral("With --view scene3d: a second database scene beside --scene, with the "
+                       "correspondences as 3-D lines."),
+        QStringLiteral("name")};
+    const QCommandLineOption screenshot{
+        QStringLiteral("screenshot"),
+        QStringLiteral("Render the window to a PNG and exit (works headless)."),
+        QStringLiteral("file")};
+    const QCommandLineOption screenshotWidth{
+        QStringLiteral("screenshot-width"),
+        QStringLiteral("Scale the screenshot to this width in pixels (default: the window's)."),
+        QStringLiteral("px")};
+    const QCommandLineOption language{
+        QStringLiteral("language"),
+        QStringLiteral("The interface language for this run: system, %1 (default: the one chosen "
+                       "in View > Language).")
+            .arg(srs::studio::availableLanguages().join(QStringLiteral(", "))),
+        QStringLiteral("code")};
+
+    explicit StudioOptions(QCommandLineParser& parser) {
+        for (const auto* o : {&demo, &table, &db, &demoDb, &newDb, &import, &pattern, &tests,
+                              &scene, &candidate, &view, &screenshot, &screenshotWidth, &language})
+            parser.addOption(*o);
+    }
+};
+
+int fail(const QString& message) {
+    std::fprintf(stderr, "srs-studio: %s\n", qPrintable(message));
+    return 2;
+}
+
+/// --language, or the one saved in the settings; false for an unknown one (named).
+bool installChosenLanguage(const QCommandLineParser& parser, const StudioOptions& o) {
+    // The command line stays English (docs/translations.md); the windows speak
+    // the chosen language from their first paint.
+    if (parser.isSet(o.language)) {
+        if (!srs::studio::installLanguage(parser.value(o.language))) {
+            std::fprintf(stderr, "srs-studio: unknown language \"%s\" (system, %s)\n",
+                         qPrintable(parser.value(o.language)),
+                         qPrintable(srs::studio::availableLanguages().join(QStringLiteral(", "))));
+            return false;
+        }
+    } else if (!srs::studio::installLanguage(srs::studio::savedLanguage())) {
+        (void)srs::studio::installLanguage(QStringLiteral("system"));
+    }
+    return true;
+}
+
+/// --import through the curation view, a line on stderr per commit. Returns the exit code
+/// when the process ends here (an error, or a batch import without a view), else nullopt.
+std::optional<int> importFromCommandLine(srs::studio::MainWindow& window,
+                                         const QCommandLineParser& parser, const StudioOptions& o,
+                                         bool headless) {
+    auto* curation = window.curation();
+    curation->setImportPolicy(srs::studio::CurationView::ImportPolicy::AddAll);
+    QObject::connect(curation, &srs::studio::CurationView::sceneCommitted,
+                     [](int done, int total, const QString& name) {
+                         std::fprintf(stderr, "srs-studio: import %d/%d committed %s\n", done,
+                                      total, qPrintable(name));
+                         std::fflush(stderr);
+                     });
+    const QStringList sources = parser.values(o.import);
+    const QString first = sources.front();
+    bool ok = false;
+    if (QFileInfo(first).isDir()) {
+        const QStringList globs = parser.value(o.pattern).split(QLatin1Char(';'));
+        ok = curation->importFolder(first,
+                                    {globs.value(0).toStdString(), globs.value(1).toStdString()});
+    } else if (first.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
+        ok = curation->importManifest(first);
+    } else {
+        ok = curation->importFiles(sources);
+    }
+    if (!ok)
+        return fail(curation->lastError());
+    window.showView(QStringLiteral("curation"));
+    if (!window.waitUntilIdle())
+        return fail(QStringLiteral("timed out importing"));
+    if (!curation->lastError().isEmpty() && curation->lastCommitted().isEmpty())
+        return fail(curation->lastError());
+    std::fprintf(stderr, "srs-studio: imported %lld scene(s) into %s\n",
+                 static_cast<long long>(curation->lastCommitted().size()),
+                 qPrintable(window.database() ? window.database()->path : QString()));
+    if (!headless && !parser.isSet(o.view))
+        return 0;  // a batch import: done
+    return std::nullopt;
+}
+
+/// --screenshot: the asked view, once its work is done, as a PNG; the exit code.
+int takeScreenshot(srs::studio::MainWindow& window, const QCommandLineParser& parser,
+                   const StudioOptions& o) {
+    if (parser.isSet(o.view) &&
+        !window.prepareView(parser.value(o.view), parser.value(o.scene), parser.value(o.tests),
+                            parser.value(o.candidate)))
+        return fail(window.lastError());
+    if (!parser.isSet(o.view) && !window.waitUntilIdle())
+        return fail(QStringLiteral("timed out"));
+    QApplication::processEvents();
+    const QString path = parser.value(o.screenshot);
+    QImage shot = window.grab().toImage();
+    const int width = parser.value(o.screenshotWidth).toInt();
+    if (width > 0 && width < shot.width())
+        shot = shot.scaledToWidth(width, Qt::SmoothTransformation);
+    if (!shot.save(path))
+        return fail(QStringLiteral("cannot write %1").arg(path));
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -60,96 +216,17 @@ int main(int argc, char** argv) {
         "database (built at first start from the opencv-doc photos)."));
     parser.addHelpOption();
     parser.addVersionOption();
-    const QCommandLineOption demo(QStringLiteral("demo"),
-                                  QStringLiteral("Show a built-in decision: c1, c2, c31, c32."),
-                                  QStringLiteral("case"), QStringLiteral("c1"));
-    const QCommandLineOption table(QStringLiteral("table"),
-                                   QStringLiteral("Decide a Π_s table (CSV)."),
-                                   QStringLiteral("file"));
-    const QCommandLineOption db(QStringLiteral("db"),
-                                QStringLiteral("Open a reference database (.srsdb)."),
-                                QStringLiteral("file"));
-    const QCommandLineOption demoDb(
-        QStringLiteral("demo-db"),
-        QStringLiteral("Open (building it first if absent) the demo database at PATH."),
-        QStringLiteral("path"));
-    const QCommandLineOption tests(
-        QStringLiteral("tests"),
-        QStringLiteral("A test manifest for the stepper (and the query's --scene)."),
-        QStringLiteral("manifest.json"));
-    const QCommandLineOption scene(
-        QStringLiteral("scene"),
-        QStringLiteral("A reference of the database (inspector) or a test of the "
-                       "manifest (query, stepper)."),
-        QStringLiteral("id"));
-    const QCommandLineOption view(
-        QStringLiteral("view"),
-        QStringLiteral("decision, inspector, query, stepper, curation or scene3d."),
-        QStringLiteral("name"));
-    const QCommandLineOption newDb(
-        QStringLiteral("new-db"),
-        QStringLiteral(
-            "Create a new, empty reference database at FILE (never overwrites) and open it."),
-        QStringLiteral("file"));
-    const QCommandLineOption import(
-        QStringLiteral("import"),
-        QStringLiteral("Import into the open database, through the curation view: a folder "
-                       "(with --pattern), a manifest's references (.json), or one or two images "
-                       "(repeat the option). Every scene is added, one transaction each; a line "
-                       "on stderr says each commit."),
-        QStringLiteral("source"));
-    const QCommandLineOption pattern(
-        QStringLiteral("pattern"),
-        QStringLiteral(
-            "The folder import's naming pattern, \"f1;f2\" (default \"*_left.*;*_right.*\"; "
-            "\"*.png\" alone: single frames)."),
-        QStringLiteral("globs"), QStringLiteral("*_left.*;*_right.*"));
-    const QCommandLineOption candidate(
-        QStringLiteral("candidate"),
-        QStringLiteral("With --view scene3d: a second database scene beside --scene, with the "
-                       "correspondences as 3-D lines."),
-        QStringLiteral("name"));
-    const QCommandLineOption screenshot(
-        QStringLiteral("screenshot"),
-        QStringLiteral("Render the window to a PNG and exit (works headless)."),
-        QStringLiteral("file"));
-    const QCommandLineOption screenshotWidth(
-        QStringLiteral("screenshot-width"),
-        QStringLiteral("Scale the screenshot to this width in pixels (default: the window's)."),
-        QStringLiteral("px"));
-    const QCommandLineOption language(
-        QStringLiteral("language"),
-        QStringLiteral("The interface language for this run: system, %1 (default: the one chosen "
-                       "in View > Language).")
-            .arg(srs::studio::availableLanguages().join(QStringLiteral(", "))),
-        QStringLiteral("code"));
-    for (const auto* o : {&demo, &table, &db, &demoDb, &newDb, &import, &pattern, &tests, &scene,
-                          &candidate, &view, &screenshot, &screenshotWidth, &language})
-        parser.addOption(*o);
+    const StudioOptions o(parser);
     parser.process(app);
-    // The command line stays English (docs/translations.md); the windows speak
-    // the chosen language from their first paint.
-    if (parser.isSet(language)) {
-        if (!srs::studio::installLanguage(parser.value(language))) {
-            std::fprintf(stderr, "srs-studio: unknown language \"%s\" (system, %s)\n",
-                         qPrintable(parser.value(language)),
-                         qPrintable(srs::studio::availableLanguages().join(QStringLiteral(", "))));
-            return 2;
-        }
-    } else if (!srs::studio::installLanguage(srs::studio::savedLanguage())) {
-        (void)srs::studio::installLanguage(QStringLiteral("system"));
-    }
+    if (!installChosenLanguage(parser, o))
+        return 2;
 
     srs::studio::MainWindow window;
-    auto fail = [&](const QString& message) {
-        std::fprintf(stderr, "srs-studio: %s\n", qPrintable(message));
-        return 2;
-    };
-    if (parser.isSet(demo) && !window.showDemo(parser.value(demo)))
+    if (parser.isSet(o.demo) && !window.showDemo(parser.value(o.demo)))
         return fail(
-            QStringLiteral("unknown demo \"%1\" (c1, c2, c31, c32)").arg(parser.value(demo)));
-    const bool headless = parser.isSet(screenshot);
-    if (parser.isSet(table) && !window.openTable(parser.value(table), !headless)) {
+            QStringLiteral("unknown demo \"%1\" (c1, c2, c31, c32)").arg(parser.value(o.demo)));
+    const bool headless = parser.isSet(o.screenshot);
+    if (parser.isSet(o.table) && !window.openTable(parser.value(o.table), !headless)) {
         std::fprintf(stderr, "srs-studio: %s\n", qPrintable(window.lastError()));
         if (headless)
             return 2;
@@ -158,72 +235,27 @@ int main(int argc, char** argv) {
     if (headless)
         window.resize(1280, 820);
     window.show();
-    if (parser.isSet(newDb)) {
-        if (!window.createDatabase(parser.value(newDb), !headless) && headless)
+    if (parser.isSet(o.newDb)) {
+        if (!window.createDatabase(parser.value(o.newDb), !headless) && headless)
             return fail(window.lastError());
-    } else if (parser.isSet(db)) {
-        if (!window.openDatabase(parser.value(db), !headless) && headless)
+    } else if (parser.isSet(o.db)) {
+        if (!window.openDatabase(parser.value(o.db), !headless) && headless)
             return fail(window.lastError());
-    } else if (parser.isSet(demoDb)) {
-        window.openDemoDatabase(parser.value(demoDb));
+    } else if (parser.isSet(o.demoDb)) {
+        window.openDemoDatabase(parser.value(o.demoDb));
     } else if (!headless) {
         window.openDemoDatabase();
     }
-    if (parser.isSet(demo) || parser.isSet(table))
+    if (parser.isSet(o.demo) || parser.isSet(o.table))
         window.showView(QStringLiteral("decision"));
-    if (parser.isSet(import)) {
-        auto* curation = window.curation();
-        curation->setImportPolicy(srs::studio::CurationView::ImportPolicy::AddAll);
-        QObject::connect(curation, &srs::studio::CurationView::sceneCommitted,
-                         [](int done, int total, const QString& name) {
-                             std::fprintf(stderr, "srs-studio: import %d/%d committed %s\n", done,
-                                          total, qPrintable(name));
-                             std::fflush(stderr);
-                         });
-        const QStringList sources = parser.values(import);
-        const QString first = sources.front();
-        bool ok = false;
-        if (QFileInfo(first).isDir()) {
-            const QStringList globs = parser.value(pattern).split(QLatin1Char(';'));
-            ok = curation->importFolder(
-                first, {globs.value(0).toStdString(), globs.value(1).toStdString()});
-        } else if (first.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
-            ok = curation->importManifest(first);
-        } else {
-            ok = curation->importFiles(sources);
-        }
-        if (!ok)
-            return fail(curation->lastError());
-        window.showView(QStringLiteral("curation"));
-        if (!window.waitUntilIdle())
-            return fail(QStringLiteral("timed out importing"));
-        if (!curation->lastError().isEmpty() && curation->lastCommitted().isEmpty())
-            return fail(curation->lastError());
-        std::fprintf(stderr, "srs-studio: imported %lld scene(s) into %s\n",
-                     static_cast<long long>(curation->lastCommitted().size()),
-                     qPrintable(window.database() ? window.database()->path : QString()));
-        if (!headless && !parser.isSet(view))
-            return 0;  // a batch import: done
-    }
-    if (headless) {
-        if (parser.isSet(view) && !window.prepareView(parser.value(view), parser.value(scene),
-                                                      parser.value(tests), parser.value(candidate)))
-            return fail(window.lastError());
-        if (!parser.isSet(view) && !window.waitUntilIdle())
-            return fail(QStringLiteral("timed out"));
-        QApplication::processEvents();
-        const QString path = parser.value(screenshot);
-        QImage shot = window.grab().toImage();
-        const int width = parser.value(screenshotWidth).toInt();
-        if (width > 0 && width < shot.width())
-            shot = shot.scaledToWidth(width, Qt::SmoothTransformation);
-        if (!shot.save(path))
-            return fail(QStringLiteral("cannot write %1").arg(path));
-        return 0;
-    }
-    if (parser.isSet(view) && !window.showView(parser.value(view)))
+    if (parser.isSet(o.import))
+        if (const auto code = importFromCommandLine(window, parser, o, headless))
+            return *code;
+    if (headless)
+        return takeScreenshot(window, parser, o);
+    if (parser.isSet(o.view) && !window.showView(parser.value(o.view)))
         return fail(window.lastError());
-    if (parser.isSet(tests))
-        window.openTestSet(parser.value(tests));
+    if (parser.isSet(o.tests))
+        window.openTestSet(parser.value(o.tests));
     return app.exec();
 }
