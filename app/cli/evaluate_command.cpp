@@ -95,6 +95,43 @@ bool isCount(const std::string& s) {
            !std::filesystem::exists(s);
 }
 
+/// The distractors of --distractors: made now (a count), or read from a database.
+std::vector<ReferenceScene> distractorsOf(const EvaluateOptions& o, const Parameters& base) {
+    std::vector<ReferenceScene> distractors;
+    if (isCount(o.distractors)) {
+        // N distractors made now, as srs db add-distractors would add them
+        if (o.distractorsFrom.empty())
+            throwBadInput("srs evaluate: --distractors " + o.distractors +
+                          " makes the distractors from images: give them with --distractors-from "
+                          "DIR...");
+        const auto sources = readDistractorSources(
+            {o.distractorsFrom.begin(), o.distractorsFrom.end()}, ImageLimits::from(base.image));
+        for (const auto& s : sources.skipped)
+            std::cerr << "srs evaluate: warning: " << s << '\n';
+        const std::size_t count = std::stoull(o.distractors);
+        ProgressLine progress("srs evaluate: encoding distractors", count);
+        distractors = encodeDistractorReferences(
+            sources, o.distractorSeed, count, base, o.threads,
+            [&](std::size_t done, std::size_t) { progress.update(done); });
+    } else if (!o.distractors.empty()) {
+        // the distractor scenes of a database (srs db add-distractors), in id order
+        const auto db = ReferenceDatabase::open(o.distractors);
+        std::vector<std::string> skipped;
+        for (auto& r : loadReferences(db, &skipped)) {
+            if (o.distractorCount > 0 && distractors.size() >= o.distractorCount)
+                break;
+            distractors.push_back(std::move(r));
+        }
+        for (const auto& s : skipped)
+            std::cerr << "srs evaluate: warning: " << s << '\n';
+        if (o.distractorCount > distractors.size())
+            throwBadInput(o.distractors + " holds " + std::to_string(distractors.size()) +
+                          " readable scenes, fewer than --distractor-count " +
+                          std::to_string(o.distractorCount));
+    }
+    return distractors;
+}
+
 void runEvaluate(const EvaluateOptions& o) {
     const Parameters base = parametersFromOption(o.params);
     const auto manifest = readRecognitionManifest(o.manifest);
@@ -116,37 +153,7 @@ void runEvaluate(const EvaluateOptions& o) {
         if (done == total)
             line->reset();
     };
-    if (isCount(o.distractors)) {
-        // N distractors made now, as srs db add-distractors would add them
-        if (o.distractorsFrom.empty())
-            throwBadInput("srs evaluate: --distractors " + o.distractors +
-                          " makes the distractors from images: give them with --distractors-from "
-                          "DIR...");
-        const auto sources = readDistractorSources(
-            {o.distractorsFrom.begin(), o.distractorsFrom.end()}, ImageLimits::from(base.image));
-        for (const auto& s : sources.skipped)
-            std::cerr << "srs evaluate: warning: " << s << '\n';
-        const std::size_t count = std::stoull(o.distractors);
-        ProgressLine progress("srs evaluate: encoding distractors", count);
-        options.distractors = encodeDistractorReferences(
-            sources, o.distractorSeed, count, base, o.threads,
-            [&](std::size_t done, std::size_t) { progress.update(done); });
-    } else if (!o.distractors.empty()) {
-        // the distractor scenes of a database (srs db add-distractors), in id order
-        const auto db = ReferenceDatabase::open(o.distractors);
-        std::vector<std::string> skipped;
-        for (auto& r : loadReferences(db, &skipped)) {
-            if (o.distractorCount > 0 && options.distractors.size() >= o.distractorCount)
-                break;
-            options.distractors.push_back(std::move(r));
-        }
-        for (const auto& s : skipped)
-            std::cerr << "srs evaluate: warning: " << s << '\n';
-        if (o.distractorCount > options.distractors.size())
-            throwBadInput(o.distractors + " holds " + std::to_string(options.distractors.size()) +
-                          " readable scenes, fewer than --distractor-count " +
-                          std::to_string(o.distractorCount));
-    }
+    options.distractors = distractorsOf(o, base);
     options.shortlist = o.shortlist;
     if (o.maxMinutes > 0) {
         const auto deadline = std::chrono::steady_clock::now() +
