@@ -73,6 +73,57 @@ CurationView::CurationView(QWidget* parent)
     proxy_->setSourceModel(model_);
     proxy_->setDynamicSortFilter(true);
 
+    search_->setObjectName(QStringLiteral("curationSearch"));
+    search_->setClearButtonEnabled(true);
+    tagFilter_->setObjectName(QStringLiteral("curationTagFilter"));
+    layoutToggle_->setObjectName(QStringLiteral("curationLayout"));
+    title_->setObjectName(QStringLiteral("curationTitle"));
+    prepareProgress(progress_, cancel_, QStringLiteral("curation"));
+
+    pages_->addWidget(buildLibraryPage());
+    pages_->addWidget(buildReviewPage());
+
+    auto* layout = new QVBoxLayout(this);
+    auto* head = new QHBoxLayout;
+    head->addWidget(title_, 1);
+    head->addWidget(progress_);
+    head->addWidget(cancel_);
+    layout->addLayout(head);
+    buildToolbar();
+    auto* filters = new QHBoxLayout;
+    filters->addWidget(search_, 2);
+    tagLabel_ = new QLabel(this);
+    tagLabel_->setBuddy(tagFilter_);
+    filters->addWidget(tagLabel_);
+    filters->addWidget(tagFilter_, 1);
+    filters->addWidget(layoutToggle_);
+    layout->addLayout(filters);
+    layout->addWidget(pages_, 1);
+
+    connect(search_, &QLineEdit::textChanged, this, &CurationView::setSearchText);
+    connect(tagFilter_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { proxy_->setRequiredTag(tagFilter_->itemData(i).toString()); });
+    connect(layoutToggle_, &QToolButton::clicked, this,
+            [this] { setLibraryLayout(layout_ == Layout::Grid ? Layout::List : Layout::Grid); });
+    connect(grid_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &CurationView::showDetails);
+    connect(applyDetails_, &QPushButton::clicked, this, &CurationView::applyDetails);
+    connect(cancel_, &QPushButton::clicked, this, &CurationView::cancel);
+    connect(reviewTable_, &QTableWidget::currentCellChanged, this,
+            [this](int row, int, int, int) { showReviewMatch(row); });
+    connect(reviewTable_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (item->column() == Add && item->row() < int(candidates_.size()))
+            candidates_[std::size_t(item->row())].add = item->checkState() == Qt::Checked;
+    });
+    job_.attach(progress_, cancel_, title_);
+    connect(&job_, &StudioJob::failed, this, [this](const QString& message) {
+        stopBusy();
+        fail(message);
+    });
+    retranslate();
+}
+
+QWidget* CurationView::buildLibraryPage() {
     grid_->setObjectName(QStringLiteral("curationGrid"));
     grid_->setModel(proxy_);
     grid_->setViewMode(QListView::IconMode);
@@ -101,13 +152,6 @@ CurationView::CurationView(QWidget* parent)
     layouts_->addWidget(grid_);
     layouts_->addWidget(list_);
 
-    search_->setObjectName(QStringLiteral("curationSearch"));
-    search_->setClearButtonEnabled(true);
-    tagFilter_->setObjectName(QStringLiteral("curationTagFilter"));
-    layoutToggle_->setObjectName(QStringLiteral("curationLayout"));
-    title_->setObjectName(QStringLiteral("curationTitle"));
-    prepareProgress(progress_, cancel_, QStringLiteral("curation"));
-
     // the details of the current scene
     auto* details = new QWidget(this);
     auto* form = new QFormLayout(details);
@@ -134,6 +178,10 @@ CurationView::CurationView(QWidget* parent)
     libraryPage->setStretchFactor(0, 3);
     libraryPage->setStretchFactor(1, 1);
 
+    return libraryPage;
+}
+
+QWidget* CurationView::buildReviewPage() {
     // the import review
     auto* reviewPage = new QWidget(this);
     auto* reviewLayout = new QVBoxLayout(reviewPage);
@@ -163,49 +211,9 @@ CurationView::CurationView(QWidget* parent)
     reviewLayout->addWidget(reviewSplit, 1);
     reviewLayout->addLayout(reviewButtons);
 
-    pages_->addWidget(libraryPage);
-    pages_->addWidget(reviewPage);
-
-    auto* layout = new QVBoxLayout(this);
-    auto* head = new QHBoxLayout;
-    head->addWidget(title_, 1);
-    head->addWidget(progress_);
-    head->addWidget(cancel_);
-    layout->addLayout(head);
-    buildToolbar();
-    auto* filters = new QHBoxLayout;
-    filters->addWidget(search_, 2);
-    tagLabel_ = new QLabel(this);
-    tagLabel_->setBuddy(tagFilter_);
-    filters->addWidget(tagLabel_);
-    filters->addWidget(tagFilter_, 1);
-    filters->addWidget(layoutToggle_);
-    layout->addLayout(filters);
-    layout->addWidget(pages_, 1);
-
-    connect(search_, &QLineEdit::textChanged, this, &CurationView::setSearchText);
-    connect(tagFilter_, &QComboBox::currentIndexChanged, this,
-            [this](int i) { proxy_->setRequiredTag(tagFilter_->itemData(i).toString()); });
-    connect(layoutToggle_, &QToolButton::clicked, this,
-            [this] { setLibraryLayout(layout_ == Layout::Grid ? Layout::List : Layout::Grid); });
-    connect(grid_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
-            &CurationView::showDetails);
-    connect(applyDetails_, &QPushButton::clicked, this, &CurationView::applyDetails);
-    connect(cancel_, &QPushButton::clicked, this, &CurationView::cancel);
     connect(addChecked, &QPushButton::clicked, this, &CurationView::commitReview);
     connect(discard, &QPushButton::clicked, this, &CurationView::discardReview);
-    connect(reviewTable_, &QTableWidget::currentCellChanged, this,
-            [this](int row, int, int, int) { showReviewMatch(row); });
-    connect(reviewTable_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
-        if (item->column() == Add && item->row() < int(candidates_.size()))
-            candidates_[std::size_t(item->row())].add = item->checkState() == Qt::Checked;
-    });
-    job_.attach(progress_, cancel_, title_);
-    connect(&job_, &StudioJob::failed, this, [this](const QString& message) {
-        stopBusy();
-        fail(message);
-    });
-    retranslate();
+    return reviewPage;
 }
 
 void CurationView::retranslate() {

@@ -111,6 +111,9 @@ class CurationView : public StudioView {
     void sceneCommitted(int done, int total, const QString& name);
 
   private:
+    /// The library (grid or list, and the current scene's details) and the import review.
+    QWidget* buildLibraryPage();
+    QWidget* buildReviewPage();
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
     void retranslate();
     void changeEvent(QEvent* event) override;
