@@ -65,6 +65,64 @@ StepperView::StepperView(QWidget* parent)
     setObjectName(QStringLiteral("stepperView"));
     title_->setObjectName(QStringLiteral("stepperTitle"));
     prepareProgress(progress_, cancel_, QStringLiteral("stepper"));
+    prepareControls();
+    auto* head = new QHBoxLayout;
+    head->addWidget(title_, 1);
+    head->addWidget(progress_);
+    head->addWidget(cancel_);
+    QHBoxLayout* controls = buildControlsRow();
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    auto* left = new QWidget(this);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    leftLayout->addWidget(table_, 1);
+    leftLayout->addWidget(summaryLabel_);
+    splitter->addWidget(left);
+    auto* right = new QSplitter(Qt::Vertical, this);  // the decision above, why below
+    right->addWidget(panel_);
+    right->addWidget(why_);
+    right->setStretchFactor(0, 3);
+    right->setStretchFactor(1, 2);
+    splitter->addWidget(right);
+    splitter->setStretchFactor(0, 2);
+    splitter->setStretchFactor(1, 3);
+    splitter->setSizes({540, 740});
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(head);
+    layout->addLayout(controls);
+    layout->addWidget(splitter, 1);
+
+    for (auto* box : {tPercent_, dMin_, dMinAmbiguous_})
+        connect(box, &QDoubleSpinBox::valueChanged, this, &StepperView::redecide);
+    connect(nTop_, &QSpinBox::valueChanged, this, &StepperView::redecide);
+    connect(variant_, &QComboBox::currentIndexChanged, this, &StepperView::redecide);
+    connect(dRatio_, &QDoubleSpinBox::valueChanged, this, &StepperView::redecide);
+    connect(iterations_, &QSpinBox::valueChanged, this, &StepperView::redecide);
+    connect(shownRun_, &QSpinBox::valueChanged, this, [this] { decideAll(); });
+    connect(onlyWrong_, &QCheckBox::toggled, this, &StepperView::setOnlyWrong);
+    connect(previous_, &QPushButton::clicked, this, &StepperView::previous);
+    connect(next_, &QPushButton::clicked, this, &StepperView::next);
+    connect(inspectTest_, &QPushButton::clicked, this, [this] {
+        if (current_ < 0 || current_ >= int(manifest_.tests.size()))
+            return;
+        const auto& test = manifest_.tests[std::size_t(current_)];
+        QStringList frames;
+        for (const auto& f : test.frames)
+            frames << QString::fromStdString(f.string());
+        emit inspectRequested(frames, tr("test %1").arg(QString::fromStdString(test.id)), {});
+    });
+    connect(cancel_, &QPushButton::clicked, this, &StepperView::cancel);
+    connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) {
+        if (row >= 0 && row != current_) {
+            current_ = row;
+            showCurrent();
+        }
+    });
+    job_.attach(progress_, nullptr, title_);  // Cancel: cancel() (the title says so)
+    retranslate();
+}
+
+void StepperView::prepareControls() {
     const DecisionParameters defaults;
     tPercent_->setObjectName(QStringLiteral("tPercent"));
     tPercent_->setRange(0, 100);
@@ -115,11 +173,9 @@ StepperView::StepperView(QWidget* parent)
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->verticalHeader()->hide();
+}
 
-    auto* head = new QHBoxLayout;
-    head->addWidget(title_, 1);
-    head->addWidget(progress_);
-    head->addWidget(cancel_);
+QHBoxLayout* StepperView::buildControlsRow() {
     auto* controls = new QHBoxLayout;
     auto control = [&](const char* label, QWidget* box) {
         auto* l = new QLabel(this);
@@ -142,55 +198,7 @@ StepperView::StepperView(QWidget* parent)
     controls->addWidget(previous_);
     controls->addWidget(next_);
     controls->addWidget(inspectTest_);
-    auto* splitter = new QSplitter(Qt::Horizontal, this);
-    auto* left = new QWidget(this);
-    auto* leftLayout = new QVBoxLayout(left);
-    leftLayout->setContentsMargins(0, 0, 0, 0);
-    leftLayout->addWidget(table_, 1);
-    leftLayout->addWidget(summaryLabel_);
-    splitter->addWidget(left);
-    auto* right = new QSplitter(Qt::Vertical, this);  // the decision above, why below
-    right->addWidget(panel_);
-    right->addWidget(why_);
-    right->setStretchFactor(0, 3);
-    right->setStretchFactor(1, 2);
-    splitter->addWidget(right);
-    splitter->setStretchFactor(0, 2);
-    splitter->setStretchFactor(1, 3);
-    splitter->setSizes({540, 740});
-    auto* layout = new QVBoxLayout(this);
-    layout->addLayout(head);
-    layout->addLayout(controls);
-    layout->addWidget(splitter, 1);
-
-    for (auto* box : {tPercent_, dMin_, dMinAmbiguous_})
-        connect(box, &QDoubleSpinBox::valueChanged, this, &StepperView::redecide);
-    connect(nTop_, &QSpinBox::valueChanged, this, &StepperView::redecide);
-    connect(variant_, &QComboBox::currentIndexChanged, this, &StepperView::redecide);
-    connect(dRatio_, &QDoubleSpinBox::valueChanged, this, &StepperView::redecide);
-    connect(iterations_, &QSpinBox::valueChanged, this, &StepperView::redecide);
-    connect(shownRun_, &QSpinBox::valueChanged, this, [this] { decideAll(); });
-    connect(onlyWrong_, &QCheckBox::toggled, this, &StepperView::setOnlyWrong);
-    connect(previous_, &QPushButton::clicked, this, &StepperView::previous);
-    connect(next_, &QPushButton::clicked, this, &StepperView::next);
-    connect(inspectTest_, &QPushButton::clicked, this, [this] {
-        if (current_ < 0 || current_ >= int(manifest_.tests.size()))
-            return;
-        const auto& test = manifest_.tests[std::size_t(current_)];
-        QStringList frames;
-        for (const auto& f : test.frames)
-            frames << QString::fromStdString(f.string());
-        emit inspectRequested(frames, tr("test %1").arg(QString::fromStdString(test.id)), {});
-    });
-    connect(cancel_, &QPushButton::clicked, this, &StepperView::cancel);
-    connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) {
-        if (row >= 0 && row != current_) {
-            current_ = row;
-            showCurrent();
-        }
-    });
-    job_.attach(progress_, nullptr, title_);  // Cancel: cancel() (the title says so)
-    retranslate();
+    return controls;
 }
 
 void StepperView::retranslate() {

@@ -38,6 +38,8 @@ class QPushButton;
 class QSpinBox;
 class QTableWidget;
 
+class QHBoxLayout;
+
 namespace srs::widgets {
 class DecisionPanel;
 class WhyPanel;
@@ -101,6 +103,10 @@ class StepperView : public StudioView {
     [[nodiscard]] int visibleRows() const;
 
   private:
+    /// The decision controls, the navigation and the table, set up (ranges, defaults,
+    /// names); and the row of controls above the table.
+    void prepareControls();
+    QHBoxLayout* buildControlsRow();
     /// The table's columns.
     enum Column { TestId, Expect, Decision, Matched, GCand, DT, Verdict, ColumnCount };
     struct JobResult;
