@@ -32,13 +32,12 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
-
-class QHBoxLayout;
 
 namespace srs::widgets {
 class DecisionPanel;
