@@ -96,6 +96,103 @@ void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef,
     out << "\nWhy:\n" << t.explanation() << '\n';
 }
 
+/// decision.calibrated: the floors from the database's own cross-place comparisons,
+/// brought up to date and stored back (a read-only database is calibrated in memory).
+/// They are made from every reference, so the search is exhaustive.
+DatabaseQuery calibratedQuery(ReferenceDatabase& db, const SceneCell& test,
+                              const Parameters& parameters, const Variant& variant,
+                              const QueryOptions& o, SearchMode mode,
+                              std::optional<DecisionCalibration>& calibration,
+                              std::vector<std::string>& calibrationNotes) {
+    DatabaseQuery dq;
+    if (mode != SearchMode::Exhaustive)
+        calibrationNotes.push_back(
+            "decision.calibrated compares every reference: the shortlist is not used");
+    dq.databaseScenes = db.sceneCount();
+    dq.search = "exhaustive (decision.calibrated)";
+    dq.references = loadReferences(db, &dq.skipped);
+    if (dq.references.empty())
+        throwBadInput(o.db + ": no scene of the database could be read to compare with");
+    try {
+        calibration =
+            databaseCalibration(db, dq.references, parameters, true, o.threads, &calibrationNotes);
+    } catch (const Error& e) {
+        if (e.kind() != ErrorKind::Io)
+            throw;
+        calibrationNotes.push_back(std::string("the calibration could not be stored: ") + e.what());
+        calibration = databaseCalibration(db, dq.references, parameters, false, o.threads);
+    }
+    dq.result =
+        queryCalibrated(test, dq.references, parameters, variant, o.seed, *calibration, o.threads);
+    dq.timing.compareMs = dq.result.compareMilliseconds;
+    dq.timing.decideMs = dq.result.decideMilliseconds;
+    dq.timing.totalMs = dq.result.milliseconds;
+    return dq;
+}
+
+/// --draw: the candidate's verified correspondences, the reference left (Fig D.1).
+void drawCandidate(const ReferenceDatabase& db, const ReferenceScene& candidate,
+                   const SceneComparison& comparison, const SceneCapture& capture,
+                   const Parameters& parameters, const std::string& file) {
+    const auto& ref = db.scene(*db.findScene(candidate.id));
+    cv::Mat refImage;
+    if (!ref.summary.framePaths.empty() && std::filesystem::exists(ref.summary.framePaths[0]))
+        refImage = readImage(ref.summary.framePaths[0], ImageLimits::from(parameters.image)).bgr;
+    else
+        refImage = cv::Mat(ref.cell.frameSize, CV_8UC3, cv::Scalar(40, 40, 40));
+    std::vector<cv::Point2f> p1, p2;
+    for (const auto& m : comparison.matching.rows) {
+        p1.emplace_back(static_cast<float>(m.x2),
+                        static_cast<float>(m.y2));  // reference on the left (Fig D.1)
+        p2.emplace_back(static_cast<float>(m.x1), static_cast<float>(m.y1));
+    }
+    writeImage(file, drawCorrespondences(refImage, capture.f1, p1, p2));
+}
+
+/// srs query's JSON: the decision trace, the explanation's findings, the search and its
+/// timing, the test's encoding and the parameters.
+nlohmann::ordered_json queryJson(const QueryOptions& o, const SceneEncoding& encoded,
+                                 const Variant& variant, const DatabaseQuery& dq,
+                                 const Explanation& explanation,
+                                 const std::optional<DecisionCalibration>& calibration,
+                                 const Parameters& parameters) {
+    auto j = nlohmann::ordered_json::parse(dq.result.trace.toJson());
+    const auto e = nlohmann::ordered_json::parse(explanationToJson(explanation));
+    j["findings"] = e["findings"];
+    j["counterfactuals"] = e["counterfactuals"];
+    j["cause"] = e["cause"];
+    j["test"] = {o.f1};
+    if (!o.f2.empty())
+        j["test"].push_back(o.f2);
+    j["database"] = o.db;
+    j["seed"] = o.seed;
+    j["test_keypoints"] = encoded.cell.keypointCount(variant.channels);
+    j["test_has_depth"] = encoded.cell.hasDepth;
+    j["query_ms"] = dq.result.milliseconds;
+    j["search"] = dq.search;
+    j["database_scenes"] = dq.databaseScenes;
+    j["timing"] = {{"index_ms", dq.timing.indexMs},   {"shortlist_ms", dq.timing.shortlistMs},
+                   {"load_ms", dq.timing.loadMs},     {"compare_ms", dq.timing.compareMs},
+                   {"decide_ms", dq.timing.decideMs}, {"total_ms", dq.timing.totalMs}};
+    auto shortlist = nlohmann::ordered_json::array();
+    for (const auto& hit : dq.shortlist) {  // the compared scenes' names, by id
+        std::string name;
+        for (std::size_t r = 0; r < dq.sceneIds.size(); ++r)
+            if (dq.sceneIds[r] == hit.sceneId)
+                name = dq.references[r].id;
+        shortlist.push_back({{"scene_id", hit.sceneId}, {"name", name}, {"score", hit.score}});
+    }
+    j["shortlist"] = shortlist;
+    j["search_notes"] = dq.notes;
+    j["warnings"] = encoded.warnings;
+    j["skipped_references"] = dq.skipped;
+    j["working_size"] = {encoded.cell.workingSize.width, encoded.cell.workingSize.height};
+    if (calibration)
+        j["calibration"] = nlohmann::ordered_json::parse(calibrationToJson(*calibration));
+    j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
+    return j;
+}
+
 void runQuery(const QueryOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const Variant variant = variantFromName(o.variant);
@@ -122,32 +219,8 @@ void runQuery(const QueryOptions& o) {
     std::vector<std::string> calibrationNotes;
     DatabaseQuery dq;
     if (parameters.decision.calibrated) {
-        // decision.calibrated: the floors from the database's own cross-place comparisons,
-        // brought up to date and stored back (a read-only database is calibrated in memory).
-        // They are made from every reference, so the search is exhaustive.
-        if (mode != SearchMode::Exhaustive)
-            calibrationNotes.push_back(
-                "decision.calibrated compares every reference: the shortlist is not used");
-        dq.databaseScenes = db.sceneCount();
-        dq.search = "exhaustive (decision.calibrated)";
-        dq.references = loadReferences(db, &dq.skipped);
-        if (dq.references.empty())
-            throwBadInput(o.db + ": no scene of the database could be read to compare with");
-        try {
-            calibration = databaseCalibration(db, dq.references, parameters, true, o.threads,
-                                              &calibrationNotes);
-        } catch (const Error& e) {
-            if (e.kind() != ErrorKind::Io)
-                throw;
-            calibrationNotes.push_back(std::string("the calibration could not be stored: ") +
-                                       e.what());
-            calibration = databaseCalibration(db, dq.references, parameters, false, o.threads);
-        }
-        dq.result = queryCalibrated(encoded.cell, dq.references, parameters, variant, o.seed,
-                                    *calibration, o.threads);
-        dq.timing.compareMs = dq.result.compareMilliseconds;
-        dq.timing.decideMs = dq.result.decideMilliseconds;
-        dq.timing.totalMs = dq.result.milliseconds;
+        dq = calibratedQuery(db, encoded.cell, parameters, variant, o, mode, calibration,
+                             calibrationNotes);
     } else {
         dq = queryDatabase(db, encoded.cell, parameters, variant, o.seed, o.threads, mode, true);
     }
@@ -161,24 +234,9 @@ void runQuery(const QueryOptions& o) {
         throwBadInput(o.db + ": no scene of the database could be read to compare with");
     const auto& references = dq.references;
     const QueryResult& q = dq.result;
-    const auto& skipped = dq.skipped;
-    if (!o.draw.empty() && q.trace.candidate) {
-        const std::size_t k = *q.trace.candidate;
-        const auto& ref = db.scene(*db.findScene(references[k].id));
-        cv::Mat refImage;
-        if (!ref.summary.framePaths.empty() && std::filesystem::exists(ref.summary.framePaths[0]))
-            refImage =
-                readImage(ref.summary.framePaths[0], ImageLimits::from(parameters.image)).bgr;
-        else
-            refImage = cv::Mat(ref.cell.frameSize, CV_8UC3, cv::Scalar(40, 40, 40));
-        std::vector<cv::Point2f> p1, p2;
-        for (const auto& m : q.comparisons[k].matching.rows) {
-            p1.emplace_back(static_cast<float>(m.x2),
-                            static_cast<float>(m.y2));  // reference on the left (Fig D.1)
-            p2.emplace_back(static_cast<float>(m.x1), static_cast<float>(m.y1));
-        }
-        writeImage(o.draw, drawCorrespondences(refImage, capture.f1, p1, p2));
-    }
+    if (!o.draw.empty() && q.trace.candidate)
+        drawCandidate(db, references[*q.trace.candidate], q.comparisons[*q.trace.candidate],
+                      capture, parameters, o.draw);
     if (!o.tables.empty()) {
         nlohmann::ordered_json context;
         context["test"] = {o.f1};
@@ -191,40 +249,7 @@ void runQuery(const QueryOptions& o) {
     const Explanation explanation =
         explainQuery(encoded.cell, &encoded, references, &q.comparisons, q.trace, parameters);
     if (o.json.given()) {
-        auto j = nlohmann::ordered_json::parse(q.trace.toJson());
-        const auto e = nlohmann::ordered_json::parse(explanationToJson(explanation));
-        j["findings"] = e["findings"];
-        j["counterfactuals"] = e["counterfactuals"];
-        j["cause"] = e["cause"];
-        j["test"] = {o.f1};
-        if (!o.f2.empty())
-            j["test"].push_back(o.f2);
-        j["database"] = o.db;
-        j["seed"] = o.seed;
-        j["test_keypoints"] = encoded.cell.keypointCount(variant.channels);
-        j["test_has_depth"] = encoded.cell.hasDepth;
-        j["query_ms"] = q.milliseconds;
-        j["search"] = dq.search;
-        j["database_scenes"] = dq.databaseScenes;
-        j["timing"] = {{"index_ms", dq.timing.indexMs},   {"shortlist_ms", dq.timing.shortlistMs},
-                       {"load_ms", dq.timing.loadMs},     {"compare_ms", dq.timing.compareMs},
-                       {"decide_ms", dq.timing.decideMs}, {"total_ms", dq.timing.totalMs}};
-        auto shortlist = nlohmann::ordered_json::array();
-        for (const auto& hit : dq.shortlist) {  // the compared scenes' names, by id
-            std::string name;
-            for (std::size_t r = 0; r < dq.sceneIds.size(); ++r)
-                if (dq.sceneIds[r] == hit.sceneId)
-                    name = dq.references[r].id;
-            shortlist.push_back({{"scene_id", hit.sceneId}, {"name", name}, {"score", hit.score}});
-        }
-        j["shortlist"] = shortlist;
-        j["search_notes"] = dq.notes;
-        j["warnings"] = encoded.warnings;
-        j["skipped_references"] = skipped;
-        j["working_size"] = {encoded.cell.workingSize.width, encoded.cell.workingSize.height};
-        if (calibration)
-            j["calibration"] = nlohmann::ordered_json::parse(calibrationToJson(*calibration));
-        j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
+        const auto j = queryJson(o, encoded, variant, dq, explanation, calibration, parameters);
         emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
                  o.json.file, std::cout);
         if (o.json.toStdout())
