@@ -303,13 +303,56 @@ void show(const DbOptions& o) {
     std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
 }
 
-void setupDb(CLI::App& app) {
-    auto o = std::make_shared<DbOptions>();
-    auto* db = app.add_subcommand("db", "Create and curate a reference database (.srsdb, SQLite).");
-    db->require_subcommand(1);
-    auto dbArg = [&](CLI::App* sub) {
-        sub->add_option("db", o->db, "the .srsdb file")->required();
-    };
+/// srs db calibrate: the decision's floors from the database's cross-place comparisons.
+void calibrate(const DbOptions& o) {
+    Parameters parameters = parametersFromOption(o.params);
+    auto d = ReferenceDatabase::open(o.db);
+    const auto references = loadReferences(d);
+    std::vector<std::string> notes;
+    const CalibratedDecision decision = calibratedDecision(
+        parameters.decision, databaseCalibration(d, references, parameters, true, 0, &notes));
+    const DecisionCalibration& c = decision.calibration;
+    for (const auto& n : notes)
+        std::cerr << "srs db calibrate: " << n << '\n';
+    if (o.calibrateJson.given()) {
+        emitJson(nlohmann::ordered_json::parse(calibrationToJson(c))
+                     .dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
+                 o.calibrateJson.file, std::cout);
+        if (o.calibrateJson.toStdout())
+            return;
+    }
+    std::cout << c.comparisons.size() << " comparisons (" << c.crossPlace << " cross-place, "
+              << c.samePlace << " same-place; " << c.reused << " reused)\n";
+    for (const auto& n : decision.notes)  // as the query with these parameters says them
+        std::cout << n << '\n';
+}
+
+/// srs db export: every Scene cell as .srsc and scenes.json.
+void exportScenes(const DbOptions& o) {
+    const auto d = ReferenceDatabase::open(o.db);
+    makeOutputFolder(o.dir);
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (const auto& s : d.listScenes()) {
+        const auto r = d.scene(s.id);
+        const std::string file = std::to_string(s.id) + ".srsc";
+        writeSceneCell(std::filesystem::path(o.dir) / file, r.cell);
+        auto j = summaryJson(s);
+        j["cell"] = file;
+        all.push_back(j);
+    }
+    writeTextFile(std::filesystem::path(o.dir) / "scenes.json",
+                  all.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+    std::cout << "exported " << all.size() << " scenes to " << o.dir << '\n';
+}
+
+/// The db argument every subcommand takes.
+void dbArgument(CLI::App* sub, const std::shared_ptr<DbOptions>& o) {
+    sub->add_option("db", o->db, "the .srsdb file")->required();
+}
+
+/// create, add, list, show, remove, rename, tag: the scenes.
+void setupDbScenes(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
+    const auto dbArg = [&](CLI::App* sub) { dbArgument(sub, o); };
 
     auto* create = db->add_subcommand("create", "Create an empty database (never overwrites).");
     dbArg(create);
@@ -377,7 +420,11 @@ void setupDb(CLI::App& app) {
         d.setTags(sceneId(d, o->target), o->tags);
         std::cout << "tagged " << o->target << '\n';
     });
+}
 
+/// calibrate, index, add-distractors, export: what the database holds beside its scenes.
+void setupDbTools(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
+    const auto dbArg = [&](CLI::App* sub) { dbArgument(sub, o); };
     auto* calibrateCmd = db->add_subcommand(
         "calibrate",
         "Calibrate the decision's floors (t_%, D_min, D*_min) on the database's own "
@@ -385,28 +432,7 @@ void setupDb(CLI::App& app) {
     dbArg(calibrateCmd);
     calibrateCmd->add_option("--params", o->params, "parameters JSON (its decision.* rate)");
     addJsonOption(calibrateCmd, o->calibrateJson, "the calibration");
-    calibrateCmd->callback([o] {
-        Parameters parameters = parametersFromOption(o->params);
-        auto d = ReferenceDatabase::open(o->db);
-        const auto references = loadReferences(d);
-        std::vector<std::string> notes;
-        const CalibratedDecision decision = calibratedDecision(
-            parameters.decision, databaseCalibration(d, references, parameters, true, 0, &notes));
-        const DecisionCalibration& c = decision.calibration;
-        for (const auto& n : notes)
-            std::cerr << "srs db calibrate: " << n << '\n';
-        if (o->calibrateJson.given()) {
-            emitJson(nlohmann::ordered_json::parse(calibrationToJson(c))
-                         .dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
-                     o->calibrateJson.file, std::cout);
-            if (o->calibrateJson.toStdout())
-                return;
-        }
-        std::cout << c.comparisons.size() << " comparisons (" << c.crossPlace << " cross-place, "
-                  << c.samePlace << " same-place; " << c.reused << " reused)\n";
-        for (const auto& n : decision.notes)  // as the query with these parameters says them
-            std::cout << n << '\n';
-    });
+    calibrateCmd->callback([o] { calibrate(*o); });
 
     auto* indexCmd = db->add_subcommand(
         "index",
@@ -441,23 +467,15 @@ void setupDb(CLI::App& app) {
         "export", "Write every scene's Scene cell (.srsc) and scenes.json into DIR.");
     dbArg(exportCmd);
     exportCmd->add_option("dir", o->dir, "output folder")->required();
-    exportCmd->callback([o] {
-        const auto d = ReferenceDatabase::open(o->db);
-        makeOutputFolder(o->dir);
-        nlohmann::ordered_json all = nlohmann::ordered_json::array();
-        for (const auto& s : d.listScenes()) {
-            const auto r = d.scene(s.id);
-            const std::string file = std::to_string(s.id) + ".srsc";
-            writeSceneCell(std::filesystem::path(o->dir) / file, r.cell);
-            auto j = summaryJson(s);
-            j["cell"] = file;
-            all.push_back(j);
-        }
-        writeTextFile(
-            std::filesystem::path(o->dir) / "scenes.json",
-            all.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
-        std::cout << "exported " << all.size() << " scenes to " << o->dir << '\n';
-    });
+    exportCmd->callback([o] { exportScenes(*o); });
+}
+
+void setupDb(CLI::App& app) {
+    auto o = std::make_shared<DbOptions>();
+    auto* db = app.add_subcommand("db", "Create and curate a reference database (.srsdb, SQLite).");
+    db->require_subcommand(1);
+    setupDbScenes(db, o);
+    setupDbTools(db, o);
 }
 
 const bool registered = registerCommand("db", setupDb);
