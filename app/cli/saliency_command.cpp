@@ -136,26 +136,9 @@ cv::Mat readProximity(const std::string& file) {
     return m;
 }
 
-void runSaliency(const SaliencyOptions& o) {
-    const Parameters parameters = parametersFromOption(o.params);
-    const SaliencyParameters& p = parameters.saliency;
-    const LoadedImage image = readImage(o.image, ImageLimits::from(parameters.image));
-    const cv::Mat proximity = o.proximity.empty() ? cv::Mat() : readProximity(o.proximity);
-    if (!proximity.empty() && proximity.size() != image.bgr.size()) {
-        std::cerr << "srs saliency: note: proximity map " << proximity.cols << "x" << proximity.rows
-                  << " is resized to the working size\n";
-    }
-    const fs::path dir(o.out);
-    makeOutputFolder(dir);
-
-    const auto t0 = std::chrono::steady_clock::now();
-    const SaliencyResult s = computeSaliency(image.bgr, p, proximity);
-    const auto t1 = std::chrono::steady_clock::now();
-    const RoiResult rois = extractSalientRois(s.depthWeighted, s.frameSize, p);
-    const auto t2 = std::chrono::steady_clock::now();
-    std::cerr << "srs saliency: maps computed, writing " << dir.string() << '\n';
-
-    MapWriter w(dir, o.pngWidth);
+/// C_f^j and their sub-channels, the pyramids, P_diff and C^j, S_m, D̂_prox, S_dm and the
+/// skyline's steps, as PNGs.
+void writeSaliencyMaps(MapWriter& w, const SaliencyResult& s) {
     // Composite features C_f^j (working size) and their sub-channels.
     for (const auto& f : s.features)
         w.map("C_" + f.key, f.composite);
@@ -199,6 +182,11 @@ void runSaliency(const SaliencyOptions& o) {
         }
         w.write("skyline_overlay", overlay);
     }
+}
+
+/// The ROI steps (each pass's edges, dilation and fill), L_m and an overlay on the frame.
+void writeRoiMaps(MapWriter& w, const RoiResult& rois, const cv::Mat& frame,
+                  const SaliencyResult& s) {
     // ROI extraction steps.
     w.write("roi_input", rois.input);
     for (size_t k = 0; k < rois.iterations.size(); ++k) {
@@ -214,7 +202,7 @@ void runSaliency(const SaliencyOptions& o) {
     w.write("L_m", rois.labels);  // 16-bit label values, 0 = background
     w.write("L_m_colour", falseColour(rois.labels));
     {
-        cv::Mat overlay = image.bgr.clone();
+        cv::Mat overlay = frame.clone();
         overlay.setTo(cv::Scalar(0, 255, 255), rois.perimeters);
         for (const auto& roi : rois.rois) {
             cv::putText(overlay, std::to_string(roi.label), roi.box.tl() + cv::Point(3, 15),
@@ -223,7 +211,15 @@ void runSaliency(const SaliencyOptions& o) {
         w.write("rois_overlay", overlay);
         w.write("overview", overviewSheet(s, overlay));
     }
+}
 
+/// index.json: the maps written, the entropy weights, the skyline, the ROIs and t_edge,
+/// the sizes, the timing and the parameters.
+ordered_json saliencyIndexJson(const SaliencyOptions& o, const SaliencyResult& s,
+                               const RoiResult& rois, const MapWriter& w,
+                               const Parameters& parameters,
+                               std::chrono::steady_clock::duration saliencyTime,
+                               std::chrono::steady_clock::duration roiTime) {
     ordered_json j;
     j["image"] = o.image;
     if (!o.proximity.empty())
@@ -266,10 +262,36 @@ void runSaliency(const SaliencyOptions& o) {
     ordered_json timing = ordered_json::object();
     for (const auto& [stage, ms] : s.timingMs)
         timing[stage] = ms;
-    timing["saliency_total"] = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    timing["rois"] = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    timing["saliency_total"] = std::chrono::duration<double, std::milli>(saliencyTime).count();
+    timing["rois"] = std::chrono::duration<double, std::milli>(roiTime).count();
     j["timing_ms"] = timing;
     j["parameters"] = ordered_json::parse(toJson(parameters));
+    return j;
+}
+
+void runSaliency(const SaliencyOptions& o) {
+    const Parameters parameters = parametersFromOption(o.params);
+    const SaliencyParameters& p = parameters.saliency;
+    const LoadedImage image = readImage(o.image, ImageLimits::from(parameters.image));
+    const cv::Mat proximity = o.proximity.empty() ? cv::Mat() : readProximity(o.proximity);
+    if (!proximity.empty() && proximity.size() != image.bgr.size()) {
+        std::cerr << "srs saliency: note: proximity map " << proximity.cols << "x" << proximity.rows
+                  << " is resized to the working size\n";
+    }
+    const fs::path dir(o.out);
+    makeOutputFolder(dir);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const SaliencyResult s = computeSaliency(image.bgr, p, proximity);
+    const auto t1 = std::chrono::steady_clock::now();
+    const RoiResult rois = extractSalientRois(s.depthWeighted, s.frameSize, p);
+    const auto t2 = std::chrono::steady_clock::now();
+    std::cerr << "srs saliency: maps computed, writing " << dir.string() << '\n';
+
+    MapWriter w(dir, o.pngWidth);
+    writeSaliencyMaps(w, s);
+    writeRoiMaps(w, rois, image.bgr, s);
+    const ordered_json j = saliencyIndexJson(o, s, rois, w, parameters, t1 - t0, t2 - t1);
     writeTextFile(dir / "index.json",
                   j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
     std::cout << "saliency: " << rois.rois.size() << " ROIs, skyline "
