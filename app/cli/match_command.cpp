@@ -32,6 +32,69 @@ struct MatchOptions {
     std::uint64_t seed = 0;
 };
 
+/// One channel: mutual-ratio matching, RANSAC, its line of the report, the verified points
+/// to draw, and its JSON.
+ordered_json matchChannel(const SurfResult& r1, const SurfResult& r2, Channel c,
+                          const FeatureParameters& fp, std::uint64_t seed, std::ostream& report,
+                          std::vector<cv::Point2f>& drawn1, std::vector<cv::Point2f>& drawn2,
+                          int& totalVerified) {
+    const int index = static_cast<int>(c);
+    const std::string name(channelName(c));
+    const MatchResult m = matchDescriptors(r1.descriptors, r2.descriptors, fp.dRatio);
+    std::vector<cv::Point2f> p1;
+    std::vector<cv::Point2f> p2;
+    for (const DescriptorMatch& d : m.matches) {
+        p1.emplace_back(r1.keypoints[d.index1].x, r1.keypoints[d.index1].y);
+        p2.emplace_back(r2.keypoints[d.index2].x, r2.keypoints[d.index2].y);
+    }
+    // One seed per channel, derived from --seed, so channels draw independently.
+    const EpipolarResult e = verifyEpipolar(p1, p2, fp, seed * 3 + index);
+    report << "  " << name << ": " << r1.keypoints.size() << " / " << r2.keypoints.size()
+           << " keypoints, " << m.mutualBest << " mutual best, " << m.matches.size()
+           << " pass θ1/θ2 < " << fp.dRatio << ", ";
+    if (e.ransacRan) {
+        report << e.inlierCount << " epipolar-verified (RANSAC, best of " << e.inliersPerRun.size()
+               << " runs)\n";
+    } else {
+        report << "RANSAC skipped (" << e.skippedReason << "): " << e.inlierCount << " kept\n";
+    }
+    totalVerified += e.inlierCount;
+    ordered_json matches = ordered_json::array();
+    for (std::size_t i = 0; i < m.matches.size(); ++i) {
+        const DescriptorMatch& d = m.matches[i];
+        matches.push_back({{"index1", d.index1},
+                           {"index2", d.index2},
+                           {"x1", p1[i].x},
+                           {"y1", p1[i].y},
+                           {"x2", p2[i].x},
+                           {"y2", p2[i].y},
+                           {"theta1", d.theta1},
+                           {"theta2", d.theta2},
+                           {"verified", e.inliers[i] != 0}});
+        if (e.inliers[i]) {
+            drawn1.push_back(p1[i]);
+            drawn2.push_back(p2[i]);
+        }
+    }
+    ordered_json f = ordered_json::array();
+    for (int r = 0; r < 3; ++r) {
+        f.push_back({e.fundamental(r, 0), e.fundamental(r, 1), e.fundamental(r, 2)});
+    }
+    return {{"computed", true},
+            {"keypoints1", r1.keypoints.size()},
+            {"keypoints2", r2.keypoints.size()},
+            {"mutual_best", m.mutualBest},
+            {"matches", m.matches.size()},
+            {"ransac_ran", e.ransacRan},
+            {"skipped_reason", e.skippedReason},
+            {"verified", e.inlierCount},
+            {"inliers_per_run", e.inliersPerRun},
+            {"trials_per_run", e.trialsPerRun},
+            {"seed", e.seed},
+            {"fundamental", f},
+            {"correspondences", matches}};
+}
+
 void runMatch(const MatchOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const FeatureParameters& fp = parameters.features;
@@ -58,61 +121,8 @@ void runMatch(const MatchOptions& o) {
             channelsJson[name] = {{"computed", false}};
             continue;
         }
-        const SurfResult& r1 = k1[c];
-        const SurfResult& r2 = k2[c];
-        const MatchResult m = matchDescriptors(r1.descriptors, r2.descriptors, fp.dRatio);
-        std::vector<cv::Point2f> p1;
-        std::vector<cv::Point2f> p2;
-        for (const DescriptorMatch& d : m.matches) {
-            p1.emplace_back(r1.keypoints[d.index1].x, r1.keypoints[d.index1].y);
-            p2.emplace_back(r2.keypoints[d.index2].x, r2.keypoints[d.index2].y);
-        }
-        // One seed per channel, derived from --seed, so channels draw independently.
-        const EpipolarResult e = verifyEpipolar(p1, p2, fp, o.seed * 3 + index);
-        report << "  " << name << ": " << r1.keypoints.size() << " / " << r2.keypoints.size()
-               << " keypoints, " << m.mutualBest << " mutual best, " << m.matches.size()
-               << " pass θ1/θ2 < " << fp.dRatio << ", ";
-        if (e.ransacRan) {
-            report << e.inlierCount << " epipolar-verified (RANSAC, best of "
-                   << e.inliersPerRun.size() << " runs)\n";
-        } else {
-            report << "RANSAC skipped (" << e.skippedReason << "): " << e.inlierCount << " kept\n";
-        }
-        totalVerified += e.inlierCount;
-        ordered_json matches = ordered_json::array();
-        for (std::size_t i = 0; i < m.matches.size(); ++i) {
-            const DescriptorMatch& d = m.matches[i];
-            matches.push_back({{"index1", d.index1},
-                               {"index2", d.index2},
-                               {"x1", p1[i].x},
-                               {"y1", p1[i].y},
-                               {"x2", p2[i].x},
-                               {"y2", p2[i].y},
-                               {"theta1", d.theta1},
-                               {"theta2", d.theta2},
-                               {"verified", e.inliers[i] != 0}});
-            if (e.inliers[i]) {
-                drawn1.push_back(p1[i]);
-                drawn2.push_back(p2[i]);
-            }
-        }
-        ordered_json f = ordered_json::array();
-        for (int r = 0; r < 3; ++r) {
-            f.push_back({e.fundamental(r, 0), e.fundamental(r, 1), e.fundamental(r, 2)});
-        }
-        channelsJson[name] = {{"computed", true},
-                              {"keypoints1", r1.keypoints.size()},
-                              {"keypoints2", r2.keypoints.size()},
-                              {"mutual_best", m.mutualBest},
-                              {"matches", m.matches.size()},
-                              {"ransac_ran", e.ransacRan},
-                              {"skipped_reason", e.skippedReason},
-                              {"verified", e.inlierCount},
-                              {"inliers_per_run", e.inliersPerRun},
-                              {"trials_per_run", e.trialsPerRun},
-                              {"seed", e.seed},
-                              {"fundamental", f},
-                              {"correspondences", matches}};
+        channelsJson[name] =
+            matchChannel(k1[c], k2[c], c, fp, o.seed, report, drawn1, drawn2, totalVerified);
     }
     report << "  total epipolar-verified: " << totalVerified << '\n';
     if (!o.draw.empty()) {
