@@ -299,6 +299,31 @@ std::optional<double> meanOf(const std::vector<PairResult>& results,
     return sum / count;
 }
 
+/// One pair's figures in srs depth's JSON.
+ordered_json pairJson(const PairResult& r) {
+    return {{"id", r.id},
+            {"keypoints", r.scored},
+            {"spearman", jsonValue(r.rho)},
+            {"spearman_after_ahc", jsonValue(r.rhoAfterAhc)},
+            {"sgbm_spearman", jsonValue(r.sgbmRho)},
+            {"scene_keypoints", r.sceneKeypoints},
+            {"scene_keypoints_without_depth", r.withoutDepth},
+            {"fraction_known",
+             r.sceneKeypoints > 0
+                 ? ordered_json(static_cast<double>(r.sceneKeypoints - r.withoutDepth) /
+                                r.sceneKeypoints)
+                 : ordered_json()},
+            {"sgbm_keypoints", r.sgbmScored},
+            {"flows", r.flows},
+            {"flows_spearman", jsonValue(r.flowsRho)},
+            {"outliers", jsonValue(r.outliers)},
+            {"true_disparity_range", {r.truthMin, r.truthMax}},
+            {"frame_true_disparity_range", {r.frameTruthMin, r.frameTruthMax}},
+            {"flows_outliers", jsonValue(r.flowsOutliers)},
+            {"warnings", r.warnings},
+            {"salient_keypoints", r.salient}};
+}
+
 void runDepth(const DepthOptions& o) {
     const Parameters parameters = parametersFromOption(o.params);
     const DepthManifest manifest = readDepthManifest(o.manifest);
@@ -358,27 +383,7 @@ void runDepth(const DepthOptions& o) {
         return;
     ordered_json pairs = ordered_json::array();
     for (const auto& r : results)
-        pairs.push_back({{"id", r.id},
-                         {"keypoints", r.scored},
-                         {"spearman", jsonValue(r.rho)},
-                         {"spearman_after_ahc", jsonValue(r.rhoAfterAhc)},
-                         {"sgbm_spearman", jsonValue(r.sgbmRho)},
-                         {"scene_keypoints", r.sceneKeypoints},
-                         {"scene_keypoints_without_depth", r.withoutDepth},
-                         {"fraction_known",
-                          r.sceneKeypoints > 0 ? ordered_json(static_cast<double>(r.sceneKeypoints -
-                                                                                  r.withoutDepth) /
-                                                              r.sceneKeypoints)
-                                               : ordered_json()},
-                         {"sgbm_keypoints", r.sgbmScored},
-                         {"flows", r.flows},
-                         {"flows_spearman", jsonValue(r.flowsRho)},
-                         {"outliers", jsonValue(r.outliers)},
-                         {"true_disparity_range", {r.truthMin, r.truthMax}},
-                         {"frame_true_disparity_range", {r.frameTruthMin, r.frameTruthMax}},
-                         {"flows_outliers", jsonValue(r.flowsOutliers)},
-                         {"warnings", r.warnings},
-                         {"salient_keypoints", r.salient}});
+        pairs.push_back(pairJson(r));
     ordered_json j;
     j["pairs"] = pairs;
     j["mean_spearman"] = jsonValue(meanBefore);
