@@ -121,6 +121,82 @@ QString DecisionReport::html(bool embedImages) const {
     return buildHtml(embedImages, 1.0);
 }
 
+QString DecisionReport::piHtml(const DecisionTrace& t) {
+    QString h;
+    // Π_s
+    h += QStringLiteral("<h3>%1</h3>\n")
+             .arg(tr("Match statistic matrix Π_s (candidate yellow, Δ_s blue)"));
+    h += QStringLiteral("<table id=\"pi\" border=\"1\" cellspacing=\"0\">");
+    h += headerRow({tr("row"), tr("reference"), QStringLiteral("N%"), QStringLiteral("Sρx"),
+                    QStringLiteral("Sρy"), QStringLiteral("Sρz"), QStringLiteral("Kτx"),
+                    QStringLiteral("Kτy"), QStringLiteral("Kτz"), QStringLiteral("G_c"),
+                    QStringLiteral("Δ_s")});
+    for (std::size_t i = 0; i < t.pi.size(); ++i) {
+        const auto& r = t.pi[i];
+        const auto inDelta = std::find(t.delta.begin(), t.delta.end(), i) != t.delta.end();
+        const bool isCandidate = t.candidate && *t.candidate == i;
+        const char* colour = isCandidate ? kCandidateColour : inDelta ? kDeltaColour : kPiColour;
+        h += QStringLiteral("<tr class=\"ref\" bgcolor=\"%1\">").arg(QLatin1String(colour));
+        h += cell(QString::number(i + 1));
+        h += cell(QString::fromStdString(r.referenceId).toHtmlEscaped());
+        h += cell(number(r.nPercent, 1));
+        for (int k = 0; k < 3; ++k)
+            h += cell(r.available[k] ? number(r.rho[k], 2) : tr("n/a"));
+        for (int k = 0; k < 3; ++k)
+            h += cell(r.available[k] ? number(r.tau[k], 2) : tr("n/a"));
+        h += cell(number(r.gc, 3));
+        h += cell(inDelta ? tr("yes") : QString());
+        h += QStringLiteral("</tr>");
+    }
+    h += QStringLiteral("</table>\n");
+    return h;
+}
+
+QString DecisionReport::deltaHtml(const DecisionTrace& t) {
+    QString h;
+    // Δ_s
+    h += QStringLiteral("<h3>%1</h3>\n").arg(tr("Δ_s (N% > t_% among the N_top largest G_c)"));
+    if (t.delta.empty()) {
+        h += QStringLiteral("<p id=\"delta\">%1</p>\n")
+                 .arg(tr("Δ_s is empty: the scene is ambiguous (sec 6.2.4)."));
+    } else {
+        h += QStringLiteral("<table id=\"delta\" border=\"1\" cellspacing=\"0\">");
+        h += headerRow({tr("rank"), tr("Π_s row"), tr("reference"), QStringLiteral("N%"),
+                        QStringLiteral("G_c")});
+        for (std::size_t k = 0; k < t.delta.size(); ++k) {
+            const auto& r = t.pi[t.delta[k]];
+            h += QStringLiteral("<tr class=\"delta\">") + cell(QString::number(k + 1)) +
+                 cell(QString::number(t.delta[k] + 1)) +
+                 cell(QString::fromStdString(r.referenceId).toHtmlEscaped()) +
+                 cell(number(r.nPercent, 1)) + cell(number(r.gc, 3)) + QStringLiteral("</tr>");
+        }
+        h += QStringLiteral("</table>\n");
+    }
+    return h;
+}
+
+QString DecisionReport::xiHtml(const DecisionTrace& t) {
+    QString h;
+    // Ξ_s and the thresholds
+    h += QStringLiteral("<h3>%1</h3>\n").arg(tr("Threshold vector Ξ_s and the decision metric"));
+    h += QStringLiteral("<table id=\"xi\" border=\"1\" cellspacing=\"0\">");
+    h += headerRow({QStringLiteral("N%Ξ"), QStringLiteral("SρxΞ"), QStringLiteral("SρyΞ"),
+                    QStringLiteral("SρzΞ"), QStringLiteral("KτxΞ"), QStringLiteral("KτyΞ"),
+                    QStringLiteral("KτzΞ")});
+    h += QStringLiteral("<tr class=\"xi\">") + cell(number(t.xi.nPercent, 1));
+    for (double v : t.xi.rho)
+        h += cell(number(v, 2));
+    for (double v : t.xi.tau)
+        h += cell(number(v, 2));
+    h += QStringLiteral("</tr></table>\n");
+    h += QStringLiteral(
+             "<p id=\"metric\">t_rank = %1 &nbsp; D_t = %2 &nbsp; D_min = %3 &nbsp; "
+             "G_cand = %4%5</p>\n")
+             .arg(number(t.tRank(), 3), number(t.dT, 3), number(t.dMinUsed, 3), number(t.gCand, 3),
+                  t.ambiguous ? tr(" &nbsp; (ambiguous: D_min raised to D*_min)") : QString());
+    return h;
+}
+
 QString DecisionReport::buildHtml(bool embed, double imageScale) const {
     const DecisionTrace& t = trace_;
     const QString title = tr("Decision report — %1").arg(testName_);
@@ -171,69 +247,9 @@ QString DecisionReport::buildHtml(bool embed, double imageScale) const {
                       correspondenceCaption_.toHtmlEscaped());
     }
 
-    // Π_s
-    h += QStringLiteral("<h3>%1</h3>\n")
-             .arg(tr("Match statistic matrix Π_s (candidate yellow, Δ_s blue)"));
-    h += QStringLiteral("<table id=\"pi\" border=\"1\" cellspacing=\"0\">");
-    h += headerRow({tr("row"), tr("reference"), QStringLiteral("N%"), QStringLiteral("Sρx"),
-                    QStringLiteral("Sρy"), QStringLiteral("Sρz"), QStringLiteral("Kτx"),
-                    QStringLiteral("Kτy"), QStringLiteral("Kτz"), QStringLiteral("G_c"),
-                    QStringLiteral("Δ_s")});
-    for (std::size_t i = 0; i < t.pi.size(); ++i) {
-        const auto& r = t.pi[i];
-        const auto inDelta = std::find(t.delta.begin(), t.delta.end(), i) != t.delta.end();
-        const bool isCandidate = t.candidate && *t.candidate == i;
-        const char* colour = isCandidate ? kCandidateColour : inDelta ? kDeltaColour : kPiColour;
-        h += QStringLiteral("<tr class=\"ref\" bgcolor=\"%1\">").arg(QLatin1String(colour));
-        h += cell(QString::number(i + 1));
-        h += cell(QString::fromStdString(r.referenceId).toHtmlEscaped());
-        h += cell(number(r.nPercent, 1));
-        for (int k = 0; k < 3; ++k)
-            h += cell(r.available[k] ? number(r.rho[k], 2) : tr("n/a"));
-        for (int k = 0; k < 3; ++k)
-            h += cell(r.available[k] ? number(r.tau[k], 2) : tr("n/a"));
-        h += cell(number(r.gc, 3));
-        h += cell(inDelta ? tr("yes") : QString());
-        h += QStringLiteral("</tr>");
-    }
-    h += QStringLiteral("</table>\n");
-
-    // Δ_s
-    h += QStringLiteral("<h3>%1</h3>\n").arg(tr("Δ_s (N% > t_% among the N_top largest G_c)"));
-    if (t.delta.empty()) {
-        h += QStringLiteral("<p id=\"delta\">%1</p>\n")
-                 .arg(tr("Δ_s is empty: the scene is ambiguous (sec 6.2.4)."));
-    } else {
-        h += QStringLiteral("<table id=\"delta\" border=\"1\" cellspacing=\"0\">");
-        h += headerRow({tr("rank"), tr("Π_s row"), tr("reference"), QStringLiteral("N%"),
-                        QStringLiteral("G_c")});
-        for (std::size_t k = 0; k < t.delta.size(); ++k) {
-            const auto& r = t.pi[t.delta[k]];
-            h += QStringLiteral("<tr class=\"delta\">") + cell(QString::number(k + 1)) +
-                 cell(QString::number(t.delta[k] + 1)) +
-                 cell(QString::fromStdString(r.referenceId).toHtmlEscaped()) +
-                 cell(number(r.nPercent, 1)) + cell(number(r.gc, 3)) + QStringLiteral("</tr>");
-        }
-        h += QStringLiteral("</table>\n");
-    }
-
-    // Ξ_s and the thresholds
-    h += QStringLiteral("<h3>%1</h3>\n").arg(tr("Threshold vector Ξ_s and the decision metric"));
-    h += QStringLiteral("<table id=\"xi\" border=\"1\" cellspacing=\"0\">");
-    h += headerRow({QStringLiteral("N%Ξ"), QStringLiteral("SρxΞ"), QStringLiteral("SρyΞ"),
-                    QStringLiteral("SρzΞ"), QStringLiteral("KτxΞ"), QStringLiteral("KτyΞ"),
-                    QStringLiteral("KτzΞ")});
-    h += QStringLiteral("<tr class=\"xi\">") + cell(number(t.xi.nPercent, 1));
-    for (double v : t.xi.rho)
-        h += cell(number(v, 2));
-    for (double v : t.xi.tau)
-        h += cell(number(v, 2));
-    h += QStringLiteral("</tr></table>\n");
-    h += QStringLiteral(
-             "<p id=\"metric\">t_rank = %1 &nbsp; D_t = %2 &nbsp; D_min = %3 &nbsp; "
-             "G_cand = %4%5</p>\n")
-             .arg(number(t.tRank(), 3), number(t.dT, 3), number(t.dMinUsed, 3), number(t.gCand, 3),
-                  t.ambiguous ? tr(" &nbsp; (ambiguous: D_min raised to D*_min)") : QString());
+    h += piHtml(t);
+    h += deltaHtml(t);
+    h += xiHtml(t);
 
     // why
     h +=

@@ -53,6 +53,10 @@ class DecisionReport {
 
   private:
     [[nodiscard]] QString buildHtml(bool embedImages, double imageScale) const;
+    /// The Π_s table, Δ_s, and Ξ_s with the thresholds, as HTML.
+    [[nodiscard]] static QString piHtml(const DecisionTrace& t);
+    [[nodiscard]] static QString deltaHtml(const DecisionTrace& t);
+    [[nodiscard]] static QString xiHtml(const DecisionTrace& t);
     [[nodiscard]] std::unique_ptr<QTextDocument> layOut(double pageAspect) const;
     void paintPage(QPainter& painter, const QSizeF& page) const;
 
