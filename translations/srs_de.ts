@@ -1354,8 +1354,8 @@
         <translation>Vorwärts-Rückwärts-Fehler</translation>
     </message>
     <message>
-        <source>|forward + backward| at every pixel, px (shown up to %1); %2 % within 0.5 px, where the default trusts a keypoint&apos;s depth</source>
-        <translation>|vorwärts + rückwärts| an jedem Pixel, px (dargestellt bis %1); %2 % innerhalb von 0,5 px, wo die Voreinstellung der Tiefe eines Keypoints vertraut</translation>
+        <source>|forward + backward| at every pixel, px (shown up to %1); %2 % within %3 px (depth.dense_forward_backward_px), where a keypoint&apos;s depth is trusted</source>
+        <translation>|vorwärts + rückwärts| an jedem Pixel, px (dargestellt bis %1); %2 % innerhalb von %3 px (depth.dense_forward_backward_px), wo der Tiefe eines Keypoints vertraut wird</translation>
     </message>
 </context>
 <context>

@@ -308,14 +308,18 @@ void appendDepthPictures(std::vector<StagePicture>& out, const SceneCapture& cap
                                      Stages::tr("u = x1 − x2 of DIS f1→f2 at every pixel, px"), u,
                                      QStringLiteral("u")));
             cv::Mat error = forwardBackwardErrorMap(*e.denseFlow);
-            const double trusted = double(cv::countNonZero(error <= 0.5)) / double(error.total());
+            const double tolerance = e.denseFlow->parameters.forwardBackwardTolerancePx;
+            const double trusted =
+                double(cv::countNonZero(error <= tolerance)) / double(error.total());
             cv::min(error, kShownErrorPx, error);  // +inf (leaves the frame) and large: the cap
             out.push_back(mapPicture(
                 depth, Stages::tr("forward-backward error"),
                 Stages::tr("|forward + backward| at every pixel, px (shown up to %1); %2 % within "
-                           "0.5 px, where the default trusts a keypoint's depth")
+                           "%3 px (depth.dense_forward_backward_px), where a keypoint's depth is "
+                           "trusted")
                     .arg(kShownErrorPx)
-                    .arg(100.0 * trusted, 0, 'f', 1),
+                    .arg(100.0 * trusted, 0, 'f', 1)
+                    .arg(tolerance),
                 error, QStringLiteral("error")));
         }
         if (e.depth && e.depth->hasDepth()) {

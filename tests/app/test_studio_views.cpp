@@ -193,7 +193,8 @@ class StudioViewsTest : public QObject {
                               "dense flow u (DIS)", "forward-backward error", "depth layers (AHC)"})
             QVERIFY2(titles.contains(QString::fromUtf8(t)), t);
         // the dense flow of aloe, a left/right stereo pair: the scene moves left in f2, so
-        // u = x1 − x2 > 0 almost everywhere, and most pixels come back within 0.5 px
+        // u = x1 − x2 > 0 almost everywhere, and most pixels come back within the default's
+        // 1 px
         for (const auto& p : pictures) {
             if (p.title == QStringLiteral("dense flow u (DIS)")) {
                 QCOMPARE(p.values.cols, pictures.front().image.width());
@@ -206,10 +207,10 @@ class StudioViewsTest : public QObject {
                 cv::minMaxLoc(p.values, &lo, &hi);
                 QVERIFY(lo >= 0.0 && hi <= 5.0);
                 const double within =
-                    double(cv::countNonZero(p.values <= 0.5)) / double(p.values.total());
+                    double(cv::countNonZero(p.values <= 1.0)) / double(p.values.total());
                 QVERIFY2(within > 0.5, qPrintable(QString::number(within)));
                 QVERIFY2(p.caption.contains(QString::number(100.0 * within, 'f', 1) +
-                                            QStringLiteral(" %")),
+                                            QStringLiteral(" % within 1 px")),
                          qPrintable(p.caption));
             }
         }

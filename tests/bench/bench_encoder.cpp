@@ -9,8 +9,12 @@
 // single-threaded, to see where the time goes (docs/encoding.md).
 // Issue 5 targets: <= 300 ms single-threaded, <= 150 ms with all threads
 // (issue 20 keeps the first for the default depth; BM_EncodeDepthSource).
+// SRS_BENCH_PROFILES=a.json:b.json adds BM_EncodeProfile/<file> for each
+// parameters file (over the defaults), single-threaded with OpenCV serial, so
+// profiles can be timed side by side in one run.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <opencv2/core/utility.hpp>
@@ -19,6 +23,7 @@
 #include <string>
 
 #include "srs/features/surf.hpp"
+#include "srs/parameters.hpp"
 #include "srs/scene/scene_encoder.hpp"
 
 namespace {
@@ -158,6 +163,40 @@ BENCHMARK(BM_EncodeDepthSource)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+/// One BM_EncodeProfile/<file> per entry of SRS_BENCH_PROFILES (':'-separated).
+void registerProfiles() {
+    const char* list = std::getenv("SRS_BENCH_PROFILES");
+    if (list == nullptr)
+        return;
+    std::string rest = list;
+    while (!rest.empty()) {
+        const auto colon = rest.find(':');
+        const std::string file = rest.substr(0, colon);
+        rest = colon == std::string::npos ? std::string{} : rest.substr(colon + 1);
+        if (file.empty())
+            continue;
+        srs::Parameters p = srs::loadParameters(file);
+        p.features.threads = 1;
+        benchmark::RegisterBenchmark(("BM_EncodeProfile/" + file).c_str(),
+                                     [p](benchmark::State& state) {
+                                         const int openCvThreads = cv::getNumThreads();
+                                         cv::setNumThreads(0);
+                                         encode(state, p);
+                                         cv::setNumThreads(openCvThreads);
+                                     })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    registerProfiles();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
@@ -54,33 +55,50 @@ cv::Mat denseFlowOneWay(const cv::Mat& from, const cv::Mat& to,
     struct Cached {
         std::array<int, 5> settings{};
         cv::Ptr<cv::DISOpticalFlow> dis;
+        std::uint64_t lastUse = 0;
     };
-    thread_local Cached cached;
+    // two: the forward and the backward flow may have different settings
+    thread_local std::array<Cached, 2> cache;
+    thread_local std::uint64_t calls = 0;
     const std::array<int, 5> settings{parameters.preset, parameters.finestScale,
                                       parameters.patchStride, parameters.descentIterations,
                                       parameters.refinementIterations};
-    if (!cached.dis || cached.settings != settings) {
-        cached.dis = cv::DISOpticalFlow::create(parameters.preset);
+    Cached* slot = nullptr;
+    for (auto& c : cache)
+        if (c.dis && c.settings == settings)
+            slot = &c;
+    if (slot == nullptr) {  // the least recently used one makes way
+        slot = cache[0].lastUse <= cache[1].lastUse ? &cache[0] : &cache[1];
+        slot->dis = cv::DISOpticalFlow::create(parameters.preset);
         if (parameters.finestScale >= 0)
-            cached.dis->setFinestScale(parameters.finestScale);
+            slot->dis->setFinestScale(parameters.finestScale);
         if (parameters.patchStride > 0)
-            cached.dis->setPatchStride(parameters.patchStride);
+            slot->dis->setPatchStride(parameters.patchStride);
         if (parameters.descentIterations > 0)
-            cached.dis->setGradientDescentIterations(parameters.descentIterations);
+            slot->dis->setGradientDescentIterations(parameters.descentIterations);
         if (parameters.refinementIterations >= 0)
-            cached.dis->setVariationalRefinementIterations(parameters.refinementIterations);
-        cached.settings = settings;
+            slot->dis->setVariationalRefinementIterations(parameters.refinementIterations);
+        slot->settings = settings;
     }
-    cv::DISOpticalFlow& dis = *cached.dis;
+    slot->lastUse = ++calls;
+    cv::DISOpticalFlow& dis = *slot->dis;
     cv::Mat flow;  // empty: DIS starts from zero flow
     // DIS wants continuous images
     dis.calc(from.isContinuous() ? from : from.clone(), to.isContinuous() ? to : to.clone(), flow);
     return flow;
 }
 
+DenseFlowParameters backwardFlowParameters(const DenseFlowParameters& parameters) {
+    DenseFlowParameters b = parameters;
+    if (parameters.backwardFinestScale != DenseFlowParameters::kSameAsForward)
+        b.finestScale = parameters.backwardFinestScale;
+    return b;
+}
+
 DenseFlowField computeDenseFlow(const cv::Mat& grey1, const cv::Mat& grey2,
                                 const DenseFlowParameters& parameters) {
-    return {denseFlowOneWay(grey1, grey2, parameters), denseFlowOneWay(grey2, grey1, parameters)};
+    return {denseFlowOneWay(grey1, grey2, parameters),
+            denseFlowOneWay(grey2, grey1, backwardFlowParameters(parameters)), parameters};
 }
 
 cv::Mat forwardBackwardErrorMap(const DenseFlowField& field) {

@@ -79,6 +79,9 @@ void describe(DepthParameters& p, FieldVisitor& v) {
             "dense flow: DIS gradient-descent steps per patch (-1: the preset's)");
     v.field("dense_flow_refinement_iterations", p.denseFlowRefinementIterations, -1, 100,
             "dense flow: DIS variational refinement steps (0: none; -1: the preset's)");
+    v.field("dense_backward_finest_scale", p.denseBackwardFinestScale, -2, 8,
+            "dense flow: the finest pyramid level of the f2 → f1 flow, which only checks the "
+            "forward one (1: half size; -1: the preset's own; -2: as dense_flow_finest_scale)");
     v.field("dense_forward_backward_px", p.denseForwardBackwardPx, 0.0, 1e4,
             "dense flow: a forward-backward error above this many pixels leaves the depth unknown");
     v.field("dense_sample_radius", p.denseSampleRadius, 0, 32,

@@ -592,6 +592,7 @@ DenseFlowReading denseFlowReadingOf(const DepthParameters& dp, const cv::Mat& gr
     r.parameters.patchStride = dp.denseFlowPatchStride;
     r.parameters.descentIterations = dp.denseFlowDescentIterations;
     r.parameters.refinementIterations = dp.denseFlowRefinementIterations;
+    r.parameters.backwardFinestScale = dp.denseBackwardFinestScale;
     r.parameters.forwardBackwardTolerancePx = dp.denseForwardBackwardPx;
     r.parameters.sampleRadius = dp.denseSampleRadius;
     r.withSurf = dp.flowSource == FlowSource::SurfAndDense;
@@ -736,6 +737,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
         denseB = denseFlowReadingOf(dp, grey8[0], grey8[1]);
         if (!denseB.tracked) {
             e.denseFlow.emplace();  // both ways, in the task graph below
+            e.denseFlow->parameters = denseB.parameters;
             denseB.field = &*e.denseFlow;
         }
         if (dp.densePassA)
@@ -762,8 +764,9 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
             e.saliency = computeSaliencyMap(capture.f1, parameters.saliency);
         } else if (task.kind == TaskKind::DenseFlow) {
             const auto from = static_cast<std::size_t>(task.frame);
-            (from == 0 ? e.denseFlow->forward : e.denseFlow->backward) =
-                denseFlowOneWay(grey8[from], grey8[1 - from], denseB.parameters);
+            (from == 0 ? e.denseFlow->forward : e.denseFlow->backward) = denseFlowOneWay(
+                grey8[from], grey8[1 - from],
+                from == 0 ? denseB.parameters : backwardFlowParameters(denseB.parameters));
         } else if (task.kind == TaskKind::Surf) {
             const auto f = static_cast<std::size_t>(task.frame);
             frameKeypoints[f]->channels[c] =

@@ -180,6 +180,32 @@ TEST(Parameters, SurfDepthProfile) {
     EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));
 }
 
+// The full-size dense-flow profile (the default between issue 20's first and second
+// stop, reproducing docs/depth.md's older figures) is the medium DIS preset's own
+// steps, a backward flow as fine as the forward one, and the 0.5 px and 2 px
+// tolerances; nothing else differs from the defaults.
+TEST(Parameters, DenseFullDepthProfile) {
+    std::ifstream in(SRS_SOURCE_DIR "/resources/params/dense_full_depth.json");
+    ASSERT_TRUE(in.good());
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto p = srs::parametersFromJson(json, "dense_full_depth.json");
+    EXPECT_EQ(p.depth.flowSource, srs::FlowSource::SurfAndDense);
+    EXPECT_EQ(p.depth.denseFlowDescentIterations, -1);
+    EXPECT_EQ(p.depth.denseFlowRefinementIterations, -1);
+    EXPECT_EQ(p.depth.denseBackwardFinestScale, -2);  // as the forward flow
+    EXPECT_EQ(p.depth.denseForwardBackwardPx, 0.5);
+    EXPECT_EQ(p.depth.denseAgreementPx, 2.0);
+    srs::Parameters back = p;
+    const srs::Parameters defaults;
+    back.depth.denseFlowDescentIterations = defaults.depth.denseFlowDescentIterations;
+    back.depth.denseFlowRefinementIterations = defaults.depth.denseFlowRefinementIterations;
+    back.depth.denseBackwardFinestScale = defaults.depth.denseBackwardFinestScale;
+    back.depth.denseForwardBackwardPx = defaults.depth.denseForwardBackwardPx;
+    back.depth.denseAgreementPx = defaults.depth.denseAgreementPx;
+    EXPECT_EQ(srs::encodingHash(back), srs::encodingHash(defaults));
+    EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));
+}
+
 // The thesis profile turns off everything this project does beyond the thesis by
 // default: the dense flow, unknown-depth rows, the direction of motion found from the
 // flows, float16 descriptors and the shortlist.

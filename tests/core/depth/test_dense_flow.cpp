@@ -146,6 +146,47 @@ TEST(DenseFlow, SameValuesForAnyThreadCountAndWhenReused) {
     EXPECT_EQ(cv::norm(one.forward, after.forward, cv::NORM_INF), 0.0);
 }
 
+// The default checks the full-size forward flow with a backward flow at half size
+// (depth.dense_backward_finest_scale 1): the backward flow is what one DIS at that
+// level computes, the forward one is unchanged by it, and a pure shift still comes
+// back within the default's 1 px everywhere; alternating the two settings (and a
+// third in between) reuses nothing across them.
+TEST(DenseFlow, ABackwardFlowAtHalfSizeChecksTheFullSizeForwardFlow) {
+    const cv::Mat f1 = texture({320, 240}, 7);
+    const cv::Mat f2 = shifted(f1, -4.6f, 0.2f);
+    DenseFlowParameters half;
+    half.backwardFinestScale = 1;
+    EXPECT_EQ(srs::backwardFlowParameters(half).finestScale, 1);
+    EXPECT_EQ(srs::backwardFlowParameters(DenseFlowParameters{}).finestScale, 0);
+    const srs::DenseFlowField field = srs::computeDenseFlow(f1, f2, half);
+    EXPECT_EQ(field.parameters.backwardFinestScale, 1);
+    DenseFlowParameters level1;
+    level1.finestScale = 1;
+    (void)srs::denseFlowOneWay(f1, f2, [] {  // a third setting in between
+        DenseFlowParameters p;
+        p.finestScale = 2;
+        return p;
+    }());
+    const cv::Mat backward = srs::denseFlowOneWay(f2, f1, level1);
+    const cv::Mat forward = srs::denseFlowOneWay(f1, f2, DenseFlowParameters{});
+    EXPECT_EQ(cv::norm(field.backward, backward, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(field.forward, forward, cv::NORM_INF), 0.0);
+    ASSERT_EQ(field.backward.size(), f1.size());  // upsampled by DIS itself
+    DenseFlowParameters check = half;
+    check.forwardBackwardTolerancePx = 1.0;
+    int trusted = 0, samples = 0;
+    double worst = 0;
+    for (int y = 40; y < 200; y += 13)
+        for (int x = 40; x < 280; x += 17) {
+            const auto s =
+                srs::sampleDenseFlow(field, static_cast<float>(x), static_cast<float>(y), check);
+            ++samples;
+            trusted += s.trusted ? 1 : 0;
+            worst = std::max(worst, static_cast<double>(s.forwardBackwardError));
+        }
+    EXPECT_EQ(trusted, samples) << "worst round trip " << worst << " px";
+}
+
 TEST(DenseFlow, TrackingFromAMatchOnePixelOffFindsTheShift) {
     const cv::Mat f1 = texture({320, 240}, 6);
     const cv::Mat f2 = shifted(f1, -5.3f, 0.0f);

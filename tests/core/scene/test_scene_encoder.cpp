@@ -261,7 +261,7 @@ TEST(SceneEncoder, LayeredSceneDepthOrderOverTheWholeFrame) {
 
 // Issues 5 and 20: the salient-SURF keypoints (the ROIs of S_dm) with the
 // default parameters order the generated disparity at ρ ≥ 0.95 in every scene
-// (measured 0.968-0.998, mean 0.990), and better on average than the SURF
+// (measured 0.961-0.997), and better on average than the SURF
 // match's own flow (measured: mean 0.944, 5 of 9 scenes at 0.95; one or two
 // mismatches at an occlusion boundary cost 0.05-0.15 of ρ each).
 TEST(SceneEncoder, LayeredSceneDepthOrderOfTheSalientKeypoints) {

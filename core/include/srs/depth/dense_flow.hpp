@@ -26,6 +26,10 @@ struct DenseFlowParameters {
     int patchStride = -1;           ///< px between DIS patches; -1: the preset's (3 for medium)
     int descentIterations = -1;     ///< DIS gradient-descent steps per patch; -1: the preset's
     int refinementIterations = -1;  ///< DIS variational refinement steps; -1: the preset's
+    /// The finest level of the f2 → f1 flow, which only checks the forward one
+    /// (a coarser one costs a quarter per level); kSameAsForward: finestScale.
+    int backwardFinestScale = kSameAsForward;
+    static constexpr int kSameAsForward = -2;
     /// |forward(p) + backward(p + forward(p))| above this many pixels: not trusted.
     double forwardBackwardTolerancePx = 0.5;
     /// The flow's value is taken as the median over the (2r+1)² pixels around
@@ -36,8 +40,12 @@ struct DenseFlowParameters {
 /// The dense flow of a pair, both ways (CV_32FC2, (dx, dy) per pixel of the source frame).
 struct DenseFlowField {
     cv::Mat forward;   ///< f1 → f2, at f1's pixels
-    cv::Mat backward;  ///< f2 → f1, at f2's pixels
+    cv::Mat backward;  ///< f2 → f1, at f2's pixels (at full size whatever its finest level)
+    DenseFlowParameters parameters;  ///< what it was computed and is checked with
 };
+
+/// The settings of the f2 → f1 flow: `parameters` with backwardFinestScale as the finest level.
+[[nodiscard]] DenseFlowParameters backwardFlowParameters(const DenseFlowParameters& parameters);
 
 /// grey1, grey2: CV_8U single-channel frames of equal size. Deterministic (DIS
 /// runs the same arithmetic whatever the thread count).

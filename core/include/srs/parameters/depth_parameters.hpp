@@ -75,15 +75,21 @@ struct DepthParameters {
     // The dense flow (project addition, docs/depth.md "Dense flow"): the salient
     // keypoints' flow read from OpenCV's DIS optical flow of the pair.
     FlowSource flowSource = FlowSource::SurfAndDense;  // issue 20; surf: the thesis
-    int denseFlowPreset = 2;              ///< DIS preset: 0 ultrafast, 1 fast, 2 medium
-    int denseFlowFinestScale = 0;         ///< DIS finest pyramid level (0: full size; -1: preset's)
-    int denseFlowPatchStride = -1;        ///< DIS patch stride (px); -1: the preset's
-    int denseFlowDescentIterations = -1;  ///< DIS gradient-descent steps; -1: the preset's
-    int denseFlowRefinementIterations = -1;  ///< DIS variational refinement steps; -1: preset's
-    double denseForwardBackwardPx = 0.5;     ///< forward-backward error above this: not trusted
-    int denseSampleRadius = 0;               ///< median over the trusted pixels this far around
-    double denseAgreementPx = 2.0;           ///< surf_and_dense: |u_dense − u_SURF| allowed
-    bool densePassA = false;  ///< pass (a)'s flows (D̂_prox) from the dense flow too
+    int denseFlowPreset = 2;        ///< DIS preset: 0 ultrafast, 1 fast, 2 medium
+    int denseFlowFinestScale = 0;   ///< DIS finest pyramid level (0: full size; -1: preset's)
+    int denseFlowPatchStride = -1;  ///< DIS patch stride (px); -1: the preset's
+    // 12 descent and 1 refinement steps (the medium preset's are 25 and 5) and a backward
+    // flow at half size: 310 against 470 ms per 640x480 pair, at the same depth order
+    // (docs/depth.md); resources/params/dense_full_depth.json has the preset's steps
+    int denseFlowDescentIterations = 12;    ///< DIS gradient-descent steps; -1: the preset's
+    int denseFlowRefinementIterations = 1;  ///< DIS variational refinement steps; -1: preset's
+    /// The finest level of the backward flow, which only checks the forward one (1: half
+    /// size; -2: as dense_flow_finest_scale)
+    int denseBackwardFinestScale = 1;
+    double denseForwardBackwardPx = 1.0;  ///< forward-backward error above this: not trusted
+    int denseSampleRadius = 0;            ///< median over the trusted pixels this far around
+    double denseAgreementPx = 3.0;        ///< surf_and_dense: |u_dense − u_SURF| allowed
+    bool densePassA = false;              ///< pass (a)'s flows (D̂_prox) from the dense flow too
 };
 
 void describe(DepthParameters& p, FieldVisitor& v);
