@@ -68,8 +68,11 @@ std::uint64_t sceneFingerprint(const ReferenceScene& reference) {
     return h.get();
 }
 
-void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimumPairs) {
+void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimumPairs,
+                         double minimumFloor) {
     c.falseAcceptRate = rate;
+    c.minimumFloor = minimumFloor;
+    c.atMinimumFloor = false;
     std::vector<double> gc, np, same;  // cross-place G_c and N%, same-place G_c
     for (const auto& x : c.comparisons) {
         (x.samePlace ? same : gc).push_back(x.gc);
@@ -106,7 +109,13 @@ void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimu
     const double gK = gc[std::min(k, gc.size() - 1)];
     c.dMinAbove = gK;
     c.dMin = c.dMinAmbiguous = std::nextafter(gK, 1.0);  // G_cand >= floor accepts
-    c.tPercent = np[std::min(k, np.size() - 1)];         // N% > t_% enters Δ_s
+    // With every cross-place G_c at 0 (or nearly), "just above" it would accept a
+    // test on a single chance correlation: the floor stays at G_c's noise level.
+    if (c.dMin < minimumFloor) {
+        c.dMin = c.dMinAmbiguous = minimumFloor;
+        c.atMinimumFloor = true;
+    }
+    c.tPercent = np[std::min(k, np.size() - 1)];  // N% > t_% enters Δ_s
     for (const double g : gc)
         c.crossAtOrAboveDMin += g >= c.dMin ? 1 : 0;
     for (const double percent : np)
@@ -198,14 +207,16 @@ DecisionCalibration calibrateDecision(
         progress(todo.size(), todo.size());
     setCalibratedFloors(
         c, parameters.decision.calibrationFalseAcceptRate,
-        static_cast<std::size_t>(std::max(1, parameters.decision.calibrationMinPairs)));
+        static_cast<std::size_t>(std::max(1, parameters.decision.calibrationMinPairs)),
+        parameters.decision.calibrationMinFloor);
     return c;
 }
 
 CalibratedDecision calibratedDecision(const DecisionParameters& base,
                                       DecisionCalibration calibration) {
     setCalibratedFloors(calibration, base.calibrationFalseAcceptRate,
-                        static_cast<std::size_t>(std::max(1, base.calibrationMinPairs)));
+                        static_cast<std::size_t>(std::max(1, base.calibrationMinPairs)),
+                        base.calibrationMinFloor);
     CalibratedDecision out;
     out.parameters = calibratedDecisionParameters(base, calibration);
     out.notes =
@@ -237,9 +248,12 @@ std::vector<std::string> calibrationNotes(const DecisionCalibration& c, bool tPe
     const std::string of =
         " of " + std::to_string(c.crossPlace) + " cross-place comparisons of this database (" +
         std::to_string(c.references) + " references, " + std::to_string(c.places) + " places)";
-    notes.push_back("D_min = D*_min = just above " + fixed(c.dMinAbove, 4) +
-                    " (calibrated): " + std::to_string(c.crossAtOrAboveDMin) + of + " reach it (" +
-                    percentOf(c.crossAtOrAboveDMin, c.crossPlace) + ", target " +
+    const std::string floor =
+        c.atMinimumFloor ? fixed(c.dMin, 4) + " (decision.calibration_min_floor; the calibrated " +
+                               "floor, just above " + fixed(c.dMinAbove, 4) + ", is below it)"
+                         : "just above " + fixed(c.dMinAbove, 4) + " (calibrated)";
+    notes.push_back("D_min = D*_min = " + floor + ": " + std::to_string(c.crossAtOrAboveDMin) + of +
+                    " reach it (" + percentOf(c.crossAtOrAboveDMin, c.crossPlace) + ", target " +
                     fixed(100.0 * c.falseAcceptRate, 1) + " %)" +
                     (c.samePlace
                          ? "; " + std::to_string(c.sameAtOrAboveDMin) + " of " +
@@ -270,6 +284,8 @@ std::string calibrationToJson(const DecisionCalibration& c) {
     j["t_percent"] = c.tPercent;
     j["d_min"] = c.dMin;
     j["d_min_ambiguous"] = c.dMinAmbiguous;
+    j["min_floor"] = c.minimumFloor;
+    j["at_min_floor"] = c.atMinimumFloor;
     j["cross_place"] = c.crossPlace;
     j["same_place"] = c.samePlace;
     j["cross_at_or_above_d_min"] = c.crossAtOrAboveDMin;

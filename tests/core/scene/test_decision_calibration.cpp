@@ -91,6 +91,58 @@ TEST(DecisionCalibration, FloorsByHandOnTenComparisons) {
     EXPECT_NE(notes[0].find("1 of 3 same-place"), std::string::npos) << notes[0];  // 0.02 only
 }
 
+// Twelve cross-place comparisons all at G_c 0 (eth3d-dev's four far-apart places):
+// the conformal floor would be just above 0, and an ambiguous test whose single
+// chance correlation gives G_cand 0.0002 would be accepted. With the minimum floor
+// (decision.calibration_min_floor, 0.001 by default) D_min and D*_min are 0.001,
+// that test is rejected and one at 0.0467 (a true revisit there) still accepted;
+// the note names the minimum and the calibrated value below it. A quantile above
+// the minimum is left as it is.
+TEST(DecisionCalibration, TheFloorNeverFallsBelowTheMinimum) {
+    auto c = handMade(std::vector<double>(12, 0.0), std::vector<double>(12, 0.0), {}, 4);
+    srs::setCalibratedFloors(c, 0.01, 6, 0.001);
+    ASSERT_TRUE(c.usable);
+    EXPECT_TRUE(c.atMinimumFloor);
+    EXPECT_EQ(c.dMin, 0.001);
+    EXPECT_EQ(c.dMinAmbiguous, 0.001);
+    EXPECT_EQ(c.dMinAbove, 0.0);
+    srs::DecisionParameters base;
+    base.calibrationMinFloor = 0.001;
+    const auto p = srs::calibratedDecisionParameters(base, c);
+    EXPECT_EQ(p.dMinAmbiguous, 0.001);
+    auto ambiguous = [](double g) {  // Δ_s empty (N% below t_%), G_cand = g
+        srs::MatchStatisticRow row;
+        row.referenceId = "r";
+        row.nPercent = 5.0;
+        const double rho = g * 200.0 / 5.0 / 2.0;  // G = N%/200 · (ρ_x + ρ_y)
+        row.rho = {rho, rho, 0.0};
+        row.tau = {rho, rho, 0.0};
+        row.available = {true, true, false};
+        EXPECT_NEAR(srs::configurationScore(row.nPercent, row.rho, row.tau, row.available), g,
+                    1e-12);
+        return row;
+    };
+    EXPECT_FALSE(srs::decideScene({ambiguous(0.0002)}, p, srs::Variant{}).accepted());
+    EXPECT_TRUE(srs::decideScene({ambiguous(0.0467)}, p, srs::Variant{}).accepted());
+    const auto notes = srs::calibrationNotes(c);
+    EXPECT_NE(notes[0].find("D_min = D*_min = 0.0010 (decision.calibration_min_floor"),
+              std::string::npos)
+        << notes[0];
+    EXPECT_NE(notes[0].find("just above 0.0000, is below it"), std::string::npos) << notes[0];
+    // without the minimum, the old floor: just above 0
+    srs::setCalibratedFloors(c, 0.01, 6, 0.0);
+    EXPECT_FALSE(c.atMinimumFloor);
+    EXPECT_GT(c.dMin, 0.0);
+    EXPECT_LT(c.dMin, 1e-300);
+    // a quantile above the minimum stays
+    auto high =
+        handMade({0.004, 0.005, 0.006, 0.007, 0.008, 0.009}, std::vector<double>(6, 1.0), {}, 3);
+    srs::setCalibratedFloors(high, 0.01, 6, 0.001);
+    EXPECT_FALSE(high.atMinimumFloor);
+    EXPECT_GT(high.dMin, 0.009);
+    EXPECT_LT(high.dMin, 0.009 + 1e-12);
+}
+
 TEST(DecisionCalibration, FallsBackWithOnePlaceOrTooFewComparisons) {
     auto one = handMade({}, {}, {0.1}, 1);
     srs::setCalibratedFloors(one, 0.01, 6);

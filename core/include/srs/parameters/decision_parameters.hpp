@@ -30,6 +30,9 @@ struct DecisionParameters {
     double calibrationFalseAcceptRate = 0.01;  ///< share of cross-place comparisons let through
     int calibrationMaxPairs = 4000;            ///< cross-place comparisons sampled at most
     int calibrationMinPairs = 6;  ///< fewer: the calibration falls back to the fixed floors
+    /// The calibrated D_min and D*_min are never below this: the low end of what different
+    /// places score under viewpoint change (0.001-0.004, issue 15), G_c's noise level.
+    double calibrationMinFloor = 0.001;
     /// Which floors the calibration sets: D_min and D*_min only (t_% stays), or t_% too.
     enum class CalibratedFloors { DMin = 0, DMinAndTPercent = 1 };
     CalibratedFloors calibrationFloors = CalibratedFloors::DMin;

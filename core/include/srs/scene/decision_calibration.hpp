@@ -47,6 +47,8 @@ struct DecisionCalibration {
     std::string fallbackReason;
     double tPercent = 0.0, dMin = 0.0, dMinAmbiguous = 0.0;  ///< the calibrated floors
     double dMinAbove = 0.0;              ///< the cross-place G_c that D_min lies just above
+    double minimumFloor = 0.0;           ///< decision.calibration_min_floor
+    bool atMinimumFloor = false;         ///< D_min is minimumFloor: the quantile was below it
     std::size_t crossAtOrAboveDMin = 0;  ///< cross-place G_c >= D_min
     std::size_t crossAboveTPercent = 0;  ///< cross-place N% > t_%
     std::size_t sameAtOrAboveDMin = 0;   ///< same-place G_c >= D_min
@@ -70,8 +72,10 @@ struct DecisionCalibration {
     const DecisionCalibration* previous = nullptr,
     const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// The floors recomputed from the stored comparisons for `rate` (no new matching).
-void setCalibratedFloors(DecisionCalibration& calibration, double rate, std::size_t minimumPairs);
+/// The floors recomputed from the stored comparisons for `rate` (no new matching);
+/// D_min and D*_min are never below `minimumFloor`.
+void setCalibratedFloors(DecisionCalibration& calibration, double rate, std::size_t minimumPairs,
+                         double minimumFloor = 0.0);
 
 /// A calibration applied to decision parameters: its floors at base's rate and
 /// minimum (calibration_false_accept_rate, calibration_min_pairs), base with them
