@@ -107,16 +107,11 @@ void addDistractors(const DbOptions& o) {
         const std::size_t n = std::min(batch, todo.size() - start);
         std::vector<NewScene> scenes(n);
         detail::parallelFor(n, workers, [&](std::size_t j) {
-            const std::size_t i = todo[start + j];
-            auto view = distractorView(sources.images, o.seed, i);
-            SceneCapture capture;
-            capture.f1 = view.image;
-            const auto encoded = encodeScene(capture, parameters);
-            const std::filesystem::path& source = sources.files[view.source];
-            scenes[j] = newSceneOf(distractorName(o.seed, i), distractorPlace(source), capture,
-                                   encoded.cell, {"distractor"}, parameters);
-            scenes[j].notes = "distractor " + std::to_string(i) + " of seed " +
-                              std::to_string(o.seed) + ": " + source.string() + ", " + view.recipe;
+            const EncodedDistractor d =
+                encodeDistractor(sources, o.seed, todo[start + j], parameters);
+            scenes[j] = newSceneOf(d.reference.id, d.reference.place, d.capture, d.reference.cell,
+                                   {"distractor"}, parameters);
+            scenes[j].notes = d.notes;
         });
         for (const auto& s : scenes) {  // one transaction each: a kill keeps every one before
             db.addScene(s);

@@ -156,34 +156,27 @@ struct PairResult {
     ordered_json salient = ordered_json::array();
 };
 
-PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const DepthOptions& o,
-                     ordered_json& sgbmJson) {
-    PairResult r;
-    r.id = pair.id;
-    const SceneCapture capture =
-        loadSceneCapture(pair.frames[0], pair.frames[1], ImageLimits::from(parameters.image));
-    EncodingOptions options;
-    options.seed = o.seed;
-    const SceneEncoding e = encodeScene(capture, parameters, options);
-    r.warnings = e.warnings;
-    const cv::Mat truth = readTrueDisparity(pair, capture.f1.size());
-    const SgbmSettings sgbm = sgbmSettings(capture.f1.cols, parameters.depth.maxFlowFraction);
-    if (sgbmJson.is_null())
-        sgbmJson = toJson(sgbm);  // the first pair's (the range follows the width)
-    const cv::Mat sgbmMap = sgbmDisparity(capture.f1, capture.f2, sgbm);
-    const cv::Size size = capture.f1.size();
-    auto pixel = [&](float x, float y) {
-        return cv::Point(std::clamp(static_cast<int>(std::lround(x)), 0, size.width - 1),
-                         std::clamp(static_cast<int>(std::lround(y)), 0, size.height - 1));
-    };
-    auto trueDisparity = [&](cv::Point p) -> std::optional<double> {
+/// The true disparity of a pair's f1, read at keypoint positions (rounded, clamped).
+struct TrueDisparity {
+    const cv::Mat& truth;
+    const DepthPair& pair;
+    [[nodiscard]] cv::Point pixel(float x, float y) const {
+        return {std::clamp(static_cast<int>(std::lround(x)), 0, truth.cols - 1),
+                std::clamp(static_cast<int>(std::lround(y)), 0, truth.rows - 1)};
+    }
+    [[nodiscard]] std::optional<double> at(cv::Point p) const {
         const double raw = truth.at<double>(p);
         if (raw == pair.invalidValue)
             return std::nullopt;
         return raw / pair.disparityScale;
-    };
+    }
+};
 
-    // Salient-SURF keypoints of the Scene cell, all channels pooled.
+/// ρ of the salient-SURF keypoints of the Scene cell (all channels pooled), before
+/// and after AHC, and of StereoSGBM at the same keypoints; each scored keypoint
+/// goes into r.salient.
+void scoreSalientKeypoints(const SceneEncoding& e, const TrueDisparity& truth,
+                           const cv::Mat& sgbmMap, const DepthOptions& o, PairResult& r) {
     std::vector<double> before, after, truthAt, sgbmProx, sgbmTruth;
     int wrong = 0, unmapped = 0;
     for (int c = 0; c < 3; ++c) {
@@ -199,8 +192,8 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
                 ++r.withoutDepth;
                 continue;
             }
-            const cv::Point p = pixel(k.x, k.y);
-            const auto t = trueDisparity(p);
+            const cv::Point p = truth.pixel(k.x, k.y);
+            const auto t = truth.at(p);
             if (!t)
                 continue;
             const int i = f1KeypointOf(k1, k, flow);
@@ -240,14 +233,6 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
         r.truthMin = *std::min_element(truthAt.begin(), truthAt.end());
         r.truthMax = *std::max_element(truthAt.begin(), truthAt.end());
     }
-    {
-        cv::Mat valid = truth != pair.invalidValue;
-        double lo = 0, hi = 0;
-        if (cv::countNonZero(valid) > 0)
-            cv::minMaxLoc(truth, &lo, &hi, nullptr, nullptr, valid);
-        r.frameTruthMin = lo / pair.disparityScale;
-        r.frameTruthMax = hi / pair.disparityScale;
-    }
     r.rho = rhoIfEnough(before, truthAt, o.minKeypoints);
     r.rhoAfterAhc = rhoIfEnough(after, truthAt, o.minKeypoints);
     r.sgbmRho = rhoIfEnough(sgbmProx, sgbmTruth, o.minKeypoints);
@@ -261,27 +246,58 @@ PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const 
             " salient-SURF keypoints with a depth and a valid true disparity: no ρ "
             "(--min-keypoints " +
             std::to_string(o.minKeypoints) + ")");
+}
 
-    // Diagnostic: every kept pass-(a) flow (the whole frame, the flows of D̂_prox).
-    if (e.proximityDepth) {
-        const OrdinalDepthResult& d = *e.proximityDepth;
-        std::vector<double> prox, t;
-        int flowsWrong = 0;
-        for (std::size_t j : d.kept) {
-            const auto& fc = e.proximityCorrespondences[j];
-            const auto v = trueDisparity(pixel(fc.x1, fc.y1));
-            if (!v)
-                continue;
-            prox.push_back(d.proximity[j]);
-            t.push_back(*v);
-            if (std::abs(d.parallax[j] - *v) > 1.0)
-                ++flowsWrong;
-        }
-        r.flows = static_cast<int>(prox.size());
-        if (r.flows > 0)
-            r.flowsOutliers = static_cast<double>(flowsWrong) / r.flows;
-        r.flowsRho = rhoIfEnough(prox, t, o.minKeypoints);
+/// Diagnostic: ρ of every kept pass-(a) flow (the whole frame, the flows of D̂_prox).
+void scoreAllFlows(const SceneEncoding& e, const TrueDisparity& truth, const DepthOptions& o,
+                   PairResult& r) {
+    if (!e.proximityDepth)
+        return;
+    const OrdinalDepthResult& d = *e.proximityDepth;
+    std::vector<double> prox, t;
+    int flowsWrong = 0;
+    for (std::size_t j : d.kept) {
+        const auto& fc = e.proximityCorrespondences[j];
+        const auto v = truth.at(truth.pixel(fc.x1, fc.y1));
+        if (!v)
+            continue;
+        prox.push_back(d.proximity[j]);
+        t.push_back(*v);
+        if (std::abs(d.parallax[j] - *v) > 1.0)
+            ++flowsWrong;
     }
+    r.flows = static_cast<int>(prox.size());
+    if (r.flows > 0)
+        r.flowsOutliers = static_cast<double>(flowsWrong) / r.flows;
+    r.flowsRho = rhoIfEnough(prox, t, o.minKeypoints);
+}
+
+PairResult scorePair(const DepthPair& pair, const Parameters& parameters, const DepthOptions& o,
+                     ordered_json& sgbmJson) {
+    PairResult r;
+    r.id = pair.id;
+    const SceneCapture capture =
+        loadSceneCapture(pair.frames[0], pair.frames[1], ImageLimits::from(parameters.image));
+    EncodingOptions options;
+    options.seed = o.seed;
+    const SceneEncoding e = encodeScene(capture, parameters, options);
+    r.warnings = e.warnings;
+    const cv::Mat truthMap = readTrueDisparity(pair, capture.f1.size());
+    const SgbmSettings sgbm = sgbmSettings(capture.f1.cols, parameters.depth.maxFlowFraction);
+    if (sgbmJson.is_null())
+        sgbmJson = toJson(sgbm);  // the first pair's (the range follows the width)
+    const cv::Mat sgbmMap = sgbmDisparity(capture.f1, capture.f2, sgbm);
+    const TrueDisparity truth{truthMap, pair};
+    scoreSalientKeypoints(e, truth, sgbmMap, o, r);
+    {
+        const cv::Mat valid = truthMap != pair.invalidValue;
+        double lo = 0, hi = 0;
+        if (cv::countNonZero(valid) > 0)
+            cv::minMaxLoc(truthMap, &lo, &hi, nullptr, nullptr, valid);
+        r.frameTruthMin = lo / pair.disparityScale;
+        r.frameTruthMax = hi / pair.disparityScale;
+    }
+    scoreAllFlows(e, truth, o, r);
     return r;
 }
 

@@ -27,6 +27,13 @@ InspectorView::InspectorView(QWidget* parent)
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(this)),
       scenesLabel_(new QLabel(this)) {
+    nameWidgets();
+    layOut();
+    connectSignals();
+    retranslate();
+}
+
+void InspectorView::nameWidgets() {
     setObjectName(QStringLiteral("inspectorView"));
     scenes_->setObjectName(QStringLiteral("sceneList"));
     scenes_->setIconSize({96, 72});
@@ -52,7 +59,12 @@ InspectorView::InspectorView(QWidget* parent)
     progress_->hide();
     cancel_->setObjectName(QStringLiteral("inspectorCancel"));
     cancel_->hide();
+    compare_->setObjectName(QStringLiteral("compareImage"));
+    compare_->hide();
+    compareToggle_->setObjectName(QStringLiteral("compareToggle"));
+}
 
+void InspectorView::layOut() {
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
@@ -61,9 +73,6 @@ InspectorView::InspectorView(QWidget* parent)
     auto* right = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
-    compare_->setObjectName(QStringLiteral("compareImage"));
-    compare_->hide();
-    compareToggle_->setObjectName(QStringLiteral("compareToggle"));
     auto* head = new QHBoxLayout;
     head->addWidget(title_, 1);
     head->addWidget(compareToggle_);
@@ -84,7 +93,9 @@ InspectorView::InspectorView(QWidget* parent)
     splitter->setStretchFactor(2, 2);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(splitter);
+}
 
+void InspectorView::connectSignals() {
     connect(scenes_, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row >= 0)
             inspect(row);
@@ -97,7 +108,6 @@ InspectorView::InspectorView(QWidget* parent)
     connect(compare_, &srs::widgets::ImageView::viewChanged, this,
             [this] { synchronise(compare_, view_); });
     job_.attach(progress_, nullptr);  // Cancel drops the encoding's result (cancel())
-    retranslate();
 }
 
 void InspectorView::retranslate() {

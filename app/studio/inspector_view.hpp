@@ -53,6 +53,10 @@ class InspectorView : public StudioView {
     bool showStage(const QString& title);
 
   private:
+    /// The constructor's parts: object names and first states, the layout, the signals.
+    void nameWidgets();
+    void layOut();
+    void connectSignals();
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
     void retranslate();
     void changeEvent(QEvent* event) override;

@@ -406,8 +406,7 @@ bool MainWindow::reloadDatabase(const std::vector<std::int64_t>& changedIds) {
     if (!database_)
         return false;
     if (reloadJob_.busy()) {
-        reloadAgain_ = true;  // read it once more when this read ends
-        if (changedIds.empty())
+        if (changedIds.empty())  // read it once more when this read ends
             reloadAll_ = true;
         reloadIds_.insert(changedIds.begin(), changedIds.end());
         return true;
@@ -443,7 +442,7 @@ bool MainWindow::reloadDatabase(const std::vector<std::int64_t>& changedIds) {
                     reportError(r.error, isVisible() && !headless_);
                 }
             }
-            if (std::exchange(reloadAgain_, false)) {
+            if (reloadPending()) {
                 const bool all = std::exchange(reloadAll_, false);
                 const std::vector<std::int64_t> ids(reloadIds_.begin(), reloadIds_.end());
                 reloadIds_.clear();
@@ -512,7 +511,7 @@ bool MainWindow::showView(const QString& name) {
 
 bool MainWindow::busy() const {
     const auto all = views();
-    return demoJob_.busy() || reloadJob_.busy() || reloadAgain_ ||
+    return demoJob_.busy() || reloadJob_.busy() || reloadPending() ||
            std::any_of(all.begin(), all.end(), [](const StudioView* v) { return v->busy(); });
 }
 

@@ -197,9 +197,10 @@ class MainWindow : public QMainWindow {
     };
     StudioJob demoJob_;    ///< building the demo database (progress and Cancel in the status bar)
     StudioJob reloadJob_;  ///< reading the database again after an edit
-    bool reloadAgain_ = false;          ///< an edit came while a reload was running
-    bool reloadAll_ = false;            ///< ... and it asked for the whole database
-    std::set<std::int64_t> reloadIds_;  ///< ... or for these scenes
+    // Edits that came while a reload was running: read again when it ends
+    bool reloadAll_ = false;            ///< the whole database
+    std::set<std::int64_t> reloadIds_;  ///< or these scenes
+    [[nodiscard]] bool reloadPending() const { return reloadAll_ || !reloadIds_.empty(); }
     QString demoPath_;
     bool headless_ = false;
     bool viewChosen_ = false;  ///< a view was asked for: opening the demo does not switch tabs

@@ -45,7 +45,16 @@ QueryView::QueryView(QWidget* parent)
       panel_(new srs::widgets::DecisionPanel(this)),
       why_(new srs::widgets::WhyPanel(this)),
       pairView_(new srs::widgets::ImageView(this)),
-      testLabel_(new QLabel(this)) {
+      testLabel_(new QLabel(this)),
+      browse1_(new QPushButton(QStringLiteral("…"), this)),
+      browse2_(new QPushButton(QStringLiteral("…"), this)) {
+    nameWidgets();
+    layOut();
+    connectSignals();
+    retranslate();
+}
+
+void QueryView::nameWidgets() {
     setObjectName(QStringLiteral("queryView"));
     f1_->setObjectName(QStringLiteral("testFrame1"));
     f2_->setObjectName(QStringLiteral("testFrame2"));
@@ -64,17 +73,15 @@ QueryView::QueryView(QWidget* parent)
     exportReport_->setEnabled(false);
     inspectTest_->setObjectName(QStringLiteral("inspectTest"));
     inspectTest_->setEnabled(false);
+}
 
-    auto* browse1 = new QPushButton(QStringLiteral("…"), this);
-    auto* browse2 = new QPushButton(QStringLiteral("…"), this);
-    browse1_ = browse1;
-    browse2_ = browse2;
+void QueryView::layOut() {
     auto* input = new QHBoxLayout;
     input->addWidget(testLabel_);
     input->addWidget(f1_, 2);
-    input->addWidget(browse1);
+    input->addWidget(browse1_);
     input->addWidget(f2_, 2);
-    input->addWidget(browse2);
+    input->addWidget(browse2_);
     input->addWidget(run_);
     input->addWidget(progress_);
     input->addWidget(cancel_);
@@ -109,7 +116,9 @@ QueryView::QueryView(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(input);
     layout->addWidget(splitter, 1);
+}
 
+void QueryView::connectSignals() {
     auto pick = [this](QLineEdit* edit) {
         const QString path = QFileDialog::getOpenFileName(
             this, tr("Test frame"), edit->text(),
@@ -117,8 +126,8 @@ QueryView::QueryView(QWidget* parent)
         if (!path.isEmpty())
             edit->setText(path);
     };
-    connect(browse1, &QPushButton::clicked, this, [this, pick] { pick(f1_); });
-    connect(browse2, &QPushButton::clicked, this, [this, pick] { pick(f2_); });
+    connect(browse1_, &QPushButton::clicked, this, [this, pick] { pick(f1_); });
+    connect(browse2_, &QPushButton::clicked, this, [this, pick] { pick(f2_); });
     connect(run_, &QPushButton::clicked, this, [this] { query(f1_->text(), f2_->text()); });
     connect(cancel_, &QPushButton::clicked, this, &QueryView::cancel);
     connect(exportReport_, &QPushButton::clicked, this, &QueryView::exportReportInteractively);
@@ -144,7 +153,6 @@ QueryView::QueryView(QWidget* parent)
                 showReference(database_->indexOf(QString::fromStdString(pi[row].referenceId)));
             });
     connect(why_, &srs::widgets::WhyPanel::findingActivated, this, &QueryView::showFinding);
-    retranslate();
 }
 
 void QueryView::retranslate() {

@@ -71,6 +71,10 @@ class QueryView : public StudioView {
     [[nodiscard]] QPushButton* inspectTestButton() const { return inspectTest_; }
 
   private:
+    /// The constructor's parts: object names and first states, the layout, the signals.
+    void nameWidgets();
+    void layOut();
+    void connectSignals();
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
     void retranslate();
     void changeEvent(QEvent* event) override;

@@ -42,6 +42,13 @@ Scene3dView::Scene3dView(QWidget* parent)
       keypointCaption_(new QLabel(this)),
       cloud_(new srs::widgets::SceneCloudView(this)),
       image_(new srs::widgets::ImageView(this)) {
+    nameWidgets();
+    layOut();
+    connectSignals();
+    retranslate();
+}
+
+void Scene3dView::nameWidgets() {
     setObjectName(QStringLiteral("scene3dView"));
     sceneCombo_->setObjectName(QStringLiteral("scene3dScene"));
     sceneCombo_->setMinimumContentsLength(14);
@@ -56,16 +63,17 @@ Scene3dView::Scene3dView(QWidget* parent)
     keypointCaption_->setWordWrap(true);
     cloud_->setObjectName(QStringLiteral("scene3dCloud"));
     image_->setObjectName(QStringLiteral("scene3dFrame"));
-    auto* reset = new QPushButton(this);
-    reset->setObjectName(QStringLiteral("scene3dResetCamera"));
-    reset_ = reset;
+    reset_ = new QPushButton(this);
+    reset_->setObjectName(QStringLiteral("scene3dResetCamera"));
     sceneLabel_ = new QLabel(this);
     sceneLabel_->setBuddy(sceneCombo_);
     candidateLabel_ = new QLabel(this);
     candidateLabel_->setBuddy(candidateCombo_);
     colourLabel_ = new QLabel(this);
     colourLabel_->setBuddy(colourCombo_);
+}
 
+void Scene3dView::layOut() {
     auto* controls = new QHBoxLayout;
     controls->addWidget(sceneLabel_);
     controls->addWidget(sceneCombo_);
@@ -77,12 +85,10 @@ Scene3dView::Scene3dView(QWidget* parent)
             QStringLiteral("scene3dChannel%1").arg(QLatin1String(kChannelNames[c])));
         channels_[c]->setChecked(true);
         controls->addWidget(channels_[c]);
-        connect(channels_[c], &QCheckBox::toggled, this,
-                [this, c](bool on) { cloud_->setChannelVisible(static_cast<Channel>(c), on); });
     }
     controls->addWidget(colourLabel_);
     controls->addWidget(colourCombo_);
-    controls->addWidget(reset);
+    controls->addWidget(reset_);
     controls->addStretch(1);
 
     auto* right = new QWidget(this);
@@ -101,7 +107,12 @@ Scene3dView::Scene3dView(QWidget* parent)
     layout->addLayout(controls);
     layout->addWidget(caption_);
     layout->addWidget(splitter, 1);
+}
 
+void Scene3dView::connectSignals() {
+    for (int c = 0; c < 3; ++c)
+        connect(channels_[c], &QCheckBox::toggled, this,
+                [this, c](bool on) { cloud_->setChannelVisible(static_cast<Channel>(c), on); });
     auto choose = [this] {
         if (!database_ || sceneCombo_->currentIndex() < 0)
             return;
@@ -117,9 +128,8 @@ Scene3dView::Scene3dView(QWidget* parent)
         if (picked_)
             showKeypoint(picked_->scene, picked_->channel, picked_->row);
     });
-    connect(reset, &QPushButton::clicked, cloud_, &SceneCloudView::resetCamera);
+    connect(reset_, &QPushButton::clicked, cloud_, &SceneCloudView::resetCamera);
     connect(cloud_, &SceneCloudView::keypointPicked, this, &Scene3dView::showKeypoint);
-    retranslate();
 }
 
 void Scene3dView::retranslate() {

@@ -72,6 +72,10 @@ class Scene3dView : public StudioView {
     [[nodiscard]] QLabel* keypointCaption() const { return keypointCaption_; }
 
   private:
+    /// The constructor's parts: object names and first states, the layout, the signals.
+    void nameWidgets();
+    void layOut();
+    void connectSignals();
     /// Re-sets the static texts in the current language (QEvent::LanguageChange).
     void retranslate();
     void changeEvent(QEvent* event) override;

@@ -111,6 +111,20 @@ std::string distractorPlace(const std::filesystem::path& sourceFile) {
     return "distractor:" + sourceFile.stem().string();
 }
 
+EncodedDistractor encodeDistractor(const DistractorSources& sources, std::uint64_t seed,
+                                   std::size_t index, const Parameters& parameters) {
+    DistractorView view = distractorView(sources.images, seed, index);
+    EncodedDistractor d;
+    d.capture.f1 = std::move(view.image);
+    d.source = view.source;
+    const std::filesystem::path& file = sources.files[view.source];
+    d.reference = {distractorName(seed, index), distractorPlace(file),
+                   encodeScene(d.capture, parameters).cell};
+    d.notes = "distractor " + std::to_string(index) + " of seed " + std::to_string(seed) + ": " +
+              file.string() + ", " + view.recipe;
+    return d;
+}
+
 std::vector<ReferenceScene> encodeDistractorReferences(
     const DistractorSources& sources, std::uint64_t seed, std::size_t count,
     const Parameters& parameters, int threads,
@@ -121,11 +135,7 @@ std::vector<ReferenceScene> encodeDistractorReferences(
     std::size_t done = 0;
     std::mutex progressMutex;
     detail::parallelFor(count, resolveThreadCount(threads), [&](std::size_t i) {
-        const auto view = distractorView(sources.images, seed, i);
-        SceneCapture capture;
-        capture.f1 = view.image;
-        out[i] = {distractorName(seed, i), distractorPlace(sources.files[view.source]),
-                  encodeScene(capture, single).cell};
+        out[i] = encodeDistractor(sources, seed, i, single).reference;
         const std::lock_guard lock(progressMutex);
         ++done;
         if (progress)

@@ -144,9 +144,10 @@ cv::Size webpSizeOf(const std::vector<unsigned char>& b) {
 }
 
 /// The size the header of a PNG (IHDR), a JPEG (its first start-of-frame), a BMP, a PNM,
-/// a TIFF (its first IFD) or a WebP in `b` claims; 0 x 0 otherwise.
-cv::Size headerSizeOf(const std::vector<unsigned char>& b) {
-    switch (formatOf(b)) {
+/// a TIFF (its first IFD) or a WebP in `b` (of that `format`, formatOf(b)) claims;
+/// 0 x 0 otherwise.
+cv::Size headerSizeOf(const std::vector<unsigned char>& b, ImageFormat format) {
+    switch (format) {
         case ImageFormat::Png:
             if (b.size() >= 24 && b[12] == 'I' && b[13] == 'H' && b[14] == 'D' && b[15] == 'R')
                 return {static_cast<int>(std::min<unsigned>(bigEndian(b, 16, 4), 1u << 30)),
@@ -229,7 +230,8 @@ ImageLimits ImageLimits::from(const ImageParameters& p) {
 }
 
 cv::Size imageHeaderSize(const std::filesystem::path& path) {
-    return headerSizeOf(readPrefix(path, kHeaderBytes));
+    const std::vector<unsigned char> head = readPrefix(path, kHeaderBytes);
+    return headerSizeOf(head, formatOf(head));
 }
 
 LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limits) {
@@ -243,12 +245,13 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
     }
     // Check the format and the size the header claims before decoding anything.
     const std::vector<unsigned char> head = readPrefix(path, kHeaderBytes);
-    if (formatOf(head) == ImageFormat::Other)
+    const ImageFormat format = formatOf(head);
+    if (format == ImageFormat::Other)
         throw Error(ErrorKind::Corrupt,
                     path.string() +
                         ": not an image srs reads (PNG, JPEG, BMP, PNM, TIFF or WebP, told by "
                         "the file's first bytes; other formats are not handed to a decoder)");
-    const cv::Size claimed = headerSizeOf(head);
+    const cv::Size claimed = headerSizeOf(head, format);
     const std::int64_t pixels = static_cast<std::int64_t>(claimed.width) * claimed.height;
     if (pixels > limits.maxPixels)
         throw Error(ErrorKind::BadInput, path.string() + ": " + std::to_string(claimed.width) +
@@ -257,7 +260,7 @@ LoadedImage readImage(const std::filesystem::path& path, const ImageLimits& limi
                                              megapixels(limits.maxPixels) +
                                              " this reads (image.max_megapixels); resize it first");
     std::vector<std::string> warnings;
-    if (isJpeg(head)) {
+    if (format == ImageFormat::Jpeg) {
         // One read of the file serves both JPEG checks.
         const std::string bytes = readWholeFile(path);
         if (bytes.size() >= 4) {

@@ -12,6 +12,7 @@
 
 #include "srs/image/image_io.hpp"
 #include "srs/parameters.hpp"
+#include "srs/scene/scene_encoder.hpp"
 #include "srs/scene/scene_query.hpp"
 
 namespace srs {
@@ -44,6 +45,18 @@ struct DistractorSources {
 /// Throws Error(BadInput) when no image under `roots` can be read.
 [[nodiscard]] DistractorSources readDistractorSources(
     const std::vector<std::filesystem::path>& roots, const ImageLimits& limits);
+
+/// Distractor `index` of `seed`, encoded with `parameters` (as given: the caller
+/// chooses the threads) as a single-frame scene.
+struct EncodedDistractor {
+    ReferenceScene reference;  ///< named distractor-SEED-i, place distractor:<source stem>
+    SceneCapture capture;      ///< f1: the view
+    std::size_t source = 0;    ///< index into the sources
+    std::string notes;         ///< "distractor i of seed S: <file>, <the view's recipe>"
+};
+[[nodiscard]] EncodedDistractor encodeDistractor(const DistractorSources& sources,
+                                                 std::uint64_t seed, std::size_t index,
+                                                 const Parameters& parameters);
 
 /// Distractors 0 .. count-1 of `seed`, encoded with `parameters` as single-frame
 /// references in memory (for srs evaluate --distractors N): named
