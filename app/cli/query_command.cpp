@@ -10,6 +10,7 @@
 #include <optional>
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "srs/database/calibrated_query.hpp"
 #include "srs/database/scene_import.hpp"
 #include "srs/database/shortlist.hpp"
 #include "srs/decision/decision_tables.hpp"
@@ -94,40 +95,6 @@ void printAppendixD(const QueryResult& q, const Parameters& p, std::size_t nRef,
     else
         out << "No reliable matches were found in the database.\n";
     out << "\nWhy:\n" << t.explanation() << '\n';
-}
-
-/// decision.calibrated: the floors from the database's own cross-place comparisons,
-/// brought up to date and stored back (a read-only database is calibrated in memory).
-/// They are made from every reference, so the search is exhaustive.
-DatabaseQuery calibratedQuery(ReferenceDatabase& db, const SceneCell& test,
-                              const Parameters& parameters, const Variant& variant,
-                              const QueryOptions& o, SearchMode mode,
-                              std::optional<DecisionCalibration>& calibration,
-                              std::vector<std::string>& calibrationNotes) {
-    DatabaseQuery dq;
-    if (mode != SearchMode::Exhaustive)
-        calibrationNotes.push_back(
-            "decision.calibrated compares every reference: the shortlist is not used");
-    dq.databaseScenes = db.sceneCount();
-    dq.search = "exhaustive (decision.calibrated)";
-    dq.references = loadReferences(db, &dq.skipped);
-    if (dq.references.empty())
-        throwBadInput(o.db + ": no scene of the database could be read to compare with");
-    try {
-        calibration =
-            databaseCalibration(db, dq.references, parameters, true, o.threads, &calibrationNotes);
-    } catch (const Error& e) {
-        if (e.kind() != ErrorKind::Io)
-            throw;
-        calibrationNotes.push_back(std::string("the calibration could not be stored: ") + e.what());
-        calibration = databaseCalibration(db, dq.references, parameters, false, o.threads);
-    }
-    dq.result =
-        queryCalibrated(test, dq.references, parameters, variant, o.seed, *calibration, o.threads);
-    dq.timing.compareMs = dq.result.compareMilliseconds;
-    dq.timing.decideMs = dq.result.decideMilliseconds;
-    dq.timing.totalMs = dq.result.milliseconds;
-    return dq;
 }
 
 /// --draw: the candidate's verified correspondences, the reference left (Fig D.1).
@@ -216,18 +183,17 @@ void runQuery(const QueryOptions& o) {
                             : o.shortlist ? SearchMode::Shortlist
                                           : SearchMode::Auto;
     std::optional<DecisionCalibration> calibration;
-    std::vector<std::string> calibrationNotes;
     DatabaseQuery dq;
     if (parameters.decision.calibrated) {
-        dq = calibratedQuery(db, encoded.cell, parameters, variant, o, mode, calibration,
-                             calibrationNotes);
+        auto calibrated = queryDatabaseCalibrated(db, encoded.cell, parameters, variant, o.seed,
+                                                  o.threads, mode, true, o.db);
+        dq = std::move(calibrated.query);
+        calibration = std::move(calibrated.calibration);
     } else {
         dq = queryDatabase(db, encoded.cell, parameters, variant, o.seed, o.threads, mode, true);
     }
     for (const auto& s : dq.skipped)
         std::cerr << "srs query: warning: " << s << '\n';
-    for (const auto& n : calibrationNotes)
-        std::cerr << "srs query: " << n << '\n';
     for (const auto& n : dq.notes)
         std::cerr << "srs query: " << n << '\n';
     if (dq.references.empty())

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <set>
 
+#include "srs/database/calibrated_query.hpp"
 #include "srs/error.hpp"
 
 namespace srs::studio {
@@ -140,6 +141,10 @@ DatabaseQuery StudioDatabase::query(const SceneCell& test, const Parameters& par
     const std::lock_guard lock(queryMutex_);
     if (!queryDb_)
         queryDb_ = std::make_unique<ReferenceDatabase>(ReferenceDatabase::open(path.toStdString()));
+    if (parameters.decision.calibrated)  // the calibration brought up to date and stored, here
+        return queryDatabaseCalibrated(*queryDb_, test, parameters, Variant{}, 0, 0,
+                                       SearchMode::Auto, true, path.toStdString())
+            .query;
     return queryDatabase(*queryDb_, test, parameters, Variant{}, 0, 0, SearchMode::Auto, true);
 }
 

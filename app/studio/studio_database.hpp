@@ -50,7 +50,9 @@ class StudioDatabase {
     [[nodiscard]] const std::vector<ReferenceScene>& references() const;
     /// A test against the database as srs query does it: every reference, or the
     /// shortlist's K from shortlist.exhaustive_below scenes on (docs/scale.md), on a
-    /// connection of its own (the views' reads are not held up). Call it from a worker.
+    /// connection of its own (the views' reads are not held up). With decision.calibrated,
+    /// every reference, at the floors of the database's calibration, brought up to date
+    /// and stored (queryDatabaseCalibrated). Call it from a worker.
     [[nodiscard]] DatabaseQuery query(const SceneCell& test, const Parameters& parameters) const;
     /// The scenes (indices into `scenes`) the shortlist ranks first for `test`, when
     /// the database is large enough for one (shortlist.exhaustive_below, shortlist.k);

@@ -8,6 +8,7 @@
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
@@ -448,6 +449,59 @@ class StudioViewsTest : public QObject {
                  srs::studio::stageTitleFor(
                      view->outcome()->explanation.findings[std::size_t(keypointsRow)]));
         QVERIFY(stages->currentItem()->text().startsWith(QStringLiteral("salient SURF")));
+    }
+
+    // A database made with the real-photo profile (decision.calibrated, issue 15): the Query
+    // tab calibrates it in its worker as srs query does, with the parameters the database's
+    // scenes were encoded with, and its Why panel holds the same findings, the calibrated
+    // floors among them (3 references: 6 cross-place comparisons, the minimum).
+    void queryCalibratesADatabaseMadeWithTheRealPhotoProfile() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString db = dir.filePath(QStringLiteral("calibrated.srsdb"));
+        const QString params = dir.filePath(QStringLiteral("real_photos.json"));
+        {
+            QFile f(params);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(R"({"features": {"working_long_side": 640, "keypoint_budget_min": 60,
+                        "keypoint_budget_max": 150, "ransac_min_points": 12,
+                        "ransac_points_per_trial": 8},
+                        "decision": {"calibrated": true}})");
+        }
+        const QString samples = srs::studio::opencvSamplesDirectory();
+        QCOMPARE(runSrs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
+        for (const char* name : {"graf1.png", "box.png", "leuvenA.jpg"})
+            QCOMPARE(runSrs({QStringLiteral("db"), QStringLiteral("add"), db,
+                             samples + QLatin1Char('/') + QLatin1String(name),
+                             QStringLiteral("--params"), params})
+                         .exitCode,
+                     0);
+        MainWindow window;
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openDatabase(db, false));
+        QVERIFY(window.showView(QStringLiteral("query")));
+        const QString test = samples + QStringLiteral("/graf3.png");
+        auto* view = window.queryView();
+        view->query(test);
+        QVERIFY(window.waitUntilIdle(120000));
+        QVERIFY2(view->outcome() != nullptr, qPrintable(view->lastError()));
+        const CliRun cli = runSrs({QStringLiteral("query"), db, test, QStringLiteral("--json"),
+                                   QStringLiteral("--params"), params});
+        QCOMPARE(cli.exitCode, 0);
+        const auto json = nlohmann::json::parse(cli.out.toStdString());
+        QCOMPARE(QString::fromStdString(json["search"].get<std::string>()),
+                 QStringLiteral("exhaustive (decision.calibrated)"));
+        QCOMPARE(view->outcome()->search, json["search"].get<std::string>());
+        const QString differs = findingsDiffer(view->whyPanel()->findingsTable(), json);
+        QVERIFY2(differs.isEmpty(), qPrintable(differs));
+        bool named = false;
+        for (const auto& f : view->outcome()->explanation.findings)
+            named = named || (f.code == "decision.calibration" &&
+                              f.message.find("of 6 cross-place comparisons of this database (3 "
+                                             "references, 3 places)") != std::string::npos);
+        QVERIFY2(named, "no finding names the calibrated floors");
     }
 
     // The cases of issue 16 in the studio as on the command line: box_in_scene is greyscale

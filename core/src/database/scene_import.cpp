@@ -48,12 +48,15 @@ NewScene newSceneOf(const SceneRecord& record) {
 }
 
 std::vector<ReferenceScene> loadReferences(const ReferenceDatabase& db,
-                                           std::vector<std::string>* skipped) {
+                                           std::vector<std::string>* skipped,
+                                           std::vector<std::int64_t>* ids) {
     std::vector<ReferenceScene> refs;
     for (const auto& summary : db.listScenes()) {
         try {
             auto record = db.scene(summary.id);
             refs.push_back({summary.name, summary.place, std::move(record.cell)});
+            if (ids)
+                ids->push_back(summary.id);
         } catch (const Error& e) {
             if (!skipped || e.kind() != ErrorKind::Corrupt)
                 throw;

@@ -33,8 +33,10 @@ namespace srs {
 /// Every scene of a database as query references. A scene whose row or Scene
 /// cell is damaged is left out when `skipped` is given (each gets a sentence
 /// naming it and the damage), and throws Error(Corrupt) naming it otherwise.
+/// `ids`, if given, gets each returned reference's database id.
 [[nodiscard]] std::vector<ReferenceScene> loadReferences(
-    const ReferenceDatabase& db, std::vector<std::string>* skipped = nullptr);
+    const ReferenceDatabase& db, std::vector<std::string>* skipped = nullptr,
+    std::vector<std::int64_t>* ids = nullptr);
 
 /// The database's decision calibration for `parameters`: the stored one, brought
 /// up to date (comparisons of unchanged scenes reused, new scenes compared) and
