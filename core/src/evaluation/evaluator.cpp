@@ -272,117 +272,136 @@ void summariseRuns(const RecognitionManifest& manifest, const std::vector<Encode
 
 }  // namespace
 
-EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const Parameters& base,
-                                     const EvaluationOptions& options) {
-    const Parameters parameters = encodingParametersOf(manifest, base);
-    EvaluationResult result;
-    result.dataset = manifest.name;
-    result.iterations = options.iterations;
-    result.parametersJson = toJson(parameters, -1);
-    result.distractors = options.distractors.size();
-    result.shortlist = options.shortlist;
-    if (manifest.tests.empty())
-        throwBadInput(manifest.file.string() + ": the manifest has no tests");
-    auto progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
-        if (options.progress)
-            options.progress(stage, done, total);
-    };
+namespace {
 
-    std::vector<const ManifestScene*> scenes;
-    for (const auto& r : manifest.references)
-        scenes.push_back(&r);
-    for (const auto& t : manifest.tests)
-        scenes.push_back(&t);
-    const std::size_t nRef = manifest.references.size();
+/// One (test, run)'s matching against its compared references, all channels.
+struct Matched {
+    std::vector<MatchingMatrix> perReference;  ///< per compared reference
+    double msPerRef = kNaN;                    ///< the matching's time per reference
+};
 
-    const std::size_t nVariants = options.variants.size();
-    const VariantSettings settings = variantSettingsOf(options.variants, parameters);
-    const std::vector<Parameters>& variantParametersOf = settings.parameters;
-    const std::vector<std::string>& encodingKeyOf = settings.encodingKey;
-    // One encoding per encoding setting, reused across iterations and variants.
-    std::map<std::string, std::vector<EncodedScene>> encodings;
-    std::map<std::string, double> encodeMsByKey;
-    std::vector<double> encodeMs;
-    for (std::size_t vi = 0; vi < nVariants; ++vi) {
-        const Variant& v = options.variants[vi];
-        const std::string& key = encodingKeyOf[vi];
-        if (encodings.count(key))
-            continue;
-        progress("encoding (" + key + ")", 0, scenes.size());
-        EncodingOptions eo;
-        eo.useRoi = v.rule == DecisionRule::BagOfWords || v.useRoi;
-        eo.useDepthWeight = v.rule == DecisionRule::BagOfWords || v.useDepthWeight;
-        encodings[key] = encodeAll(
-            scenes, v.rule == DecisionRule::BagOfWords ? parameters : variantParametersOf[vi], eo,
-            options.threads,
-            [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes.size()); },
-            options.stopRequested);
-        std::vector<double> ms;
-        for (const auto& e : encodings[key])
-            ms.push_back(e.ms);
-        encodeMsByKey[key] = median(ms);
-        if (key == "srs" || encodeMs.empty())
-            encodeMs = ms;
+/// evaluateRecognition's state and stages: every scene encoded once per encoding
+/// setting; each (test, run) matched once per encoding with every channel; then
+/// each variant decided from that matching (the SRS rules) or by the bag of
+/// words, and summarised.
+class RecognitionEvaluation {
+  public:
+    RecognitionEvaluation(const RecognitionManifest& manifest, const Parameters& base,
+                          const EvaluationOptions& options)
+        : manifest_(manifest),
+          options_(options),
+          parameters_(encodingParametersOf(manifest, base)),
+          settings_(variantSettingsOf(options.variants, parameters_)),
+          nRef_(manifest.references.size()),
+          nTests_(manifest.tests.size()),
+          nIter_(options.iterations),
+          nRuns_(nTests_ * static_cast<std::size_t>(nIter_)) {
+        for (const auto& r : manifest.references)
+            scenes_.push_back(&r);
+        for (const auto& t : manifest.tests)
+            scenes_.push_back(&t);
     }
-    result.encodeMsMedian = median(encodeMs);
-    // Calibrations of the decision, per encoding (references only, never the tests).
-    std::map<std::string, DecisionCalibration> calibrations;
 
-    const int nIter = options.iterations;
-    const std::size_t nTests = manifest.tests.size();
-    const std::size_t nRuns = nTests * static_cast<std::size_t>(nIter);
-    // Each (test, run) is matched against every reference once per encoding,
-    // all channels; every variant of that encoding is then decided from it
-    // (statisticRow keeps its channels' rows: the same Π_s as matching those
-    // channels alone, since each channel has its own RANSAC seed).
-    // The references each test is compared with: all of them, or its shortlist
-    // (the same for every run of a test), per encoding.
-    std::map<std::string, std::vector<std::vector<std::size_t>>> comparedOf;
-    const auto comparedFor = [&](const std::string& key, const std::vector<EncodedScene>& enc,
-                                 const std::vector<ReferenceScene>& refs)
-        -> const std::vector<std::vector<std::size_t>>& {
-        if (const auto it = comparedOf.find(key); it != comparedOf.end())
+    EvaluationResult run() {
+        EvaluationResult result;
+        result.dataset = manifest_.name;
+        result.iterations = options_.iterations;
+        result.parametersJson = toJson(parameters_, -1);
+        result.distractors = options_.distractors.size();
+        result.shortlist = options_.shortlist;
+        if (manifest_.tests.empty())
+            throwBadInput(manifest_.file.string() + ": the manifest has no tests");
+        result.encodeMsMedian = encodeEverySetting();
+        for (std::size_t vi = 0; vi < options_.variants.size(); ++vi)
+            result.variants.push_back(evaluateVariant(vi));
+        aggregate(result);
+        return result;
+    }
+
+  private:
+    void progress(const std::string& stage, std::size_t done, std::size_t total) const {
+        if (options_.progress)
+            options_.progress(stage, done, total);
+    }
+
+    /// One encoding per encoding setting, reused across iterations and variants; the
+    /// median encoding time of the srs setting (or the first).
+    double encodeEverySetting() {
+        std::vector<double> encodeMs;
+        for (std::size_t vi = 0; vi < options_.variants.size(); ++vi) {
+            const Variant& v = options_.variants[vi];
+            const std::string& key = settings_.encodingKey[vi];
+            if (encodings_.count(key))
+                continue;
+            progress("encoding (" + key + ")", 0, scenes_.size());
+            EncodingOptions eo;
+            eo.useRoi = v.rule == DecisionRule::BagOfWords || v.useRoi;
+            eo.useDepthWeight = v.rule == DecisionRule::BagOfWords || v.useDepthWeight;
+            encodings_[key] = encodeAll(
+                scenes_,
+                v.rule == DecisionRule::BagOfWords ? parameters_ : settings_.parameters[vi], eo,
+                options_.threads,
+                [&](std::size_t d) { progress("encoding (" + key + ")", d, scenes_.size()); },
+                options_.stopRequested);
+            std::vector<double> ms;
+            for (const auto& e : encodings_[key])
+                ms.push_back(e.ms);
+            encodeMsByKey_[key] = median(ms);
+            if (key == "srs" || encodeMs.empty())
+                encodeMs = ms;
+        }
+        return median(encodeMs);
+    }
+
+    /// The references each test is compared with: all of them, or its shortlist (the
+    /// same for every run of a test), per encoding.
+    const std::vector<std::vector<std::size_t>>& comparedFor(
+        const std::string& key, const std::vector<EncodedScene>& enc,
+        const std::vector<ReferenceScene>& refs) {
+        if (const auto it = comparedOf_.find(key); it != comparedOf_.end())
             return it->second;
-        std::vector<std::vector<std::size_t>> compared(nTests);
-        const std::size_t k = static_cast<std::size_t>(parameters.shortlist.k);
-        if (!options.shortlist || k == 0 || k >= refs.size()) {
+        std::vector<std::vector<std::size_t>> compared(nTests_);
+        const std::size_t k = static_cast<std::size_t>(parameters_.shortlist.k);
+        if (!options_.shortlist || k == 0 || k >= refs.size()) {
             for (auto& c : compared) {
                 c.resize(refs.size());
                 std::iota(c.begin(), c.end(), std::size_t{0});
             }
         } else {
             progress("shortlist index (" + key + ")", 0, refs.size());
-            compared = shortlistsOf(enc, nRef, nTests, refs, parameters.shortlist, options.threads);
+            compared =
+                shortlistsOf(enc, nRef_, nTests_, refs, parameters_.shortlist, options_.threads);
         }
-        return comparedOf.emplace(key, std::move(compared)).first->second;
-    };
-    struct Matched {
-        std::vector<MatchingMatrix> perReference;  ///< per compared reference
-        double msPerRef = kNaN;                    ///< the matching's time per reference
-    };
-    std::map<std::string, std::vector<Matched>> matchings;
-    const auto matchingFor = [&](const std::string& key, const std::vector<EncodedScene>& enc,
-                                 const std::vector<ReferenceScene>& refs,
-                                 const Parameters& matchParameters) -> const std::vector<Matched>& {
-        if (const auto it = matchings.find(key); it != matchings.end())
+        return comparedOf_.emplace(key, std::move(compared)).first->second;
+    }
+
+    /// Each (test, run) matched against every compared reference once per encoding, all
+    /// channels; every variant of that encoding is decided from it (statisticRow keeps
+    /// its channels' rows: the same Π_s as matching those channels alone, since each
+    /// channel has its own RANSAC seed).
+    const std::vector<Matched>& matchingFor(const std::string& key,
+                                            const std::vector<EncodedScene>& enc,
+                                            const std::vector<ReferenceScene>& refs,
+                                            const Parameters& matchParameters) {
+        if (const auto it = matchings_.find(key); it != matchings_.end())
             return it->second;
-        std::vector<Matched> matched(nRuns);
-        (void)comparedFor(key, enc, refs);  // before the workers start
-        const Variant everyChannel;         // its rule does not matter for the matching
+        std::vector<Matched> matched(nRuns_);
+        const auto& compared = comparedFor(key, enc, refs);  // before the workers start
+        const Variant everyChannel;  // its rule does not matter for the matching
         std::atomic<std::size_t> done{0};
         const auto caller = std::this_thread::get_id();  // progress is told from here only
-        parallelFor(nRuns, options.threads, [&](std::size_t i) {
-            throwIfStopped(options.stopRequested, "matching (" + key + ")", done, nRuns);
-            const std::size_t t = i / static_cast<std::size_t>(nIter);
-            const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter));
+        parallelFor(nRuns_, options_.threads, [&](std::size_t i) {
+            throwIfStopped(options_.stopRequested, "matching (" + key + ")", done, nRuns_);
+            const std::size_t t = i / static_cast<std::size_t>(nIter_);
+            const auto k = static_cast<std::uint64_t>(i % static_cast<std::size_t>(nIter_));
             const auto start = std::chrono::steady_clock::now();
-            const auto& which = comparedFor(key, enc, refs)[t];
+            const auto& which = compared[t];
             std::vector<ReferenceScene> subset;
             const bool all = which.size() == refs.size();
             if (!all)
                 for (const std::size_t r : which)
                     subset.push_back(refs[r]);
-            auto comparisons = compareWithReferences(enc[nRef + t].cell, all ? refs : subset,
+            auto comparisons = compareWithReferences(enc[nRef_ + t].cell, all ? refs : subset,
                                                      matchParameters, everyChannel, k, 1);
             const double ms =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -391,99 +410,138 @@ EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const 
                 matched[i].perReference.push_back(std::move(c.matching));
             matched[i].msPerRef = which.empty() ? kNaN : ms / static_cast<double>(which.size());
             const std::size_t now = ++done;
-            if (std::this_thread::get_id() == caller && now < nRuns)
-                progress("matching (" + key + ")", now, nRuns);
+            if (std::this_thread::get_id() == caller && now < nRuns_)
+                progress("matching (" + key + ")", now, nRuns_);
         });
-        progress("matching (" + key + ")", done, nRuns);
-        return matchings.emplace(key, std::move(matched)).first->second;
-    };
-    for (std::size_t vi = 0; vi < nVariants; ++vi) {
-        const Variant& variant = options.variants[vi];
-        VariantSummary summary;
-        summary.name = variant.name;
-        const std::string& encodingKey = encodingKeyOf[vi];
-        const auto& enc = encodings[encodingKey];
-        const Parameters& variantParameters = variantParametersOf[vi];
-        summary.encodeMsMedian = encodeMsByKey[encodingKey];
-        const std::vector<ReferenceScene> refs = referencesOf(
-            manifest, enc, options.distractors, encodingKey, variant, variantParameters);
-        std::vector<EvaluatedRun> runs(nTests * static_cast<std::size_t>(nIter));
-        if (variant.rule == DecisionRule::BagOfWords) {
-            runs = bagOfWordsRuns(enc, nRef, nTests, nIter, refs, parameters.evaluation);
-        } else {
-            const std::vector<Matched>& matched =
-                matchingFor(encodingKey, enc, refs, variantParameters);
-            DecisionParameters decisionParameters = variantParameters.decision;
-            if (variantParameters.decision.calibrated) {
-                auto it = calibrations.find(encodingKey);
-                if (it == calibrations.end()) {
-                    progress("calibrating (" + encodingKey + ")", 0, 1);
-                    it = calibrations
-                             .emplace(encodingKey,
-                                      calibrateDecision(refs, variantParameters, options.threads))
-                             .first;
-                }
-                const CalibratedDecision calibrated =
-                    calibratedDecision(variantParameters.decision, it->second);
-                decisionParameters = calibrated.parameters;
-                summary.notes = calibrated.notes;
+        progress("matching (" + key + ")", done, nRuns_);
+        return matchings_.emplace(key, std::move(matched)).first->second;
+    }
+
+    /// The variant's decision parameters: its own, or at the floors of a calibration on
+    /// the references (never the tests), made once per encoding; its notes go to `summary`.
+    DecisionParameters decisionParametersOf(std::size_t vi, const std::vector<ReferenceScene>& refs,
+                                            VariantSummary& summary) {
+        const Parameters& variantParameters = settings_.parameters[vi];
+        if (!variantParameters.decision.calibrated)
+            return variantParameters.decision;
+        const std::string& key = settings_.encodingKey[vi];
+        auto it = calibrations_.find(key);
+        if (it == calibrations_.end()) {
+            progress("calibrating (" + key + ")", 0, 1);
+            it = calibrations_
+                     .emplace(key, calibrateDecision(refs, variantParameters, options_.threads))
+                     .first;
+        }
+        const CalibratedDecision calibrated =
+            calibratedDecision(variantParameters.decision, it->second);
+        summary.notes = calibrated.notes;
+        return calibrated.parameters;
+    }
+
+    /// Every (test, run) of an SRS variant decided from its encoding's matching.
+    std::vector<EvaluatedRun> srsRuns(std::size_t vi, const std::vector<EncodedScene>& enc,
+                                      const std::vector<ReferenceScene>& refs,
+                                      VariantSummary& summary) {
+        const Variant& variant = options_.variants[vi];
+        const std::string& key = settings_.encodingKey[vi];
+        const Parameters& variantParameters = settings_.parameters[vi];
+        const std::vector<Matched>& matched = matchingFor(key, enc, refs, variantParameters);
+        const DecisionParameters decisionParameters = decisionParametersOf(vi, refs, summary);
+        const auto& compared = comparedOf_.at(key);
+        std::vector<EvaluatedRun> runs(nRuns_);
+        std::atomic<std::size_t> done{0};
+        parallelFor(nRuns_, options_.threads, [&](std::size_t i) {
+            throwIfStopped(options_.stopRequested, "deciding (" + variant.name + ")", done, nRuns_);
+            const std::size_t t = i / static_cast<std::size_t>(nIter_);
+            const SceneCell& test = enc[nRef_ + t].cell;
+            const auto& which = compared[t];
+            std::vector<MatchStatisticRow> pi;
+            pi.reserve(which.size());
+            for (std::size_t j = 0; j < which.size(); ++j)
+                pi.push_back(statisticRow(matched[i].perReference[j], test, refs[which[j]],
+                                          variantParameters, variant.channels));
+            const DecisionTrace trace = decideScene(std::move(pi), decisionParameters, variant);
+            EvaluatedRun run;
+            run.accepted = trace.accepted();
+            if (const auto* m = trace.match())
+                run.matchId = m->referenceId;
+            if (trace.candidate) {
+                const auto& c = trace.pi[*trace.candidate];
+                run.candidatePlace = c.place;
+                run.score = variant.rule == DecisionRule::Simple ? c.nPercent : trace.gCand;
             }
-            std::atomic<std::size_t> done{0};
-            const std::size_t total = runs.size();
-            parallelFor(total, options.threads, [&](std::size_t i) {
-                throwIfStopped(options.stopRequested, "deciding (" + variant.name + ")", done,
-                               total);
-                const std::size_t t = i / static_cast<std::size_t>(nIter);
-                const SceneCell& test = enc[nRef + t].cell;
-                const auto& which = comparedOf.at(encodingKey)[t];
-                std::vector<MatchStatisticRow> pi;
-                pi.reserve(which.size());
+            run.dT = trace.dT;
+            run.msPerRef = matched[i].msPerRef;
+            if (i % static_cast<std::size_t>(nIter_) == 0) {  // run 0's root cause
                 std::vector<ReferenceScene> subset;
-                for (std::size_t j = 0; j < which.size(); ++j)
-                    pi.push_back(statisticRow(matched[i].perReference[j], test, refs[which[j]],
-                                              variantParameters, variant.channels));
                 const bool all = which.size() == refs.size();
-                if (!all && i % static_cast<std::size_t>(nIter) == 0)
+                if (!all)
                     for (const std::size_t r : which)
                         subset.push_back(refs[r]);
-                const DecisionTrace trace = decideScene(std::move(pi), decisionParameters, variant);
-                EvaluatedRun run;
-                run.accepted = trace.accepted();
-                if (const auto* m = trace.match())
-                    run.matchId = m->referenceId;
-                if (trace.candidate) {
-                    const auto& c = trace.pi[*trace.candidate];
-                    run.candidatePlace = c.place;
-                    run.score = variant.rule == DecisionRule::Simple ? c.nPercent : trace.gCand;
-                }
-                run.dT = trace.dT;
-                run.msPerRef = matched[i].msPerRef;
-                if (i % static_cast<std::size_t>(nIter) == 0) {  // run 0's root cause
-                    const Explanation why = explainQuery(test, nullptr, all ? refs : subset,
-                                                         nullptr, trace, variantParameters, false);
-                    if (const auto* c = why.cause())
-                        run.cause = c->code;
-                }
-                runs[i] = run;
-                ++done;
-            });
-            progress("deciding (" + variant.name + ")", done, total);
-        }
-        summariseRuns(manifest, enc, variant, runs, nIter, summary);
-        result.variants.push_back(std::move(summary));
+                const Explanation why = explainQuery(test, nullptr, all ? refs : subset, nullptr,
+                                                     trace, variantParameters, false);
+                if (const auto* c = why.cause())
+                    run.cause = c->code;
+            }
+            runs[i] = run;
+            ++done;
+        });
+        progress("deciding (" + variant.name + ")", done, nRuns_);
+        return runs;
     }
-    for (const auto& [key, enc] : encodings)
-        for (std::size_t i = 0; i < enc.size(); ++i)
-            for (const auto& w : enc[i].cell.warnings)
-                result.warnings.push_back((i < nRef ? "reference \"" : "test \"") + scenes[i]->id +
-                                          "\" (" + key + "): " + w);
-    for (const auto& v : result.variants)
-        if (v.name == "srs")
-            result.queryMsPerReferenceMedian = v.queryMsPerReferenceMedian;
-    if (std::isnan(result.queryMsPerReferenceMedian) || result.queryMsPerReferenceMedian == 0)
-        result.queryMsPerReferenceMedian =
-            result.variants.empty() ? kNaN : result.variants[0].queryMsPerReferenceMedian;
-    return result;
+
+    VariantSummary evaluateVariant(std::size_t vi) {
+        const Variant& variant = options_.variants[vi];
+        VariantSummary summary;
+        summary.name = variant.name;
+        const std::string& key = settings_.encodingKey[vi];
+        const auto& enc = encodings_[key];
+        summary.encodeMsMedian = encodeMsByKey_[key];
+        const std::vector<ReferenceScene> refs = referencesOf(
+            manifest_, enc, options_.distractors, key, variant, settings_.parameters[vi]);
+        const std::vector<EvaluatedRun> runs =
+            variant.rule == DecisionRule::BagOfWords
+                ? bagOfWordsRuns(enc, nRef_, nTests_, nIter_, refs, parameters_.evaluation)
+                : srsRuns(vi, enc, refs, summary);
+        summariseRuns(manifest_, enc, variant, runs, nIter_, summary);
+        return summary;
+    }
+
+    /// The encoders' warnings, and the result's query time: the srs variant's (or the first's).
+    void aggregate(EvaluationResult& result) const {
+        for (const auto& [key, enc] : encodings_)
+            for (std::size_t i = 0; i < enc.size(); ++i)
+                for (const auto& w : enc[i].cell.warnings)
+                    result.warnings.push_back((i < nRef_ ? "reference \"" : "test \"") +
+                                              scenes_[i]->id + "\" (" + key + "): " + w);
+        for (const auto& v : result.variants)
+            if (v.name == "srs")
+                result.queryMsPerReferenceMedian = v.queryMsPerReferenceMedian;
+        if (std::isnan(result.queryMsPerReferenceMedian) || result.queryMsPerReferenceMedian == 0)
+            result.queryMsPerReferenceMedian =
+                result.variants.empty() ? kNaN : result.variants[0].queryMsPerReferenceMedian;
+    }
+
+    const RecognitionManifest& manifest_;
+    const EvaluationOptions& options_;
+    const Parameters parameters_;
+    const VariantSettings settings_;
+    const std::size_t nRef_, nTests_;
+    const int nIter_;
+    const std::size_t nRuns_;
+    std::vector<const ManifestScene*> scenes_;  ///< the references, then the tests
+    std::map<std::string, std::vector<EncodedScene>> encodings_;
+    std::map<std::string, double> encodeMsByKey_;
+    std::map<std::string, DecisionCalibration> calibrations_;
+    std::map<std::string, std::vector<std::vector<std::size_t>>> comparedOf_;
+    std::map<std::string, std::vector<Matched>> matchings_;
+};
+
+}  // namespace
+
+EvaluationResult evaluateRecognition(const RecognitionManifest& manifest, const Parameters& base,
+                                     const EvaluationOptions& options) {
+    return RecognitionEvaluation(manifest, base, options).run();
 }
 
 std::string evaluationToJson(const EvaluationResult& r) {
