@@ -25,7 +25,8 @@ std::string_view keypointBudgetOverlay() {
            R"( "ransac_min_points": 12, "ransac_points_per_trial": 8}})";
 }
 std::string_view calibratedDecisionOverlay() {
-    return R"({"decision": {"calibrated": true, "calibration_false_accept_rate": 0.01}})";
+    return R"({"decision": {"calibrated": true, "calibration_false_accept_rate": 0.01,)"
+           R"( "calibration_synthetic_views": 2}})";
 }
 
 std::string realPhotoProfileJson() {
@@ -39,7 +40,8 @@ std::string realPhotoProfileJson() {
   },
   "decision": {
     "calibrated": true,
-    "calibration_false_accept_rate": 0.01
+    "calibration_false_accept_rate": 0.01,
+    "calibration_synthetic_views": 2
   }
 }
 )";

@@ -428,9 +428,21 @@ class RecognitionEvaluation {
         auto it = calibrations_.find(key);
         if (it == calibrations_.end()) {
             progress("calibrating (" + key + ")", 0, 1);
-            it = calibrations_
-                     .emplace(key, calibrateDecision(refs, variantParameters, options_.threads))
-                     .first;
+            DecisionCalibration calibration =
+                calibrateDecision(refs, variantParameters, options_.threads);
+            if (const int views = variantParameters.decision.calibrationSyntheticViews; views > 0) {
+                progress("synthetic same-place views (" + key + ")", 0, 1);
+                std::vector<SceneCapture>
+                    frames;  // the manifest's references; none for distractors
+                for (const auto& r : manifest_.references)
+                    frames.push_back(loadSceneCapture(r.frames, r.id,
+                                                      ImageLimits::from(variantParameters.image)));
+                auto synthetic = syntheticSamePlaceComparisons(refs, frames, variantParameters,
+                                                               views, options_.threads);
+                calibration.comparisons.insert(calibration.comparisons.end(), synthetic.begin(),
+                                               synthetic.end());
+            }
+            it = calibrations_.emplace(key, std::move(calibration)).first;
         }
         const CalibratedDecision calibrated =
             calibratedDecision(variantParameters.decision, it->second);

@@ -25,6 +25,10 @@ void describe(DecisionParameters& p, FieldVisitor& v) {
                 "calibrated floors: D_min and D*_min (t_% fixed), or t_% too");
     v.field("calibration_min_pairs", p.calibrationMinPairs, 1, 10000000,
             "calibration: fewer cross-place comparisons than this fall back to the fixed floors");
+    v.field("calibration_synthetic_views", p.calibrationSyntheticViews, 0, 16,
+            "calibration: seeded synthetic views of each reference (crop, zoom, rotation, "
+            "homography, light, blur, noise) compared with it, for the same-place figures of "
+            "srs evaluate; they never move the floors");
     v.field("calibration_min_floor", p.calibrationMinFloor, 0.0, 1.0,
             "calibrated D_min and D*_min are never below this (G_c's noise level: with every "
             "cross-place comparison at 0, a floor just above 0 accepts one chance correlation)");

@@ -10,6 +10,8 @@
 #include "srs/error.hpp"
 #include "srs/features/surf.hpp"
 #include "srs/parallel_for.hpp"
+#include "srs/scene/synthetic_view.hpp"
+#include "srs/seed_mixing.hpp"
 
 namespace srs {
 
@@ -73,16 +75,19 @@ void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimu
     c.falseAcceptRate = rate;
     c.minimumFloor = minimumFloor;
     c.atMinimumFloor = false;
-    std::vector<double> gc, np, same;  // cross-place G_c and N%, same-place G_c
+    // cross-place G_c and N%, same-place G_c of snapshots and of synthetic views
+    std::vector<double> gc, np, same, synthetic;
     for (const auto& x : c.comparisons) {
-        (x.samePlace ? same : gc).push_back(x.gc);
+        (x.synthetic ? synthetic : x.samePlace ? same : gc).push_back(x.gc);
         if (!x.samePlace)
             np.push_back(x.nPercent);
     }
     c.crossPlace = gc.size();
     c.samePlace = same.size();
+    c.synthetic = synthetic.size();
     c.usable = false;
     c.crossAtOrAboveDMin = c.crossAboveTPercent = c.sameAtOrAboveDMin = 0;
+    c.syntheticAtOrAboveDMin = 0;
     if (c.places < 2) {
         c.fallbackReason = "the database holds " + std::to_string(c.places) +
                            " place(s): no cross-place comparison is possible";
@@ -122,6 +127,51 @@ void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimu
         c.crossAboveTPercent += percent > c.tPercent ? 1 : 0;
     for (const double g : same)
         c.sameAtOrAboveDMin += g >= c.dMin ? 1 : 0;
+    for (const double g : synthetic)
+        c.syntheticAtOrAboveDMin += g >= c.dMin ? 1 : 0;
+}
+
+std::vector<CalibrationComparison> syntheticSamePlaceComparisons(
+    const std::vector<ReferenceScene>& references, const std::vector<SceneCapture>& frames,
+    const Parameters& parameters, int views, int threads) {
+    struct Job {
+        std::size_t reference;
+        int view;
+    };
+    std::vector<Job> jobs;
+    for (std::size_t r = 0; r < references.size() && r < frames.size(); ++r)
+        if (!frames[r].f1.empty())
+            for (int v = 0; v < views; ++v)
+                jobs.push_back({r, v});
+    std::vector<CalibrationComparison> out(jobs.size());
+    Parameters single = parameters;
+    single.features.threads = 1;  // one view per worker
+    const Variant everyChannel;
+    detail::parallelFor(jobs.size(), resolveThreadCount(threads), [&](std::size_t j) {
+        const ReferenceScene& reference = references[jobs[j].reference];
+        const std::uint64_t fingerprint = sceneFingerprint(reference);
+        const auto index = static_cast<std::size_t>(jobs[j].view);
+        try {
+            const SyntheticView view = syntheticView(frames[jobs[j].reference], fingerprint, index);
+            const SceneCell cell = encodeScene(view.capture, single).cell;
+            const SceneComparison cmp =
+                compareScenes(cell, reference, parameters, everyChannel,
+                              splitMix64(fingerprint ^ splitMix64(index + 1)));
+            auto& x = out[j];
+            x.test = reference.id + " (synthetic view " + std::to_string(index) + ": " +
+                     view.recipe + ")";
+            x.reference = reference.id;
+            x.testFingerprint = splitMix64(fingerprint + index + 1);
+            x.referenceFingerprint = fingerprint;
+            x.samePlace = x.synthetic = true;
+            x.gc = cmp.row.gc;
+            x.nPercent = cmp.row.nPercent;
+        } catch (const Error& e) {
+            throw Error(e.kind(), "calibration: synthetic view " + std::to_string(index) +
+                                      " of \"" + reference.id + "\": " + e.what());
+        }
+    });
+    return out;
 }
 
 DecisionCalibration calibrateDecision(
@@ -259,6 +309,11 @@ std::vector<std::string> calibrationNotes(const DecisionCalibration& c, bool tPe
                          ? "; " + std::to_string(c.sameAtOrAboveDMin) + " of " +
                                std::to_string(c.samePlace) + " same-place comparisons reach it"
                          : std::string("; the database has no two snapshots of a place")) +
+                    (c.synthetic ? "; " + std::to_string(c.syntheticAtOrAboveDMin) + " of " +
+                                       std::to_string(c.synthetic) +
+                                       " synthetic same-place views of its references (crop, "
+                                       "zoom, rotation, homography, light, blur, noise) reach it"
+                                 : std::string()) +
                     ".");
     if (tPercentToo)
         notes.push_back("t_% = " + fixed(c.tPercent, 2) + " (calibrated): " +
@@ -290,11 +345,17 @@ std::string calibrationToJson(const DecisionCalibration& c) {
     j["same_place"] = c.samePlace;
     j["cross_at_or_above_d_min"] = c.crossAtOrAboveDMin;
     j["same_at_or_above_d_min"] = c.sameAtOrAboveDMin;
+    j["synthetic"] = c.synthetic;
+    j["synthetic_at_or_above_d_min"] = c.syntheticAtOrAboveDMin;
     j["reused"] = c.reused;
     ordered_json rows = ordered_json::array();
     for (const auto& x : c.comparisons)
-        rows.push_back({x.test, x.reference, hex16(x.testFingerprint),
-                        hex16(x.referenceFingerprint), x.samePlace, x.gc, x.nPercent});
+        rows.push_back(
+            x.synthetic  // an 8th element marks a synthetic view
+                ? ordered_json{x.test, x.reference, hex16(x.testFingerprint),
+                               hex16(x.referenceFingerprint), x.samePlace, x.gc, x.nPercent, true}
+                : ordered_json{x.test, x.reference, hex16(x.testFingerprint),
+                               hex16(x.referenceFingerprint), x.samePlace, x.gc, x.nPercent});
     j["comparisons"] = rows;
     return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
@@ -324,8 +385,9 @@ DecisionCalibration calibrationFromJson(std::string_view json, std::string_view 
         c.places = j.at("places").get<std::size_t>();
         c.reused = j.value("reused", std::size_t{0});
         for (const auto& r : j.at("comparisons")) {
-            if (!r.is_array() || r.size() != 7)
-                return fail("a comparison is not [test, reference, fp, fp, same, G_c, N%]");
+            if (!r.is_array() || (r.size() != 7 && r.size() != 8))
+                return fail(
+                    "a comparison is not [test, reference, fp, fp, same, G_c, N%(, synthetic)]");
             CalibrationComparison x;
             x.test = r[0].get<std::string>();
             x.reference = r[1].get<std::string>();
@@ -334,6 +396,7 @@ DecisionCalibration calibrationFromJson(std::string_view json, std::string_view 
             x.samePlace = r[4].get<bool>();
             x.gc = r[5].get<double>();
             x.nPercent = r[6].get<double>();
+            x.synthetic = r.size() == 8 && r[7].get<bool>();
             if (!std::isfinite(x.gc) || !std::isfinite(x.nPercent))
                 return fail("a comparison's score is not finite");
             c.comparisons.push_back(std::move(x));

@@ -9,8 +9,10 @@
 
 #include "srs/decision/scene_decision.hpp"
 #include "srs/error.hpp"
+#include "srs/parameters.hpp"
 #include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_encoder.hpp"
+#include "srs/scene/synthetic_view.hpp"
 
 namespace {
 
@@ -248,6 +250,104 @@ TEST(DecisionCalibration, MalformedJsonIsNamed) {
     }
     EXPECT_THROW((void)srs::calibrationFromJson("[1,2]", "x"), srs::Error);
     EXPECT_THROW((void)srs::calibrationFromJson("not json", "x"), srs::Error);
+}
+
+}  // namespace
+
+namespace {
+
+// A synthetic view is a function of (frames, seed, index) only: the same bits twice, other
+// bits for another index or seed; it keeps the frame's size and type, a pair's f2, and a
+// grey frame grey; its recipe names every perturbation.
+TEST(SyntheticView, IsDeterministicAndKeepsTheFrame) {
+    const fs::path file = fs::path(SRS_OPENCV_SAMPLES) / "graf1.png";
+    if (!fs::exists(file))
+        GTEST_SKIP() << "graf1.png not installed (opencv-doc)";
+    const srs::SceneCapture graf = srs::loadSceneCapture(file, file);  // a pair of equal frames
+    const auto a = srs::syntheticView(graf, 42, 0);
+    const auto b = srs::syntheticView(graf, 42, 0);
+    EXPECT_EQ(cv::norm(a.capture.f1, b.capture.f1, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(a.capture.f2, b.capture.f2, cv::NORM_INF), 0.0);
+    EXPECT_EQ(a.recipe, b.recipe);
+    EXPECT_GT(cv::norm(a.capture.f1, srs::syntheticView(graf, 42, 1).capture.f1, cv::NORM_L1), 0.0);
+    EXPECT_GT(cv::norm(a.capture.f1, srs::syntheticView(graf, 43, 0).capture.f1, cv::NORM_L1), 0.0);
+    EXPECT_EQ(a.capture.f1.size(), graf.f1.size());
+    EXPECT_EQ(a.capture.f1.type(), CV_8UC3);
+    ASSERT_TRUE(a.capture.isPair());
+    // the same warp on both frames: equal frames stay equal but for their own noise
+    EXPECT_LT(cv::norm(a.capture.f1, a.capture.f2, cv::NORM_L1) / double(graf.f1.total() * 3), 8.0);
+    for (const char* part :
+         {"crop", "zoomed back", "rotated", "corners", "gain", "bias", "gamma", "blur", "noise"})
+        EXPECT_NE(a.recipe.find(part), std::string::npos) << part << " not in " << a.recipe;
+    srs::SceneCapture grey = srs::loadSceneCapture(file);
+    cv::Mat g;
+    cv::cvtColor(grey.f1, g, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(g, grey.f1, cv::COLOR_GRAY2BGR);
+    grey.greyscale = true;
+    const auto gv = srs::syntheticView(grey, 7, 0);
+    std::vector<cv::Mat> bgr;
+    cv::split(gv.capture.f1, bgr);
+    EXPECT_EQ(cv::norm(bgr[0], bgr[2], cv::NORM_INF), 0.0);
+    EXPECT_TRUE(gv.capture.greyscale);
+    EXPECT_THROW((void)srs::syntheticView(srs::SceneCapture{}, 1, 0), srs::Error);
+}
+
+// Synthetic views as the same-place distribution, on real photos with a known answer: two
+// views of each of graf1, box and home are revisits of their reference, so they score above
+// every cross-place comparison of the three (measured independently here by
+// calibrateDecision); they are marked same-place and synthetic, never move the floors, and
+// the note counts them.
+TEST(DecisionCalibration, SyntheticViewsAreTheSamePlaceDistribution) {
+    for (const char* f : {"graf1.png", "box.png", "home.jpg"})
+        if (!fs::exists(fs::path(SRS_OPENCV_SAMPLES) / f))
+            GTEST_SKIP() << f << " not installed (opencv-doc)";
+    // the real-photo profile, whose calibrated decision the views are for
+    // (resources/params/real_photos.json; with the thesis's parameters one view of the
+    // small box.png gets fewer than 20 matches and scores 0)
+    srs::Parameters p = srs::loadParameters(SRS_SOURCE_DIR "/resources/params/real_photos.json");
+    p.features.threads = 1;
+    const std::vector<srs::ReferenceScene> refs = {encoded("graf1.png", "graf1", "graf1", p),
+                                                   encoded("box.png", "box", "box", p),
+                                                   encoded("home.jpg", "home", "home", p)};
+    std::vector<srs::SceneCapture> frames;
+    for (const char* f : {"graf1.png", "box.png", "home.jpg"})
+        frames.push_back(srs::loadSceneCapture(fs::path(SRS_OPENCV_SAMPLES) / f));
+    auto c = srs::calibrateDecision(refs, p, 2);
+    ASSERT_EQ(c.crossPlace, 6u);
+    srs::setCalibratedFloors(c, 0.01, 6, 0.001);
+    const double floorBefore = c.dMin;
+    double cross = 0;
+    for (const auto& x : c.comparisons)
+        cross = std::max(cross, x.gc);
+    const auto synthetic = srs::syntheticSamePlaceComparisons(refs, frames, p, 2, 2);
+    ASSERT_EQ(synthetic.size(), 6u);
+    for (const auto& x : synthetic) {
+        EXPECT_TRUE(x.samePlace && x.synthetic);
+        EXPECT_EQ(x.test.rfind(x.reference + " (synthetic view ", 0), 0u) << x.test;
+        EXPECT_GT(x.gc, cross) << x.test << " N% " << x.nPercent;
+    }
+    // the same comparisons again (seeded by the scenes' fingerprints)
+    const auto again = srs::syntheticSamePlaceComparisons(refs, frames, p, 2, 1);
+    for (std::size_t i = 0; i < synthetic.size(); ++i)
+        EXPECT_EQ(again[i].gc, synthetic[i].gc);
+    c.comparisons.insert(c.comparisons.end(), synthetic.begin(), synthetic.end());
+    srs::setCalibratedFloors(c, 0.01, 6, 0.001);
+    EXPECT_EQ(c.dMin, floorBefore);
+    EXPECT_EQ(c.synthetic, 6u);
+    EXPECT_EQ(c.samePlace, 0u);
+    EXPECT_EQ(c.syntheticAtOrAboveDMin, 6u);
+    const auto notes = srs::calibrationNotes(c);
+    EXPECT_NE(notes[0].find("6 of 6 synthetic same-place views"), std::string::npos) << notes[0];
+    // a JSON round trip keeps the mark
+    const auto back = srs::calibrationFromJson(srs::calibrationToJson(c), "mem");
+    std::size_t marked = 0;
+    for (const auto& x : back.comparisons)
+        marked += x.synthetic ? 1 : 0;
+    EXPECT_EQ(marked, 6u);
+    // no frames for a reference (a distractor): no views of it
+    std::vector<srs::SceneCapture> some = frames;
+    some[1] = {};
+    EXPECT_EQ(srs::syntheticSamePlaceComparisons(refs, some, p, 2, 2).size(), 4u);
 }
 
 }  // namespace

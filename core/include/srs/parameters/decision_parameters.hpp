@@ -33,6 +33,9 @@ struct DecisionParameters {
     /// The calibrated D_min and D*_min are never below this: the low end of what different
     /// places score under viewpoint change (0.001-0.004, issue 15), G_c's noise level.
     double calibrationMinFloor = 0.001;
+    /// Synthetic views per reference for the same-place figures (syntheticSamePlaceComparisons;
+    /// in srs evaluate); 0: none.
+    int calibrationSyntheticViews = 0;
     /// Which floors the calibration sets: D_min and D*_min only (t_% stays), or t_% too.
     enum class CalibratedFloors { DMin = 0, DMinAndTPercent = 1 };
     CalibratedFloors calibrationFloors = CalibratedFloors::DMin;

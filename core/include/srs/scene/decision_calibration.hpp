@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "srs/parameters.hpp"
+#include "srs/scene/scene_encoder.hpp"
 #include "srs/scene/scene_query.hpp"
 
 namespace srs {
@@ -32,8 +33,9 @@ struct CalibrationComparison {
     std::string test, reference;
     std::uint64_t testFingerprint = 0, referenceFingerprint = 0;  ///< sceneFingerprint of each
     bool samePlace = false;
-    double gc = 0.0;        ///< G_c (eq 6.3)
-    double nPercent = 0.0;  ///< N% (eq 6.4)
+    double gc = 0.0;         ///< G_c (eq 6.3)
+    double nPercent = 0.0;   ///< N% (eq 6.4)
+    bool synthetic = false;  ///< a synthetic view of the reference (syntheticSamePlaceComparisons)
 };
 
 struct DecisionCalibration {
@@ -51,7 +53,9 @@ struct DecisionCalibration {
     bool atMinimumFloor = false;         ///< D_min is minimumFloor: the quantile was below it
     std::size_t crossAtOrAboveDMin = 0;  ///< cross-place G_c >= D_min
     std::size_t crossAboveTPercent = 0;  ///< cross-place N% > t_%
-    std::size_t sameAtOrAboveDMin = 0;   ///< same-place G_c >= D_min
+    std::size_t sameAtOrAboveDMin = 0;   ///< same-place G_c >= D_min (snapshots)
+    std::size_t synthetic = 0;           ///< same-place comparisons with synthetic views
+    std::size_t syntheticAtOrAboveDMin = 0;
 };
 
 /// Hash of what the comparisons depend on: the encoding (encodingHash, which
@@ -71,6 +75,16 @@ struct DecisionCalibration {
     const std::vector<ReferenceScene>& references, const Parameters& parameters, int threads = 0,
     const DecisionCalibration* previous = nullptr,
     const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// Same-place comparisons for a database with no two snapshots of a place: `views`
+/// synthetic views (synthetic_view.hpp) of each reference whose frames are given
+/// (frames[i] with an empty f1: none), seeded by its fingerprint, encoded with
+/// `parameters` and compared, as tests, with it. They are marked samePlace and
+/// synthetic. They never move the floors (those come from the cross-place
+/// comparisons); they say how many revisits a floor would let through.
+[[nodiscard]] std::vector<CalibrationComparison> syntheticSamePlaceComparisons(
+    const std::vector<ReferenceScene>& references, const std::vector<SceneCapture>& frames,
+    const Parameters& parameters, int views, int threads = 0);
 
 /// The floors recomputed from the stored comparisons for `rate` (no new matching);
 /// D_min and D*_min are never below `minimumFloor`.
