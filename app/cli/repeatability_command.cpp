@@ -197,11 +197,15 @@ std::vector<std::pair<int, int>> match(const Detection& a, const Detection& b, d
     return pairs;
 }
 
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
 void runRepeatability(const RepeatabilityOptions& o) {
     Parameters parameters = parametersFromOption(o.params);
-    if (o.surfThreshold >= 0) {
+    if (o.surfThreshold >= 0)
         parameters.features.surfHessianThreshold = o.surfThreshold;
-    }
     const Manifest manifest = readManifest(o.manifest);
     const LoadedImage reference =
         readImage(manifest.reference, ImageLimits::from(parameters.image));
@@ -218,9 +222,7 @@ void runRepeatability(const RepeatabilityOptions& o) {
         double milliseconds = 0;
         auto start = std::chrono::steady_clock::now();
         const Detection ref = detect(detector, referenceGrey, parameters.features);
-        milliseconds +=
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
+        milliseconds += msSince(start);
         ordered_json list = ordered_json::array();
         for (const PairEntry& entry : manifest.images) {
             const LoadedImage image = readImage(entry.image, ImageLimits::from(parameters.image));
@@ -228,9 +230,7 @@ void runRepeatability(const RepeatabilityOptions& o) {
             const cv::Matx33d h = readHomography(entry.homography);
             start = std::chrono::steady_clock::now();
             const Detection other = detect(detector, imageGrey, parameters.features);
-            milliseconds +=
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                    .count();
+            milliseconds += msSince(start);
             const RepeatabilityScore s =
                 scoreRepeatability(ref.regions, other.regions, h, referenceGrey.size(),
                                    imageGrey.size(), match(ref, other, parameters.features.dRatio));
@@ -258,9 +258,8 @@ void runRepeatability(const RepeatabilityOptions& o) {
     report << "\n"
            << manifest.name << ": reference " << manifest.reference.filename().string()
            << "\n  detector image       kp ref  kp img   repeat.   match score\n";
-    for (const std::string& line : lines) {
+    for (const std::string& line : lines)
         report << line << '\n';
-    }
     report << "  detect+describe time over the " << manifest.images.size() + 1
            << " images (ms): surf " << timing["surf"].get<double>() << ", sift "
            << timing["sift"].get<double>() << ", akaze " << timing["akaze"].get<double>() << '\n';

@@ -310,6 +310,22 @@ std::vector<std::string> StepperView::cachedEncodings() const {
     return keys;
 }
 
+QString StepperView::jobDescription(bool encoded, const Variant& v) const {
+    const int nTests = int(manifest_.tests.size());
+    const int runs = iterations_->value();
+    if (encoded)
+        return tr("matching %1 tests × %2 runs against %3 references (d_ratio %4, %5)…")
+            .arg(nTests)
+            .arg(runs)
+            .arg(int(database_->scenes.size()))
+            .arg(dRatio_->value())
+            .arg(QString::fromStdString(v.name));
+    return tr("encoding (%1) and matching %2 tests × %3 runs…")
+        .arg(QString::fromStdString(v.encodingKey()))
+        .arg(nTests)
+        .arg(runs);
+}
+
 void StepperView::startJob() {
     if (!database_ || manifest_.tests.empty())
         return;
@@ -326,17 +342,7 @@ void StepperView::startJob() {
     busy_ = true;
     cancel_->show();
     setStale(true);  // the rows shown are the previous matching's until this one ends
-    const QString what =
-        cached ? tr("matching %1 tests × %2 runs against %3 references (d_ratio %4, %5)…")
-                     .arg(nTests)
-                     .arg(runs)
-                     .arg(nRefs)
-                     .arg(dRatio_->value())
-                     .arg(QString::fromStdString(v.name))
-               : tr("encoding (%1) and matching %2 tests × %3 runs…")
-                     .arg(QString::fromStdString(key))
-                     .arg(nTests)
-                     .arg(runs);
+    const QString what = jobDescription(cached != nullptr, v);
     emit started(tr("%1: %2").arg(manifestPath_, what));
     const auto database = database_;
     const RecognitionManifest manifest = manifest_;

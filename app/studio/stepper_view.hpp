@@ -113,6 +113,8 @@ class StepperView : public StudioView {
     /// What Π_s depends on beyond the encodings: d_ratio, N_iter, channels.
     [[nodiscard]] std::string matchingKey() const;
     void startJob();
+    /// What the job does, in words: encoding (with this variant's key) and matching, or matching.
+    [[nodiscard]] QString jobDescription(bool encoded, const Variant& v) const;
     /// Greys out the table and the decision panel: what they show is not the current
     /// parameters' and references' (a job is running, or the database changed).
     void setStale(bool stale);

@@ -2,8 +2,7 @@
 // unknown keys and out-of-range values with a message naming the key and range.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
+#include <string>
 
 #include "srs/error.hpp"
 #include "srs/parameters.hpp"
@@ -19,6 +18,11 @@ std::string errorOf(const std::string& json) {
     }
     return {};
 }
+/// A committed parameters profile, resources/params/<name> (throws naming a missing file).
+srs::Parameters profile(const char* name) {
+    return srs::loadParameters(std::string(SRS_SOURCE_DIR "/resources/params/") + name);
+}
+
 }  // namespace
 
 TEST(Parameters, ThesisDefaults) {
@@ -164,10 +168,7 @@ TEST(Parameters, SaliencyWorkIsCapped) {
 // differs from the defaults in exactly the flow source, the unreliable rows and the
 // descriptors' storage (float32, as before issue 18).
 TEST(Parameters, SurfDepthProfile) {
-    std::ifstream in(SRS_SOURCE_DIR "/resources/params/surf_depth.json");
-    ASSERT_TRUE(in.good());
-    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto p = srs::parametersFromJson(json, "surf_depth.json");
+    const auto p = profile("surf_depth.json");
     EXPECT_EQ(p.depth.flowSource, srs::FlowSource::Surf);
     EXPECT_FALSE(p.depth.keepUnreliableWithoutDepth);
     EXPECT_EQ(p.features.descriptorStorage, srs::DescriptorStorage::Float32);
@@ -185,10 +186,7 @@ TEST(Parameters, SurfDepthProfile) {
 // steps, a backward flow as fine as the forward one, and the 0.5 px and 2 px
 // tolerances; nothing else differs from the defaults.
 TEST(Parameters, DenseFullDepthProfile) {
-    std::ifstream in(SRS_SOURCE_DIR "/resources/params/dense_full_depth.json");
-    ASSERT_TRUE(in.good());
-    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto p = srs::parametersFromJson(json, "dense_full_depth.json");
+    const auto p = profile("dense_full_depth.json");
     EXPECT_EQ(p.depth.flowSource, srs::FlowSource::SurfAndDense);
     EXPECT_EQ(p.depth.denseFlowDescentIterations, -1);
     EXPECT_EQ(p.depth.denseFlowRefinementIterations, -1);
@@ -210,10 +208,7 @@ TEST(Parameters, DenseFullDepthProfile) {
 // default: the dense flow, unknown-depth rows, the direction of motion found from the
 // flows, float16 descriptors and the shortlist.
 TEST(Parameters, ThesisProfile) {
-    std::ifstream in(SRS_SOURCE_DIR "/resources/params/thesis.json");
-    ASSERT_TRUE(in.good());
-    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto p = srs::parametersFromJson(json, "thesis.json");
+    const auto p = profile("thesis.json");
     EXPECT_EQ(p.depth.flowSource, srs::FlowSource::Surf);
     EXPECT_FALSE(p.depth.keepUnreliableWithoutDepth);
     EXPECT_EQ(p.features.descriptorStorage, srs::DescriptorStorage::Float32);
@@ -227,10 +222,7 @@ TEST(Parameters, ThesisProfile) {
 // The precise-depth profile shipped in resources/ parses, turns both
 // additions on, and leaves the thesis defaults of everything else.
 TEST(Parameters, PreciseDepthProfile) {
-    std::ifstream in(SRS_SOURCE_DIR "/resources/params/precise_depth.json");
-    ASSERT_TRUE(in.good());
-    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto p = srs::parametersFromJson(json, "precise_depth.json");
+    const auto p = profile("precise_depth.json");
     const srs::Parameters defaults;
     EXPECT_EQ(defaults.depth.refineRadius, 0);  // off by default
     EXPECT_EQ(defaults.depth.consistencyNeighbours, 0);
@@ -262,10 +254,7 @@ TEST(Parameters, PreciseDepthProfile) {
 // Issue 15: the real-photo profile in resources/ is srs_cal's overlay, each
 // ablation is one part of it, and the defaults stay the thesis's (every part off).
 TEST(Parameters, RealPhotoProfileIsTheOverlayOfSrsCal) {
-    std::ifstream in(SRS_SOURCE_DIR "/resources/params/real_photos.json");
-    ASSERT_TRUE(in) << "resources/params/real_photos.json missing";
-    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto file = srs::parametersFromJson(json, "real_photos.json");
+    const auto file = profile("real_photos.json");
     const auto overlay =
         srs::parametersFromJson(srs::variantFromName("srs_cal").parametersOverlay, "srs_cal");
     EXPECT_EQ(srs::toJson(file), srs::toJson(overlay));
