@@ -1,0 +1,153 @@
+// The main window's database: open, create, read again after an edit (only the
+// changed scenes), and the built-in demo database.
+#include <QFileInfo>
+#include <QTabWidget>
+#include <exception>
+#include <utility>
+
+#include "curation_session.hpp"
+#include "curation_view.hpp"
+#include "demo_database.hpp"
+#include "inspector_view.hpp"
+#include "main_window.hpp"
+#include "query_view.hpp"
+#include "scene3d_view.hpp"
+#include "srs/error.hpp"
+#include "stepper_view.hpp"
+#include "studio_view.hpp"
+
+namespace srs::studio {
+
+namespace {
+
+/// The error of reading the database at `path`, naming it.
+QString databaseError(const QString& path, const std::exception& e) {
+    const QString message = QString::fromStdString(e.what());
+    return message.contains(path) ? message : path + QStringLiteral(": ") + message;
+}
+
+}  // namespace
+
+bool MainWindow::openDatabase(const QString& path, bool interactive) {
+    try {
+        database_ = loadStudioDatabase(path);
+    } catch (const std::exception& e) {
+        reportError(databaseError(path, e), interactive);
+        return false;
+    }
+    lastError_.clear();
+    setViewsDatabase();
+    rememberRecent(QStringLiteral("database"), path);
+    if (!viewChosen_)
+        tabs_->setCurrentIndex(InspectorTab);
+    titleFile_ = QFileInfo(path).fileName();
+    setWindowTitle(tr("srs-studio — %1").arg(titleFile_));
+    setStatus(tr("Opened %1: %2 reference scenes").arg(path).arg(database_->scenes.size()));
+    return true;
+}
+
+void MainWindow::setViewsDatabase() {
+    inspector_->setDatabase(database_);
+    query_->setDatabase(database_);
+    stepper_->setDatabase(database_);
+    curation_->setDatabase(database_);
+    scene3d_->setDatabase(database_);
+}
+
+bool MainWindow::createDatabase(const QString& path, bool interactive) {
+    try {
+        if (QFileInfo::exists(path))
+            throw Error(ErrorKind::Io, path.toStdString() +
+                                           ": the file exists; a new database never overwrites it");
+        (void)CurationSession::create(path);
+    } catch (const std::exception& e) {
+        reportError(QString::fromStdString(e.what()), interactive);
+        return false;
+    }
+    if (!openDatabase(path, interactive))
+        return false;
+    tabs_->setCurrentIndex(CurationTab);
+    setStatus(tr("Created %1: import scenes with the Database tab").arg(path));
+    return true;
+}
+
+bool MainWindow::reloadDatabase(const std::vector<std::int64_t>& changedIds) {
+    if (!database_)
+        return false;
+    if (reloadJob_.busy()) {
+        if (changedIds.empty())  // read it once more when this read ends
+            reloadAll_ = true;
+        reloadIds_.insert(changedIds.begin(), changedIds.end());
+        return true;
+    }
+    const QString path = database_->path;
+    setStatus(tr("Reading %1 again…").arg(path));
+    // incremental: the previous database with the changed rows read again
+    std::shared_ptr<const StudioDatabase> previous;
+    if (!changedIds.empty())
+        previous = database_;
+    reloadJob_.start<Reloaded>(
+        path,
+        [path, previous, changedIds](const JobStep&) {
+            Reloaded r;
+            try {
+                r.database = previous
+                                 ? std::make_shared<const StudioDatabase>(*previous, changedIds)
+                                 : loadStudioDatabase(path);
+            } catch (const std::exception& e) {
+                r.error = databaseError(path, e);
+            }
+            return r;
+        },
+        [this, path](Reloaded r) {
+            if (database_ && database_->path == path) {  // not replaced by another meanwhile
+                if (r.database) {
+                    database_ = r.database;
+                    setViewsDatabase();
+                    setStatus(tr("%1: %2 reference scenes")
+                                  .arg(database_->path)
+                                  .arg(database_->scenes.size()));
+                } else {
+                    reportError(r.error, isVisible() && !headless_);
+                }
+            }
+            if (reloadPending()) {
+                const bool all = std::exchange(reloadAll_, false);
+                const std::vector<std::int64_t> ids(reloadIds_.begin(), reloadIds_.end());
+                reloadIds_.clear();
+                (void)reloadDatabase(all ? std::vector<std::int64_t>{} : ids);
+            }
+        });
+    return true;
+}
+
+bool MainWindow::openDemoDatabase(const QString& path) {
+    const QString target = path.isEmpty() ? defaultDemoDatabasePath() : path;
+    if (QFileInfo::exists(target)) {
+        const bool ok = openDatabase(target, isVisible() && !headless_);
+        if (ok && !viewChosen_)
+            tabs_->setCurrentIndex(InspectorTab);
+        return ok;
+    }
+    if (demoJob_.busy())
+        return true;  // already building
+    demoPath_ = target;
+    setStatus(tr("Building the demo database %1 from the opencv-doc photos…").arg(target));
+    demoJob_.start<bool>(
+        target, [target](const JobStep& step) { return buildDemoDatabase(target, step); },
+        [this](bool built) {
+            if (!built) {
+                setStatus(tr("Demo database cancelled; nothing was written to %1").arg(demoPath_));
+                return;
+            }
+            if (openDatabase(demoPath_, isVisible() && !headless_) && !viewChosen_)
+                tabs_->setCurrentIndex(InspectorTab);
+        });
+    return true;
+}
+
+void MainWindow::cancelDemoBuild() {
+    demoJob_.cancel();
+}
+
+}  // namespace srs::studio
