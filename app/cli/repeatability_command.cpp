@@ -21,6 +21,7 @@
 #include "srs/features/surf.hpp"
 #include "srs/file_system.hpp"
 #include "srs/image/image_io.hpp"
+#include "srs/stage_timer.hpp"
 
 namespace srs::cli {
 
@@ -197,11 +198,6 @@ std::vector<std::pair<int, int>> match(const Detection& a, const Detection& b, d
     return pairs;
 }
 
-double msSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-        .count();
-}
-
 void runRepeatability(const RepeatabilityOptions& o) {
     Parameters parameters = parametersFromOption(o.params);
     if (o.surfThreshold >= 0)
@@ -222,7 +218,7 @@ void runRepeatability(const RepeatabilityOptions& o) {
         double milliseconds = 0;
         auto start = std::chrono::steady_clock::now();
         const Detection ref = detect(detector, referenceGrey, parameters.features);
-        milliseconds += msSince(start);
+        milliseconds += millisecondsSince(start);
         ordered_json list = ordered_json::array();
         for (const PairEntry& entry : manifest.images) {
             const LoadedImage image = readImage(entry.image, ImageLimits::from(parameters.image));
@@ -230,7 +226,7 @@ void runRepeatability(const RepeatabilityOptions& o) {
             const cv::Matx33d h = readHomography(entry.homography);
             start = std::chrono::steady_clock::now();
             const Detection other = detect(detector, imageGrey, parameters.features);
-            milliseconds += msSince(start);
+            milliseconds += millisecondsSince(start);
             const RepeatabilityScore s =
                 scoreRepeatability(ref.regions, other.regions, h, referenceGrey.size(),
                                    imageGrey.size(), match(ref, other, parameters.features.dRatio));

@@ -6,6 +6,12 @@
 
 namespace srs {
 
+/// Wall-clock milliseconds since `start`.
+[[nodiscard]] inline double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
 class StageTimer {
   public:
     explicit StageTimer(std::map<std::string, double>& out) : out_(out) {}

@@ -12,7 +12,7 @@ CalibratedDatabaseQuery queryDatabaseCalibrated(ReferenceDatabase& db, const Sce
                                                 const std::string& databaseName) {
     CalibratedDatabaseQuery out;
     DatabaseQuery& dq = out.query;
-    if (mode == SearchMode::Shortlist)
+    if (mode != SearchMode::Exhaustive)
         dq.notes.push_back(
             "decision.calibrated compares every reference: the shortlist is not used");
     dq.databaseScenes = db.sceneCount();

@@ -8,16 +8,13 @@
 #include "srs/error.hpp"
 #include "srs/features/surf.hpp"
 #include "srs/parallel_for.hpp"
+#include "srs/stage_timer.hpp"
 
 namespace srs {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 /// The Scene cells of `ids`, read and described by `threads` workers; a damaged
 /// scene gets no vector and a sentence in `skipped`.
@@ -100,7 +97,7 @@ ShortlistBuildReport buildShortlistIndex(ReferenceDatabase& db,
     const auto vectors = describeScenes(db, vocabulary, allIds, threads, report.skipped, progress);
     db.storeShortlistIndex(vocabulary, report.trainedOn, vectors);
     report.scenes = vectors.size();
-    report.milliseconds = msSince(start);
+    report.milliseconds = millisecondsSince(start);
     return report;
 }
 
@@ -200,14 +197,14 @@ DatabaseQuery queryDatabase(ReferenceDatabase& db, const SceneCell& test,
             q.notes.push_back(std::string("the shortlist index is not used: ") + e.what());
             q.search = "exhaustive (no usable shortlist index)";
         }
-        q.timing.indexMs = msSince(opened);
+        q.timing.indexMs = millisecondsSince(opened);
     }
 
     auto loadStart = Clock::now();
     if (searcher) {
         const auto t = Clock::now();
         q.shortlist = searcher->search(test, k);
-        q.timing.shortlistMs = msSince(t);
+        q.timing.shortlistMs = millisecondsSince(t);
         q.exhaustive = false;
         q.search = "shortlist: the " + std::to_string(q.shortlist.size()) + " of " +
                    std::to_string(q.databaseScenes) +
@@ -240,14 +237,14 @@ DatabaseQuery queryDatabase(ReferenceDatabase& db, const SceneCell& test,
             }
         }
     }
-    q.timing.loadMs = msSince(loadStart);
+    q.timing.loadMs = millisecondsSince(loadStart);
     q.result = queryScene(test, q.references, parameters, variant, seed, threads,
                           decision ? *decision : parameters.decision);
     if (!q.exhaustive)  // the decision's tables hold the shortlist: say so where they are shown
         q.result.trace.notes.push_back(q.search + "; Π_s, Δ_s and Ξ_s hold those rows only");
     q.timing.compareMs = q.result.compareMilliseconds;
     q.timing.decideMs = q.result.decideMilliseconds;
-    q.timing.totalMs = msSince(start);
+    q.timing.totalMs = millisecondsSince(start);
     return q;
 }
 

@@ -25,6 +25,7 @@
 #include "srs/scene/explanation.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/scene/scene_query.hpp"
+#include "srs/stage_timer.hpp"
 
 namespace srs {
 
@@ -86,9 +87,7 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
         out[i].cell = std::move(e.cell);
         out[i].bowDescriptors =
             e.keypoints1.channels[static_cast<std::size_t>(Channel::V)].descriptors;
-        out[i].ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
+        out[i].ms = millisecondsSince(start);
         const std::size_t now = ++finished;
         if (done && std::this_thread::get_id() == caller && now < scenes.size())
             done(now);
@@ -403,9 +402,7 @@ class RecognitionEvaluation {
                     subset.push_back(refs[r]);
             auto comparisons = compareWithReferences(enc[nRef_ + t].cell, all ? refs : subset,
                                                      matchParameters, everyChannel, k, 1);
-            const double ms =
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                    .count();
+            const double ms = millisecondsSince(start);
             for (auto& c : comparisons)
                 matched[i].perReference.push_back(std::move(c.matching));
             matched[i].msPerRef = which.empty() ? kNaN : ms / static_cast<double>(which.size());

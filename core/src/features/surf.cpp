@@ -11,14 +11,10 @@
 #include "fast_hessian.hpp"
 #include "srs/error.hpp"
 #include "srs/parallel_for.hpp"
+#include "srs/stage_timer.hpp"
 
 namespace srs {
 namespace {
-
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-        .count();
-}
 
 constexpr int kKeypointsPerTask = 64;
 

@@ -143,25 +143,30 @@ std::vector<CalibrationComparison> syntheticSamePlaceComparisons(
         if (!frames[r].f1.empty())
             for (int v = 0; v < views; ++v)
                 jobs.push_back({r, v});
+    std::vector<std::uint64_t> fingerprints(references.size(), 0);
+    for (const auto& job : jobs)
+        if (job.view == 0)
+            fingerprints[job.reference] = sceneFingerprint(references[job.reference]);
     std::vector<CalibrationComparison> out(jobs.size());
     Parameters single = parameters;
     single.features.threads = 1;  // one view per worker
     const Variant everyChannel;
     detail::parallelFor(jobs.size(), resolveThreadCount(threads), [&](std::size_t j) {
         const ReferenceScene& reference = references[jobs[j].reference];
-        const std::uint64_t fingerprint = sceneFingerprint(reference);
+        const std::uint64_t fingerprint = fingerprints[jobs[j].reference];
         const auto index = static_cast<std::size_t>(jobs[j].view);
+        // the view's own fingerprint: its id in the comparisons and its RANSAC seed
+        const std::uint64_t viewFingerprint = splitMix64(fingerprint ^ splitMix64(index + 1));
         try {
             const SyntheticView view = syntheticView(frames[jobs[j].reference], fingerprint, index);
             const SceneCell cell = encodeScene(view.capture, single).cell;
             const SceneComparison cmp =
-                compareScenes(cell, reference, parameters, everyChannel,
-                              splitMix64(fingerprint ^ splitMix64(index + 1)));
+                compareScenes(cell, reference, parameters, everyChannel, viewFingerprint);
             auto& x = out[j];
             x.test = reference.id + " (synthetic view " + std::to_string(index) + ": " +
                      view.recipe + ")";
             x.reference = reference.id;
-            x.testFingerprint = splitMix64(fingerprint + index + 1);
+            x.testFingerprint = viewFingerprint;
             x.referenceFingerprint = fingerprint;
             x.samePlace = x.synthetic = true;
             x.gc = cmp.row.gc;

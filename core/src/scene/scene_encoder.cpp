@@ -784,9 +784,7 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
                        e.proximityFlows[c], passA[c].correspondences, &passA[c].channels,
                        passA[c].warnings);
         }
-        taskMs[t] =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
+        taskMs[t] = millisecondsSince(start);
     });
     for (int f = 0; f < frameCount; ++f) {
         ChannelKeypoints& k = *frameKeypoints[static_cast<std::size_t>(f)];

@@ -20,7 +20,8 @@ struct CalibratedDatabaseQuery {
 
 /// The calibration is brought up to date (unchanged pairs reused) and stored back
 /// when `store`; a database that cannot be written is calibrated in memory, and
-/// query.notes says so, as it says that a shortlist asked for (`mode`) is not used.
+/// query.notes says so, as it says that the shortlist is not used (any `mode` but
+/// SearchMode::Exhaustive).
 /// Throws Error(BadInput) naming `databaseName` when no scene can be read.
 [[nodiscard]] CalibratedDatabaseQuery queryDatabaseCalibrated(
     ReferenceDatabase& db, const SceneCell& test, const Parameters& parameters,
