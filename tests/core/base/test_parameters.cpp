@@ -181,10 +181,10 @@ TEST(Parameters, SurfDepthProfile) {
     EXPECT_NE(srs::encodingHash(p), srs::encodingHash(defaults));
 }
 
-// The full-size dense-flow profile (the default between issue 20's first and second
-// stop, reproducing docs/depth.md's older figures) is the medium DIS preset's own
-// steps, a backward flow as fine as the forward one, and the 0.5 px and 2 px
-// tolerances; nothing else differs from the defaults.
+// The full-size dense-flow profile (docs/depth.md's figures with DIS medium's own
+// settings) is the medium DIS preset's own steps, a backward flow as fine as the
+// forward one, and the 0.5 px and 2 px tolerances; nothing else differs from the
+// defaults.
 TEST(Parameters, DenseFullDepthProfile) {
     const auto p = profile("dense_full_depth.json");
     EXPECT_EQ(p.depth.flowSource, srs::FlowSource::SurfAndDense);
