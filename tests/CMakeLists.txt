@@ -31,6 +31,14 @@ endfunction()
 srs_add_core_tests(base)
 srs_add_core_tests(decision)
 srs_add_core_tests(features)
+# The matcher's and SURF's AVX2 paths once more where the CPU also has AVX-512, which the
+# run above takes (cpu_features.hpp: SRS_NO_AVX512).
+if(TARGET test_core_features)
+  add_test(NAME features_without_avx512
+           COMMAND test_core_features --gtest_filter=DescriptorMatcher.*:SurfDescriptor.*)
+  set_tests_properties(features_without_avx512 PROPERTIES ENVIRONMENT SRS_NO_AVX512=1
+                       TIMEOUT 900 LABELS core)
+endif()
 srs_add_core_tests(saliency)
 srs_add_core_tests(depth opencv_features2d opencv_calib3d opencv_video srs_decision)
 srs_add_core_tests(scene srs_core)

@@ -1,8 +1,10 @@
 // Issue 15's speed targets, the thesis pipeline and the real-photo profile
 // (resources/params/real_photos.json, srs_cal) side by side in one run:
 //  - BM_EncodePair/<size>/<profile>: one sideways pair (Debian's aloeL/aloeR
-//    resized to 640x480 or 1600x1200), single-threaded (OpenCV's loops too);
-//    target <= 300 ms at any input size;
+//    resized to 640x480 or 1600x1200), single-threaded (OpenCV's loops too), as a
+//    database or an evaluation encodes it (the inspection maps left at the working
+//    size: encodeSceneCell); target <= 300 ms at any input size. The counters are the
+//    encoder's stages and tasks (ms);
 //  - BM_QueryPerReference/<size>/<profile>: a test scene against 8 references
 //    (opencv-doc photos and aloe, each resized to that size, single frames),
 //    single-threaded; the counter per_reference_ms; target <= 2 ms.
@@ -11,6 +13,7 @@
 // Run: build/release/tests/bench/bench_real_photos --benchmark_repetitions=5
 // --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+#include <map>
 
 #include <filesystem>
 #include <opencv2/core/utility.hpp>
@@ -60,13 +63,21 @@ void BM_EncodePair(benchmark::State& state) {
     const int openCvThreads = cv::getNumThreads();
     cv::setNumThreads(0);
     std::size_t salient = 0;
+    std::map<std::string, double> ms;  // the encoder's stages and tasks, where the time goes
+    srs::EncodingOptions cellOnly;     // what encodeSceneCell does, with the stage times
+    cellOnly.frameResolutionMaps = false;
     for (auto _ : state) {
-        const auto e = srs::encodeScene(c, p);
+        const auto e = srs::encodeScene(c, p, cellOnly);
         salient = e.cell.keypointCount();
+        for (const auto* times : {&e.timingMs, &e.taskMs})
+            for (const auto& [name, t] : *times)
+                ms[name] += t;
         benchmark::DoNotOptimize(e.cell.channels.data());
     }
     cv::setNumThreads(openCvThreads);
     state.counters["salient_surf"] = static_cast<double>(salient);
+    for (const auto& [name, t] : ms)
+        state.counters[name + "_ms"] = t / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_EncodePair)
     ->ArgNames({"size", "profile"})

@@ -119,7 +119,7 @@ EncodedDistractor encodeDistractor(const DistractorSources& sources, std::uint64
     d.source = view.source;
     const std::filesystem::path& file = sources.files[view.source];
     d.reference = {distractorName(seed, index), distractorPlace(file),
-                   encodeScene(d.capture, parameters).cell};
+                   encodeSceneCell(d.capture, parameters)};
     d.notes = "distractor " + std::to_string(index) + " of seed " + std::to_string(seed) + ": " +
               file.string() + ", " + view.recipe;
     return d;

@@ -12,7 +12,7 @@ NewScene encodeNewScene(const std::string& name, const std::string& place,
                         const EncodingOptions& options) {
     const SceneCapture capture =
         loadSceneCapture(frames, name, ImageLimits::from(parameters.image));
-    return newSceneOf(name, place, capture, encodeScene(capture, parameters, options).cell, tags,
+    return newSceneOf(name, place, capture, encodeSceneCell(capture, parameters, options), tags,
                       parameters);
 }
 

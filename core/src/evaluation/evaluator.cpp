@@ -68,7 +68,9 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
                                     const std::function<bool()>& stop) {
     std::vector<EncodedScene> out(scenes.size());
     Parameters single = parameters;
-    single.features.threads = 1;  // parallel over scenes instead
+    single.features.threads = 1;         // parallel over scenes instead
+    EncodingOptions cellOnly = options;  // the cell and f1's V descriptors are kept
+    cellOnly.frameResolutionMaps = false;
     std::atomic<std::size_t> finished{0};
     const auto caller = std::this_thread::get_id();  // progress is told from here only
     parallelFor(scenes.size(), threads, [&](std::size_t i) {
@@ -83,7 +85,7 @@ std::vector<EncodedScene> encodeAll(const std::vector<const ManifestScene*>& sce
         } catch (const Error& e) {
             throwBadInput("scene \"" + s.id + "\": " + e.what());
         }
-        auto e = encodeScene(capture, single, options);
+        auto e = encodeScene(capture, single, cellOnly);
         out[i].cell = std::move(e.cell);
         out[i].bowDescriptors =
             e.keypoints1.channels[static_cast<std::size_t>(Channel::V)].descriptors;

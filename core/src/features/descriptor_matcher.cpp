@@ -4,11 +4,16 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "cpu_features.hpp"
 #include "float_dot_products.hpp"
 #include "srs/error.hpp"
 
@@ -83,25 +88,71 @@ void accept(MatchResult& result, int i, const RowBest& row, double dRatio) {
     }
 }
 
+#if SRS_X86_DISPATCH
+// topTwo's per-lane pass with sixteen lanes: the lanes' 32 values, whose top two
+// counted with multiplicity are those of row[0, j) (any lane count gives the same two).
+// Returns j, the first value not covered.
+__attribute__((target("avx512f"))) int laneTopTwo512(const float* row, int n, float* lanes1,
+                                                     float* lanes2) {
+    const __m512 lowest = _mm512_set1_ps(-std::numeric_limits<float>::infinity());
+    __m512 max1 = lowest;
+    __m512 max2 = lowest;
+    int j = 0;
+    // The zero-masked forms (all lanes kept) of max and min: GCC 12 warns that the
+    // plain forms' undefined pass-through may be used uninitialised.
+    constexpr __mmask16 all = 0xFFFF;
+    for (; j + 16 <= n; j += 16) {
+        const __m512 v = _mm512_loadu_ps(row + j);
+        max2 = _mm512_maskz_max_ps(all, max2, _mm512_maskz_min_ps(all, max1, v));
+        max1 = _mm512_maskz_max_ps(all, max1, v);
+    }
+    _mm512_storeu_ps(lanes1, max1);
+    _mm512_storeu_ps(lanes2, max2);
+    return j;
+}
+
+// anyCandidate with AVX-512: two registers of sixteen.
+__attribute__((target("avx512f"))) bool anyCandidate512(const float* values, const float* floors,
+                                                        float rowFloor) {
+    const __m512 limit = _mm512_set1_ps(rowFloor);
+    const __m512 v0 = _mm512_loadu_ps(values);
+    const __m512 v1 = _mm512_loadu_ps(values + 16);
+    const __mmask16 hit = _mm512_cmp_ps_mask(v0, limit, _CMP_GE_OQ) |
+                          _mm512_cmp_ps_mask(v1, limit, _CMP_GE_OQ) |
+                          _mm512_cmp_ps_mask(v0, _mm512_loadu_ps(floors), _CMP_GE_OQ) |
+                          _mm512_cmp_ps_mask(v1, _mm512_loadu_ps(floors + 16), _CMP_GE_OQ);
+    return hit != 0;
+}
+#endif
+
 // The two largest values of row[0, n) counted with multiplicity (second ==
 // first when the maximum occurs twice; -inf when n == 1). SSE2 keeps a top
-// two per lane; the lanes' eight values are then merged.
+// two per lane (AVX-512: sixteen lanes); the lanes' values are then merged.
 void topTwo(const float* row, int n, float& first, float& second) {
     constexpr float lowest = -std::numeric_limits<float>::infinity();
-    float lane1[4] = {lowest, lowest, lowest, lowest};
-    float lane2[4] = {lowest, lowest, lowest, lowest};
+    std::array<float, 16> lane1;
+    std::array<float, 16> lane2;
+    lane1.fill(lowest);
+    lane2.fill(lowest);
     int j = 0;
-#if defined(__SSE2__)
-    __m128 max1 = _mm_set1_ps(lowest);
-    __m128 max2 = _mm_set1_ps(lowest);
-    for (; j + 4 <= n; j += 4) {
-        const __m128 v = _mm_loadu_ps(row + j);
-        max2 = _mm_max_ps(max2, _mm_min_ps(max1, v));
-        max1 = _mm_max_ps(max1, v);
-    }
-    _mm_storeu_ps(lane1, max1);
-    _mm_storeu_ps(lane2, max2);
+#if SRS_X86_DISPATCH
+    if (detail::cpuHasAvx512()) {
+        j = laneTopTwo512(row, n, lane1.data(), lane2.data());
+    } else
 #endif
+    {
+#if defined(__SSE2__)
+        __m128 max1 = _mm_set1_ps(lowest);
+        __m128 max2 = _mm_set1_ps(lowest);
+        for (; j + 4 <= n; j += 4) {
+            const __m128 v = _mm_loadu_ps(row + j);
+            max2 = _mm_max_ps(max2, _mm_min_ps(max1, v));
+            max1 = _mm_max_ps(max1, v);
+        }
+        _mm_storeu_ps(lane1.data(), max1);
+        _mm_storeu_ps(lane2.data(), max2);
+#endif
+    }
     first = lowest;
     second = lowest;
     const auto push = [&](float v) {
@@ -112,7 +163,7 @@ void topTwo(const float* row, int n, float& first, float& second) {
             second = v;
         }
     };
-    for (int k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < lane1.size(); ++k) {
         push(lane1[k]);
         push(lane2[k]);
     }
@@ -123,6 +174,10 @@ void topTwo(const float* row, int n, float& first, float& second) {
 
 // True when some value[k] >= rowFloor or value[k] >= floors[k], k < 32.
 bool anyCandidate(const float* values, const float* floors, float rowFloor) {
+#if SRS_X86_DISPATCH
+    if (detail::cpuHasAvx512())
+        return anyCandidate512(values, floors, rowFloor);
+#endif
 #if defined(__SSE2__)
     const __m128 limit = _mm_set1_ps(rowFloor);
     __m128 hit = _mm_setzero_ps();

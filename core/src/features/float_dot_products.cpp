@@ -69,6 +69,50 @@ __attribute__((target("avx2,fma"))) void computeAvx2(const float* a, int rows, i
         }
     }
 }
+
+// The same panels with AVX-512: a panel's 16 columns are one register, so eight rows
+// take eight accumulators and one load of the panel per k (the row values are
+// broadcast from memory).
+template <int kRows>
+__attribute__((target("avx512f"))) inline void panelKernel512(const float* a, int dims,
+                                                              const float* panel, float* out,
+                                                              int outStride, int columns) {
+    __m512 acc[kRows];  // NOLINT(*-avoid-c-arrays): std::array drops the vector alignment
+    for (auto& v : acc) {
+        v = _mm512_setzero_ps();
+    }
+    for (int k = 0; k < dims; ++k) {
+        const __m512 b = _mm512_load_ps(panel + static_cast<std::ptrdiff_t>(k) * kPanel);
+        for (int r = 0; r < kRows; ++r) {
+            const __m512 x = _mm512_set1_ps(a[static_cast<std::ptrdiff_t>(r) * dims + k]);
+            acc[r] = _mm512_fmadd_ps(x, b, acc[r]);
+        }
+    }
+    const auto mask = static_cast<__mmask16>((1U << columns) - 1U);
+    for (int r = 0; r < kRows; ++r) {
+        _mm512_mask_storeu_ps(out + static_cast<std::ptrdiff_t>(r) * outStride, mask, acc[r]);
+    }
+}
+
+__attribute__((target("avx512f"))) void computeAvx512(const float* a, int rows, int dims,
+                                                      const float* panels, int n2, float* out) {
+    constexpr int kRows = 8;
+    const int panelCount = (n2 + kPanel - 1) / kPanel;
+    for (int p = 0; p < panelCount; ++p) {
+        const float* panel = panels + static_cast<std::ptrdiff_t>(p) * dims * kPanel;
+        const int columns = std::min(kPanel, n2 - p * kPanel);
+        float* outColumn = out + static_cast<std::ptrdiff_t>(p) * kPanel;
+        int r = 0;
+        for (; r + kRows <= rows; r += kRows) {
+            panelKernel512<kRows>(a + static_cast<std::ptrdiff_t>(r) * dims, dims, panel,
+                                  outColumn + static_cast<std::ptrdiff_t>(r) * n2, n2, columns);
+        }
+        for (; r < rows; ++r) {
+            panelKernel512<1>(a + static_cast<std::ptrdiff_t>(r) * dims, dims, panel,
+                              outColumn + static_cast<std::ptrdiff_t>(r) * n2, n2, columns);
+        }
+    }
+}
 #endif
 
 }  // namespace
@@ -78,8 +122,9 @@ FloatDotProducts::FloatDotProducts(const float* b, int n2, int dims) : b_(b), n2
         return;
     }
     const int panelCount = (n2 + kPanel - 1) / kPanel;
-    // 8 spare floats: the panels start at the first 32-byte boundary.
-    panels_.assign(static_cast<std::size_t>(panelCount) * dims * kPanel + 8, 0.0F);
+    // 16 spare floats: the panels start at the first 64-byte boundary (one AVX-512
+    // register per panel row).
+    panels_.assign(static_cast<std::size_t>(panelCount) * dims * kPanel + 16, 0.0F);
     float* panels = panels_.data() + offset();
     for (int j = 0; j < n2; ++j) {
         const int p = j / kPanel;
@@ -93,7 +138,7 @@ FloatDotProducts::FloatDotProducts(const float* b, int n2, int dims) : b_(b), n2
 
 std::size_t FloatDotProducts::offset() const noexcept {
     const auto address = reinterpret_cast<std::uintptr_t>(panels_.data());
-    return ((32 - address % 32) % 32) / sizeof(float);
+    return ((64 - address % 64) % 64) / sizeof(float);
 }
 
 void FloatDotProducts::compute(const float* a, int rows, float* out) const {
@@ -102,6 +147,10 @@ void FloatDotProducts::compute(const float* a, int rows, float* out) const {
     }
 #if SRS_X86_DISPATCH
     if (!panels_.empty()) {
+        if (cpuHasAvx512()) {
+            computeAvx512(a, rows, dims_, panels_.data() + offset(), n2_, out);
+            return;
+        }
         computeAvx2(a, rows, dims_, panels_.data() + offset(), n2_, out);
         return;
     }

@@ -5,7 +5,8 @@
 // of the float operations (and whether they are fused) cannot change a match.
 // Eigen's product is compiled for the baseline target (SSE2 on Debian's
 // amd64); where the CPU has AVX2 and FMA, a kernel for them is chosen at run
-// time instead, about twice as fast (docs/features.md).
+// time instead, about twice as fast, and an AVX-512 one where the CPU has
+// that (docs/features.md).
 #include <cstddef>
 #include <vector>
 
@@ -24,7 +25,7 @@ class FloatDotProducts {
     [[nodiscard]] bool usesAvx2() const noexcept { return !panels_.empty(); }
 
   private:
-    [[nodiscard]] std::size_t offset() const noexcept;  // first 32-byte aligned float
+    [[nodiscard]] std::size_t offset() const noexcept;  // first 64-byte aligned float
 
     const float* b_;
     int n2_;

@@ -11,6 +11,7 @@
 #endif
 
 #include "srs/features/surf.hpp"
+#include "surf_descriptor_avx2.hpp"
 
 namespace srs {
 namespace {
@@ -205,38 +206,46 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     struct Vote {
         double key, dx, dy, norm;
     };
-    // Ordered by (key, sample order): a bucket pass stable in sample order,
-    // then an insertion sort inside each bucket (stable too), so equal keys
-    // keep their sample order -- the same total order a comparison sort with
-    // the sample index as tie-break gives, at a fraction of its cost.
+    // Ordered by (key, sample order): a bucket pass stable in sample order, then
+    // an insertion sort of the whole sequence on the key alone (stable too). It
+    // never moves a vote past another bucket's, since the bucket floor(64 key) is
+    // monotone in the key, so it only orders each bucket. Equal keys keep their
+    // sample order -- the same total order a comparison sort with the sample index
+    // as tie-break gives, at a fraction of its cost. The sort moves one-byte vote
+    // indices; the votes are copied once, in order.
     constexpr int kBuckets = 256;  // 64 per quadrant of the diamond angle
     std::array<std::uint8_t, kMaxVotes> bucketOf;
-    std::array<int, kBuckets + 1> start{};
+    std::array<int, kBuckets> start{};  // first the counts, then the first position
     for (std::size_t k = 0; k < n; ++k) {
         bucketOf[k] =
             static_cast<std::uint8_t>(std::min(kBuckets - 1, static_cast<int>(key[k] * 64.0)));
-        ++start[bucketOf[k] + 1];
+        ++start[bucketOf[k]];
     }
-    for (int b = 0; b < kBuckets; ++b) {
-        start[b + 1] += start[b];
+    int position = 0;  // the running sum in a register, not through memory
+    for (int& s : start) {
+        const int count = s;
+        s = position;
+        position += count;
+    }
+    static_assert(kMaxVotes <= 256, "vote indices are one byte");
+    std::array<std::uint8_t, kMaxVotes> order;
+    for (std::size_t k = 0; k < n; ++k) {
+        order[static_cast<std::size_t>(start[bucketOf[k]]++)] = static_cast<std::uint8_t>(k);
+    }
+    for (std::size_t p = 1; p < n; ++p) {
+        const std::uint8_t v = order[p];
+        std::size_t m = p;
+        for (; m > 0 && key[order[m - 1]] > key[v]; --m) {
+            order[m] = order[m - 1];
+        }
+        order[m] = v;
     }
     // Sorted votes, then the same votes again (index k >= n is vote k - n
     // turned by 2π) so that the window can run past the end without a test.
     std::array<Vote, 2 * kMaxVotes> votes;
-    std::array<int, kBuckets> fill{};
-    for (std::size_t k = 0; k < n; ++k) {
-        const int b = bucketOf[k];
-        votes[static_cast<std::size_t>(start[b] + fill[b]++)] = {key[k], vx[k], vy[k], norm[k]};
-    }
-    for (int b = 0; b < kBuckets; ++b) {
-        for (int k = start[b] + 1; k < start[b + 1]; ++k) {
-            const Vote v = votes[static_cast<std::size_t>(k)];
-            int m = k;
-            for (; m > start[b] && votes[static_cast<std::size_t>(m - 1)].key > v.key; --m) {
-                votes[static_cast<std::size_t>(m)] = votes[static_cast<std::size_t>(m - 1)];
-            }
-            votes[static_cast<std::size_t>(m)] = v;
-        }
+    for (std::size_t p = 0; p < n; ++p) {
+        const std::size_t k = order[p];
+        votes[p] = {key[k], vx[k], vy[k], norm[k]};
     }
     std::copy(votes.begin(), votes.begin() + static_cast<std::ptrdiff_t>(n),
               votes.begin() + static_cast<std::ptrdiff_t>(n));
@@ -287,25 +296,16 @@ float surfOrientation(const IntegralImage& integral, float x, float y, float sca
     return result >= static_cast<float>(kTwoPi) ? 0.0F : result;
 }
 
-std::array<float, kSurfDescriptorSize> surfDescriptor(const IntegralImage& integral, float x,
-                                                      float y, float scale,
-                                                      float orientation) noexcept {
+namespace {
+
+// The descriptor's sub-region sums, one sample at a time: per sub-region its
+// 5 x 5 samples in row order, the same additions in the same order as one
+// pass over the 20 x 20 samples in row order.
+void scalarDescriptorSums(const IntegralImage& integral, float x, float y, double cosT, double sinT,
+                          int half, const std::array<double, kDescriptorSamples>& tCos,
+                          const std::array<double, kDescriptorSamples>& tSin,
+                          std::array<double, kSurfDescriptorSize>& sums) noexcept {
     const auto& weights = descriptorWeights();
-    const double cosT = std::cos(static_cast<double>(orientation));
-    const double sinT = std::sin(static_cast<double>(orientation));
-    const int half = std::max(1, roundToInt(scale));  // wavelet side 2s
-    // Sample (i, j) sits at (x + u cosθ - v sinθ, y + u sinθ + v cosθ) with
-    // u = (i - 9.5) s, v = (j - 9.5) s: the products once per row and column.
-    std::array<double, kDescriptorSamples> tCos{};
-    std::array<double, kDescriptorSamples> tSin{};
-    for (int k = 0; k < kDescriptorSamples; ++k) {
-        const double t = (k - 9.5) * scale;
-        tCos[k] = t * cosT;
-        tSin[k] = t * sinT;
-    }
-    // Per sub-region, its 5 x 5 samples in row order: the same additions, in
-    // the same order, as one pass over the 20 x 20 samples in row order.
-    std::array<double, kSurfDescriptorSize> sums{};
     for (int cellRow = 0; cellRow < 4; ++cellRow) {
         for (int cellCol = 0; cellCol < 4; ++cellCol) {
             double su = 0.0, sv = 0.0, au = 0.0, av = 0.0;
@@ -331,6 +331,11 @@ std::array<float, kSurfDescriptorSize> surfDescriptor(const IntegralImage& integ
             sums[cell * 4 + 3] = av;
         }
     }
+}
+
+// The sums scaled to unit length; all zeros if they are all zero.
+std::array<float, kSurfDescriptorSize> unitDescriptor(
+    const std::array<double, kSurfDescriptorSize>& sums) noexcept {
     double norm = 0.0;
     for (const double s : sums) {
         norm += s * s;
@@ -343,6 +348,59 @@ std::array<float, kSurfDescriptorSize> surfDescriptor(const IntegralImage& integ
         }
     }
     return descriptor;
+}
+
+}  // namespace
+
+namespace {
+
+/// The descriptor's per-axis sample offsets: sample (i, j) sits at
+/// (x + u cosθ - v sinθ, y + u sinθ + v cosθ) with u = (i - 9.5) s, v = (j - 9.5) s,
+/// the products once per row and column.
+struct DescriptorFrame {
+    double cosT = 0.0;
+    double sinT = 0.0;
+    int half = 1;  // wavelet side 2s
+    std::array<double, kDescriptorSamples> tCos{};
+    std::array<double, kDescriptorSamples> tSin{};
+};
+DescriptorFrame descriptorFrame(float scale, float orientation) noexcept {
+    DescriptorFrame f;
+    f.cosT = std::cos(static_cast<double>(orientation));
+    f.sinT = std::sin(static_cast<double>(orientation));
+    f.half = std::max(1, roundToInt(scale));
+    for (int k = 0; k < kDescriptorSamples; ++k) {
+        const double t = (k - 9.5) * scale;
+        f.tCos[k] = t * f.cosT;
+        f.tSin[k] = t * f.sinT;
+    }
+    return f;
+}
+
+}  // namespace
+
+std::array<float, kSurfDescriptorSize> detail::surfDescriptorBaseline(const IntegralImage& integral,
+                                                                      float x, float y, float scale,
+                                                                      float orientation) noexcept {
+    const DescriptorFrame f = descriptorFrame(scale, orientation);
+    std::array<double, kSurfDescriptorSize> sums{};
+    scalarDescriptorSums(integral, x, y, f.cosT, f.sinT, f.half, f.tCos, f.tSin, sums);
+    return unitDescriptor(sums);
+}
+
+std::array<float, kSurfDescriptorSize> surfDescriptor(const IntegralImage& integral, float x,
+                                                      float y, float scale,
+                                                      float orientation) noexcept {
+#if SRS_X86_DISPATCH
+    const DescriptorFrame f = descriptorFrame(scale, orientation);
+    if (detail::cpuHasAvx2() && f.half <= detail::kAvx2MaxHaarHalf) {
+        std::array<double, kSurfDescriptorSize> sums{};
+        detail::surfDescriptorSumsAvx2(integral, x, y, f.cosT, f.sinT, f.half, f.tCos, f.tSin,
+                                       descriptorWeights().data(), sums);
+        return unitDescriptor(sums);
+    }
+#endif
+    return detail::surfDescriptorBaseline(integral, x, y, scale, orientation);
 }
 
 }  // namespace srs

@@ -159,7 +159,7 @@ std::vector<CalibrationComparison> syntheticSamePlaceComparisons(
         const std::uint64_t viewFingerprint = splitMix64(fingerprint ^ splitMix64(index + 1));
         try {
             const SyntheticView view = syntheticView(frames[jobs[j].reference], fingerprint, index);
-            const SceneCell cell = encodeScene(view.capture, single).cell;
+            const SceneCell cell = encodeSceneCell(view.capture, single);
             const SceneComparison cmp =
                 compareScenes(cell, reference, parameters, everyChannel, viewFingerprint);
             auto& x = out[j];

@@ -464,8 +464,8 @@ float toOriginal(float v, double scale) {
 }
 
 /// Everything drawn over f1 or f2 goes back to the original frame's pixels:
-/// keypoints, correspondences, ROIs, L_m and the frame-resolution maps.
-void mapToOriginalPixels(SceneEncoding& e, cv::Size original) {
+/// keypoints, correspondences, ROIs, L_m and (`maps`) the frame-resolution maps.
+void mapToOriginalPixels(SceneEncoding& e, cv::Size original, bool maps) {
     const double sx = static_cast<double>(original.width) / e.workingSize.width;
     const double sy = static_cast<double>(original.height) / e.workingSize.height;
     const double ss = std::sqrt(sx * sy);
@@ -491,7 +491,7 @@ void mapToOriginalPixels(SceneEncoding& e, cv::Size original) {
             mapKeypoint(kp);
     e.cell.frameSize = original;
     auto resized = [&](cv::Mat& m, int interpolation) {
-        if (!m.empty() && m.size() == e.workingSize)
+        if (maps && !m.empty() && m.size() == e.workingSize)
             cv::resize(cv::Mat(m), m, original, 0, 0, interpolation);
     };
     for (auto& roi : e.rois.rois) {
@@ -508,7 +508,8 @@ void mapToOriginalPixels(SceneEncoding& e, cv::Size original) {
     resized(e.rois.perimeters, cv::INTER_NEAREST);
     resized(e.saliency.saliencyFrame, cv::INTER_LINEAR);
     resized(e.saliency.depthWeightedFrame, cv::INTER_LINEAR);
-    e.saliency.frameSize = original;
+    if (maps)
+        e.saliency.frameSize = original;
     for (auto* depth : {&e.depth, &e.proximityDepth})
         if (depth->has_value()) {
             resized((*depth)->denseProximity, cv::INTER_LINEAR);
@@ -916,13 +917,19 @@ SceneEncoding encodeScene(const SceneCapture& input, const Parameters& parameter
     fillSceneMatrices(e, salient, hasDepth, fp.descriptorStorage);
     timer.lap("scene_matrix");
     if (e.workingSize != originalSize) {
-        mapToOriginalPixels(e, originalSize);
+        mapToOriginalPixels(e, originalSize, options.frameResolutionMaps);
         timer.lap("to_original_pixels");
     }
     if (cell.keypointCount() == 0)
         e.warnings.push_back("the Scene cell has no keypoints");
     cell.warnings = e.warnings;
     return e;
+}
+
+SceneCell encodeSceneCell(const SceneCapture& capture, const Parameters& parameters,
+                          EncodingOptions options) {
+    options.frameResolutionMaps = false;
+    return encodeScene(capture, parameters, options).cell;
 }
 
 }  // namespace srs

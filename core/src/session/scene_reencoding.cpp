@@ -22,7 +22,7 @@ ReencodeResult SceneReencoder::run(const std::vector<ReencodeSource>& sources,
         }
         const SceneCapture capture =
             loadSceneCapture(s.frames, database_ + ": scene \"" + s.name + "\"", limits);
-        out.cells.push_back(encodeScene(capture, parameters_).cell);
+        out.cells.push_back(encodeSceneCell(capture, parameters_));
         out.ids.push_back(s.id);
     }
     if (step)

@@ -31,7 +31,7 @@ std::shared_ptr<StepperEncodings> StepperEncoder::run(
             const SceneCapture capture =
                 loadSceneCapture(r.frames, database_ + ": scene \"" + r.scene.id + "\"", limits);
             out->references.push_back(
-                {r.scene.id, r.scene.place, encodeScene(capture, parameters_, options).cell});
+                {r.scene.id, r.scene.place, encodeSceneCell(capture, parameters_, options)});
         }
     }
     for (const auto& t : manifest.tests) {
@@ -39,7 +39,7 @@ std::shared_ptr<StepperEncodings> StepperEncoder::run(
             return nullptr;
         try {
             const SceneCapture capture = loadSceneCapture(t.frames, t.id, limits);
-            out->tests.emplace_back(encodeScene(capture, parameters_, options).cell);
+            out->tests.emplace_back(encodeSceneCell(capture, parameters_, options));
             out->errors.emplace_back();
         } catch (const std::exception& e) {
             out->tests.emplace_back(std::nullopt);

@@ -215,10 +215,15 @@ TEST(SurfDescriptor, EqualsThePlainDefinitionBitForBit) {
         const auto y = static_cast<float>(rng.uniform(0.0, 240.0));
         const auto scale = static_cast<float>(rng.uniform(1.2, 8.0));
         const auto orientation = static_cast<float>(rng.uniform(0.0, 2 * std::numbers::pi));
+        // surfDescriptor takes the AVX2 path where the CPU has it; the baseline is the
+        // one-sample-at-a-time loop. Both must be the definition, bit for bit.
         const auto ours = surfDescriptor(integral, x, y, scale, orientation);
+        const auto baseline = detail::surfDescriptorBaseline(integral, x, y, scale, orientation);
         const auto reference = referenceDescriptor(integral, x, y, scale, orientation);
         ASSERT_EQ(std::memcmp(ours.data(), reference.data(), sizeof(float) * 64), 0)
             << "keypoint " << k << " at (" << x << ", " << y << "), s " << scale;
+        ASSERT_EQ(std::memcmp(baseline.data(), reference.data(), sizeof(float) * 64), 0)
+            << "baseline, keypoint " << k << " at (" << x << ", " << y << "), s " << scale;
         const double reach = 9.5 * std::sqrt(2.0) * scale + scale + 2;
         clipped += x < reach || y < reach || x > 320 - reach || y > 240 - reach;
     }

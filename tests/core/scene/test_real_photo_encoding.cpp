@@ -85,6 +85,33 @@ TEST(WorkingResolution, KeypointsAreMappedBackToTheOriginalPixelsExactly) {
     EXPECT_TRUE(srs::identical(back, viaWorking.cell));
 }
 
+// A caller that keeps only the cell (a database, an evaluation) skips resizing the
+// inspection maps back to the original frame: the cell must be the same, byte for byte,
+// and the maps stay at the working size.
+TEST(WorkingResolution, TheCellAloneIsTheSameWithoutFrameSizedMaps) {
+    const srs::SceneCapture graf = sample("graf1.png");
+    if (graf.f1.empty())
+        GTEST_SKIP() << "graf1.png not installed (opencv-doc)";
+    const srs::SceneCapture doubled =
+        resized(graf, {graf.f1.cols * 2, graf.f1.rows * 2}, cv::INTER_LINEAR);
+    srs::Parameters p;
+    p.features.threads = 1;
+    p.features.workingLongSide = std::max(graf.f1.cols, graf.f1.rows);
+    const srs::SceneEncoding full = srs::encodeScene(doubled, p);
+    srs::EncodingOptions mapsAtWorkingSize;
+    mapsAtWorkingSize.frameResolutionMaps = false;
+    const srs::SceneEncoding lean = srs::encodeScene(doubled, p, mapsAtWorkingSize);
+    const srs::SceneCell cell = srs::encodeSceneCell(doubled, p);
+    ASSERT_GT(full.cell.keypointCount(), 50u);
+    EXPECT_EQ(srs::serialiseSceneCell(cell), srs::serialiseSceneCell(full.cell));
+    EXPECT_EQ(srs::serialiseSceneCell(lean.cell), srs::serialiseSceneCell(full.cell));
+    EXPECT_EQ(full.rois.labels.size(), doubled.f1.size());
+    EXPECT_EQ(full.saliency.saliencyFrame.size(), doubled.f1.size());
+    EXPECT_EQ(lean.rois.labels.size(), graf.f1.size());
+    EXPECT_EQ(lean.saliency.saliencyFrame.size(), graf.f1.size());
+    EXPECT_EQ(lean.saliency.frameSize, graf.f1.size());
+}
+
 TEST(WorkingResolution, ZeroIsTheThesisEncodingBitForBit) {
     const srs::SceneCapture box = sample("box.png");
     if (box.f1.empty())

@@ -96,6 +96,14 @@ struct HaarResponse {
                                                                     float x, float y, float scale,
                                                                     float orientation) noexcept;
 
+namespace detail {
+/// surfDescriptor one sample at a time, for the baseline target. Where the CPU has AVX2,
+/// surfDescriptor takes four samples at a time instead (surf_descriptor_avx2.cpp) and must
+/// give this result bit for bit; the tests compare both with a plain reference.
+[[nodiscard]] std::array<float, kSurfDescriptorSize> surfDescriptorBaseline(
+    const IntegralImage& integral, float x, float y, float scale, float orientation) noexcept;
+}  // namespace detail
+
 /// Number of worker threads `params.threads` asks for (0: all hardware threads).
 [[nodiscard]] int resolveThreadCount(int requested) noexcept;
 

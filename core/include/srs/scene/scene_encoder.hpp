@@ -66,6 +66,12 @@ struct EncodingOptions {
     bool useRoi = true;          ///< false (no_roi): keypoints over the whole frame
     bool useDepthWeight = true;  ///< false (no_depth_weight): S_dm = S_m
     std::uint64_t seed = 0;      ///< seeds the f1→f2 RANSAC
+    /// With a working resolution (features.working_long_side): true, the inspection maps
+    /// (S_m and S_dm at frame size, the ROI label, filled and perimeter images, the
+    /// proximity maps) are resized back to the original frame, as everything else is;
+    /// false, they stay at SceneEncoding::workingSize, for a caller that keeps only the
+    /// cell (encodeSceneCell). The cell is the same either way.
+    bool frameResolutionMaps = true;
 
     [[nodiscard]] static EncodingOptions fromVariant(const Variant& v, std::uint64_t seed = 0);
 };
@@ -149,5 +155,11 @@ inline constexpr int kWholeFrameBudgetFactor = 4;
 /// different sizes). Deterministic for the parameters and options.seed.
 [[nodiscard]] SceneEncoding encodeScene(const SceneCapture& capture, const Parameters& parameters,
                                         const EncodingOptions& options = {});
+
+/// encodeScene for a caller that keeps only M_s (a database, an evaluation, a calibration):
+/// the same cell, without resizing the inspection maps back to the original frame
+/// (EncodingOptions::frameResolutionMaps false; docs/real_photos.md has the time it saves).
+[[nodiscard]] SceneCell encodeSceneCell(const SceneCapture& capture, const Parameters& parameters,
+                                        EncodingOptions options = {});
 
 }  // namespace srs
