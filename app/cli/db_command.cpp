@@ -298,14 +298,24 @@ void show(const DbOptions& o) {
     std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
 }
 
-/// srs db calibrate: the decision's floors from the database's cross-place comparisons.
+/// srs db calibrate: the decision's floors from the database's cross-place comparisons, and
+/// (decision.calibration_synthetic_views) synthetic same-place views of its references.
 void calibrate(const DbOptions& o) {
     Parameters parameters = parametersFromOption(o.params);
     auto d = ReferenceDatabase::open(o.db);
     const auto references = loadReferences(d);
     std::vector<std::string> notes;
-    const CalibratedDecision decision = calibratedDecision(
-        parameters.decision, databaseCalibration(d, references, parameters, true, 0, &notes));
+    std::optional<ProgressLine> line;  // the synthetic views, when there are new ones
+    const auto progress = [&line](std::size_t done, std::size_t total) {
+        if (!line)
+            line.emplace("srs db calibrate: synthetic same-place views", total);
+        line->update(done);
+    };
+    DecisionCalibration calibration =
+        databaseCalibration(d, references, parameters, true, 0, &notes, true, progress);
+    line.reset();
+    const CalibratedDecision decision =
+        calibratedDecision(parameters.decision, std::move(calibration));
     const DecisionCalibration& c = decision.calibration;
     for (const auto& n : notes)
         std::cerr << "srs db calibrate: " << n << '\n';
@@ -317,7 +327,8 @@ void calibrate(const DbOptions& o) {
             return;
     }
     std::cout << c.comparisons.size() << " comparisons (" << c.crossPlace << " cross-place, "
-              << c.samePlace << " same-place; " << c.reused << " reused)\n";
+              << c.samePlace << " same-place, " << c.synthetic << " with synthetic views; "
+              << c.reused << " reused)\n";
     for (const auto& n : decision.notes)  // as the query with these parameters says them
         std::cout << n << '\n';
 }
@@ -423,7 +434,9 @@ void setupDbTools(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
     auto* calibrateCmd = db->add_subcommand(
         "calibrate",
         "Calibrate the decision's floors (t_%, D_min, D*_min) on the database's own "
-        "cross-place comparisons and store the calibration (docs/real_photos.md).");
+        "cross-place comparisons and store the calibration, with "
+        "decision.calibration_synthetic_views synthetic same-place views of its references "
+        "made from their frames (docs/real_photos.md).");
     dbArg(calibrateCmd);
     calibrateCmd->add_option("--params", o->params, "parameters JSON (its decision.* rate)");
     addJsonOption(calibrateCmd, o->calibrateJson, "the calibration");

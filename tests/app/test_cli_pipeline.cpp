@@ -447,7 +447,12 @@ class CliPipelineTest : public QObject {
         const auto cal = srs({QStringLiteral("db"), QStringLiteral("calibrate"), calDb,
                               QStringLiteral("--params"), profile});
         QCOMPARE(cal.exitCode, 0);
-        QVERIFY(cal.out.contains("6 comparisons (6 cross-place, 0 same-place; 0 reused)"));
+        // 3 references of 3 places: 6 cross-place comparisons; real_photos.json asks for 2
+        // synthetic views of each, made from the frames the database names
+        QVERIFY2(cal.out.contains("12 comparisons (6 cross-place, 0 same-place, 6 with synthetic "
+                                  "views; 0 reused)"),
+                 cal.out.constData());
+        QVERIFY(cal.out.contains("synthetic same-place views of its references"));
         const auto calq = srs({QStringLiteral("query"), calDb, sample("graf3.png"),
                                QStringLiteral("--params"), profile, QStringLiteral("--json")});
         QCOMPARE(calq.exitCode, 0);
@@ -461,7 +466,7 @@ class CliPipelineTest : public QObject {
                      .toObject()
                      .value(QStringLiteral("reused"))
                      .toInt(),
-                 6);
+                 12);  // the query makes no views: it keeps the stored ones
         QCOMPARE(c.value(QStringLiteral("match")).toString(), QStringLiteral("graf1.png"));
     }
 

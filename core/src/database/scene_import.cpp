@@ -68,36 +68,3 @@ std::vector<ReferenceScene> loadReferences(const ReferenceDatabase& db,
 }
 
 }  // namespace srs
-
-namespace srs {
-
-DecisionCalibration databaseCalibration(ReferenceDatabase& db,
-                                        const std::vector<ReferenceScene>& references,
-                                        const Parameters& parameters, bool store, int threads,
-                                        std::vector<std::string>* notes) {
-    const std::uint64_t hash = calibrationHash(parameters);
-    std::optional<DecisionCalibration> previous;
-    if (const auto json = db.calibration(hash)) {
-        try {
-            previous = calibrationFromJson(*json, db.path().string());
-        } catch (const Error& e) {
-            if (notes)
-                notes->push_back(std::string("the stored calibration was unreadable and is "
-                                             "recomputed: ") +
-                                 e.what());
-        }
-    }
-    DecisionCalibration c =
-        calibrateDecision(references, parameters, threads, previous ? &*previous : nullptr);
-    const bool changed = !previous || c.reused != c.comparisons.size() ||
-                         previous->comparisons.size() != c.comparisons.size();
-    if (store && changed)
-        db.storeCalibration(hash, calibrationToJson(c));
-    if (notes && previous && changed)
-        notes->push_back("the calibration was brought up to date: " +
-                         std::to_string(c.comparisons.size() - c.reused) + " new comparisons, " +
-                         std::to_string(c.reused) + " reused");
-    return c;
-}
-
-}  // namespace srs

@@ -1,10 +1,12 @@
 #include "srs/scene/decision_calibration.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <thread>
 
 #include "fnv1a.hpp"
 #include "srs/error.hpp"
@@ -131,9 +133,14 @@ void setCalibratedFloors(DecisionCalibration& c, double rate, std::size_t minimu
         c.syntheticAtOrAboveDMin += g >= c.dMin ? 1 : 0;
 }
 
+std::uint64_t syntheticViewFingerprint(std::uint64_t referenceFingerprint, std::size_t index) {
+    return splitMix64(referenceFingerprint ^ splitMix64(index + 1));
+}
+
 std::vector<CalibrationComparison> syntheticSamePlaceComparisons(
     const std::vector<ReferenceScene>& references, const std::vector<SceneCapture>& frames,
-    const Parameters& parameters, int views, int threads) {
+    const Parameters& parameters, int views, int threads,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
     struct Job {
         std::size_t reference;
         int view;
@@ -151,12 +158,14 @@ std::vector<CalibrationComparison> syntheticSamePlaceComparisons(
     Parameters single = parameters;
     single.features.threads = 1;  // one view per worker
     const Variant everyChannel;
+    std::atomic<std::size_t> finished{0};
+    const auto caller = std::this_thread::get_id();  // progress is told from here only
     detail::parallelFor(jobs.size(), resolveThreadCount(threads), [&](std::size_t j) {
         const ReferenceScene& reference = references[jobs[j].reference];
         const std::uint64_t fingerprint = fingerprints[jobs[j].reference];
         const auto index = static_cast<std::size_t>(jobs[j].view);
         // the view's own fingerprint: its id in the comparisons and its RANSAC seed
-        const std::uint64_t viewFingerprint = splitMix64(fingerprint ^ splitMix64(index + 1));
+        const std::uint64_t viewFingerprint = syntheticViewFingerprint(fingerprint, index);
         try {
             const SyntheticView view = syntheticView(frames[jobs[j].reference], fingerprint, index);
             const SceneCell cell = encodeSceneCell(view.capture, single);
@@ -175,7 +184,12 @@ std::vector<CalibrationComparison> syntheticSamePlaceComparisons(
             throw Error(e.kind(), "calibration: synthetic view " + std::to_string(index) +
                                       " of \"" + reference.id + "\": " + e.what());
         }
+        const std::size_t now = ++finished;
+        if (progress && std::this_thread::get_id() == caller)
+            progress(now, jobs.size());
     });
+    if (progress && !jobs.empty())
+        progress(jobs.size(), jobs.size());
     return out;
 }
 

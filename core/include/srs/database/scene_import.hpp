@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "srs/database/database_calibration.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/parameters.hpp"
 #include "srs/scene/decision_calibration.hpp"
@@ -37,15 +38,5 @@ namespace srs {
 [[nodiscard]] std::vector<ReferenceScene> loadReferences(
     const ReferenceDatabase& db, std::vector<std::string>* skipped = nullptr,
     std::vector<std::int64_t>* ids = nullptr);
-
-/// The database's decision calibration for `parameters`: the stored one, brought
-/// up to date (comparisons of unchanged scenes reused, new scenes compared) and
-/// stored again when it changed and `store` is set. A stored calibration that
-/// cannot be read is recomputed (named in `notes` if given).
-[[nodiscard]] DecisionCalibration databaseCalibration(ReferenceDatabase& db,
-                                                      const std::vector<ReferenceScene>& references,
-                                                      const Parameters& parameters, bool store,
-                                                      int threads = 0,
-                                                      std::vector<std::string>* notes = nullptr);
 
 }  // namespace srs

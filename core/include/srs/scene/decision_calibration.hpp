@@ -82,9 +82,16 @@ struct DecisionCalibration {
 /// `parameters` and compared, as tests, with it. They are marked samePlace and
 /// synthetic. They never move the floors (those come from the cross-place
 /// comparisons); they say how many revisits a floor would let through.
+/// `progress(done, total)` is told from the calling thread, after each of its views.
 [[nodiscard]] std::vector<CalibrationComparison> syntheticSamePlaceComparisons(
     const std::vector<ReferenceScene>& references, const std::vector<SceneCapture>& frames,
-    const Parameters& parameters, int views, int threads = 0);
+    const Parameters& parameters, int views, int threads = 0,
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The fingerprint of synthetic view `index` of the reference whose fingerprint is
+/// `referenceFingerprint`: its test fingerprint in the comparisons and its RANSAC seed.
+[[nodiscard]] std::uint64_t syntheticViewFingerprint(std::uint64_t referenceFingerprint,
+                                                     std::size_t index);
 
 /// The floors recomputed from the stored comparisons for `rate` (no new matching);
 /// D_min and D*_min are never below `minimumFloor`.
