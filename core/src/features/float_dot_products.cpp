@@ -51,23 +51,41 @@ __attribute__((target("avx2,fma"))) inline void panelKernel(const float* a, int 
     }
 }
 
-__attribute__((target("avx2,fma"))) void computeAvx2(const float* a, int rows, int dims,
-                                                     const float* panels, int n2, float* out) {
+// Every panel of B against the rows of A: kRows rows at a time by kernel<kRows>, the
+// rest one by one by kernel<1>. Inlined into each target's compute function below.
+template <int kRows, typename Kernel>
+[[gnu::always_inline]] inline void forEachPanel(const float* a, int rows, int dims,
+                                                const float* panels, int n2, float* out) {
     const int panelCount = (n2 + kPanel - 1) / kPanel;
     for (int p = 0; p < panelCount; ++p) {
         const float* panel = panels + static_cast<std::ptrdiff_t>(p) * dims * kPanel;
         const int columns = std::min(kPanel, n2 - p * kPanel);
         float* outColumn = out + static_cast<std::ptrdiff_t>(p) * kPanel;
         int r = 0;
-        for (; r + 4 <= rows; r += 4) {
-            panelKernel<4>(a + static_cast<std::ptrdiff_t>(r) * dims, dims, panel,
-                           outColumn + static_cast<std::ptrdiff_t>(r) * n2, n2, columns);
+        for (; r + kRows <= rows; r += kRows) {
+            Kernel::template run<kRows>(a + static_cast<std::ptrdiff_t>(r) * dims, dims, panel,
+                                        outColumn + static_cast<std::ptrdiff_t>(r) * n2, n2,
+                                        columns);
         }
         for (; r < rows; ++r) {
-            panelKernel<1>(a + static_cast<std::ptrdiff_t>(r) * dims, dims, panel,
-                           outColumn + static_cast<std::ptrdiff_t>(r) * n2, n2, columns);
+            Kernel::template run<1>(a + static_cast<std::ptrdiff_t>(r) * dims, dims, panel,
+                                    outColumn + static_cast<std::ptrdiff_t>(r) * n2, n2, columns);
         }
     }
+}
+
+struct Avx2Kernel {
+    template <int kRows>
+    __attribute__((target("avx2,fma"))) static void run(const float* a, int dims,
+                                                        const float* panel, float* out,
+                                                        int outStride, int columns) {
+        panelKernel<kRows>(a, dims, panel, out, outStride, columns);
+    }
+};
+
+__attribute__((target("avx2,fma"))) void computeAvx2(const float* a, int rows, int dims,
+                                                     const float* panels, int n2, float* out) {
+    forEachPanel<4, Avx2Kernel>(a, rows, dims, panels, n2, out);
 }
 
 // The same panels with AVX-512: a panel's 16 columns are one register, so eight rows
@@ -94,24 +112,17 @@ __attribute__((target("avx512f"))) inline void panelKernel512(const float* a, in
     }
 }
 
+struct Avx512Kernel {
+    template <int kRows>
+    __attribute__((target("avx512f"))) static void run(const float* a, int dims, const float* panel,
+                                                       float* out, int outStride, int columns) {
+        panelKernel512<kRows>(a, dims, panel, out, outStride, columns);
+    }
+};
+
 __attribute__((target("avx512f"))) void computeAvx512(const float* a, int rows, int dims,
                                                       const float* panels, int n2, float* out) {
-    constexpr int kRows = 8;
-    const int panelCount = (n2 + kPanel - 1) / kPanel;
-    for (int p = 0; p < panelCount; ++p) {
-        const float* panel = panels + static_cast<std::ptrdiff_t>(p) * dims * kPanel;
-        const int columns = std::min(kPanel, n2 - p * kPanel);
-        float* outColumn = out + static_cast<std::ptrdiff_t>(p) * kPanel;
-        int r = 0;
-        for (; r + kRows <= rows; r += kRows) {
-            panelKernel512<kRows>(a + static_cast<std::ptrdiff_t>(r) * dims, dims, panel,
-                                  outColumn + static_cast<std::ptrdiff_t>(r) * n2, n2, columns);
-        }
-        for (; r < rows; ++r) {
-            panelKernel512<1>(a + static_cast<std::ptrdiff_t>(r) * dims, dims, panel,
-                              outColumn + static_cast<std::ptrdiff_t>(r) * n2, n2, columns);
-        }
-    }
+    forEachPanel<8, Avx512Kernel>(a, rows, dims, panels, n2, out);
 }
 #endif
 
