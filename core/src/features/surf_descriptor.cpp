@@ -350,10 +350,6 @@ std::array<float, kSurfDescriptorSize> unitDescriptor(
     return descriptor;
 }
 
-}  // namespace
-
-namespace {
-
 /// The descriptor's per-axis sample offsets: sample (i, j) sits at
 /// (x + u cosθ - v sinθ, y + u sinθ + v cosθ) with u = (i - 9.5) s, v = (j - 9.5) s,
 /// the products once per row and column.
