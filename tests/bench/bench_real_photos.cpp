@@ -13,9 +13,9 @@
 // Run: build/release/tests/bench/bench_real_photos --benchmark_repetitions=5
 // --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
-#include <map>
 
 #include <filesystem>
+#include <map>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

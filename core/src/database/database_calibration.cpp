@@ -82,8 +82,10 @@ void addSyntheticViews(DecisionCalibration& c, const DecisionCalibration* previo
         framesOf[s.name] = s.framePaths;
     std::vector<SceneCapture> frames(missing.size());
     for (std::size_t i = 0; i < missing.size(); ++i) {
-        const auto& paths = framesOf[missing[i].id];
-        std::vector<std::filesystem::path> files(paths.begin(), paths.end());
+        const auto named = framesOf.find(missing[i].id);
+        std::vector<std::filesystem::path> files;
+        if (named != framesOf.end())
+            files.assign(named->second.begin(), named->second.end());
         try {
             if (files.empty())
                 throwBadInput("the database names no frames for it");

@@ -1,9 +1,9 @@
 #pragma once
-// Run-time CPU checks for the few loops of core/src/features that have an
-// AVX2 variant (fast_hessian.cpp, float_dot_products.cpp, surf_descriptor_avx2.cpp; AVX-512 for
-// float_dot_products.cpp). The project is built
-// for the baseline target; a variant is a function with a `target` attribute,
-// called only where these say the CPU has the instructions.
+// Run-time CPU checks for the few loops of core/src/features that have an AVX2
+// variant (fast_hessian.cpp, float_dot_products.cpp, surf_descriptor_avx2.cpp) or
+// an AVX-512 one (float_dot_products.cpp, descriptor_matcher.cpp). The project is
+// built for the baseline target; a variant is a function with a `target`
+// attribute, called only where these say the CPU has the instructions.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define SRS_X86_DISPATCH 1
 #else

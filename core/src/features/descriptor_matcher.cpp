@@ -4,9 +4,6 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#endif
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,6 +13,10 @@
 #include "cpu_features.hpp"
 #include "float_dot_products.hpp"
 #include "srs/error.hpp"
+
+#if SRS_X86_DISPATCH
+#include <immintrin.h>
+#endif
 
 namespace srs {
 namespace {

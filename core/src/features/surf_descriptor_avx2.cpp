@@ -1,8 +1,6 @@
 // SURF's descriptor sums four samples at a time (surf_descriptor_avx2.hpp).
 #include "surf_descriptor_avx2.hpp"
 
-#include <cstdint>
-
 #include "srs/features/surf.hpp"
 
 #if SRS_X86_DISPATCH
