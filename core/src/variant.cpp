@@ -24,6 +24,11 @@ std::string_view keypointBudgetOverlay() {
     return R"({"features": {"keypoint_budget_min": 60, "keypoint_budget_max": 150,)"
            R"( "ransac_min_points": 12, "ransac_points_per_trial": 8}})";
 }
+std::string_view similarityVoteOverlay() {
+    // the vote leaves fewer, surer matches: RANSAC from 8 of them (features.ransac_min_points)
+    return R"({"features": {"consistency_angle_bin": 30, "consistency_scale_bin": 1,)"
+           R"( "ransac_min_points": 8, "ransac_points_per_trial": 8}})";
+}
 std::string_view calibratedDecisionOverlay() {
     return R"({"decision": {"calibrated": true, "calibration_false_accept_rate": 0.01,)"
            R"( "calibration_synthetic_views": 2}})";
@@ -35,7 +40,9 @@ std::string realPhotoProfileJson() {
     "working_long_side": 640,
     "keypoint_budget_min": 60,
     "keypoint_budget_max": 150,
-    "ransac_min_points": 12,
+    "consistency_angle_bin": 30,
+    "consistency_scale_bin": 1,
+    "ransac_min_points": 8,
     "ransac_points_per_trial": 8
   },
   "decision": {
@@ -56,7 +63,8 @@ const std::vector<std::string>& allVariantNames() {
 }
 
 const std::vector<std::string>& realPhotoVariantNames() {
-    static const std::vector<std::string> names = {"srs_cal", "srs_wr", "srs_kb", "srs_dc"};
+    static const std::vector<std::string> names = {"srs_cal", "srs_wr", "srs_kb", "srs_sv",
+                                                   "srs_dc"};
     return names;
 }
 
@@ -74,6 +82,10 @@ Variant variantFromName(std::string_view name) {
     }
     if (name == "srs_kb") {
         v.parametersOverlay = keypointBudgetOverlay();
+        return v;
+    }
+    if (name == "srs_sv") {
+        v.parametersOverlay = similarityVoteOverlay();
         return v;
     }
     if (name == "srs_dc") {

@@ -21,6 +21,9 @@ void describe(DecisionParameters& p, FieldVisitor& v) {
             "calibrated floors: share of cross-place comparisons of the database above them");
     v.field("calibration_max_pairs", p.calibrationMaxPairs, 1, 10000000,
             "calibration: cross-place comparisons sampled at most (deterministic sample)");
+    v.field("calibration_neighbour_gap", p.calibrationNeighbourGap, 0, 1000000,
+            "calibration: references at most this many apart in the database's order (a "
+            "route) are taken to overlap and left out of the cross-place comparisons (0: none)");
     visitChoice(v, "calibration_floors", p.calibrationFloors, {"d_min", "d_min_and_t_percent"},
                 "calibrated floors: D_min and D*_min (t_% fixed), or t_% too");
     v.field("calibration_min_pairs", p.calibrationMinPairs, 1, 10000000,

@@ -32,6 +32,12 @@ void describe(FeatureParameters& p, FieldVisitor& v) {
         "hue_wrap_margin", p.hueWrapMargin, 0, 100,
         "no hue keypoints within this many pixels of a red wrap-around edge (docs/features.md)");
     v.field("d_ratio", p.dRatio, 0.0, 1.0, "d_ratio: θ1/θ2 below this accepts a match (5.1.3)");
+    v.field("consistency_angle_bin", p.consistencyAngleBin, 0.0, 360.0,
+            "beyond the thesis: before a comparison's RANSAC keep the matches of the fullest "
+            "bin of orientation difference, this wide in degrees (0: off, the thesis; "
+            "docs/real_photos.md)");
+    v.field("consistency_scale_bin", p.consistencyScaleBin, 0.0, 32.0,
+            "beyond the thesis: the same vote's bin of log2 scale ratio, in octaves (0: off)");
     v.field("ransac_tolerance", p.ransacTolerance, 0.0, 1.0,
             "RANSAC inlier tolerance, normalised coordinates (App. D)");
     v.field("ransac_min_points", p.ransacMinPoints, 8, 100000,

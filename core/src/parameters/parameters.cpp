@@ -162,6 +162,10 @@ class Hasher final : public FieldVisitor {
         }
     }
     void field(std::string_view key, double& value, double, double, std::string_view) override {
+        // fields added after databases were made, at their off value, leave the hash (and
+        // so every stored encoding and calibration) as it was
+        if (value == 0 && (key == "consistency_angle_bin" || key == "consistency_scale_bin"))
+            return;
         mix(key);
         mix(formatNumber(value));
     }
@@ -360,6 +364,14 @@ void validate(const Parameters& p) {
                       std::to_string(p.features.keypointBudgetMin) +
                       ") must not exceed features.keypoint_budget_max (" +
                       std::to_string(p.features.keypointBudgetMax) + ")");
+    if (p.features.consistencyAngleBin > 0 && p.features.consistencyAngleBin < 1)
+        throwBadInput(
+            "parameters: features.consistency_angle_bin must be 0 (off) or at least 1 "
+            "degree");
+    if (p.features.consistencyScaleBin > 0 && p.features.consistencyScaleBin < 0.05)
+        throwBadInput(
+            "parameters: features.consistency_scale_bin must be 0 (off) or at least "
+            "0.05 octave");
     if (p.depth.consistencyNeighbours > 0 &&
         p.depth.consistencySupport > p.depth.consistencyNeighbours)
         throwBadInput("parameters: depth.consistency_support (" +

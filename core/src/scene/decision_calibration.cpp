@@ -200,6 +200,7 @@ DecisionCalibration calibrateDecision(
     DecisionCalibration c;
     c.parametersHash = calibrationHash(parameters);
     c.references = references.size();
+    c.neighbourGap = static_cast<std::size_t>(parameters.decision.calibrationNeighbourGap);
     std::vector<std::uint64_t> fingerprints;
     std::set<std::string> places;
     for (const auto& r : references) {
@@ -222,6 +223,10 @@ DecisionCalibration calibrateDecision(
             if (a == b)
                 continue;
             const bool s = placeOf(a) == placeOf(b);
+            const std::size_t apart = a > b ? a - b : b - a;
+            if (!s && apart <= c.neighbourGap)
+                continue;  // neighbours along a route overlap: not "a different place"
+
             (s ? same : cross).push_back({a, b, pairKey(fingerprints[a], fingerprints[b]), s});
         }
     const auto limit =
@@ -316,7 +321,11 @@ std::vector<std::string> calibrationNotes(const DecisionCalibration& c, bool tPe
     }
     const std::string of =
         " of " + std::to_string(c.crossPlace) + " cross-place comparisons of this database (" +
-        std::to_string(c.references) + " references, " + std::to_string(c.places) + " places)";
+        std::to_string(c.references) + " references, " + std::to_string(c.places) + " places" +
+        (c.neighbourGap ? "; references at most " + std::to_string(c.neighbourGap) +
+                              " apart in its order left out as neighbours"
+                        : std::string()) +
+        ")";
     const std::string floor =
         c.atMinimumFloor ? fixed(c.dMin, 4) + " (decision.calibration_min_floor; the calibrated " +
                                "floor, just above " + fixed(c.dMinAbove, 4) + ", is below it)"

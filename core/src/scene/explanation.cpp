@@ -126,6 +126,8 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
                       const std::vector<SceneComparison>& comparisons, const DecisionTrace& trace,
                       const Parameters& parameters, std::vector<Finding>& out) {
     constexpr auto S = FindingStage::Matching;
+    const auto& fp = parameters.features;
+    const bool voting = fp.consistencyAngleBin > 0 || fp.consistencyScaleBin > 0;
     bool anyRan = false;
     std::size_t mostMatches = 0;
     std::string mostAt;
@@ -133,8 +135,12 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
         for (int c = 0; c < 3; ++c) {
             const auto cu = static_cast<std::size_t>(c);
             anyRan = anyRan || comparisons[r].epipolar[cu].ransacRan;
-            if (comparisons[r].matches[cu].matches.size() > mostMatches) {
-                mostMatches = comparisons[r].matches[cu].matches.size();
+            // what RANSAC was given: the vote's matches when it ran
+            const auto& vote = comparisons[r].similarity[cu];
+            const std::size_t given = vote.ran ? static_cast<std::size_t>(vote.keptCount)
+                                               : comparisons[r].matches[cu].matches.size();
+            if (given > mostMatches) {
+                mostMatches = given;
                 mostAt = references[r].id + " (" + channelText(c) + ")";
             }
         }
@@ -142,9 +148,9 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
         out.push_back(finding(
             S, "matching.ransac_never_ran", FindingSeverity::Cause,
             "RANSAC never ran: every reference has fewer than " +
-                std::to_string(parameters.features.ransacMinPoints) +
-                " one-to-one matches in every channel (the most: " + std::to_string(mostMatches) +
-                (mostAt.empty() ? std::string() : " with " + mostAt) +
+                std::to_string(parameters.features.ransacMinPoints) + " one-to-one matches" +
+                (voting ? " agreeing in turn and scale" : "") + " in every channel (the most: " +
+                std::to_string(mostMatches) + (mostAt.empty() ? std::string() : " with " + mostAt) +
                 "), so no match is verified and N% = 0 everywhere.",
             {{"most_matches", static_cast<double>(mostMatches)},
              {"ransac_min_points", static_cast<double>(parameters.features.ransacMinPoints)}}));
@@ -160,6 +166,25 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
         const auto& e = cmp.epipolar[cu];
         std::string text = std::string("Candidate ") + id + ", channel " + channelText(c) + ": " +
                            std::to_string(n) + " one-to-one matches; ";
+        const auto& vote = cmp.similarity[cu];
+        if (vote.ran) {
+            text += std::to_string(vote.keptCount) + " of them agree in turn and scale";
+            std::vector<std::string> where;
+            if (fp.consistencyAngleBin > 0) {
+                // the winning bin's centre, between -180° and 180°
+                double turn = (vote.angleBin + 0.5) * 360.0 /
+                              std::max(1.0, std::round(360.0 / fp.consistencyAngleBin));
+                turn = turn > 180.0 ? turn - 360.0 : turn;
+                where.push_back("turned by about " + fixed(turn, 0) + "°");
+            }
+            if (fp.consistencyScaleBin > 0)
+                where.push_back(
+                    "scaled by about " +
+                    fixed(std::exp2((vote.scaleBin + 0.5) * fp.consistencyScaleBin), 2));
+            for (std::size_t i = 0; i < where.size(); ++i)
+                text += (i ? " and " : " (") + where[i];
+            text += where.empty() ? "; " : "); ";
+        }
         if (e.ransacRan)
             text += "RANSAC ran, " + std::to_string(e.inlierCount) + " inliers.";
         else if (n == 0)
@@ -167,11 +192,14 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
         else
             text += "RANSAC skipped (" + e.skippedReason + ").";
         verified += e.ransacRan ? e.inlierCount : 0;
-        out.push_back(finding(S, "matching.channel", FindingSeverity::Info, text,
-                              {{"matches", static_cast<double>(n)},
-                               {"ransac_ran", e.ransacRan ? 1.0 : 0.0},
-                               {"inliers", static_cast<double>(e.inlierCount)}},
-                              id, c));
+        out.push_back(
+            finding(S, "matching.channel", FindingSeverity::Info, text,
+                    {{"matches", static_cast<double>(n)},
+                     {"agreeing_in_turn_and_scale",
+                      static_cast<double>(vote.ran ? vote.keptCount : static_cast<int>(n))},
+                     {"ransac_ran", e.ransacRan ? 1.0 : 0.0},
+                     {"inliers", static_cast<double>(e.inlierCount)}},
+                    id, c));
     }
     if (!trace.accepted() && verified == 0 && anyRan)
         out.push_back(

@@ -116,6 +116,27 @@ TEST(Parameters, EncodingHashFollowsEncodingParametersOnly) {
     EXPECT_EQ(srs::encodingHashHex(base).size(), 16u);
 }
 
+TEST(Parameters, TheSimilarityVoteOffLeavesTheHashOfDatabasesMadeBeforeIt) {
+    // 76360e51ec0f066e is the encoding hash that databases made with the default
+    // parameters carried before features.consistency_* existed (srs db add with the build
+    // of 3dce281, read back with sqlite3): at 0 the new fields must not change it.
+    const srs::Parameters defaults;
+    EXPECT_EQ(srs::encodingHashHex(defaults), "76360e51ec0f066e");
+    srs::Parameters voting = defaults;
+    voting.features.consistencyAngleBin = 30;
+    EXPECT_NE(srs::encodingHash(voting), srs::encodingHash(defaults));
+    srs::Parameters scaleOnly = defaults;
+    scaleOnly.features.consistencyScaleBin = 1;
+    EXPECT_NE(srs::encodingHash(scaleOnly), srs::encodingHash(defaults));
+    EXPECT_NE(srs::encodingHash(scaleOnly), srs::encodingHash(voting));
+    EXPECT_NE(
+        errorOf(R"({"features": {"consistency_angle_bin": 0.5}})").find("consistency_angle_bin"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(R"({"features": {"consistency_scale_bin": 0.01}})").find("consistency_scale_bin"),
+        std::string::npos);
+}
+
 TEST(Parameters, DescribeListsEveryGroup) {
     const auto text = srs::describeParameters();
     for (const char* key : {"saliency.working_width", "features.d_ratio", "depth.z_max",
@@ -273,6 +294,12 @@ TEST(Parameters, RealPhotoProfileIsTheOverlayOfSrsCal) {
     const auto kb = srs::parametersFromJson(srs::variantFromName("srs_kb").parametersOverlay, "kb");
     EXPECT_EQ(kb.features.workingLongSide, 0);
     EXPECT_EQ(kb.features.keypointBudgetMax, file.features.keypointBudgetMax);
+    const auto sv = srs::parametersFromJson(srs::variantFromName("srs_sv").parametersOverlay, "sv");
+    EXPECT_EQ(sv.features.consistencyAngleBin, file.features.consistencyAngleBin);
+    EXPECT_EQ(sv.features.ransacMinPoints, file.features.ransacMinPoints);
+    EXPECT_EQ(sv.features.workingLongSide, 0);
+    EXPECT_EQ(thesis.features.consistencyAngleBin, 0);
+    EXPECT_EQ(thesis.features.consistencyScaleBin, 0);
     const auto dc = srs::parametersFromJson(srs::variantFromName("srs_dc").parametersOverlay, "dc");
     EXPECT_TRUE(dc.decision.calibrated);
     EXPECT_EQ(srs::encodingHash(dc), srs::encodingHash(thesis));  // the decision alone

@@ -228,6 +228,29 @@ TEST(DecisionCalibration, RealPhotosComparisonsAreThePairsOwnAndReused) {
     other.features.dRatio = 0.7;
     const auto fresh = srs::calibrateDecision(refs, other, 2, &stored);
     EXPECT_EQ(fresh.reused, 0u);
+    // references one apart in the database's order taken as neighbours along a route:
+    // of the 18 cross-place pairs, graf3-box, box-home and home-building both ways (6) go;
+    // graf1-graf3 stays a same-place pair; the others are grown's, reused
+    srs::Parameters route = p;
+    route.decision.calibrationNeighbourGap = 1;
+    const auto grownStored = srs::calibrationFromJson(srs::calibrationToJson(grown), "mem");
+    const auto alongRoute = srs::calibrateDecision(refs, route, 2, &grownStored);
+    EXPECT_EQ(grown.crossPlace, 18u);
+    EXPECT_EQ(alongRoute.crossPlace, 12u);
+    EXPECT_EQ(alongRoute.samePlace, 2u);
+    EXPECT_EQ(alongRoute.reused, 14u);
+    for (const auto& x : alongRoute.comparisons) {
+        const auto index = [&](const std::string& id) {
+            return std::find_if(refs.begin(), refs.end(), [&](auto& s) { return s.id == id; }) -
+                   refs.begin();
+        };
+        EXPECT_TRUE(x.samePlace || std::abs(index(x.test) - index(x.reference)) >= 2)
+            << x.test << " vs " << x.reference;
+    }
+    EXPECT_NE(srs::calibrationNotes(alongRoute)[0].find(
+                  "references at most 1 apart in its order left out as neighbours"),
+              std::string::npos)
+        << srs::calibrationNotes(alongRoute)[0];
     // a query with parameters other than the calibration's is refused
     EXPECT_THROW((void)srs::queryCalibrated(
                      refs[0].cell, refs,

@@ -30,6 +30,9 @@ struct DecisionParameters {
     double calibrationFalseAcceptRate = 0.01;  ///< share of cross-place comparisons let through
     int calibrationMaxPairs = 4000;            ///< cross-place comparisons sampled at most
     int calibrationMinPairs = 6;  ///< fewer: the calibration falls back to the fixed floors
+    /// References at most this many apart in the database's order are taken to overlap
+    /// (frames along a route) and are left out of the cross-place comparisons; 0: none.
+    int calibrationNeighbourGap = 0;
     /// The calibrated D_min and D*_min are never below this: the low end of what different
     /// places score under viewpoint change (0.001-0.004, issue 15), G_c's noise level.
     double calibrationMinFloor = 0.001;

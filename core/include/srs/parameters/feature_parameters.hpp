@@ -40,6 +40,12 @@ struct FeatureParameters {
     int hueWrapMargin = 3;          ///< no hue keypoints within this many pixels of the red wrap
     // Matching (sec 5.1.3)
     double dRatio = 0.83;  ///< accept a mutual best if θ1/θ2 < d_ratio
+    /// Beyond the thesis: before the RANSAC of a test/reference comparison, only the matches
+    /// of the fullest bin of (orientation difference, log2 scale ratio) are kept
+    /// (similarity_consistency.hpp). Bin widths; 0 leaves that dimension out, both 0 is the
+    /// thesis. Not used between the two frames of a scene.
+    double consistencyAngleBin = 0;  ///< degrees
+    double consistencyScaleBin = 0;  ///< octaves
     // RANSAC fundamental matrix (sec 5.2.2, App. D console)
     double ransacTolerance = 0.02;   ///< Sampson distance, in normalised image coordinates
     int ransacMinPoints = 20;        ///< below this many matches verification is skipped

@@ -44,6 +44,9 @@ struct DecisionCalibration {
     std::size_t references = 0, places = 0;
     std::vector<CalibrationComparison> comparisons;  ///< cross-place first, then same-place
     std::size_t crossPlace = 0, samePlace = 0;       ///< comparisons of each kind
+    /// decision.calibration_neighbour_gap: references this close in the database's order
+    /// were left out of the cross-place comparisons (0: none)
+    std::size_t neighbourGap = 0;
     std::size_t reused = 0;  ///< taken over from a previous calibration (unchanged scenes)
     bool usable = false;     ///< false: the fixed floors stay (fallbackReason says why)
     std::string fallbackReason;

@@ -12,6 +12,7 @@
 #include "srs/decision/matching_matrix.hpp"
 #include "srs/features/descriptor_matcher.hpp"
 #include "srs/features/epipolar_verification.hpp"
+#include "srs/features/similarity_consistency.hpp"
 #include "srs/parameters.hpp"
 #include "srs/scene/scene_cell.hpp"
 #include "srs/variant.hpp"
@@ -27,8 +28,12 @@ struct ReferenceScene {
 
 /// What matching one reference gave, per channel (for the correspondence views).
 struct SceneComparison {
-    std::array<MatchResult, 3> matches;      ///< mutual-ratio matches test→reference
-    std::array<EpipolarResult, 3> epipolar;  ///< RANSAC on each channel's matches
+    std::array<MatchResult, 3> matches;  ///< mutual-ratio matches test→reference
+    /// the (rotation, scale) vote before RANSAC (features.consistency_*); every match kept
+    /// when it is off
+    std::array<SimilarityVote, 3> similarity;
+    std::array<EpipolarResult, 3> epipolar;  ///< RANSAC on each channel's kept matches; one
+                                             ///< entry per match (0 for those left out)
     MatchingMatrix matching;                 ///< Ṁ_kp: the verified matches, pooled (eq 6.2)
     MatchStatisticRow row;                   ///< the Π_s row (eq 6.8)
 };
