@@ -933,6 +933,22 @@
         <source>The session&apos;s log: every warning and error of the views</source>
         <translation>Das Protokoll der Sitzung: jede Warnung und jeder Fehler der Ansichten</translation>
     </message>
+    <message>
+        <source>Bringing the decision calibration of %1 up to date…</source>
+        <translation>Die Entscheidungskalibrierung von %1 wird aktualisiert…</translation>
+    </message>
+    <message>
+        <source>Calibrating</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Calibration of %1 cancelled: the stored one is unchanged, and the next query brings it up to date</source>
+        <translation>Kalibrierung von %1 abgebrochen: die gespeicherte ist unverändert, die nächste Anfrage aktualisiert sie</translation>
+    </message>
+    <message>
+        <source>Decision calibration of %1 up to date: %2 comparisons, %3 of them reused</source>
+        <translation>Entscheidungskalibrierung von %1 aktuell: %2 Vergleiche, %3 davon wiederverwendet</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::QueryView</name>

@@ -305,14 +305,23 @@ void calibrate(const DbOptions& o) {
     auto d = ReferenceDatabase::open(o.db);
     const auto references = loadReferences(d);
     std::vector<std::string> notes;
-    std::optional<ProgressLine> line;  // the synthetic views, when there are new ones
-    const auto progress = [&line](std::size_t done, std::size_t total) {
+    std::optional<ProgressLine> line;  // the new comparisons, then the new synthetic views
+    const auto comparisons = [&line](std::size_t done, std::size_t total) {
         if (!line)
-            line.emplace("srs db calibrate: synthetic same-place views", total);
+            line.emplace("srs db calibrate: comparisons", total);
         line->update(done);
     };
-    DecisionCalibration calibration =
-        databaseCalibration(d, references, parameters, true, 0, &notes, true, progress);
+    bool views = false;
+    const auto progress = [&line, &views](std::size_t done, std::size_t total) {
+        if (!views) {
+            views = true;
+            line.reset();
+            line.emplace("srs db calibrate: synthetic same-place views", total);
+        }
+        line->update(done);
+    };
+    DecisionCalibration calibration = databaseCalibration(d, references, parameters, true, 0,
+                                                          &notes, true, progress, comparisons);
     line.reset();
     const CalibratedDecision decision =
         calibratedDecision(parameters.decision, std::move(calibration));

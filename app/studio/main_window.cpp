@@ -138,6 +138,9 @@ MainWindow::MainWindow(QWidget* parent)
             });
     connect(&demoJob_, &StudioJob::failed, this,
             [this](const QString& message) { reportError(message, isVisible() && !headless_); });
+    calibrationJob_.attach(progress_, cancel_);  // Cancel leaves the stored calibration as it was
+    connect(&calibrationJob_, &StudioJob::failed, this,
+            [this](const QString& message) { reportError(message, isVisible() && !headless_); });
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancel_);
@@ -383,7 +386,7 @@ bool MainWindow::showView(const QString& name) {
 
 bool MainWindow::busy() const {
     const auto all = views();
-    return demoJob_.busy() || reloadJob_.busy() || reloadPending() ||
+    return demoJob_.busy() || reloadJob_.busy() || reloadPending() || calibrationJob_.busy() ||
            std::any_of(all.begin(), all.end(), [](const StudioView* v) { return v->busy(); });
 }
 

@@ -78,6 +78,11 @@ class MainWindow : public QMainWindow {
     /// again and the rest is kept (StudioDatabase's incremental update); empty: all.
     /// A reload asked for while one runs follows it, with every id asked for meanwhile.
     bool reloadDatabase(const std::vector<std::int64_t>& changedIds = {});
+    /// When the open database's scenes were encoded with decision.calibrated (the
+    /// real-photo profile), brings its stored decision calibration up to date on a worker,
+    /// with the status bar's progress and Cancel (recalibrateDatabase, core/session).
+    /// Runs after every reload that follows an edit; false: nothing to do.
+    bool recalibrateDatabase();
     /// Opens the demo database at `path` (default: AppDataLocation/demo.srsdb),
     /// building it first in the background when it does not exist.
     bool openDemoDatabase(const QString& path = {});
@@ -197,6 +202,8 @@ class MainWindow : public QMainWindow {
     };
     StudioJob demoJob_;    ///< building the demo database (progress and Cancel in the status bar)
     StudioJob reloadJob_;  ///< reading the database again after an edit
+    StudioJob calibrationJob_;       ///< the decision calibration brought up to date after an edit
+    bool recalibrateAgain_ = false;  ///< an edit came while the calibration ran
     // Edits that came while a reload was running: read again when it ends
     bool reloadAll_ = false;            ///< the whole database
     std::set<std::int64_t> reloadIds_;  ///< or these scenes

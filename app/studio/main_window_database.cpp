@@ -13,6 +13,7 @@
 #include "query_view.hpp"
 #include "scene3d_view.hpp"
 #include "srs/error.hpp"
+#include "srs/session/database_recalibration.hpp"
 #include "stepper_view.hpp"
 #include "studio_view.hpp"
 
@@ -107,6 +108,8 @@ bool MainWindow::reloadDatabase(const std::vector<std::int64_t>& changedIds) {
                     setStatus(tr("%1: %2 reference scenes")
                                   .arg(database_->path)
                                   .arg(database_->scenes.size()));
+                    if (!reloadPending())  // the last read of a run of edits
+                        (void)recalibrateDatabase();
                 } else {
                     reportError(r.error, isVisible() && !headless_);
                 }
@@ -117,6 +120,37 @@ bool MainWindow::reloadDatabase(const std::vector<std::int64_t>& changedIds) {
                 reloadIds_.clear();
                 (void)reloadDatabase(all ? std::vector<std::int64_t>{} : ids);
             }
+        });
+    return true;
+}
+
+bool MainWindow::recalibrateDatabase() {
+    if (!database_ || database_->scenes.empty() || !database_->parameters(0).decision.calibrated)
+        return false;
+    if (calibrationJob_.busy()) {
+        recalibrateAgain_ = true;  // once more when this one ends: it may have missed the edit
+        return true;
+    }
+    const QString path = database_->path;
+    setStatus(tr("Bringing the decision calibration of %1 up to date…").arg(path));
+    calibrationJob_.start<DatabaseRecalibration>(
+        tr("Calibrating"),
+        [path](const JobStep& step) {
+            return srs::recalibrateDatabase(std::filesystem::path(path.toStdString()), step);
+        },
+        [this, path](DatabaseRecalibration r) {
+            if (r.stopped)
+                setStatus(tr("Calibration of %1 cancelled: the stored one is unchanged, and the "
+                             "next query brings it up to date")
+                              .arg(path));
+            else if (r.calibrated)
+                setStatus(tr("Decision calibration of %1 up to date: %2 comparisons, %3 of them "
+                             "reused")
+                              .arg(path)
+                              .arg(r.calibration.comparisons.size())
+                              .arg(r.calibration.reused));
+            if (std::exchange(recalibrateAgain_, false))
+                (void)recalibrateDatabase();
         });
     return true;
 }

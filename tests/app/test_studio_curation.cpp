@@ -24,7 +24,10 @@
 #include "main_window.hpp"
 #include "scene_import_job.hpp"
 #include "srs/database/reference_database.hpp"
+#include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
+#include "srs/parameters.hpp"
+#include "srs/scene/decision_calibration.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
@@ -369,6 +372,60 @@ class StudioCurationTest : public QObject {
     /// update): after each edit the window's database equals one read afresh from the
     /// file (summaries, Scene cells, thumbnails), while an unchanged scene's cached
     /// thumbnail is the very image read before (the same QImage data, not a re-read).
+    // Issue 15: a database made with the real-photo profile (decision.calibrated) has its
+    // stored decision calibration brought up to date right after an edit, on a worker with
+    // the status bar's progress (recalibrateDatabase, core/session). Its comparisons then
+    // name the renamed scene and equal the core's calibration of the database as it is.
+    void anEditRecalibratesADatabaseMadeWithTheRealPhotoProfile() {
+        const QString path = dir_.filePath(QStringLiteral("calibrated.srsdb"));
+        srs::Parameters p =
+            srs::loadParameters(SRS_SOURCE_DIR "/resources/params/real_photos.json");
+        p.features.threads = 1;
+        {
+            auto db = srs::ReferenceDatabase::create(path.toStdString());
+            for (const char* name : {"graf1.png", "box.png", "home.jpg"})
+                db.addScene(srs::encodeNewScene(
+                    name, name, {(samples_ + QLatin1Char('/') + QLatin1String(name)).toStdString()},
+                    {}, p));
+        }
+        auto db = [&] { return srs::ReferenceDatabase::open(path.toStdString()); };
+        const std::uint64_t hash = srs::calibrationHash(p);
+        QVERIFY(!db().calibration(hash).has_value());
+        MainWindow window;
+        window.setHeadless(true);
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(window.openDatabase(path, false));
+        QVERIFY(window.waitUntilIdle(60000));
+        QVERIFY(!db().calibration(hash).has_value());  // opening alone does not calibrate
+        auto* curation = window.curation();
+        QVERIFY(curation->renameScene(idOf(db(), "box.png"), QStringLiteral("box_on_floor")));
+        QVERIFY(window.waitUntilIdle(120000));
+        const QString status = window.statusLabel()->text();
+        QVERIFY2(status.contains(QStringLiteral("up to date: 6 comparisons, 0 of them reused")),
+                 qPrintable(status));
+        QVERIFY(!window.progressBar()->isVisible());
+        const auto stored = db().calibration(hash);
+        QVERIFY(stored.has_value());
+        const auto c = srs::calibrationFromJson(*stored, "stored");
+        QCOMPARE(c.comparisons.size(), std::size_t(6));
+        const auto direct = srs::calibrateDecision(srs::loadReferences(db()), p, 1);
+        QCOMPARE(direct.comparisons.size(), c.comparisons.size());
+        bool renamed = false;
+        for (const auto& x : c.comparisons) {
+            QVERIFY(x.test != "box.png" && x.reference != "box.png");
+            renamed = renamed || x.test == "box_on_floor" || x.reference == "box_on_floor";
+            bool found = false;
+            for (const auto& y : direct.comparisons)
+                if (y.test == x.test && y.reference == x.reference) {
+                    QCOMPARE(y.gc, x.gc);
+                    found = true;
+                }
+            QVERIFY2(found, (x.test + " against " + x.reference).c_str());
+        }
+        QVERIFY(renamed);
+    }
+
     void anEditReadsOnlyTheChangedScenesAgain() {
         const QString path = dir_.filePath(QStringLiteral("incremental.srsdb"));
         const auto owned = windowWithBox(QStringLiteral("incremental.srsdb"));

@@ -105,7 +105,8 @@ void addSyntheticViews(DecisionCalibration& c, const DecisionCalibration* previo
 DecisionCalibration databaseCalibration(
     ReferenceDatabase& db, const std::vector<ReferenceScene>& references,
     const Parameters& parameters, bool store, int threads, std::vector<std::string>* notes,
-    bool makeSyntheticViews, const std::function<void(std::size_t, std::size_t)>& progress) {
+    bool makeSyntheticViews, const std::function<void(std::size_t, std::size_t)>& progress,
+    const std::function<void(std::size_t, std::size_t)>& comparisonProgress) {
     const std::uint64_t hash = calibrationHash(parameters);
     std::optional<DecisionCalibration> previous;
     if (const auto json = db.calibration(hash)) {
@@ -119,7 +120,8 @@ DecisionCalibration databaseCalibration(
         }
     }
     const DecisionCalibration* before = previous ? &*previous : nullptr;
-    DecisionCalibration c = calibrateDecision(references, parameters, threads, before);
+    DecisionCalibration c =
+        calibrateDecision(references, parameters, threads, before, comparisonProgress);
     if (parameters.decision.calibrationSyntheticViews > 0) {
         addSyntheticViews(c, before, db, references, parameters, makeSyntheticViews, threads, notes,
                           progress);

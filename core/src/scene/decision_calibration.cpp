@@ -264,7 +264,12 @@ DecisionCalibration calibrateDecision(
         }
     }
     const Variant everyChannel;
+    std::atomic<std::size_t> finished{0};
+    std::atomic<bool> stopped{false};  // progress threw (a cancel): the rest is skipped
+    const auto caller = std::this_thread::get_id();  // progress is told from here only
     detail::parallelFor(todo.size(), resolveThreadCount(threads), [&](std::size_t t) {
+        if (stopped)
+            return;
         const std::size_t i = todo[t];
         const auto& p = pairs[i];
         try {
@@ -275,6 +280,15 @@ DecisionCalibration calibrateDecision(
         } catch (const Error& e) {
             throw Error(e.kind(), "calibration: \"" + references[p.a].id + "\" against \"" +
                                       references[p.b].id + "\": " + e.what());
+        }
+        const std::size_t now = ++finished;
+        if (progress && std::this_thread::get_id() == caller) {
+            try {
+                progress(now, todo.size());
+            } catch (...) {
+                stopped = true;
+                throw;
+            }
         }
     });
     if (progress)

@@ -22,11 +22,15 @@ namespace srs {
 /// are kept, and the missing ones are made from the frames the database names when
 /// `makeSyntheticViews` is set (`srs db calibrate`; a query only keeps the stored ones).
 /// A scene whose frames are not on disk gets none, and `notes` says so. They never move
-/// the floors (syntheticSamePlaceComparisons). `progress(done, total)` follows the views.
+/// the floors (syntheticSamePlaceComparisons). `progress(done, total)` follows the views,
+/// `comparisonProgress(done, total)` the new cross- and same-place comparisons
+/// (calibrateDecision); an exception thrown by either leaves the function before
+/// anything is stored.
 [[nodiscard]] DecisionCalibration databaseCalibration(
     ReferenceDatabase& db, const std::vector<ReferenceScene>& references,
     const Parameters& parameters, bool store, int threads = 0,
     std::vector<std::string>* notes = nullptr, bool makeSyntheticViews = false,
-    const std::function<void(std::size_t, std::size_t)>& progress = {});
+    const std::function<void(std::size_t, std::size_t)>& progress = {},
+    const std::function<void(std::size_t, std::size_t)>& comparisonProgress = {});
 
 }  // namespace srs

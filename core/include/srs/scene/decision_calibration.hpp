@@ -73,7 +73,9 @@ struct DecisionCalibration {
 /// whose fingerprints are unchanged are reused, so adding or removing scenes
 /// compares only the new pairs. RANSAC of the comparison (a, b) is seeded from
 /// the two fingerprints, not from row positions. `threads` workers (0: all);
-/// `progress(done, total)` after the comparisons.
+/// `progress(done, total)` is told from the calling thread after each of the comparisons
+/// it makes (the new ones), and once at the end. An exception thrown by it (a cancel)
+/// skips the comparisons not yet started and leaves the function.
 [[nodiscard]] DecisionCalibration calibrateDecision(
     const std::vector<ReferenceScene>& references, const Parameters& parameters, int threads = 0,
     const DecisionCalibration* previous = nullptr,
