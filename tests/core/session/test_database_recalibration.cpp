@@ -3,11 +3,11 @@
 // the changed scene's pairs are compared again, a cancel writes nothing, and a database
 // made with the thesis's parameters is left alone.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
+#include "../../support/scratch_folder.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
@@ -18,22 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class TempDir {
-  public:
-    TempDir() {
-        path_ = fs::temp_directory_path() / ("srs-recalibration-" + std::to_string(::getpid()));
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() { fs::remove_all(path_); }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    fs::path operator/(const std::string& name) const { return path_ / name; }
-
-  private:
-    fs::path path_;
-};
-
 srs::Parameters calibrated() {
     srs::Parameters p;
     p.features.threads = 1;
@@ -42,8 +26,8 @@ srs::Parameters calibrated() {
     return p;
 }
 
-fs::path databaseOf(const TempDir& dir, const srs::Parameters& p) {
-    const fs::path path = dir / "r.srsdb";
+fs::path databaseOf(const srs::testing::ScratchFolder& dir, const srs::Parameters& p) {
+    const fs::path path = dir.path() / "r.srsdb";
     auto db = srs::ReferenceDatabase::create(path);
     for (const char* name : {"graf1.png", "box.png", "home.jpg"})
         db.addScene(srs::encodeNewScene(name, name, {fs::path(SRS_OPENCV_SAMPLES) / name}, {}, p));
@@ -62,7 +46,7 @@ bool samplesPresent() {
 TEST(DatabaseRecalibration, BringsTheStoredCalibrationUpToDateAfterAnEdit) {
     if (!samplesPresent())
         GTEST_SKIP() << "opencv-doc samples not installed";
-    const TempDir dir;
+    const srs::testing::ScratchFolder dir("srs-recalibration-");
     const srs::Parameters p = calibrated();
     const fs::path path = databaseOf(dir, p);
     const std::uint64_t hash = srs::calibrationHash(p);
@@ -113,7 +97,7 @@ TEST(DatabaseRecalibration, BringsTheStoredCalibrationUpToDateAfterAnEdit) {
 TEST(DatabaseRecalibration, LeavesADatabaseOfTheThesisParametersAlone) {
     if (!samplesPresent())
         GTEST_SKIP() << "opencv-doc samples not installed";
-    const TempDir dir;
+    const srs::testing::ScratchFolder dir("srs-recalibration-");
     srs::Parameters thesis;
     thesis.features.threads = 1;
     thesis.features.workingLongSide = 320;
@@ -124,5 +108,5 @@ TEST(DatabaseRecalibration, LeavesADatabaseOfTheThesisParametersAlone) {
     auto p = thesis;
     p.decision.calibrated = true;  // the same calibrationHash: the decision is not in it
     EXPECT_FALSE(srs::ReferenceDatabase::open(path).calibration(srs::calibrationHash(p)));
-    EXPECT_THROW((void)srs::recalibrateDatabase(dir / "missing.srsdb"), srs::Error);
+    EXPECT_THROW((void)srs::recalibrateDatabase(dir.path() / "missing.srsdb"), srs::Error);
 }
