@@ -1,6 +1,8 @@
 // srs match <image1> <image2> [--channel H|S|V|all] [--json [out.json]] [--draw out.png]
 // [--seed N] [--params p.json]: one-to-one SURF matches per channel and their
-// epipolar verification (thesis sec 5.1.3 and 5.2.2).
+// epipolar verification (thesis sec 5.1.3 and 5.2.2), after the similarity vote when the
+// parameters ask for it (features.consistency_*; docs/real_photos.md).
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <memory>
@@ -13,6 +15,7 @@
 #include "srs/features/descriptor_matcher.hpp"
 #include "srs/features/epipolar_verification.hpp"
 #include "srs/features/feature_drawing.hpp"
+#include "srs/features/similarity_consistency.hpp"
 #include "srs/image/image_io.hpp"
 
 namespace srs::cli {
@@ -43,15 +46,39 @@ ordered_json matchChannel(const SurfResult& r1, const SurfResult& r2, Channel c,
     const MatchResult m = matchDescriptors(r1.descriptors, r2.descriptors, fp.dRatio);
     std::vector<cv::Point2f> p1;
     std::vector<cv::Point2f> p2;
+    std::vector<float> turn, zoom;
     for (const DescriptorMatch& d : m.matches) {
-        p1.emplace_back(r1.keypoints[d.index1].x, r1.keypoints[d.index1].y);
-        p2.emplace_back(r2.keypoints[d.index2].x, r2.keypoints[d.index2].y);
+        const SurfKeypoint& k1 = r1.keypoints[d.index1];
+        const SurfKeypoint& k2 = r2.keypoints[d.index2];
+        p1.emplace_back(k1.x, k1.y);
+        p2.emplace_back(k2.x, k2.y);
+        turn.push_back(k2.orientation - k1.orientation);
+        zoom.push_back(k1.scale > 0 && k2.scale > 0 ? std::log2(k2.scale / k1.scale) : 0.0F);
     }
+    // Beyond the thesis, as a comparison of scenes does it (features.consistency_*): only
+    // the matches of the fullest (turn, scale) bin go on to RANSAC.
+    const SimilarityVote vote =
+        similarityConsistentMatches(turn, zoom, fp.consistencyAngleBin, fp.consistencyScaleBin);
+    std::vector<cv::Point2f> q1, q2;
+    for (std::size_t i = 0; i < p1.size(); ++i)
+        if (vote.kept[i]) {
+            q1.push_back(p1[i]);
+            q2.push_back(p2[i]);
+        }
     // One seed per channel, derived from --seed, so channels draw independently.
-    const EpipolarResult e = verifyEpipolar(p1, p2, fp, seed * 3 + index);
+    EpipolarResult e = verifyEpipolar(q1, q2, fp, seed * 3 + index);
+    if (q1.size() != p1.size()) {  // one entry per match again: those left out are unverified
+        std::vector<unsigned char> all(p1.size(), 0);
+        for (std::size_t i = 0, j = 0; i < p1.size(); ++i)
+            if (vote.kept[i])
+                all[i] = e.inliers[j++];
+        e.inliers = std::move(all);
+    }
     report << "  " << name << ": " << r1.keypoints.size() << " / " << r2.keypoints.size()
            << " keypoints, " << m.mutualBest << " mutual best, " << m.matches.size()
            << " pass θ1/θ2 < " << fp.dRatio << ", ";
+    if (vote.ran)
+        report << vote.keptCount << " agree in turn and scale, ";
     if (e.ransacRan) {
         report << e.inlierCount << " epipolar-verified (RANSAC, best of " << e.inliersPerRun.size()
                << " runs)\n";
@@ -70,6 +97,7 @@ ordered_json matchChannel(const SurfResult& r1, const SurfResult& r2, Channel c,
                            {"y2", p2[i].y},
                            {"theta1", d.theta1},
                            {"theta2", d.theta2},
+                           {"kept_by_vote", vote.kept[i] != 0},
                            {"verified", e.inliers[i] != 0}});
         if (e.inliers[i]) {
             drawn1.push_back(p1[i]);
@@ -85,6 +113,8 @@ ordered_json matchChannel(const SurfResult& r1, const SurfResult& r2, Channel c,
             {"keypoints2", r2.keypoints.size()},
             {"mutual_best", m.mutualBest},
             {"matches", m.matches.size()},
+            {"similarity_vote", vote.ran},
+            {"agreeing_in_turn_and_scale", vote.keptCount},
             {"ransac_ran", e.ransacRan},
             {"skipped_reason", e.skippedReason},
             {"verified", e.inlierCount},

@@ -73,6 +73,38 @@ TEST_F(FeatureCli, MatchWritesVerifiedCorrespondences) {
     EXPECT_TRUE(fs::exists(dir / "m.png"));
 }
 
+// With the real-photo profile, srs match votes on turn and scale before RANSAC, as a
+// comparison of scenes does: every verified match is one the vote kept, and some matches
+// are left out (graf1 and graf3 have chance matches at other turns).
+TEST_F(FeatureCli, MatchVotesOnTurnAndScaleWhenTheParametersAskForIt) {
+    ASSERT_EQ(
+        run("match " + (samples / "graf1.png").string() + " " + (samples / "graf3.png").string() +
+            " --channel V --seed 3 --json " + (dir / "v.json").string() +
+            " --params " SRS_SOURCE_DIR "/resources/params/real_photos.json"),
+        0);
+    const std::string json = readAll(dir / "v.json");
+    EXPECT_NE(json.find("\"similarity_vote\": true"), std::string::npos);
+    EXPECT_NE(json.find("\"kept_by_vote\": false"), std::string::npos);
+    // each correspondence the vote left out is not verified
+    int leftOut = 0;
+    for (auto at = json.find("\"kept_by_vote\": false"); at != std::string::npos;
+         at = json.find("\"kept_by_vote\": false", at + 1)) {
+        const auto verified = json.find("\"verified\": ", at);
+        ASSERT_NE(verified, std::string::npos);
+        EXPECT_EQ(json.compare(verified + 12, 5, "false"), 0) << json.substr(at, 80);
+        ++leftOut;
+    }
+    EXPECT_GT(leftOut, 0);
+    // without the profile there is no vote and every match is kept
+    ASSERT_EQ(
+        run("match " + (samples / "graf1.png").string() + " " + (samples / "graf3.png").string() +
+            " --channel V --json " + (dir / "n.json").string()),
+        0);
+    const std::string plain = readAll(dir / "n.json");
+    EXPECT_NE(plain.find("\"similarity_vote\": false"), std::string::npos);
+    EXPECT_EQ(plain.find("\"kept_by_vote\": false"), std::string::npos);
+}
+
 TEST_F(FeatureCli, RepeatabilityOnAOnePairManifest) {
     std::ofstream(dir / "manifest.json")
         << "{\"name\": \"t\", \"reference\": \"" << (samples / "graf1.png").string()
