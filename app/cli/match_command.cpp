@@ -59,21 +59,8 @@ ordered_json matchChannel(const SurfResult& r1, const SurfResult& r2, Channel c,
     // the matches of the fullest (turn, scale) bin go on to RANSAC.
     const SimilarityVote vote =
         similarityConsistentMatches(turn, zoom, fp.consistencyAngleBin, fp.consistencyScaleBin);
-    std::vector<cv::Point2f> q1, q2;
-    for (std::size_t i = 0; i < p1.size(); ++i)
-        if (vote.kept[i]) {
-            q1.push_back(p1[i]);
-            q2.push_back(p2[i]);
-        }
     // One seed per channel, derived from --seed, so channels draw independently.
-    EpipolarResult e = verifyEpipolar(q1, q2, fp, seed * 3 + index);
-    if (q1.size() != p1.size()) {  // one entry per match again: those left out are unverified
-        std::vector<unsigned char> all(p1.size(), 0);
-        for (std::size_t i = 0, j = 0; i < p1.size(); ++i)
-            if (vote.kept[i])
-                all[i] = e.inliers[j++];
-        e.inliers = std::move(all);
-    }
+    const EpipolarResult e = verifyEpipolar(p1, p2, vote.kept, fp, seed * 3 + index);
     report << "  " << name << ": " << r1.keypoints.size() << " / " << r2.keypoints.size()
            << " keypoints, " << m.mutualBest << " mutual best, " << m.matches.size()
            << " pass θ1/θ2 < " << fp.dRatio << ", ";

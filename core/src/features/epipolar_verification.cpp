@@ -72,6 +72,32 @@ double sampson(const Matrix3& f, const Eigen::Vector2d& p, const Eigen::Vector2d
 
 }  // namespace
 
+EpipolarResult verifyEpipolar(const std::vector<cv::Point2f>& points1,
+                              const std::vector<cv::Point2f>& points2,
+                              const std::vector<unsigned char>& kept,
+                              const FeatureParameters& params, std::uint64_t seed) {
+    if (points1.size() != points2.size())
+        return verifyEpipolar(points1, points2, params, seed);  // refused, naming the lengths
+    if (kept.size() != points1.size())
+        throwBadInput("verifyEpipolar: " + std::to_string(kept.size()) + " kept marks for " +
+                      std::to_string(points1.size()) + " pairs");
+    if (std::all_of(kept.begin(), kept.end(), [](unsigned char k) { return k != 0; }))
+        return verifyEpipolar(points1, points2, params, seed);
+    std::vector<cv::Point2f> kept1, kept2;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+        if (kept[i]) {
+            kept1.push_back(points1[i]);
+            kept2.push_back(points2[i]);
+        }
+    EpipolarResult out = verifyEpipolar(kept1, kept2, params, seed);
+    std::vector<unsigned char> all(kept.size(), 0);
+    for (std::size_t i = 0, j = 0; i < kept.size(); ++i)
+        if (kept[i])
+            all[i] = out.inliers[j++];
+    out.inliers = std::move(all);
+    return out;
+}
+
 double sampsonDistanceSquared(const cv::Matx33d& f, const cv::Point2d& p1,
                               const cv::Point2d& p2) noexcept {
     Matrix3 m;

@@ -93,6 +93,12 @@ SimilarityVote similarityConsistentMatches(const std::vector<float>& angleDiffer
     out.ran = true;
     out.angleBin = best->first.first;
     out.scaleBin = best->first.second;
+    if (angleBinDegrees > 0) {
+        const double centre = (out.angleBin + 0.5) * 360.0 / angleBins;
+        out.turnDegrees = centre > 180.0 ? centre - 360.0 : centre;
+    }
+    if (scaleBinOctaves > 0)
+        out.zoom = std::exp2((out.scaleBin + 0.5) * scaleBinOctaves);
     out.keptCount = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const bool voted =

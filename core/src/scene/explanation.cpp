@@ -170,17 +170,10 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
         if (vote.ran) {
             text += std::to_string(vote.keptCount) + " of them agree in turn and scale";
             std::vector<std::string> where;
-            if (fp.consistencyAngleBin > 0) {
-                // the winning bin's centre, between -180° and 180°
-                double turn = (vote.angleBin + 0.5) * 360.0 /
-                              std::max(1.0, std::round(360.0 / fp.consistencyAngleBin));
-                turn = turn > 180.0 ? turn - 360.0 : turn;
-                where.push_back("turned by about " + fixed(turn, 0) + "°");
-            }
+            if (fp.consistencyAngleBin > 0)
+                where.push_back("turned by about " + fixed(vote.turnDegrees, 0) + "°");
             if (fp.consistencyScaleBin > 0)
-                where.push_back(
-                    "scaled by about " +
-                    fixed(std::exp2((vote.scaleBin + 0.5) * fp.consistencyScaleBin), 2));
+                where.push_back("scaled by about " + fixed(vote.zoom, 2));
             for (std::size_t i = 0; i < where.size(); ++i)
                 text += (i ? " and " : " (") + where[i];
             text += where.empty() ? "; " : "); ";

@@ -54,45 +54,21 @@ SceneComparison compareScenes(const SceneCell& test, const ReferenceScene& refer
         if (a.size() == 0 || b.size() == 0)
             continue;
         out.matches[cu] = matchDescriptors(a.descriptors, b.descriptors, fp.dRatio);
-        const auto& matches = out.matches[cu].matches;
-        if (fp.consistencyAngleBin > 0 || fp.consistencyScaleBin > 0) {
-            std::vector<float> turn, zoom;
-            turn.reserve(matches.size());
-            zoom.reserve(matches.size());
-            for (const auto& m : matches) {
-                const auto& k1 = a.keypoints[static_cast<std::size_t>(m.index1)];
-                const auto& k2 = b.keypoints[static_cast<std::size_t>(m.index2)];
-                turn.push_back(k2.orientation - k1.orientation);
-                zoom.push_back(k1.scale > 0 && k2.scale > 0 ? std::log2(k2.scale / k1.scale)
-                                                            : 0.0F);
-            }
-            out.similarity[cu] = similarityConsistentMatches(turn, zoom, fp.consistencyAngleBin,
-                                                             fp.consistencyScaleBin);
-        } else {
-            out.similarity[cu].kept.assign(matches.size(), 1);
-            out.similarity[cu].keptCount = static_cast<int>(matches.size());
-        }
-        const auto& kept = out.similarity[cu].kept;
         std::vector<cv::Point2f> p1, p2;
-        for (std::size_t i = 0; i < matches.size(); ++i) {
-            if (!kept[i])
-                continue;
-            const auto& k1 = a.keypoints[static_cast<std::size_t>(matches[i].index1)];
-            const auto& k2 = b.keypoints[static_cast<std::size_t>(matches[i].index2)];
+        std::vector<float> turn, zoom;
+        for (const auto& m : out.matches[cu].matches) {
+            const auto& k1 = a.keypoints[static_cast<std::size_t>(m.index1)];
+            const auto& k2 = b.keypoints[static_cast<std::size_t>(m.index2)];
             p1.emplace_back(k1.x, k1.y);
             p2.emplace_back(k2.x, k2.y);
+            turn.push_back(k2.orientation - k1.orientation);
+            zoom.push_back(k1.scale > 0 && k2.scale > 0 ? std::log2(k2.scale / k1.scale) : 0.0F);
         }
-        out.epipolar[cu] =
-            verifyEpipolar(p1, p2, fp, mixSeed(seed, static_cast<std::uint64_t>(c), 0));
-        if (p1.size() != matches.size()) {
-            // back to one entry per match: the matches the vote left out are not verified
-            std::vector<unsigned char> all(matches.size(), 0);
-            std::size_t j = 0;
-            for (std::size_t i = 0; i < matches.size(); ++i)
-                if (kept[i])
-                    all[i] = out.epipolar[cu].inliers[j++];
-            out.epipolar[cu].inliers = std::move(all);
-        }
+        // every match is kept when features.consistency_* are 0 (the thesis)
+        out.similarity[cu] =
+            similarityConsistentMatches(turn, zoom, fp.consistencyAngleBin, fp.consistencyScaleBin);
+        out.epipolar[cu] = verifyEpipolar(p1, p2, out.similarity[cu].kept, fp,
+                                          mixSeed(seed, static_cast<std::uint64_t>(c), 0));
         for (std::size_t i = 0; i < out.matches[cu].matches.size(); ++i) {
             if (!out.epipolar[cu].inliers[i])
                 continue;

@@ -143,6 +143,34 @@ TEST(EpipolarVerification, BelowTheMinimumSkips) {
     EXPECT_TRUE(verifyEpipolar({}, {}, p, 1).inliers.empty());
 }
 
+// The kept-mask form (a similarity vote's matches): the same verification as the plain
+// call on the kept pairs alone, in their order, with 0 for every pair left out.
+TEST(EpipolarVerification, OnlyTheKeptPairsAreVerified) {
+    const TwoViews v = makeTwoViews(200, 0.3, 11);
+    const FeatureParameters p;
+    std::vector<unsigned char> kept(v.p1.size());
+    std::vector<cv::Point2f> k1, k2;
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+        kept[i] = i % 3 != 0 ? 1 : 0;
+        if (kept[i]) {
+            k1.push_back(v.p1[i]);
+            k2.push_back(v.p2[i]);
+        }
+    }
+    const EpipolarResult masked = verifyEpipolar(v.p1, v.p2, kept, p, 5);
+    const EpipolarResult subset = verifyEpipolar(k1, k2, p, 5);
+    ASSERT_EQ(masked.inliers.size(), v.p1.size());
+    EXPECT_EQ(masked.inlierCount, subset.inlierCount);
+    EXPECT_GT(masked.inlierCount, 0);
+    for (std::size_t i = 0, j = 0; i < kept.size(); ++i)
+        EXPECT_EQ(masked.inliers[i], kept[i] ? subset.inliers[j++] : 0) << i;
+    // every pair kept: the plain call, bit for bit
+    const std::vector<unsigned char> all(v.p1.size(), 1);
+    EXPECT_EQ(verifyEpipolar(v.p1, v.p2, all, p, 5).inliers,
+              verifyEpipolar(v.p1, v.p2, p, 5).inliers);
+    EXPECT_THROW((void)verifyEpipolar(v.p1, v.p2, std::vector<unsigned char>(3, 1), p, 5), Error);
+}
+
 TEST(EpipolarVerification, BadInput) {
     const FeatureParameters p;
     EXPECT_THROW((void)verifyEpipolar({{1, 2}}, {}, p, 1), Error);

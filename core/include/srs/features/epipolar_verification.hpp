@@ -40,6 +40,14 @@ struct EpipolarResult {
                                             const std::vector<cv::Point2f>& points2,
                                             const FeatureParameters& params, std::uint64_t seed);
 
+/// The same on the pairs with kept[i] != 0 only (a similarity vote's matches): those are
+/// verified as above, in their order, and `inliers` has one entry per input pair, 0 for
+/// the pairs left out. Throws Error(BadInput) when kept is not one entry per pair.
+[[nodiscard]] EpipolarResult verifyEpipolar(const std::vector<cv::Point2f>& points1,
+                                            const std::vector<cv::Point2f>& points2,
+                                            const std::vector<unsigned char>& kept,
+                                            const FeatureParameters& params, std::uint64_t seed);
+
 /// Squared Sampson distance of x2ᵀ F x1 = 0 for one pair (any coordinates F is expressed in).
 [[nodiscard]] double sampsonDistanceSquared(const cv::Matx33d& f, const cv::Point2d& p1,
                                             const cv::Point2d& p2) noexcept;

@@ -14,7 +14,9 @@ struct SimilarityVote {
     int keptCount = 0;
     int angleBin = 0;  ///< the winning bin; its centre is (bin + 0.5) × the width
     int scaleBin = 0;
-    bool ran = false;  ///< false: both widths 0 (every match kept) or no matches
+    double turnDegrees = 0;  ///< the winning angle bin's centre, in (-180, 180]; 0 when off
+    double zoom = 1;         ///< the winning scale bin's centre, as a ratio; 1 when off
+    bool ran = false;        ///< false: both widths 0 (every match kept) or no matches
 };
 
 /// Each match votes for the two bins nearest its value in each dimension (four bins):
