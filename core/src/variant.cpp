@@ -21,8 +21,10 @@ std::string_view workingResolutionOverlay() {
     return R"({"features": {"working_long_side": 640}})";
 }
 std::string_view keypointBudgetOverlay() {
+    // and at most 1000 whole-frame keypoints per channel: a third less encoding time at
+    // 640 px, the same decisions on the dev sets (docs/real_photos.md)
     return R"({"features": {"keypoint_budget_min": 60, "keypoint_budget_max": 150,)"
-           R"( "ransac_min_points": 12, "ransac_points_per_trial": 8}})";
+           R"( "surf_max_keypoints": 1000, "ransac_min_points": 12, "ransac_points_per_trial": 8}})";
 }
 std::string_view similarityVoteOverlay() {
     // the vote leaves fewer, surer matches: RANSAC from 8 of them (features.ransac_min_points)
@@ -40,6 +42,7 @@ std::string realPhotoProfileJson() {
     "working_long_side": 640,
     "keypoint_budget_min": 60,
     "keypoint_budget_max": 150,
+    "surf_max_keypoints": 1000,
     "consistency_angle_bin": 30,
     "consistency_scale_bin": 1,
     "ransac_min_points": 8,

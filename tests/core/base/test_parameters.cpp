@@ -294,6 +294,9 @@ TEST(Parameters, RealPhotoProfileIsTheOverlayOfSrsCal) {
     const auto kb = srs::parametersFromJson(srs::variantFromName("srs_kb").parametersOverlay, "kb");
     EXPECT_EQ(kb.features.workingLongSide, 0);
     EXPECT_EQ(kb.features.keypointBudgetMax, file.features.keypointBudgetMax);
+    EXPECT_EQ(kb.features.surfMaxKeypoints, file.features.surfMaxKeypoints);
+    EXPECT_EQ(file.features.surfMaxKeypoints, 1000);
+    EXPECT_EQ(thesis.features.surfMaxKeypoints, 0);  // the thesis caps nothing
     const auto sv = srs::parametersFromJson(srs::variantFromName("srs_sv").parametersOverlay, "sv");
     EXPECT_EQ(sv.features.consistencyAngleBin, file.features.consistencyAngleBin);
     EXPECT_EQ(sv.features.ransacMinPoints, file.features.ransacMinPoints);
