@@ -50,11 +50,31 @@ void encodingFindings(const SceneCell& test, const SceneEncoding* encoding,
         }
         data[channelText(c) + "_scene_matrix"] = inCell;
     }
+    // the whole-frame cap (features.surf_max_keypoints): how many of f1's keypoints it dropped
+    std::string capped;
+    if (encoding && parameters.features.surfMaxKeypoints > 0) {
+        std::vector<std::string> dropped;
+        for (int c = 0; c < 3; ++c) {
+            const int n = encoding->keypoints1.channels[static_cast<std::size_t>(c)].droppedByCap;
+            data[channelText(c) + "_dropped_by_cap"] = n;
+            if (n > 0)
+                dropped.push_back(std::to_string(n) + " in " + channelText(c));
+        }
+        if (!dropped.empty()) {
+            capped = " The whole frame keeps its " +
+                     std::to_string(parameters.features.surfMaxKeypoints) +
+                     " strongest SURF keypoints per channel (features.surf_max_keypoints); " +
+                     "the cap dropped ";
+            for (std::size_t i = 0; i < dropped.size(); ++i)
+                capped += (i == 0 ? "" : i + 1 == dropped.size() ? " and " : ", ") + dropped[i];
+            capped += ".";
+        }
+    }
     out.push_back(finding(S, "encoding.keypoints", FindingSeverity::Info,
                           std::string("Test keypoints per channel") +
                               (encoding ? " (whole frame / in the ROIs / in the Scene matrix)"
                                         : " (in the Scene matrix)") +
-                              ": " + counts.str() + ".",
+                              ": " + counts.str() + "." + capped,
                           data));
     const auto& warnings = encoding ? encoding->warnings : test.warnings;
     for (int c = 0; c < 3; ++c) {

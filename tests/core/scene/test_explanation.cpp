@@ -67,6 +67,47 @@ TEST(Explanation, SwappedPairWithTheThesisDirectionNamesTheKeypointsAsTheCause) 
     EXPECT_TRUE(found);
 }
 
+// The real-photo profile caps the whole frame (features.surf_max_keypoints); the explanation
+// says how many keypoints the cap dropped, which is what the same frame has without it, less
+// the cap.
+TEST(Explanation, TheWholeFrameCapSaysHowManyKeypointsItDropped) {
+    const fs::path d = SRS_OPENCV_SAMPLES;
+    for (const char* f : {"graf1.png", "box.png"})
+        if (!fs::exists(d / f))
+            GTEST_SKIP() << f << " not installed (opencv-doc)";
+    srs::Parameters uncapped;
+    const auto whole = srs::encodeScene(srs::loadSceneCapture(d / "graf1.png"), uncapped);
+    srs::Parameters capped;
+    capped.features.surfMaxKeypoints = 300;
+    const auto encoding = srs::encodeScene(srs::loadSceneCapture(d / "graf1.png"), capped);
+    const std::vector<srs::ReferenceScene> refs = {
+        {"box", "box", srs::encodeScene(srs::loadSceneCapture(d / "box.png"), capped).cell}};
+    const auto q = srs::queryScene(encoding.cell, refs, capped, srs::Variant{}, 0);
+    const auto e =
+        srs::explainQuery(encoding.cell, &encoding, refs, &q.comparisons, q.trace, capped);
+    const auto* keypoints = find(e, "encoding.keypoints");
+    ASSERT_NE(keypoints, nullptr);
+    int droppedSomewhere = 0;
+    for (int c = 0; c < 3; ++c) {
+        const std::string channel(srs::channelName(static_cast<srs::Channel>(c)));
+        const int all = static_cast<int>(whole.keypoints1.channels[c].keypoints.size());
+        ASSERT_GT(all, 0) << channel;
+        EXPECT_EQ(keypoints->data.at(channel + "_dropped_by_cap"), std::max(0, all - 300))
+            << channel;
+        EXPECT_EQ(keypoints->data.at(channel + "_whole_frame"), std::min(all, 300)) << channel;
+        droppedSomewhere += all > 300 ? 1 : 0;
+    }
+    ASSERT_GT(droppedSomewhere, 0);  // graf1 has more than 300 keypoints in some channel
+    EXPECT_NE(keypoints->message.find("features.surf_max_keypoints"), std::string::npos)
+        << keypoints->message;
+    // without a cap, the finding says nothing of one
+    const auto plain = srs::explainQuery(whole.cell, &whole, refs, nullptr, q.trace, uncapped);
+    const auto* plainKeypoints = find(plain, "encoding.keypoints");
+    ASSERT_NE(plainKeypoints, nullptr);
+    EXPECT_EQ(plainKeypoints->message.find("surf_max_keypoints"), std::string::npos);
+    EXPECT_EQ(plainKeypoints->data.count("V_dropped_by_cap"), 0U);
+}
+
 TEST(Explanation, GreyscaleSingleFrameSaysWhyChannelsAndDepthAreMissing) {
     const fs::path d = SRS_OPENCV_SAMPLES;
     for (const char* f : {"box.png", "box_in_scene.png", "graf1.png"})
