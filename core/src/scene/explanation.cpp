@@ -13,6 +13,14 @@ std::string channelText(int c) {
     return std::string(channelName(static_cast<Channel>(c)));
 }
 
+/// "a", "a and b", "a, b and c".
+std::string listInWords(const std::vector<std::string>& items) {
+    std::string text;
+    for (std::size_t i = 0; i < items.size(); ++i)
+        text += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+    return text;
+}
+
 std::string fixed(double v, int digits) {
     char b[64];
     std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -36,6 +44,9 @@ void encodingFindings(const SceneCell& test, const SceneEncoding* encoding,
     constexpr auto S = FindingStage::TestEncoding;
     std::ostringstream counts;
     std::map<std::string, double> data;
+    // the whole-frame cap (features.surf_max_keypoints): how many of f1's keypoints it dropped
+    const bool cap = encoding && parameters.features.surfMaxKeypoints > 0;
+    std::vector<std::string> dropped;
     for (int c = 0; c < 3; ++c) {
         const auto cu = static_cast<std::size_t>(c);
         const auto inCell = static_cast<double>(test.channels[cu].size());
@@ -45,31 +56,24 @@ void encodingFindings(const SceneCell& test, const SceneEncoding* encoding,
             counts << k[0] << " / " << k[1] << " / " << k[2];
             data[channelText(c) + "_whole_frame"] = k[0];
             data[channelText(c) + "_in_rois"] = k[1];
+            if (cap) {
+                const int n = encoding->keypoints1.channels[cu].droppedByCap;
+                data[channelText(c) + "_dropped_by_cap"] = n;
+                if (n > 0)
+                    dropped.push_back(std::to_string(n) + " in " + channelText(c));
+            }
         } else {
             counts << inCell;
         }
         data[channelText(c) + "_scene_matrix"] = inCell;
     }
-    // the whole-frame cap (features.surf_max_keypoints): how many of f1's keypoints it dropped
-    std::string capped;
-    if (encoding && parameters.features.surfMaxKeypoints > 0) {
-        std::vector<std::string> dropped;
-        for (int c = 0; c < 3; ++c) {
-            const int n = encoding->keypoints1.channels[static_cast<std::size_t>(c)].droppedByCap;
-            data[channelText(c) + "_dropped_by_cap"] = n;
-            if (n > 0)
-                dropped.push_back(std::to_string(n) + " in " + channelText(c));
-        }
-        if (!dropped.empty()) {
-            capped = " The whole frame keeps its " +
-                     std::to_string(parameters.features.surfMaxKeypoints) +
-                     " strongest SURF keypoints per channel (features.surf_max_keypoints); " +
-                     "the cap dropped ";
-            for (std::size_t i = 0; i < dropped.size(); ++i)
-                capped += (i == 0 ? "" : i + 1 == dropped.size() ? " and " : ", ") + dropped[i];
-            capped += ".";
-        }
-    }
+    const std::string capped = dropped.empty()
+                                   ? std::string()
+                                   : " The whole frame keeps its " +
+                                         std::to_string(parameters.features.surfMaxKeypoints) +
+                                         " strongest SURF keypoints per channel "
+                                         "(features.surf_max_keypoints); the cap dropped " +
+                                         listInWords(dropped) + ".";
     out.push_back(finding(S, "encoding.keypoints", FindingSeverity::Info,
                           std::string("Test keypoints per channel") +
                               (encoding ? " (whole frame / in the ROIs / in the Scene matrix)"
@@ -194,9 +198,7 @@ void matchingFindings(const std::vector<ReferenceScene>& references,
                 where.push_back("turned by about " + fixed(vote.turnDegrees, 0) + "°");
             if (fp.consistencyScaleBin > 0)
                 where.push_back("scaled by about " + fixed(vote.zoom, 2));
-            for (std::size_t i = 0; i < where.size(); ++i)
-                text += (i ? " and " : " (") + where[i];
-            text += where.empty() ? "; " : "); ";
+            text += where.empty() ? "; " : " (" + listInWords(where) + "); ";
         }
         if (e.ransacRan)
             text += "RANSAC ran, " + std::to_string(e.inlierCount) + " inliers.";
