@@ -21,8 +21,8 @@ std::string_view workingResolutionOverlay() {
     return R"({"features": {"working_long_side": 640}})";
 }
 std::string_view keypointBudgetOverlay() {
-    // and at most 1000 whole-frame keypoints per channel: a fifth to a third less encoding
-    // time at 640 px, the same P_overall on the dev sets (docs/real_photos.md)
+    // and at most 1000 whole-frame keypoints per channel: a fifth less encoding time at
+    // 640 px, the same P_overall on the dev sets (docs/real_photos.md)
     return R"({"features": {"keypoint_budget_min": 60, "keypoint_budget_max": 150,)"
            R"( "surf_max_keypoints": 1000, "ransac_min_points": 12, "ransac_points_per_trial": 8}})";
 }
