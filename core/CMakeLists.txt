@@ -19,6 +19,7 @@ set(SRS_OPENCV opencv_core opencv_imgproc opencv_imgcodecs)
 srs_core_stage(base
   SOURCES src/error.cpp
           src/file_system.cpp
+          src/open_database_files.cpp
           src/parameters/parameters.cpp
           src/parameters/saliency_parameters.cpp
           src/parameters/feature_parameters.cpp
@@ -67,6 +68,7 @@ srs_core_stage(scene SOURCES ${SRS_SCENE_SOURCES}
   PRIVATE_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 srs_core_stage(database SOURCES src/database/reference_database.cpp
+          src/database/database_hold.cpp src/database/database_recovery.cpp
           src/database/scene_import.cpp src/database/frame_pattern.cpp
           src/database/vlad_vocabulary.cpp src/database/shortlist_index.cpp
           src/database/shortlist.cpp src/database/distractors.cpp

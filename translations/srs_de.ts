@@ -949,6 +949,50 @@
         <source>Decision calibration of %1 up to date: %2 comparisons, %3 of them reused</source>
         <translation>Entscheidungskalibrierung von %1 aktuell: %2 Vergleiche, %3 davon wiederverwendet</translation>
     </message>
+    <message>
+        <source>Another program broke the studio&apos;s hold on %1: your last edit was not saved, and the studio writes nothing more to it. Reopen the database (File ▸ Reopen database) to go on.</source>
+        <translation>Ein anderes Programm hat den Halt des Studios an %1 gebrochen: Ihre letzte Änderung wurde nicht gespeichert, und das Studio schreibt nichts mehr hinein. Öffnen Sie die Datenbank erneut (Datei ▸ Datenbank erneut öffnen), um weiterzuarbeiten.</translation>
+    </message>
+    <message>
+        <source>Reopen</source>
+        <translation>Erneut öffnen</translation>
+    </message>
+    <message>
+        <source>Recover every scene that can still be read into a new database? The damaged file is only read, never changed.</source>
+        <translation>Jede noch lesbare Szene in eine neue Datenbank retten? Die beschädigte Datei wird nur gelesen, nie verändert.</translation>
+    </message>
+    <message>
+        <source>Recover…</source>
+        <translation>Retten…</translation>
+    </message>
+    <message>
+        <source>Recovered database</source>
+        <translation>Gerettete Datenbank</translation>
+    </message>
+    <message>
+        <source>Recovering the scenes of %1 into %2…</source>
+        <translation>Die Szenen von %1 werden nach %2 gerettet…</translation>
+    </message>
+    <message>
+        <source>Recovering</source>
+        <translation>Rettung</translation>
+    </message>
+    <message>
+        <source>Recovered %1 of %2 scenes of %3 into %4.</source>
+        <translation>%1 von %2 Szenen von %3 nach %4 gerettet.</translation>
+    </message>
+    <message>
+        <source>scene %1 (&quot;%2&quot;): %3</source>
+        <translation>Szene %1 („%2“): %3</translation>
+    </message>
+    <message>
+        <source>Could not read: %1</source>
+        <translation>Nicht lesbar: %1</translation>
+    </message>
+    <message>
+        <source>Reopen data&amp;base</source>
+        <translation>Daten&amp;bank erneut öffnen</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::QueryView</name>
@@ -1609,6 +1653,25 @@
     <message>
         <source>Export tables</source>
         <translation>Tabellen exportieren</translation>
+    </message>
+</context>
+<context>
+    <name>srs::widgets::FileDialogs</name>
+    <message>
+        <source>Folder</source>
+        <translation>Ordner</translation>
+    </message>
+    <message>
+        <source>srs reference database</source>
+        <translation>srs-Referenzdatenbank</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>%1 is a reference database that is open; choose another name.</source>
+        <translation>%1 ist eine geöffnete Referenzdatenbank; wählen Sie einen anderen Namen.</translation>
     </message>
 </context>
 <context>

@@ -1,10 +1,13 @@
 #include "cli_common.hpp"
 
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
 #include "srs/error.hpp"
+#include "srs/open_database_files.hpp"
 #include "srs/session/time_left.hpp"
 
 namespace srs::cli {
@@ -18,9 +21,14 @@ Parameters parametersFromOption(const std::string& paramsFile) {
 CLI::Validator seedValidator() {
     return CLI::Validator(
         [](std::string& text) {
-            if (!text.empty() && text.size() <= 20 &&
-                text.find_first_not_of("0123456789") == std::string::npos)
-                return std::string();
+            std::uint64_t value = 0;
+            const char* end = text.data() + text.size();
+            const auto parsed = std::from_chars(text.data(), end, value);
+            if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) {
+                if (parsed.ec == std::errc() && parsed.ptr == end)
+                    return std::string();
+                return "a seed is at most 18446744073709551615 (2^64 - 1), not \"" + text + "\"";
+            }
             return "a seed is a non-negative integer, not \"" + text + "\"";
         },
         "UINT");
@@ -33,6 +41,7 @@ std::string hexOf(std::uint64_t value) {
 }
 
 void writeTextFile(const std::filesystem::path& file, const std::string& text) {
+    requireNotDatabaseTarget(file);
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     if (!out)
         throw Error(ErrorKind::Io, file.string() + ": cannot open for writing");

@@ -1,5 +1,5 @@
-// srs db create|add|list|show|remove|rename|tag|calibrate|index|add-distractors|export: the
-// reference database.
+// srs db create|add|list|show|remove|rename|tag|calibrate|index|add-distractors|export|
+// check|recover: the reference database.
 #include <algorithm>
 #include <iostream>
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "srs/database/database_recovery.hpp"
 #include "srs/database/distractors.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/scene_import.hpp"
@@ -437,6 +438,50 @@ void setupDbScenes(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
     });
 }
 
+/// "scene 7 (\"box\"): why" for each.
+void printUnreadable(const std::vector<UnreadableScene>& scenes, std::ostream& out) {
+    for (const auto& s : scenes)
+        out << "  scene " << s.id << (s.name.empty() ? "" : " (\"" + s.name + "\")") << ": "
+            << s.why << '\n';
+}
+
+/// srs db check: what is damaged; exit 0 only when nothing is.
+void check(const DbOptions& o) {
+    const DatabaseCheck c = checkDatabase(o.db);
+    if (!c.unreadable.empty())
+        throw Error(ErrorKind::Corrupt, o.db + ": " + c.unreadable);
+    if (c.whole) {
+        std::cout << o.db << ": whole (integrity_check ok; all " << c.scenes
+                  << " scenes read back whole)\n";
+        return;
+    }
+    std::cout << o.db << ": damaged\n";
+    for (const auto& row : c.integrity)
+        std::cout << "  integrity_check: " << row << '\n';
+    std::cout << "  " << c.scenes - c.damagedScenes.size() << " of " << c.scenes
+              << " scenes read back whole; " << c.damagedScenes.size() << " cannot:\n";
+    printUnreadable(c.damagedScenes, std::cout);
+    throw Error(ErrorKind::Corrupt, o.db + ": the database is damaged (srs db recover " + o.db +
+                                        " NEW.srsdb writes every scene that can still be read)");
+}
+
+/// srs db recover: a new database with every scene that can still be read.
+void recover(const DbOptions& o) {
+    std::optional<ProgressLine> line;
+    const DatabaseRecovery r = recoverDatabase(o.db, o.dir, [&](std::size_t done, std::size_t n) {
+        if (!line)
+            line.emplace("recovering", n);
+        line->update(done);
+    });
+    line.reset();
+    std::cout << "recovered " << r.recovered.size() << " of " << r.recovered.size() + r.lost.size()
+              << " scenes of " << o.db << " into " << o.dir << '\n';
+    if (!r.lost.empty()) {
+        std::cout << "could not read " << r.lost.size() << ":\n";
+        printUnreadable(r.lost, std::cout);
+    }
+}
+
 /// calibrate, index, add-distractors, export: what the database holds beside its scenes.
 void setupDbTools(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
     const auto dbArg = [&](CLI::App* sub) { dbArgument(sub, o); };
@@ -485,6 +530,20 @@ void setupDbTools(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
     dbArg(exportCmd);
     exportCmd->add_option("dir", o->dir, "output folder")->required();
     exportCmd->callback([o] { exportScenes(*o); });
+
+    auto* checkCmd = db->add_subcommand(
+        "check",
+        "Say what is damaged: integrity_check, and every scene read back whole (read-only).");
+    dbArg(checkCmd);
+    checkCmd->callback([o] { check(*o); });
+
+    auto* recoverCmd = db->add_subcommand(
+        "recover",
+        "Write a new database OUT with every scene of DB that can still be read, and name the "
+        "others (DB is only read).");
+    dbArg(recoverCmd);
+    recoverCmd->add_option("out", o->dir, "the new database (must not exist)")->required();
+    recoverCmd->callback([o] { recover(*o); });
 }
 
 void setupDb(CLI::App& app) {

@@ -22,6 +22,7 @@
 #include "srs/decision/rank_correlation.hpp"
 #include "srs/error.hpp"
 #include "srs/evaluation/manifest.hpp"
+#include "srs/file_system.hpp"
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/variant.hpp"
 
@@ -86,6 +87,7 @@ cv::Mat sgbmDisparity(const cv::Mat& f1, const cv::Mat& f2, const SgbmSettings& 
 
 /// The true disparity file, raw values (CV_64F), same size as f1.
 cv::Mat readTrueDisparity(const DepthPair& pair, cv::Size frameSize) {
+    requireRegularFile(pair.disparity, "a disparity image");
     cv::Mat raw = cv::imread(pair.disparity.string(), cv::IMREAD_UNCHANGED);
     if (raw.empty())
         throw Error(ErrorKind::Corrupt,

@@ -10,6 +10,7 @@
 #include "srs/error.hpp"
 #include "srs/features/channel_keypoints.hpp"
 #include "srs/features/feature_drawing.hpp"
+#include "srs/file_system.hpp"
 #include "srs/image/image_io.hpp"
 
 namespace srs::cli {
@@ -29,6 +30,7 @@ struct FeaturesOptions {
 };
 
 cv::Mat readMask(const std::string& file, cv::Size size) {
+    requireRegularFile(file, "a mask image");
     const cv::Mat mask = cv::imread(file, cv::IMREAD_GRAYSCALE);
     if (mask.empty()) {
         throw Error(ErrorKind::Io, file + ": cannot read the mask image");

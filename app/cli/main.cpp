@@ -1,5 +1,6 @@
 // `srs`: the command line of the Scene Recognition Strategy workbench.
 #include <algorithm>
+#include <csignal>
 #include <iostream>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
+    // A write past a file-size limit (ulimit -f) fails with EFBIG, which srs reports by
+    // name, instead of killing the process half-way (SIGXFSZ's default).
+    std::signal(SIGXFSZ, SIG_IGN);
     using namespace srs::cli;
     CLI::App app{"srs " + std::string(srs::kVersion) +
                  " - the Scene Recognition Strategy workbench (Teo, NUS): saliency, SURF in "

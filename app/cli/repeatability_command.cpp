@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/features2d.hpp>
@@ -51,13 +52,15 @@ struct Manifest {
 
 Manifest readManifest(const fs::path& file) {
     requireRegularFile(file, "a manifest");  // a FIFO would block the read forever
-    std::ifstream in(file);
+    std::ifstream in(file, std::ios::binary);
     if (!in) {
         throw Error(ErrorKind::Io, file.string() + ": cannot open the manifest");
     }
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    requireNoNulBytes(bytes, file.string());
     ordered_json j;
     try {
-        j = ordered_json::parse(in);
+        j = ordered_json::parse(bytes);
     } catch (const std::exception& e) {
         throw Error(ErrorKind::Corrupt, file.string() + ": not valid JSON (" + e.what() + ")");
     }

@@ -128,8 +128,7 @@ class MapWriter {
 };
 
 cv::Mat readProximity(const std::string& file) {
-    if (!fs::exists(file))
-        throw Error(ErrorKind::Io, file + ": no such proximity map");
+    requireRegularFile(file, "a proximity map");
     cv::Mat m = cv::imread(file, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
     if (m.empty())
         throw Error(ErrorKind::Corrupt, file + ": not a decodable image");

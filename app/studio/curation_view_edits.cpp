@@ -4,7 +4,6 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QInputDialog>
@@ -21,6 +20,7 @@
 #include "srs/database/frame_pattern.hpp"
 #include "srs/error.hpp"
 #include "srs/session/scene_reencoding.hpp"
+#include "srs/widgets/file_dialogs.hpp"
 #include "srs/widgets/scene_library_model.hpp"
 
 namespace srs::studio {
@@ -174,7 +174,7 @@ void CurationView::reencoded(ReencodeResult result) {
 // ---- the interactive front ends -------------------------------------------------
 
 void CurationView::chooseAndImportFiles() {
-    const QStringList files = QFileDialog::getOpenFileNames(
+    const QStringList files = srs::widgets::openFileNames(
         this, tr("Import a scene: one image, or two (f1 then f2, camera moved sideways)"), {},
         tr("Images (*.png *.jpg *.jpeg *.ppm *.pgm *.bmp *.tif *.tiff *.webp);;All files (*)"));
     if (!files.isEmpty())
@@ -182,7 +182,7 @@ void CurationView::chooseAndImportFiles() {
 }
 
 void CurationView::chooseAndImportFolder() {
-    const QString folder = QFileDialog::getExistingDirectory(this, tr("Import a folder of scenes"));
+    const QString folder = srs::widgets::existingDirectory(this, tr("Import a folder of scenes"));
     if (folder.isEmpty())
         return;
     QDialog dialog(this);
@@ -214,9 +214,8 @@ void CurationView::chooseAndImportFolder() {
 }
 
 void CurationView::chooseAndImportManifest() {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Import the references of a manifest"), {},
-                                     tr("Manifests (*.json);;All files (*)"));
+    const QString path = srs::widgets::openFileName(this, tr("Import the references of a manifest"),
+                                                    {}, tr("Manifests (*.json);;All files (*)"));
     if (!path.isEmpty())
         (void)importManifest(path);
 }

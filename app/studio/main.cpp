@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QTimer>
+#include <csignal>
 #include <cstdio>
 #include <optional>
 #include <string_view>
@@ -22,7 +23,12 @@ namespace {
 /// before the command line is read. What needs no window (--help, --version) or
 /// renders off screen (--screenshot) gets the offscreen platform; anything else is
 /// refused with a message and exit code 2 instead of an abort.
+/// A variable set to nothing (DISPLAY= QT_QPA_PLATFORM=) counts as unset: Qt would try
+/// a platform named "" or a display named "" and abort.
 bool chooseOffscreenWithoutDisplay(int argc, char** argv) {
+    for (const char* name : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
+        if (qEnvironmentVariableIsSet(name) && qEnvironmentVariableIsEmpty(name))
+            qunsetenv(name);
     if (qEnvironmentVariableIsSet("QT_QPA_PLATFORM") || qEnvironmentVariableIsSet("DISPLAY") ||
         qEnvironmentVariableIsSet("WAYLAND_DISPLAY"))
         return true;
@@ -200,12 +206,16 @@ int takeScreenshot(srs::studio::MainWindow& window, const QCommandLineParser& pa
 int main(int argc, char** argv) {
     if (!chooseOffscreenWithoutDisplay(argc, argv))
         return 2;
+    std::signal(SIGXFSZ, SIG_IGN);  // past ulimit -f a write fails by name, as in the CLI
 #if defined(__GLIBC__)
     // Keep freed maps in the process (see app/cli/main.cpp and docs/saliency.md).
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
     srs::widgets::setDefaultVtkSurfaceFormat();  // before the QApplication (docs/scene3d.md)
+    // The platform's file dialogs run in this process and read files to guess their type,
+    // which would drop SQLite's locks on an open database (srs/widgets/file_dialogs.hpp).
+    QApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("srs-studio"));
     QApplication::setOrganizationName(QStringLiteral("srs"));

@@ -17,7 +17,6 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -138,9 +137,17 @@ MainWindow::MainWindow(QWidget* parent)
             });
     connect(&demoJob_, &StudioJob::failed, this,
             [this](const QString& message) { reportError(message, isVisible() && !headless_); });
+    recoveryJob_.attach(progress_, cancel_);
+    connect(&recoveryJob_, &StudioJob::failed, this,
+            [this](const QString& message) { reportError(message, isVisible() && !headless_); });
     calibrationJob_.attach(progress_, cancel_);  // Cancel leaves the stored calibration as it was
     connect(&calibrationJob_, &StudioJob::failed, this,
             [this](const QString& message) { reportError(message, isVisible() && !headless_); });
+    // back from another program (a terminal's srs, a file manager): is the hold still whole?
+    connect(qApp, &QGuiApplication::applicationStateChanged, this, [this](Qt::ApplicationState s) {
+        if (s == Qt::ApplicationActive)
+            (void)checkDatabaseHold(isVisible() && !headless_);
+    });
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancel_);
@@ -269,6 +276,11 @@ bool MainWindow::decideRows(const QString& source, const QByteArray& csv,
 }
 
 void MainWindow::reportError(const QString& message, bool interactive, const QString& source) {
+    // a write refused because the hold is broken (Error(HoldLost)'s words)
+    if (message.contains(QLatin1String("broke this process's hold on the database"))) {
+        reportHoldLost(message, interactive);
+        return;
+    }
     lastError_ = message;
     log_->add(SessionLog::Kind::Error, source.isEmpty() ? tr("studio") : source, message);
     setStatus(message);
@@ -387,6 +399,7 @@ bool MainWindow::showView(const QString& name) {
 bool MainWindow::busy() const {
     const auto all = views();
     return demoJob_.busy() || reloadJob_.busy() || reloadPending() || calibrationJob_.busy() ||
+           recoveryJob_.busy() ||
            std::any_of(all.begin(), all.end(), [](const StudioView* v) { return v->busy(); });
 }
 

@@ -78,6 +78,19 @@ class MainWindow : public QMainWindow {
     /// again and the rest is kept (StudioDatabase's incremental update); empty: all.
     /// A reload asked for while one runs follows it, with every id asked for meanwhile.
     bool reloadDatabase(const std::vector<std::int64_t>& changedIds = {});
+    /// Whether the studio still holds the open database's files as SQLite needs them
+    /// (database_hold.hpp). Run when the window regains focus; when the hold is broken it
+    /// says so plainly (a message box when `interactive`, with Reopen) and the studio
+    /// writes nothing more to that database: every write checks the hold and is refused.
+    bool checkDatabaseHold(bool interactive = true);
+    /// Closes every connection to the open database, then opens it again: what a broken
+    /// hold needs (SQLite takes its locks anew only once all of the process's are closed).
+    bool reopenDatabase(bool interactive = true);
+    /// Writes a new database `to` with every scene of the damaged `from` that can still be
+    /// read (srs db recover, on a worker with progress and Cancel), says which could not be
+    /// read, and opens it. What opening a damaged file offers.
+    bool recoverDatabase(const QString& from, const QString& to, bool interactive = true);
+    [[nodiscard]] bool recovering() const { return recoveryJob_.busy(); }
     /// When the open database's scenes were encoded with decision.calibrated (the
     /// real-photo profile), brings its stored decision calibration up to date on a worker,
     /// with the status bar's progress and Cancel (recalibrateDatabase, core/session).
@@ -143,6 +156,10 @@ class MainWindow : public QMainWindow {
     void buildEditMenu();
     void buildViewMenu();
     void buildHelpMenu();
+    /// Says that the hold on the open database is broken: `detail` is what broke it.
+    void reportHoldLost(const QString& detail, bool interactive);
+    /// Opening `path` met a damaged file (`problem`): offers to recover its scenes.
+    void offerRecovery(const QString& path, const QString& problem);
     // prepareView's parts, one per view (the database is open)
     bool failPreparing(const QString& message);
     bool prepareScene3d(const QString& scene, const QString& candidate, int timeoutMs);
@@ -200,8 +217,9 @@ class MainWindow : public QMainWindow {
         std::shared_ptr<const StudioDatabase> database;
         QString error;
     };
-    StudioJob demoJob_;    ///< building the demo database (progress and Cancel in the status bar)
-    StudioJob reloadJob_;  ///< reading the database again after an edit
+    StudioJob demoJob_;      ///< building the demo database (progress and Cancel in the status bar)
+    StudioJob reloadJob_;    ///< reading the database again after an edit
+    StudioJob recoveryJob_;  ///< srs db recover of a damaged database
     StudioJob calibrationJob_;       ///< the decision calibration brought up to date after an edit
     bool recalibrateAgain_ = false;  ///< an edit came while the calibration ran
     // Edits that came while a reload was running: read again when it ends
@@ -210,6 +228,8 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] bool reloadPending() const { return reloadAll_ || !reloadIds_.empty(); }
     QString demoPath_;
     bool headless_ = false;
+    /// The path whose broken hold was reported (once per opening).
+    QString holdLostReported_;
     bool viewChosen_ = false;  ///< a view was asked for: opening the demo does not switch tabs
     QString lastError_;
 };

@@ -1,6 +1,8 @@
 // The main window's database: open, create, read again after an edit (only the
 // changed scenes), and the built-in demo database.
 #include <QFileInfo>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QTabWidget>
 #include <exception>
 #include <utility>
@@ -12,8 +14,11 @@
 #include "main_window.hpp"
 #include "query_view.hpp"
 #include "scene3d_view.hpp"
+#include "session_log.hpp"
+#include "srs/database/database_recovery.hpp"
 #include "srs/error.hpp"
 #include "srs/session/database_recalibration.hpp"
+#include "srs/widgets/file_dialogs.hpp"
 #include "stepper_view.hpp"
 #include "studio_view.hpp"
 
@@ -32,11 +37,17 @@ QString databaseError(const QString& path, const std::exception& e) {
 bool MainWindow::openDatabase(const QString& path, bool interactive) {
     try {
         database_ = loadStudioDatabase(path);
+    } catch (const srs::Error& e) {
+        reportError(databaseError(path, e), interactive && e.kind() != ErrorKind::Corrupt);
+        if (interactive && e.kind() == ErrorKind::Corrupt)
+            offerRecovery(path, databaseError(path, e));
+        return false;
     } catch (const std::exception& e) {
         reportError(databaseError(path, e), interactive);
         return false;
     }
     lastError_.clear();
+    holdLostReported_.clear();
     setViewsDatabase();
     rememberRecent(QStringLiteral("database"), path);
     if (!viewChosen_)
@@ -120,6 +131,116 @@ bool MainWindow::reloadDatabase(const std::vector<std::int64_t>& changedIds) {
                 reloadIds_.clear();
                 (void)reloadDatabase(all ? std::vector<std::int64_t>{} : ids);
             }
+        });
+    return true;
+}
+
+bool MainWindow::checkDatabaseHold(bool interactive) {
+    if (!database_)
+        return true;
+    const auto problem = database_->holdProblem();
+    if (!problem)
+        return true;
+    reportHoldLost(QString::fromStdString(*problem), interactive);
+    return false;
+}
+
+void MainWindow::reportHoldLost(const QString& detail, bool interactive) {
+    const QString path = database_ ? database_->path : QString();
+    const QString message =
+        tr("Another program broke the studio's hold on %1: your last edit was not saved, and "
+           "the studio writes nothing more to it. Reopen the database (File ▸ Reopen "
+           "database) to go on.")
+            .arg(path);
+    lastError_ = message + QStringLiteral(" (") + detail + QStringLiteral(")");
+    setStatus(message);
+    if (holdLostReported_ == path)  // said once per opening; the log keeps every refusal
+        return;
+    holdLostReported_ = path;
+    log_->add(SessionLog::Kind::Error, tr("studio"), lastError_);
+    if (!headless_)
+        qWarning("srs-studio: %s", qPrintable(lastError_));
+    if (!interactive)
+        return;
+    QMessageBox box(QMessageBox::Critical, tr("srs-studio"), message, QMessageBox::Close, this);
+    box.setInformativeText(detail);
+    QPushButton* reopen = box.addButton(tr("Reopen"), QMessageBox::AcceptRole);
+    box.exec();
+    if (box.clickedButton() == reopen)
+        (void)reopenDatabase(true);
+}
+
+bool MainWindow::reopenDatabase(bool interactive) {
+    if (!database_)
+        return false;
+    const QString path = database_->path;
+    (void)waitUntilIdle(60000);  // the workers' connections close with their jobs
+    database_.reset();
+    setViewsDatabase();  // every view, the curation's writing connection included, lets go
+    return openDatabase(path, interactive);
+}
+
+void MainWindow::offerRecovery(const QString& path, const QString& problem) {
+    QMessageBox box(QMessageBox::Warning, tr("srs-studio"), problem, QMessageBox::Cancel, this);
+    box.setInformativeText(
+        tr("Recover every scene that can still be read into a new database? The damaged file "
+           "is only read, never changed."));
+    QPushButton* recover = box.addButton(tr("Recover…"), QMessageBox::AcceptRole);
+    box.exec();
+    if (box.clickedButton() != recover)
+        return;
+    const QFileInfo damaged(path);
+    const QString to = srs::widgets::newDatabaseFileName(this, tr("Recovered database"),
+                                                         damaged.absolutePath() + QLatin1Char('/') +
+                                                             damaged.completeBaseName() +
+                                                             QStringLiteral("-recovered.srsdb"),
+                                                         tr("Reference databases (*.srsdb)"));
+    if (!to.isEmpty())
+        (void)recoverDatabase(path, to, true);
+}
+
+bool MainWindow::recoverDatabase(const QString& from, const QString& to, bool interactive) {
+    if (recoveryJob_.busy())
+        return false;
+    setStatus(tr("Recovering the scenes of %1 into %2…").arg(from, to));
+    recoveryJob_.start<DatabaseRecovery>(
+        tr("Recovering"),
+        [from, to](const JobStep& step) {
+            const std::filesystem::path out = to.toStdString();
+            try {
+                return srs::recoverDatabase(
+                    from.toStdString(), out, [&step](std::size_t done, std::size_t total) {
+                        if (!step(int(done), int(total), {}))
+                            throw Error(ErrorKind::BadInput, "the recovery was cancelled");
+                    });
+            } catch (const Error& e) {
+                if (e.kind() == ErrorKind::BadInput) {  // cancelled: no half-made copy is left
+                    std::error_code ec;
+                    for (const char* suffix : {"", "-wal", "-shm"})
+                        std::filesystem::remove(out.string() + suffix, ec);
+                }
+                throw;
+            }
+        },
+        [this, interactive](DatabaseRecovery r) {
+            const QString made = QString::fromStdString(r.to.string());
+            QString message = tr("Recovered %1 of %2 scenes of %3 into %4.")
+                                  .arg(r.recovered.size())
+                                  .arg(r.recovered.size() + r.lost.size())
+                                  .arg(QString::fromStdString(r.from.string()), made);
+            QStringList lost;
+            for (const auto& s : r.lost)
+                lost << tr("scene %1 (\"%2\"): %3")
+                            .arg(s.id)
+                            .arg(QString::fromStdString(s.name), QString::fromStdString(s.why));
+            if (!lost.isEmpty())
+                message += QLatin1Char(' ') +
+                           tr("Could not read: %1").arg(lost.join(QStringLiteral("; ")));
+            log_->add(SessionLog::Kind::Info, tr("studio"), message);
+            if (interactive && !headless_)
+                QMessageBox::information(this, tr("srs-studio"), message);
+            if (openDatabase(made, interactive))
+                setStatus(message);
         });
     return true;
 }

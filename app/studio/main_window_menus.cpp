@@ -6,7 +6,6 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QKeySequence>
 #include <QMenu>
@@ -18,6 +17,7 @@
 #include "curation_view.hpp"
 #include "demo_database.hpp"
 #include "language.hpp"
+#include "srs/widgets/file_dialogs.hpp"
 
 namespace srs::studio {
 
@@ -33,35 +33,38 @@ void MainWindow::buildFileMenu() {
     auto* open = textAction(file, QT_TR_NOOP("&Open Π_s table…"));
     open->setShortcut(QKeySequence::Open);
     connect(open, &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open Π_s table"), {},
-                                                          tr("CSV tables (*.csv);;All files (*)"));
+        const QString path = srs::widgets::openFileName(this, tr("Open Π_s table"), {},
+                                                        tr("CSV tables (*.csv);;All files (*)"));
         if (!path.isEmpty())
             openTable(path);
     });
     auto* newDb = textAction(file, QT_TR_NOOP("&New database…"));
     newDb->setShortcut(QKeySequence::New);
     connect(newDb, &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("New reference database"), {},
-                                                          tr("Reference databases (*.srsdb)"));
+        const QString path = srs::widgets::newDatabaseFileName(
+            this, tr("New reference database"), {}, tr("Reference databases (*.srsdb)"));
         if (!path.isEmpty())
-            createDatabase(
-                path.endsWith(QLatin1String(".srsdb")) ? path : path + QStringLiteral(".srsdb"));
+            createDatabase(path);
     });
     auto* openDb = textAction(file, QT_TR_NOOP("Open &database…"));
+    openDb->setObjectName(QStringLiteral("openDatabaseAction"));
     openDb->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
     connect(openDb, &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(
+        const QString path = srs::widgets::openFileName(
             this, tr("Open reference database"),
             QSettings().value(QStringLiteral("recent/database")).toString(),
             tr("Reference databases (*.srsdb);;All files (*)"));
         if (!path.isEmpty())
             openDatabase(path);
     });
+    auto* reopenDb = textAction(file, QT_TR_NOOP("Reopen data&base"));
+    reopenDb->setObjectName(QStringLiteral("reopenDatabaseAction"));
+    connect(reopenDb, &QAction::triggered, this, [this] { (void)reopenDatabase(); });
     auto* inspectFiles = textAction(file, QT_TR_NOOP("&Inspect image(s)…"));
     inspectFiles->setObjectName(QStringLiteral("inspectImagesAction"));
     inspectFiles->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     connect(inspectFiles, &QAction::triggered, this, [this] {
-        const QStringList files = QFileDialog::getOpenFileNames(
+        const QStringList files = srs::widgets::openFileNames(
             this, tr("Inspect a test scene: one frame, or f1 and f2 of a sideways pair"), {},
             tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.ppm);;All files (*)"));
         if (!files.isEmpty())
@@ -72,10 +75,10 @@ void MainWindow::buildFileMenu() {
     auto* tests = textAction(file, QT_TR_NOOP("Open &test set…"));
     tests->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     connect(tests, &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(
-            this, tr("Open test set (recognition manifest)"),
-            QSettings().value(QStringLiteral("recent/tests")).toString(),
-            tr("Manifests (*.json);;All files (*)"));
+        const QString path =
+            srs::widgets::openFileName(this, tr("Open test set (recognition manifest)"),
+                                       QSettings().value(QStringLiteral("recent/tests")).toString(),
+                                       tr("Manifests (*.json);;All files (*)"));
         if (!path.isEmpty())
             openTestSet(path);
     });

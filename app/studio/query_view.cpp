@@ -2,7 +2,6 @@
 
 #include <QCheckBox>
 #include <QEvent>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QItemSelectionModel>
@@ -25,6 +24,7 @@
 #include "srs/scene/scene_encoder.hpp"
 #include "srs/widgets/decision_panel.hpp"
 #include "srs/widgets/decision_report.hpp"
+#include "srs/widgets/file_dialogs.hpp"
 #include "srs/widgets/image_view.hpp"
 #include "srs/widgets/mat_image.hpp"
 #include "srs/widgets/match_statistics_model.hpp"
@@ -120,7 +120,7 @@ void QueryView::layOut() {
 
 void QueryView::connectSignals() {
     auto pick = [this](QLineEdit* edit) {
-        const QString path = QFileDialog::getOpenFileName(
+        const QString path = srs::widgets::openFileName(
             this, tr("Test frame"), edit->text(),
             tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp);;All files (*)"));
         if (!path.isEmpty())
@@ -433,8 +433,8 @@ bool QueryView::exportTables(const QString& directory) {
 
 void QueryView::exportReportInteractively() {
     QString selected;
-    QString path = QFileDialog::getSaveFileName(this, tr("Export decision report"), QString(),
-                                                tr("HTML (*.html);;PDF (*.pdf)"), &selected);
+    QString path = srs::widgets::saveFileName(this, tr("Export decision report"), QString(),
+                                              tr("HTML (*.html);;PDF (*.pdf)"), &selected);
     if (path.isEmpty())
         return;
     if (QFileInfo(path).suffix().isEmpty())

@@ -174,6 +174,10 @@ std::optional<std::vector<int>> StudioDatabase::shortlist(const SceneCell& test,
     return out;
 }
 
+std::optional<std::string> StudioDatabase::holdProblem() const {
+    return connection_->db.holdProblem();  // the hold is fixed at opening: no lock needed
+}
+
 std::shared_ptr<const StudioDatabase> loadStudioDatabase(const QString& path) {
     return std::make_shared<const StudioDatabase>(path);
 }

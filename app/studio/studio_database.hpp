@@ -33,6 +33,10 @@ class StudioDatabase {
     QString path;
     std::vector<SceneSummary> scenes;
 
+    /// nullopt while the studio still holds the database's files (database_hold.hpp);
+    /// else what broke the hold. Cheap: file metadata only.
+    [[nodiscard]] std::optional<std::string> holdProblem() const;
+
     [[nodiscard]] int indexOf(const QString& name) const;
     /// The index of scene `id`, or -1 (a binary search: scenes are in id order).
     [[nodiscard]] int indexOfId(std::int64_t id) const;

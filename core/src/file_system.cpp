@@ -3,6 +3,7 @@
 #include <string>
 
 #include "srs/error.hpp"
+#include "srs/open_database_files.hpp"
 
 namespace srs {
 
@@ -16,6 +17,19 @@ void requireRegularFile(const std::filesystem::path& path, std::string_view what
         throw Error(ErrorKind::Io, path.string() +
                                        ": not a regular file (a FIFO, a device or a socket), "
                                        "not read");
+    // Opening and closing it would drop this process's POSIX locks on it (SQLite's):
+    // open_database_files.hpp.
+    if (const auto db = openDatabaseOf(path))
+        throwBadInput(path.string() + ": is a file of the reference database " + db->string() +
+                      ", which is open here; it is not " + std::string(what) +
+                      " and is read only through SQLite, not as a file");
+}
+
+void requireNoNulBytes(std::string_view text, std::string_view source) {
+    if (const auto at = text.find('\0'); at != std::string_view::npos)
+        throwBadInput(std::string(source) + ": a NUL byte at offset " + std::to_string(at) +
+                      " of " + std::to_string(text.size()) +
+                      ": not a text file (damaged, or padded with zeros)");
 }
 
 void makeOutputFolder(const std::filesystem::path& dir) {

@@ -10,6 +10,9 @@ foreach(source ${sources})
   add_dependencies(${target} srs srs-studio)
   srs_test_definitions(${target})
   target_compile_definitions(${target} PRIVATE SRS_STUDIO_PATH="$<TARGET_FILE:srs-studio>")
+  if(name STREQUAL "test_studio_database_hold")  # reads integrity_check itself
+    target_link_libraries(${target} PRIVATE SQLite::SQLite3)
+  endif()
   add_test(NAME ${target} COMMAND ${target})
   set_tests_properties(${target} PROPERTIES TIMEOUT 600 LABELS app
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg;SRS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}")
@@ -54,3 +57,15 @@ add_test(NAME app_studio_window_without_display_says_why COMMAND ${srs_no_displa
 set_tests_properties(app_studio_window_without_display_says_why PROPERTIES TIMEOUT 60 LABELS app
   PASS_REGULAR_EXPRESSION "no display .*xvfb-run")
 
+
+# Issue 33: DISPLAY and QT_QPA_PLATFORM set but empty count as unset (Qt aborted on them).
+add_test(NAME app_studio_help_with_empty_display
+         COMMAND env DISPLAY= QT_QPA_PLATFORM= WAYLAND_DISPLAY= XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg
+                 $<TARGET_FILE:srs-studio> --help)
+set_tests_properties(app_studio_help_with_empty_display PROPERTIES TIMEOUT 60 LABELS app
+  PASS_REGULAR_EXPRESSION "Usage: .*srs-studio.*--screenshot")
+add_test(NAME app_studio_screenshot_with_empty_display
+         COMMAND env DISPLAY= QT_QPA_PLATFORM= WAYLAND_DISPLAY= XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg
+                 $<TARGET_FILE:srs-studio> --demo c1 --view decision
+                 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/empty_display_decision.png)
+set_tests_properties(app_studio_screenshot_with_empty_display PROPERTIES TIMEOUT 120 LABELS app)

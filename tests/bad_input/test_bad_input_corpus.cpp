@@ -133,6 +133,14 @@ class BadInputCorpus : public QObject {
             path(QStringLiteral("nul.json")),
             QByteArray(R"({"name": "x", "kind": "recognition", "references": [], "tests": []})") +
                 QByteArray("\0garbage", 8));
+        // valid JSON padded with NUL bytes: the JSON reader took the first NUL for the end
+        writeBytes(path(QStringLiteral("trailing_nul.json")),
+                   QByteArray(R"({"name": "x", "kind": "recognition",
+                       "references": [{"id": "a", "frames": ["good.png"]}],
+                       "tests": [{"id": "t", "frames": ["good2.png"], "expect": ["a"]}]})") +
+                       QByteArray(16, '\0'));
+        writeBytes(path(QStringLiteral("trailing_nul.params.json")),
+                   QByteArray(R"({"features": {"ransac_runs": 5}})") + QByteArray(16, '\0'));
         writeBytes(path(QStringLiteral("wrong_kind.json")),
                    R"({"name": "x", "kind": "depth", "pairs": []})");
         writeBytes(path(QStringLiteral("missing_frame.json")),
@@ -256,10 +264,10 @@ class BadInputCorpus : public QObject {
         // manifests, through every command that reads one
         for (const QString& m :
              {QStringLiteral("overflow.json"), QStringLiteral("nul.json"),
-              QStringLiteral("wrong_kind.json"), QStringLiteral("missing_frame.json"),
-              QStringLiteral("bad_expect.json"), QStringLiteral("bad_image.json"),
-              QStringLiteral("deep.json"), QStringLiteral("absent.json"),
-              QStringLiteral("fifo.png")}) {
+              QStringLiteral("trailing_nul.json"), QStringLiteral("wrong_kind.json"),
+              QStringLiteral("missing_frame.json"), QStringLiteral("bad_expect.json"),
+              QStringLiteral("bad_image.json"), QStringLiteral("deep.json"),
+              QStringLiteral("absent.json"), QStringLiteral("fifo.png")}) {
             const QByteArray tag = m.toUtf8();
             const QString named =
                 m == QStringLiteral("bad_image.json")       ? QStringLiteral("truncated.jpg")
@@ -291,7 +299,8 @@ class BadInputCorpus : public QObject {
              {QStringLiteral("unknown_key.params.json"), QStringLiteral("out_of_range.params.json"),
               QStringLiteral("string.params.json"), QStringLiteral("nan.params.json"),
               QStringLiteral("overflow.json"), QStringLiteral("nul.json"),
-              QStringLiteral("empty.csv"), QStringLiteral("fifo.png")}) {
+              QStringLiteral("trailing_nul.params.json"), QStringLiteral("empty.csv"),
+              QStringLiteral("fifo.png")}) {
             const QByteArray tag = p.toUtf8();
             QTest::newRow(("params --params " + tag).constData())
                 << QStringList{QStringLiteral("params"), QStringLiteral("--params"), path(p)} << 2
@@ -341,7 +350,34 @@ class BadInputCorpus : public QObject {
             QTest::newRow(("query " + tag).constData())
                 << QStringList{QStringLiteral("query"), f, path(QStringLiteral("good.png"))} << 2
                 << d;
+            QTest::newRow(("db check " + tag).constData())
+                << QStringList{QStringLiteral("db"), QStringLiteral("check"), f} << 2 << d;
+            QTest::newRow(("db recover " + tag).constData())
+                << QStringList{QStringLiteral("db"), QStringLiteral("recover"), f,
+                               path(QStringLiteral("recovered-") + d)}
+                << 2 << d;
         }
+        QTest::newRow("db check good.srsdb")
+            << QStringList{QStringLiteral("db"), QStringLiteral("check"),
+                           path(QStringLiteral("good.srsdb"))}
+            << 0 << QString();
+        // the database given as its own frame: refused by name, never read outside SQLite
+        QTest::newRow("db add the database as its own frame")
+            << QStringList{QStringLiteral("db"), QStringLiteral("add"),
+                           path(QStringLiteral("good.srsdb")), path(QStringLiteral("good.srsdb"))}
+            << 2 << QStringLiteral("good.srsdb");
+        // a seed past 2^64 - 1 is refused, not wrapped
+        QTest::newRow("query --seed 2^64")
+            << QStringList{QStringLiteral("query"), path(QStringLiteral("good.srsdb")),
+                           path(QStringLiteral("good.png")), QStringLiteral("--seed"),
+                           QStringLiteral("18446744073709551616")}
+            << 2 << QStringLiteral("18446744073709551616");
+        // an output file named like a database's is refused before anything is written
+        QTest::newRow("match --json into a .srsdb")
+            << QStringList{QStringLiteral("match"), path(QStringLiteral("good.png")),
+                           path(QStringLiteral("good2.png")), QStringLiteral("--json"),
+                           path(QStringLiteral("out.srsdb"))}
+            << 2 << QStringLiteral("out.srsdb");
     }
 
     void corpus() {

@@ -1,7 +1,6 @@
 #include "srs/widgets/decision_panel.hpp"
 
 #include <QEvent>
-#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -16,6 +15,7 @@
 
 #include "srs/decision/decision_tables.hpp"
 #include "srs/error.hpp"
+#include "srs/widgets/file_dialogs.hpp"
 #include "srs/widgets/match_statistics_model.hpp"
 
 namespace srs::widgets {
@@ -153,8 +153,7 @@ bool DecisionPanel::exportTables(const QString& directory) {
 }
 
 void DecisionPanel::exportTablesInteractively() {
-    const QString directory =
-        QFileDialog::getExistingDirectory(this, tr("Export Π_s, Δ_s and Ξ_s into"));
+    const QString directory = existingDirectory(this, tr("Export Π_s, Δ_s and Ξ_s into"));
     if (directory.isEmpty())
         return;
     if (!exportTables(directory))

@@ -3,7 +3,6 @@
 #include <QAction>
 #include <QContextMenuEvent>
 #include <QEvent>
-#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QImageWriter>
 #include <QLabel>
@@ -17,6 +16,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "srs/widgets/file_dialogs.hpp"
 #include "srs/widgets/mat_image.hpp"
 
 namespace srs::widgets {
@@ -199,8 +199,7 @@ bool ImageView::saveImage(const QString& path) const {
 void ImageView::saveImageAs() {
     if (image_.isNull())
         return;
-    QString path = QFileDialog::getSaveFileName(this, tr("Save image as PNG"), QString(),
-                                                tr("PNG images (*.png)"));
+    QString path = saveFileName(this, tr("Save image as PNG"), QString(), tr("PNG images (*.png)"));
     if (path.isEmpty())
         return;
     if (!path.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))

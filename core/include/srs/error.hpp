@@ -11,6 +11,9 @@ enum class ErrorKind {
     Io,        ///< a file could not be read or written
     Corrupt,   ///< a file was read but its content is damaged or foreign
     Internal,  ///< a broken invariant inside srs
+    /// a database's files are no longer the ones its connection holds (another program
+    /// broke the hold: database_hold.hpp); nothing was written, the database must be reopened
+    HoldLost,
 };
 
 class Error : public std::runtime_error {

@@ -11,7 +11,14 @@ namespace srs {
 /// Throws Error(Io) naming `path` unless it is an existing regular file:
 /// "no such file", "is a directory, not <what>" or "not a regular file (a FIFO,
 /// a device or a socket), not read". `what` names the expected content ("an image").
+/// Throws Error(BadInput) for a file of a reference database this process has open
+/// (open_database_files.hpp): it is never opened outside SQLite.
 void requireRegularFile(const std::filesystem::path& path, std::string_view what);
+
+/// Throws Error(BadInput) naming `source` and the byte's offset when `text`, read from a
+/// text file (JSON), holds a NUL byte: the JSON reader would stop at it and take the rest
+/// for absent, so a damaged or padded file would be read as a shorter one.
+void requireNoNulBytes(std::string_view text, std::string_view source);
 
 /// Makes `dir` (and its parents) for output files; Error(BadInput) naming it when it
 /// exists as something other than a folder, Error(Io) when it cannot be made.

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -115,10 +116,27 @@ bool isBusy(int rc) {
     return (rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED;
 }
 
+/// When the last error of `db` is a write that found no room (the disk full, or a
+/// file-size limit such as ulimit -f): what to say of it; empty otherwise.
+std::string noRoomMessage(sqlite3* db, const std::filesystem::path& file) {
+    if (!db)
+        return {};
+    const int code = sqlite3_extended_errcode(db) & 0xff;
+    const int error = sqlite3_system_errno(db);
+    if (code != SQLITE_FULL && !(code == SQLITE_IOERR && (error == ENOSPC || error == EFBIG)))
+        return {};
+    return file.string() + ": no room to write (" +
+           (error == EFBIG ? std::string("the file-size limit was reached: ulimit -f")
+                           : std::string("the disk is full")) +
+           "); nothing was changed: the database is as it was before";
+}
+
 [[noreturn]] void fail(sqlite3* db, const std::filesystem::path& file, const std::string& what,
                        ErrorKind kind = ErrorKind::Io) {
     if (db && isBusy(sqlite3_extended_errcode(db)))
         throw Error(ErrorKind::Io, lockedMessage(file));
+    if (const std::string noRoom = noRoomMessage(db, file); !noRoom.empty())
+        throw Error(ErrorKind::Io, noRoom);
     throw Error(kind, file.string() + ": " + what +
                           (db ? std::string(" (") + sqlite3_errmsg(db) + ")" : ""));
 }
@@ -193,15 +211,32 @@ void exec(sqlite3* db, const std::filesystem::path& file, const char* sql) {
         sqlite3_free(message);
         if (isBusy(rc))
             throw Error(ErrorKind::Io, lockedMessage(file));
+        if (const std::string noRoom = noRoomMessage(db, file); !noRoom.empty())
+            throw Error(ErrorKind::Io, noRoom);
         throw Error(ErrorKind::Io, file.string() + ": " + m + " in \"" + sql + "\"");
     }
 }
 
-/// BEGIN IMMEDIATE ... COMMIT, rolled back when the scope is left by an exception.
+[[noreturn]] void holdLost(const std::filesystem::path& file, const std::string& problem) {
+    throw Error(ErrorKind::HoldLost,
+                file.string() + ": another program broke this process's hold on the database (" +
+                    problem + "); the change was not written: reopen the database");
+}
+
+/// BEGIN IMMEDIATE ... COMMIT, rolled back when the scope is left by an exception. With a
+/// hold, it is checked once the write lock is taken: a write never goes into a WAL that
+/// another process deleted, or that it will delete because this one's lock is gone.
 class Transaction {
   public:
-    Transaction(sqlite3* db, const std::filesystem::path& file) : db_(db), file_(file) {
+    Transaction(sqlite3* db, const std::filesystem::path& file, const DatabaseHold* hold = nullptr)
+        : db_(db), file_(file) {
         exec(db, file, "BEGIN IMMEDIATE");
+        if (hold)
+            if (const auto problem = hold->problem()) {
+                sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+                done_ = true;
+                holdLost(file, *problem);
+            }
     }
     void commit() {
         exec(db_, file_, "COMMIT");
@@ -407,6 +442,17 @@ void writeVectorsOfExistingScenes(sqlite3* db, const std::filesystem::path& file
 
 }  // namespace
 
+void ReferenceDatabase::takeHold() {
+    registration_ = std::make_unique<OpenDatabaseFile>(path_);
+    Statement mode(db_.get(), path_, "PRAGMA journal_mode");
+    const bool wal = mode.step() && mode.text(0) == "wal";
+    hold_ = std::make_unique<DatabaseHold>(path_, wal);
+}
+
+std::optional<std::string> ReferenceDatabase::holdProblem() const {
+    return hold_ ? hold_->problem() : std::nullopt;
+}
+
 void ReferenceDatabase::Closer::operator()(sqlite3* db) const {
     sqlite3_close_v2(db);
 }
@@ -414,8 +460,24 @@ void ReferenceDatabase::Closer::operator()(sqlite3* db) const {
 ReferenceDatabase::ReferenceDatabase(std::filesystem::path path, sqlite3* db)
     : path_(std::move(path)), db_(db) {}
 ReferenceDatabase::ReferenceDatabase(ReferenceDatabase&&) noexcept = default;
-ReferenceDatabase& ReferenceDatabase::operator=(ReferenceDatabase&&) noexcept = default;
-ReferenceDatabase::~ReferenceDatabase() = default;
+ReferenceDatabase& ReferenceDatabase::operator=(ReferenceDatabase&& other) noexcept {
+    if (this != &other) {
+        ReferenceDatabase closing(std::move(*this));  // closed as the destructor closes
+        path_ = std::move(other.path_);
+        registration_ = std::move(other.registration_);
+        hold_ = std::move(other.hold_);
+        db_ = std::move(other.db_);
+        vocabulary_ = std::move(other.vocabulary_);
+    }
+    return *this;
+}
+ReferenceDatabase::~ReferenceDatabase() {
+    // A connection whose hold is broken must not checkpoint as it closes: its WAL may be
+    // one another process deleted (its frames stale), and the database file may have
+    // moved on without it. Its unsaved frames are lost either way; the file stays whole.
+    if (db_ && hold_ && hold_->problem())
+        sqlite3_db_config(db_.get(), SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
+}
 
 ReferenceDatabase ReferenceDatabase::create(const std::filesystem::path& file) {
     std::error_code ec;
@@ -432,6 +494,7 @@ ReferenceDatabase ReferenceDatabase::create(const std::filesystem::path& file) {
         configure(raw, file);
         exec(raw, file, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
         migrate(raw, file, 0);
+        db.takeHold();
     } catch (...) {
         // a half-made database is not left behind (a later create would say "already exists")
         db.db_.reset();
@@ -468,6 +531,13 @@ ReferenceDatabase ReferenceDatabase::open(const std::filesystem::path& file) {
                             "-wal and -shm files beside it");
         if (isBusy(code))
             throw Error(ErrorKind::Io, lockedMessage(file));
+        if (const std::string noRoom = noRoomMessage(raw, file); !noRoom.empty())
+            throw Error(ErrorKind::Io, noRoom);
+        if (code == SQLITE_IOERR)  // a read or a write of the -shm or -wal that failed
+            throw Error(ErrorKind::Io, file.string() + ": cannot be read or written (" +
+                                           sqlite3_errmsg(raw) + ", errno " +
+                                           std::to_string(sqlite3_system_errno(raw)) +
+                                           "); the file itself was not changed");
         throw Error(ErrorKind::Corrupt, file.string() + ": not an SQLite database, or damaged");
     }
     if (appId != kApplicationId)
@@ -498,6 +568,7 @@ ReferenceDatabase ReferenceDatabase::open(const std::filesystem::path& file) {
                                             " is not one srs writes (the header is damaged)");
     configure(raw, file);
     migrate(raw, file, version);
+    db.takeHold();
     return db;
 }
 
@@ -513,7 +584,7 @@ std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
                     path_.string() + ": a scene named \"" + scene.name + "\" exists already");
     const std::string cell = serialiseSceneCell(scene.cell);
     nlohmann::json frames = scene.framePaths;
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     // an undone removal keeps its id (when still free) and creation time
     std::int64_t id = 0;
     if (scene.restoreId > 0) {
@@ -563,7 +634,7 @@ std::vector<std::int64_t> ReferenceDatabase::addScenes(
 }
 
 void ReferenceDatabase::removeScene(std::int64_t id) {
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     Statement s(db_.get(), path_, "DELETE FROM scenes WHERE id = ?");
     s.bind(1, id);
     s.step();
@@ -581,7 +652,7 @@ void ReferenceDatabase::renameScene(std::int64_t id, const std::string& name) {
 }
 
 void ReferenceDatabase::setTags(std::int64_t id, const std::vector<std::string>& tags) {
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     {
         Statement s(db_.get(), path_, "SELECT 1 FROM scenes WHERE id = ?");
         s.bind(1, id);
@@ -602,7 +673,7 @@ void ReferenceDatabase::setPlace(std::int64_t id, const std::string& place) {
 }
 
 void ReferenceDatabase::updateText(std::int64_t id, const char* sql, const std::string& value) {
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     Statement s(db_.get(), path_, sql);
     s.bind(1, value).bind(2, id);
     s.step();
@@ -613,7 +684,7 @@ void ReferenceDatabase::updateText(std::int64_t id, const char* sql, const std::
 void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell,
                                        const std::string& parametersJson) {
     const std::string bytes = serialiseSceneCell(cell);
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     Statement s(db_.get(), path_,
                 "UPDATE scenes SET cell = ?, parameters = ?, parameters_hash = ?, keypoints = ?, "
                 "has_depth = ? "
@@ -701,7 +772,7 @@ std::optional<std::string> ReferenceDatabase::calibration(std::uint64_t paramete
 }
 
 void ReferenceDatabase::storeCalibration(std::uint64_t parametersHash, const std::string& json) {
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     Statement s(db_.get(), path_,
                 "INSERT OR REPLACE INTO calibrations(parameters_hash, made, json) VALUES (?,?,?)");
     s.bind(1, hashHex(parametersHash)).bind(2, nowIso8601()).bind(3, json);
@@ -770,7 +841,7 @@ void ReferenceDatabase::storeShortlistIndex(const VladVocabulary& vocabulary, st
                                             const std::vector<ShortlistVector>& vectors) {
     const std::string blob = vocabulary.serialise();
     const std::string hash = hashHex(vocabulary.hash());
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     exec(db_.get(), path_, "DELETE FROM shortlist_vectors");
     Statement s(db_.get(), path_,
                 "INSERT OR REPLACE INTO shortlist_vocabulary(id, hash, made, trained_on, "
@@ -787,7 +858,7 @@ void ReferenceDatabase::storeShortlistIndex(const VladVocabulary& vocabulary, st
 
 void ReferenceDatabase::storeShortlistVectors(std::uint64_t vocabularyHash,
                                               const std::vector<ShortlistVector>& vectors) {
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     const std::string hash = hashHex(vocabularyHash);
     if (storedVocabularyHash(db_.get(), path_) != hash)
         throw Error(ErrorKind::BadInput, path_.string() +
@@ -798,7 +869,7 @@ void ReferenceDatabase::storeShortlistVectors(std::uint64_t vocabularyHash,
 }
 
 void ReferenceDatabase::dropShortlistIndex() {
-    Transaction t(db_.get(), path_);
+    Transaction t(db_.get(), path_, hold_.get());
     exec(db_.get(), path_, "DELETE FROM shortlist_vectors");
     exec(db_.get(), path_, "DELETE FROM shortlist_vocabulary");
     t.commit();

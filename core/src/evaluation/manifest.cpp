@@ -26,6 +26,7 @@ std::string readFile(const std::filesystem::path& file) {
 }
 
 json parseText(std::string_view text, const std::filesystem::path& file) {
+    requireNoNulBytes(text, file.string());
     try {
         return json::parse(text.begin(), text.end());
     } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e99999)

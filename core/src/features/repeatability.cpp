@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 
 namespace srs {
 namespace {
@@ -147,6 +148,7 @@ RepeatabilityScore scoreRepeatability(const std::vector<ScaleRegion>& regions1,
 }
 
 cv::Matx33d readHomography(const std::filesystem::path& file) {
+    requireRegularFile(file, "a homography");
     const std::string ext = file.extension().string();
     if (ext == ".xml" || ext == ".yml" || ext == ".yaml") {
         cv::Mat m;

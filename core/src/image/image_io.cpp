@@ -230,6 +230,7 @@ ImageLimits ImageLimits::from(const ImageParameters& p) {
 }
 
 cv::Size imageHeaderSize(const std::filesystem::path& path) {
+    requireRegularFile(path, "an image");
     const std::vector<unsigned char> head = readPrefix(path, kHeaderBytes);
     return headerSizeOf(head, formatOf(head));
 }

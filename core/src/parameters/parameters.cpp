@@ -249,6 +249,7 @@ std::string toJson(const Parameters& parameters, int indent) {
 
 Parameters parametersFromJson(std::string_view json, std::string_view source,
                               const Parameters& base) {
+    requireNoNulBytes(json, "parameters (" + std::string(source) + ")");
     ordered_json in;
     try {
         in = ordered_json::parse(json.begin(), json.end());

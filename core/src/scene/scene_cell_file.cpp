@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 
 namespace srs {
 
@@ -332,6 +333,7 @@ void writeSceneCell(const std::filesystem::path& file, const SceneCell& cell) {
 }
 
 SceneCell readSceneCell(const std::filesystem::path& file) {
+    requireRegularFile(file, "a Scene cell");
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throw Error(ErrorKind::Io, file.string() + ": cannot open (missing or unreadable)");

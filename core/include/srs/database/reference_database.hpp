@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "srs/database/database_hold.hpp"
 #include "srs/database/vlad_vocabulary.hpp"
+#include "srs/open_database_files.hpp"
 #include "srs/scene/scene_cell.hpp"
 
 struct sqlite3;
@@ -88,6 +90,10 @@ class ReferenceDatabase {
 
     [[nodiscard]] const std::filesystem::path& path() const { return path_; }
     [[nodiscard]] int schemaVersion() const;
+    /// nullopt while this connection still holds the database's files as SQLite needs
+    /// (database_hold.hpp); else what broke the hold. Every write checks it inside its
+    /// transaction and throws Error(HoldLost) instead of writing.
+    [[nodiscard]] std::optional<std::string> holdProblem() const;
 
     /// Adds one scene in one transaction; returns its id. Throws
     /// Error(BadInput) for a duplicate or empty name.
@@ -154,7 +160,11 @@ class ReferenceDatabase {
     struct Closer {
         void operator()(sqlite3* db) const;
     };
+    /// Opens the hold once the connection has read the file (open, create).
+    void takeHold();
     std::filesystem::path path_;
+    std::unique_ptr<OpenDatabaseFile> registration_;  ///< outlives db_ (destroyed after it)
+    std::unique_ptr<DatabaseHold> hold_;
     std::unique_ptr<sqlite3, Closer> db_;
     mutable std::shared_ptr<const VladVocabulary> vocabulary_;
 };

@@ -1,0 +1,224 @@
+#include "srs/database/database_recovery.hpp"
+
+#include <sqlite3.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "../scene/fnv1a.hpp"
+#include "srs/database/reference_database.hpp"
+#include "srs/error.hpp"
+#include "srs/scene/scene_cell_file.hpp"
+
+namespace srs {
+
+namespace {
+
+struct Closer {
+    void operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+};
+using Connection = std::unique_ptr<sqlite3, Closer>;
+
+struct Finaliser {
+    void operator()(sqlite3_stmt* s) const { sqlite3_finalize(s); }
+};
+using Query = std::unique_ptr<sqlite3_stmt, Finaliser>;
+
+/// `file` read-only: nothing, not even a checkpoint as it closes, is written to it.
+Connection openReadOnly(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec))
+        throw Error(ErrorKind::Io, file.string() + ": no such database");
+    if (!std::filesystem::is_regular_file(file, ec))  // a FIFO would block the open forever
+        throw Error(ErrorKind::Io, file.string() +
+                                       ": not a regular file (a folder, a FIFO, a "
+                                       "device or a socket), not a database");
+    sqlite3* raw = nullptr;
+    const int rc = sqlite3_open_v2(file.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
+    Connection db(raw);
+    if (rc != SQLITE_OK)
+        throw Error(ErrorKind::Io, file.string() + ": cannot be opened (" +
+                                       (raw ? sqlite3_errmsg(raw) : "out of memory") + ")");
+    sqlite3_db_config(raw, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
+    sqlite3_busy_timeout(raw, 5000);
+    return db;
+}
+
+Query prepare(sqlite3* db, const char* sql) {
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK)
+        return Query(nullptr);
+    return Query(s);
+}
+
+std::string text(sqlite3_stmt* s, int c) {
+    const auto* p = sqlite3_column_text(s, c);
+    return p ? std::string(reinterpret_cast<const char*>(p),
+                           static_cast<std::size_t>(sqlite3_column_bytes(s, c)))
+             : std::string();
+}
+
+std::string blob(sqlite3_stmt* s, int c) {
+    const auto* p = static_cast<const char*>(sqlite3_column_blob(s, c));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s, c))) : std::string();
+}
+
+std::string hex16(std::uint64_t h) {
+    char b[17];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+    return b;
+}
+
+/// The scene ids a scan of the table finds; `stopped` says where a damaged table ended it.
+std::vector<std::int64_t> sceneIds(sqlite3* db, std::string& stopped) {
+    std::vector<std::int64_t> ids;
+    const Query q = prepare(db, "SELECT id FROM scenes ORDER BY id");
+    if (!q) {
+        stopped = std::string("the scenes table cannot be read (") + sqlite3_errmsg(db) + ")";
+        return ids;
+    }
+    int rc = 0;
+    while ((rc = sqlite3_step(q.get())) == SQLITE_ROW)
+        ids.push_back(sqlite3_column_int64(q.get(), 0));
+    if (rc != SQLITE_DONE)
+        stopped = "the scan of the scenes table stopped after " + std::to_string(ids.size()) +
+                  " rows (" + sqlite3_errmsg(db) + ")";
+    return ids;
+}
+
+/// Scene `id` read whole, or why it cannot be.
+struct ReadScene {
+    std::optional<NewScene> scene;
+    UnreadableScene problem;
+};
+
+ReadScene readScene(sqlite3* db, const std::filesystem::path& file, std::int64_t id) {
+    ReadScene out;
+    out.problem.id = id;
+    const auto fail = [&](const std::string& why) {
+        out.problem.why = why;
+        return out;
+    };
+    const Query q = prepare(db,
+                            "SELECT name, place, created, frames, notes, parameters, thumbnail, "
+                            "cell FROM scenes WHERE id = ?");
+    if (!q)
+        return fail(std::string("cannot be read (") + sqlite3_errmsg(db) + ")");
+    sqlite3_bind_int64(q.get(), 1, id);
+    if (sqlite3_step(q.get()) != SQLITE_ROW)
+        return fail(std::string("its row cannot be read (") + sqlite3_errmsg(db) + ")");
+    NewScene s;
+    s.name = out.problem.name = text(q.get(), 0);
+    s.place = text(q.get(), 1);
+    s.restoreCreated = text(q.get(), 2);
+    s.restoreId = id;
+    s.notes = text(q.get(), 4);
+    s.parametersJson = text(q.get(), 5);
+    const std::string thumbnail = blob(q.get(), 6);
+    s.thumbnailPng.assign(thumbnail.begin(), thumbnail.end());
+    const std::string cell = blob(q.get(), 7);
+    if (s.name.empty())
+        return fail("it has no name");
+    try {
+        for (const auto& f : nlohmann::json::parse(text(q.get(), 3)))
+            s.framePaths.push_back(f.get<std::string>());
+    } catch (const nlohmann::json::exception&) {
+        return fail("its frame paths are damaged");
+    }
+    // the hash written with the cell (schema 6 on): a blob damaged in place still parses
+    if (const Query h = prepare(db, "SELECT hash FROM cell_hashes WHERE scene_id = ?")) {
+        sqlite3_bind_int64(h.get(), 1, id);
+        if (sqlite3_step(h.get()) == SQLITE_ROW) {
+            detail::Fnv1a fnv;
+            fnv.bytes(cell.data(), cell.size());
+            if (text(h.get(), 0) != hex16(fnv.get()))
+                return fail("its Scene cell's bytes differ from the hash stored with them");
+        }
+    }
+    try {
+        s.cell = deserialiseSceneCell(cell, file.string() + " scene " + std::to_string(id));
+    } catch (const Error& e) {
+        return fail(std::string("its Scene cell is damaged (") + e.what() + ")");
+    }
+    if (const Query t = prepare(db, "SELECT tag FROM tags WHERE scene_id = ? ORDER BY tag")) {
+        sqlite3_bind_int64(t.get(), 1, id);
+        int rc = 0;
+        while ((rc = sqlite3_step(t.get())) == SQLITE_ROW)
+            s.tags.push_back(text(t.get(), 0));
+        if (rc != SQLITE_DONE)
+            return fail(std::string("its tags cannot be read (") + sqlite3_errmsg(db) + ")");
+    }
+    out.scene = std::move(s);
+    return out;
+}
+
+}  // namespace
+
+DatabaseCheck checkDatabase(const std::filesystem::path& file) {
+    DatabaseCheck c;
+    c.file = file;
+    const Connection db = openReadOnly(file);
+    const Query id = prepare(db.get(), "PRAGMA application_id");
+    if (!id || sqlite3_step(id.get()) != SQLITE_ROW) {
+        c.unreadable = std::string("not an SQLite database, or damaged beyond reading (") +
+                       sqlite3_errmsg(db.get()) + ")";
+        return c;
+    }
+    if (sqlite3_column_int(id.get(), 0) != 0x53525344) {
+        c.unreadable = "not an srs reference database (application id " +
+                       std::to_string(sqlite3_column_int(id.get(), 0)) + ")";
+        return c;
+    }
+    if (const Query q = prepare(db.get(), "PRAGMA integrity_check(100)")) {
+        int rc = 0;
+        while ((rc = sqlite3_step(q.get())) == SQLITE_ROW)
+            if (const std::string row = text(q.get(), 0); row != "ok")
+                c.integrity.push_back(row);
+        if (rc != SQLITE_DONE)
+            c.integrity.push_back(std::string("integrity_check stopped: ") +
+                                  sqlite3_errmsg(db.get()));
+    } else {
+        c.integrity.push_back(std::string("integrity_check cannot run: ") +
+                              sqlite3_errmsg(db.get()));
+    }
+    std::string stopped;
+    const auto ids = sceneIds(db.get(), stopped);
+    if (!stopped.empty())
+        c.integrity.push_back(stopped);
+    c.scenes = ids.size();
+    for (const auto sceneId : ids)
+        if (auto r = readScene(db.get(), file, sceneId); !r.scene)
+            c.damagedScenes.push_back(std::move(r.problem));
+    c.whole = c.integrity.empty() && c.damagedScenes.empty();
+    return c;
+}
+
+DatabaseRecovery recoverDatabase(const std::filesystem::path& from, const std::filesystem::path& to,
+                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+    DatabaseRecovery r;
+    r.from = from;
+    r.to = to;
+    const DatabaseCheck check = checkDatabase(from);
+    if (!check.unreadable.empty())
+        throw Error(ErrorKind::Corrupt, from.string() + ": " + check.unreadable +
+                                            "; no scene can be recovered from it");
+    const Connection db = openReadOnly(from);
+    std::string stopped;
+    const auto ids = sceneIds(db.get(), stopped);
+    auto out = ReferenceDatabase::create(to);  // refuses an existing file
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        auto read = readScene(db.get(), from, ids[i]);
+        if (read.scene) {
+            out.addScene(*read.scene);
+            r.recovered.push_back(read.scene->name);
+        } else {
+            r.lost.push_back(std::move(read.problem));
+        }
+        if (progress)
+            progress(i + 1, ids.size());
+    }
+    return r;
+}
+
+}  // namespace srs
