@@ -993,6 +993,10 @@
         <source>Reopen data&amp;base</source>
         <translation>Daten&amp;bank erneut öffnen</translation>
     </message>
+    <message>
+        <source>Recovery into %1 cancelled: nothing was kept</source>
+        <translation>Rettung nach %1 abgebrochen: nichts wurde behalten</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::QueryView</name>

@@ -472,6 +472,7 @@ void recover(const DbOptions& o) {
         if (!line)
             line.emplace("recovering", n);
         line->update(done);
+        return true;
     });
     line.reset();
     std::cout << "recovered " << r.recovered.size() << " of " << r.recovered.size() + r.lost.size()

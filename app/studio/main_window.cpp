@@ -42,6 +42,7 @@
 #include "query_view.hpp"
 #include "scene3d_view.hpp"
 #include "session_log.hpp"
+#include "srs/database/database_hold.hpp"
 #include "srs/decision/match_statistics_csv.hpp"
 #include "srs/decision/scene_decision.hpp"
 #include "srs/error.hpp"
@@ -277,7 +278,7 @@ bool MainWindow::decideRows(const QString& source, const QByteArray& csv,
 
 void MainWindow::reportError(const QString& message, bool interactive, const QString& source) {
     // a write refused because the hold is broken (Error(HoldLost)'s words)
-    if (message.contains(QLatin1String("broke this process's hold on the database"))) {
+    if (message.contains(QLatin1String(kHoldLostWords.data(), qsizetype(kHoldLostWords.size())))) {
         reportHoldLost(message, interactive);
         return;
     }

@@ -206,24 +206,18 @@ bool MainWindow::recoverDatabase(const QString& from, const QString& to, bool in
     recoveryJob_.start<DatabaseRecovery>(
         tr("Recovering"),
         [from, to](const JobStep& step) {
-            const std::filesystem::path out = to.toStdString();
-            try {
-                return srs::recoverDatabase(
-                    from.toStdString(), out, [&step](std::size_t done, std::size_t total) {
-                        if (!step(int(done), int(total), {}))
-                            throw Error(ErrorKind::BadInput, "the recovery was cancelled");
-                    });
-            } catch (const Error& e) {
-                if (e.kind() == ErrorKind::BadInput) {  // cancelled: no half-made copy is left
-                    std::error_code ec;
-                    for (const char* suffix : {"", "-wal", "-shm"})
-                        std::filesystem::remove(out.string() + suffix, ec);
-                }
-                throw;
-            }
+            // a cancel stops it, and no half-made copy is left
+            return srs::recoverDatabase(from.toStdString(), to.toStdString(),
+                                        [&step](std::size_t done, std::size_t total) {
+                                            return step(int(done), int(total), {});
+                                        });
         },
         [this, interactive](DatabaseRecovery r) {
             const QString made = QString::fromStdString(r.to.string());
+            if (r.cancelled) {
+                setStatus(tr("Recovery into %1 cancelled: nothing was kept").arg(made));
+                return;
+            }
             QString message = tr("Recovered %1 of %2 scenes of %3 into %4.")
                                   .arg(r.recovered.size())
                                   .arg(r.recovered.size() + r.lost.size())

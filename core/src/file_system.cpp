@@ -1,11 +1,21 @@
 #include "srs/file_system.hpp"
 
+#include <sys/stat.h>
+
 #include <string>
 
 #include "srs/error.hpp"
 #include "srs/open_database_files.hpp"
 
 namespace srs {
+
+std::optional<FileIdentity> fileIdentity(const std::filesystem::path& path) {
+    struct stat s {};
+    if (::stat(path.c_str(), &s) != 0)
+        return std::nullopt;
+    return FileIdentity{static_cast<unsigned long long>(s.st_dev),
+                        static_cast<unsigned long long>(s.st_ino)};
+}
 
 void requireRegularFile(const std::filesystem::path& path, std::string_view what) {
     std::error_code ec;

@@ -1,21 +1,20 @@
 #include "srs/open_database_files.hpp"
 
-#include <sys/stat.h>
-
 #include <map>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "srs/error.hpp"
+#include "srs/file_system.hpp"
 
 namespace srs {
 
 namespace {
 
 struct Registered {
-    dev_t device;
-    ino_t inode;
+    FileIdentity identity;
     std::filesystem::path file;
 };
 
@@ -30,41 +29,30 @@ Registry& registry() {
     return r;
 }
 
-std::optional<std::pair<dev_t, ino_t>> identityOf(const std::filesystem::path& path) {
-    struct stat s {};
-    if (::stat(path.c_str(), &s) != 0)
-        return std::nullopt;
-    return std::make_pair(s.st_dev, s.st_ino);
-}
-
-constexpr const char* kSiblingSuffixes[] = {"-wal", "-shm", "-journal"};
+constexpr std::string_view kSiblingSuffixes[] = {"-wal", "-shm", "-journal"};
 
 std::optional<std::filesystem::path> registeredAs(const std::filesystem::path& path) {
-    const auto id = identityOf(path);
+    const auto id = fileIdentity(path);
     if (!id)
         return std::nullopt;
     Registry& r = registry();
     const std::lock_guard lock(r.mutex);
     for (const auto& [token, f] : r.files)
-        if (f.device == id->first && f.inode == id->second)
+        if (f.identity == *id)
             return f.file;
     return std::nullopt;
-}
-
-bool endsWith(const std::string& s, const std::string& tail) {
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 }  // namespace
 
 OpenDatabaseFile::OpenDatabaseFile(const std::filesystem::path& file) {
-    const auto id = identityOf(file);
+    const auto id = fileIdentity(file);
     if (!id)
         throw Error(ErrorKind::Io, file.string() + ": no such database file");
     Registry& r = registry();
     const std::lock_guard lock(r.mutex);
     token_ = r.next++;
-    r.files.emplace(token_, Registered{id->first, id->second, file});
+    r.files.emplace(token_, Registered{*id, file});
 }
 
 OpenDatabaseFile::~OpenDatabaseFile() {
@@ -90,19 +78,19 @@ std::optional<std::filesystem::path> openDatabaseOf(const std::filesystem::path&
     if (auto db = registeredAs(path))
         return db;
     const std::string name = path.string();
-    for (const char* suffix : kSiblingSuffixes)
-        if (endsWith(name, suffix))
-            if (auto db = registeredAs(name.substr(0, name.size() - std::string(suffix).size())))
+    for (const std::string_view suffix : kSiblingSuffixes)
+        if (name.ends_with(suffix))
+            if (auto db = registeredAs(name.substr(0, name.size() - suffix.size())))
                 return db;
     return std::nullopt;
 }
 
 bool hasDatabaseFileName(const std::filesystem::path& path) {
     const std::string name = path.filename().string();
-    if (endsWith(name, ".srsdb"))
+    if (name.ends_with(".srsdb"))
         return true;
-    for (const char* suffix : kSiblingSuffixes)
-        if (endsWith(name, std::string(".srsdb") + suffix))
+    for (const std::string_view suffix : kSiblingSuffixes)
+        if (name.ends_with(".srsdb" + std::string(suffix)))
             return true;
     return false;
 }

@@ -13,7 +13,6 @@
 // the child held no deleted file, and both sides' edits are there. SRS_HOLD_REPEATS
 // (default 3) repeats it; docs/reliability.md gives the count of the 100-repeat run.
 #include <sqlite3.h>
-#include <unistd.h>
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -25,7 +24,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
-#include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -123,18 +122,16 @@ QString readLine(QProcess& p, int timeoutMs = 120000) {
     return p.canReadLine() ? QString::fromUtf8(p.readLine()).trimmed() : QString();
 }
 
-/// The descriptors of process `pid` that name a deleted file of `db`.
+/// The descriptors of process `pid` that name a deleted file of `db` (the link's own text,
+/// which ends in " (deleted)": QFile::symLinkTarget would drop it).
 QStringList deletedFilesHeld(qint64 pid, const QString& db) {
     QStringList out;
-    const QDir fds(QStringLiteral("/proc/%1/fd").arg(pid));
-    for (const QString& fd : fds.entryList(QDir::NoDotAndDotDot | QDir::System | QDir::Files)) {
-        const QString target = QFile::symLinkTarget(fds.filePath(fd));
-        const QByteArray raw =
-            QFile::encodeName(fds.filePath(fd));  // symLinkTarget drops " (deleted)"
-        char buffer[4096];
-        const ssize_t n = ::readlink(raw.constData(), buffer, sizeof buffer - 1);
-        const QString link = n > 0 ? QString::fromLocal8Bit(buffer, int(n)) : target;
-        if (link.startsWith(db) && link.endsWith(QLatin1String(" (deleted)")))
+    std::error_code ec;
+    const std::filesystem::path fds = "/proc/" + std::to_string(pid) + "/fd";
+    for (std::filesystem::directory_iterator it(fds, ec), end; !ec && it != end; it.increment(ec)) {
+        std::error_code linkError;
+        const QString link = QString::fromStdString(read_symlink(it->path(), linkError).string());
+        if (!linkError && link.startsWith(db) && link.endsWith(QLatin1String(" (deleted)")))
             out << link;
     }
     return out;
@@ -228,7 +225,7 @@ class StudioDatabaseHoldTest : public QObject {
             QVERIFY2(hold == QLatin1String("hold ok"), qPrintable(hold));
             const QStringList held = deletedFilesHeld(studio.processId(), db);
             deletedHeld += int(held.size());
-            ::kill(pid_t(studio.processId()), SIGKILL);
+            studio.kill();  // SIGKILL on Unix
             QVERIFY(studio.waitForFinished(10000));
 
             const QString check = integrity(db);

@@ -32,23 +32,19 @@ QString NameOnlyIconProvider::type(const QFileInfo& info) const {
     return mime.comment().isEmpty() ? mime.name() : mime.comment();
 }
 
-void makeNameOnly(QFileDialog& dialog) {
-    // one provider for the process, made after the application and never destroyed
-    // before its dialogs
-    static auto* const provider = new NameOnlyIconProvider;  // NOLINT: lives for the process
-    dialog.setOption(QFileDialog::DontUseNativeDialog, true);
-    dialog.setIconProvider(provider);
-}
-
 namespace {
 
-/// A dialog made name-only before it lists anything: the constructor's directory and
-/// selection would fill its model through the default provider, which reads the selected
-/// file (a database named in the settings as the last one opened) to tell its type.
+/// Qt's widget dialog (never the platform's) with the process's one NameOnlyIconProvider,
+/// set before it lists anything: the constructor's directory and selection would fill its
+/// model through the default provider, which reads the selected file (a database named in
+/// the settings as the last one opened) to tell its type.
 std::unique_ptr<QFileDialog> nameOnlyDialog(QWidget* parent, const QString& caption,
                                             const QString& dir, const QString& filter) {
+    // made after the application and never destroyed before its dialogs
+    static auto* const provider = new NameOnlyIconProvider;  // NOLINT: lives for the process
     auto dialog = std::make_unique<QFileDialog>(parent, caption);
-    makeNameOnly(*dialog);
+    dialog->setOption(QFileDialog::DontUseNativeDialog, true);
+    dialog->setIconProvider(provider);
     if (!filter.isEmpty())
         dialog->setNameFilters(filter.split(QStringLiteral(";;")));
     const QFileInfo start(dir);

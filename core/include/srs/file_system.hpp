@@ -4,9 +4,19 @@
 // device would block or never end), a writer of several files makes its
 // output folder or names why it cannot.
 #include <filesystem>
+#include <optional>
 #include <string_view>
 
 namespace srs {
+
+/// What a path names on disk, told by stat() (links followed): equal identities are one file.
+struct FileIdentity {
+    unsigned long long device = 0, inode = 0;
+    bool operator==(const FileIdentity&) const = default;
+};
+
+/// The identity of the file `path` names; nullopt when it names nothing. Opens nothing.
+[[nodiscard]] std::optional<FileIdentity> fileIdentity(const std::filesystem::path& path);
 
 /// Throws Error(Io) naming `path` unless it is an existing regular file:
 /// "no such file", "is a directory, not <what>" or "not a regular file (a FIFO,

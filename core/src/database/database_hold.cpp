@@ -9,6 +9,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "srs/file_system.hpp"
+
 namespace srs {
 
 namespace {
@@ -16,18 +18,6 @@ namespace {
 /// The first byte of SQLite's SHARED lock range (PENDING_BYTE + 2, os_unix.c): every
 /// connection in WAL mode holds a read lock over it while it is open.
 constexpr unsigned long long kSharedFirst = 0x40000000ULL + 2;
-
-struct Identity {
-    unsigned long long device = 0, inode = 0;
-};
-
-std::optional<Identity> identityOf(const std::string& path) {
-    struct stat s {};
-    if (::stat(path.c_str(), &s) != 0)
-        return std::nullopt;
-    return Identity{static_cast<unsigned long long>(s.st_dev),
-                    static_cast<unsigned long long>(s.st_ino)};
-}
 
 std::optional<unsigned long long> number64(const std::string& text) {
     unsigned long long v = 0;
@@ -97,7 +87,7 @@ bool systemShowsLocks() {
 /// names it as deleted, "replaced" when one names a file other than the one at `wal`.
 std::optional<std::string> walProblem(const std::string& wal) {
     std::error_code ec;
-    const auto onDisk = identityOf(wal);
+    const auto onDisk = fileIdentity(wal);
     const std::string deleted = wal + " (deleted)";
     for (std::filesystem::directory_iterator it("/proc/self/fd", ec), end; !ec && it != end;
          it.increment(ec)) {
@@ -109,8 +99,8 @@ std::optional<std::string> walProblem(const std::string& wal) {
             return std::string("its write-ahead log ") + wal + " was deleted by another program";
         if (target != wal)
             continue;
-        const auto held = identityOf(it->path().string());  // follows to the open file
-        if (held && onDisk && (held->device != onDisk->device || held->inode != onDisk->inode))
+        const auto held = fileIdentity(it->path());  // follows to the open file
+        if (held && onDisk && *held != *onDisk)
             return std::string("its write-ahead log ") + wal + " was replaced by another program";
     }
     return std::nullopt;
@@ -123,23 +113,20 @@ DatabaseHold::DatabaseHold(const std::filesystem::path& file, bool walMode) {
     file_ = std::filesystem::canonical(file, ec);
     if (ec)
         file_ = std::filesystem::absolute(file, ec);
-    if (const auto id = identityOf(file_.string())) {
-        device_ = id->device;
-        inode_ = id->inode;
-    }
+    identity_ = fileIdentity(file_).value_or(FileIdentity{});
     seesLock_ = walMode && systemShowsLocks();
 }
 
 std::optional<std::string> DatabaseHold::problem() const {
     const std::string name = file_.string();
-    const auto now = identityOf(name);
+    const auto now = fileIdentity(file_);
     if (!now)
         return name + " was moved or deleted";
-    if (now->device != device_ || now->inode != inode_)
+    if (*now != identity_)
         return name + " was replaced by another file (moved, or copied over)";
     if (auto wal = walProblem(name + "-wal"))
         return wal;
-    if (seesLock_ && !processLocks(inode_).value_or(true))
+    if (seesLock_ && !processLocks(identity_.inode).value_or(true))
         return "this process lost its lock on " + name +
                " (something in it opened and closed the file outside SQLite)";
     return std::nullopt;

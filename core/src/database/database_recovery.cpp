@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "../scene/fnv1a.hpp"
+#include "database_format.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/error.hpp"
 #include "srs/scene/scene_cell_file.hpp"
@@ -64,10 +64,15 @@ std::string blob(sqlite3_stmt* s, int c) {
     return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s, c))) : std::string();
 }
 
-std::string hex16(std::uint64_t h) {
-    char b[17];
-    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-    return b;
+/// Why `db` is no srs database SQLite can read at all; empty when it is one.
+std::string whyUnreadable(sqlite3* db) {
+    const Query id = prepare(db, "PRAGMA application_id");
+    if (!id || sqlite3_step(id.get()) != SQLITE_ROW)
+        return std::string("not an SQLite database, or damaged beyond reading (") +
+               sqlite3_errmsg(db) + ")";
+    if (const int found = sqlite3_column_int(id.get(), 0); found != detail::kApplicationId)
+        return "not an srs reference database (application id " + std::to_string(found) + ")";
+    return {};
 }
 
 /// The scene ids a scan of the table finds; `stopped` says where a damaged table ended it.
@@ -130,9 +135,7 @@ ReadScene readScene(sqlite3* db, const std::filesystem::path& file, std::int64_t
     if (const Query h = prepare(db, "SELECT hash FROM cell_hashes WHERE scene_id = ?")) {
         sqlite3_bind_int64(h.get(), 1, id);
         if (sqlite3_step(h.get()) == SQLITE_ROW) {
-            detail::Fnv1a fnv;
-            fnv.bytes(cell.data(), cell.size());
-            if (text(h.get(), 0) != hex16(fnv.get()))
+            if (text(h.get(), 0) != detail::cellHashOf(cell))
                 return fail("its Scene cell's bytes differ from the hash stored with them");
         }
     }
@@ -159,17 +162,9 @@ DatabaseCheck checkDatabase(const std::filesystem::path& file) {
     DatabaseCheck c;
     c.file = file;
     const Connection db = openReadOnly(file);
-    const Query id = prepare(db.get(), "PRAGMA application_id");
-    if (!id || sqlite3_step(id.get()) != SQLITE_ROW) {
-        c.unreadable = std::string("not an SQLite database, or damaged beyond reading (") +
-                       sqlite3_errmsg(db.get()) + ")";
+    c.unreadable = whyUnreadable(db.get());
+    if (!c.unreadable.empty())
         return c;
-    }
-    if (sqlite3_column_int(id.get(), 0) != 0x53525344) {
-        c.unreadable = "not an srs reference database (application id " +
-                       std::to_string(sqlite3_column_int(id.get(), 0)) + ")";
-        return c;
-    }
     if (const Query q = prepare(db.get(), "PRAGMA integrity_check(100)")) {
         int rc = 0;
         while ((rc = sqlite3_step(q.get())) == SQLITE_ROW)
@@ -195,28 +190,35 @@ DatabaseCheck checkDatabase(const std::filesystem::path& file) {
 }
 
 DatabaseRecovery recoverDatabase(const std::filesystem::path& from, const std::filesystem::path& to,
-                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+                                 const std::function<bool(std::size_t, std::size_t)>& progress) {
     DatabaseRecovery r;
     r.from = from;
     r.to = to;
-    const DatabaseCheck check = checkDatabase(from);
-    if (!check.unreadable.empty())
-        throw Error(ErrorKind::Corrupt, from.string() + ": " + check.unreadable +
-                                            "; no scene can be recovered from it");
     const Connection db = openReadOnly(from);
+    if (const std::string why = whyUnreadable(db.get()); !why.empty())
+        throw Error(ErrorKind::Corrupt,
+                    from.string() + ": " + why + "; no scene can be recovered from it");
     std::string stopped;
     const auto ids = sceneIds(db.get(), stopped);
-    auto out = ReferenceDatabase::create(to);  // refuses an existing file
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-        auto read = readScene(db.get(), from, ids[i]);
-        if (read.scene) {
-            out.addScene(*read.scene);
-            r.recovered.push_back(read.scene->name);
-        } else {
-            r.lost.push_back(std::move(read.problem));
+    {
+        auto out = ReferenceDatabase::create(to);  // refuses an existing file
+        for (std::size_t i = 0; i < ids.size() && !r.cancelled; ++i) {
+            auto read = readScene(db.get(), from, ids[i]);
+            if (read.scene) {
+                out.addScene(*read.scene);
+                r.recovered.push_back(read.scene->name);
+            } else {
+                r.lost.push_back(std::move(read.problem));
+            }
+            r.cancelled = progress && !progress(i + 1, ids.size());
         }
-        if (progress)
-            progress(i + 1, ids.size());
+    }
+    if (r.cancelled) {  // no half-made copy is left behind
+        std::error_code ec;
+        for (const char* suffix : {"", "-wal", "-shm"})
+            std::filesystem::remove(to.string() + suffix, ec);
+        r.recovered.clear();
+        r.lost.clear();
     }
     return r;
 }

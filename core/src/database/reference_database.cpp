@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../scene/fnv1a.hpp"
+#include "database_format.hpp"
 #include "srs/database/vlad_vocabulary.hpp"
 #include "srs/error.hpp"
 #include "srs/scene/scene_cell_file.hpp"
@@ -19,7 +20,7 @@ namespace srs {
 
 namespace {
 
-constexpr int kApplicationId = 0x53525344;  // "SRSD"
+using detail::kApplicationId;
 
 // Schema history. Each entry migrates version i to i + 1 inside one transaction.
 // v1: scenes, tags. v2: places (several snapshots per place, sec 7.1.4).
@@ -218,9 +219,9 @@ void exec(sqlite3* db, const std::filesystem::path& file, const char* sql) {
 }
 
 [[noreturn]] void holdLost(const std::filesystem::path& file, const std::string& problem) {
-    throw Error(ErrorKind::HoldLost,
-                file.string() + ": another program broke this process's hold on the database (" +
-                    problem + "); the change was not written: reopen the database");
+    throw Error(ErrorKind::HoldLost, file.string() + ": another program " +
+                                         std::string(kHoldLostWords) + " (" + problem +
+                                         "); the change was not written: reopen the database");
 }
 
 /// BEGIN IMMEDIATE ... COMMIT, rolled back when the scope is left by an exception. With a
@@ -233,8 +234,8 @@ class Transaction {
         exec(db, file, "BEGIN IMMEDIATE");
         if (hold)
             if (const auto problem = hold->problem()) {
+                // a constructor that throws runs no destructor: roll back here
                 sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-                done_ = true;
                 holdLost(file, *problem);
             }
     }
@@ -269,11 +270,8 @@ std::string nowIso8601() {
     return b;
 }
 
-std::string hashHex(std::uint64_t h) {
-    char b[17];
-    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-    return b;
-}
+using detail::cellHashOf;
+using detail::hashHex;
 
 void configure(sqlite3* db, const std::filesystem::path& file) {
     sqlite3_busy_timeout(db, kBusyTimeoutMs);
@@ -389,13 +387,6 @@ std::string sceneKeyOf(std::int64_t id, const std::string& created,
     h.value(keypoints);
     h.value(hasDepth);
     h.text(cellHash);
-    return hashHex(h.get());
-}
-
-/// FNV-1a of a serialised Scene cell, 16 hex digits.
-std::string cellHashOf(const std::string& bytes) {
-    detail::Fnv1a h;
-    h.bytes(bytes.data(), bytes.size());
     return hashHex(h.get());
 }
 

@@ -6,10 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <set>
 #include <string>
 
+#include "../../support/random_scene.hpp"
 #include "../../support/scratch_folder.hpp"
 #include "srs/database/database_recovery.hpp"
 #include "srs/database/reference_database.hpp"
@@ -21,26 +21,11 @@ namespace {
 
 const srs::testing::ScratchFolder scratch("srs-recovery-test-");
 
+/// About 150 kB of Scene cell, its own tags and notes.
 srs::NewScene bigScene(const std::string& name, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    srs::NewScene s;
-    s.name = name;
-    s.framePaths = {"/data/" + name + "_f1.png"};
-    s.thumbnailPng = {0x89, 'P', 'N', 'G'};
+    srs::NewScene s = srs::testing::randomScene(name, 200, seed);
     s.tags = {"t_" + name};
     s.notes = "notes of " + name;
-    s.parametersJson = "{}";
-    s.cell.frameSize = {640, 480};
-    s.cell.parametersHash = 42;
-    for (auto& m : s.cell.channels) {
-        m.descriptors.create(200, 64, CV_32F);
-        for (int i = 0; i < 200; ++i) {
-            m.keypoints.push_back({u(rng) * 640, u(rng) * 480, u(rng), 2, 100, 0, 1});
-            for (int d = 0; d < 64; ++d)
-                m.descriptors.at<float>(i, d) = u(rng);
-        }
-    }
     return s;
 }
 
@@ -100,7 +85,11 @@ TEST(DatabaseRecovery, ADamagedPageIsNamedAndEveryOtherSceneIsRecoveredIdentical
     const fs::path out = scratch.path() / "recovered.srsdb";
     fs::remove(out);
     std::size_t calls = 0;
-    const auto r = srs::recoverDatabase(file, out, [&](std::size_t, std::size_t) { ++calls; });
+    const auto r = srs::recoverDatabase(file, out, [&](std::size_t, std::size_t) {
+        ++calls;
+        return true;
+    });
+    EXPECT_FALSE(r.cancelled);
     EXPECT_EQ(calls, std::size_t(kScenes));
     EXPECT_EQ(r.recovered.size() + r.lost.size(), std::size_t(kScenes));
     EXPECT_EQ(r.lost.size(), c.damagedScenes.size());
@@ -145,6 +134,22 @@ TEST(DatabaseRecovery, ACellDamagedInPlaceIsFoundByItsHash) {
     EXPECT_EQ(r.recovered.size(), std::size_t(kScenes - 1));
     ASSERT_EQ(r.lost.size(), 1u);
     EXPECT_EQ(r.lost[0].name, c.damagedScenes[0].name);
+}
+
+TEST(DatabaseRecovery, ACancelLeavesNoHalfMadeCopy) {
+    const fs::path file = makeDatabase("cancelled.srsdb");
+    const fs::path out = scratch.path() / "cancelled_copy.srsdb";
+    fs::remove(out);
+    std::size_t calls = 0;
+    const auto r = srs::recoverDatabase(file, out, [&](std::size_t done, std::size_t) {
+        ++calls;
+        return done < 3;  // stop after the third scene
+    });
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_EQ(calls, 3u);
+    EXPECT_TRUE(r.recovered.empty());
+    for (const char* suffix : {"", "-wal", "-shm"})
+        EXPECT_FALSE(fs::exists(out.string() + suffix)) << suffix;
 }
 
 TEST(DatabaseRecovery, AFileThatIsNoDatabaseIsNamed) {

@@ -14,12 +14,14 @@
 #include <random>
 #include <thread>
 
+#include "../../support/random_scene.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
 #include "srs/scene/scene_cell_file.hpp"
 
 namespace fs = std::filesystem;
+using srs::testing::randomScene;
 
 namespace {
 
@@ -38,28 +40,6 @@ class TempDir {
     static inline int counter_ = 0;
     fs::path path_;
 };
-
-srs::NewScene makeScene(const std::string& name, int keypoints, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    srs::NewScene s;
-    s.name = name;
-    s.framePaths = {"/data/" + name + "_f1.png", "/data/" + name + "_f2.png"};
-    s.thumbnailPng = {0x89, 'P', 'N', 'G'};
-    s.tags = {"indoor"};
-    s.parametersJson = "{}";
-    s.cell.frameSize = {640, 480};
-    s.cell.parametersHash = 42;
-    for (auto& m : s.cell.channels) {
-        m.descriptors.create(keypoints, 64, CV_32F);
-        for (int i = 0; i < keypoints; ++i) {
-            m.keypoints.push_back({u(rng) * 640, u(rng) * 480, u(rng), 2, 100, 0, 1});
-            for (int d = 0; d < 64; ++d)
-                m.descriptors.at<float>(i, d) = u(rng);
-        }
-    }
-    return s;
-}
 
 std::string fileBytes(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -111,9 +91,9 @@ TEST(ReferenceDatabase, AddListShowAndEdit) {
     TempDir dir;
     auto db = srs::ReferenceDatabase::create(dir / "refs.srsdb");
     EXPECT_EQ(db.schemaVersion(), srs::kDatabaseSchemaVersion);
-    const auto a = makeScene("Art", 5, 1);
+    const auto a = randomScene("Art", 5, 1);
     const auto id = db.addScene(a);
-    auto b = makeScene("Books", 3, 2);
+    auto b = randomScene("Books", 3, 2);
     b.place = "Shelf";
     db.addScene(b);
     EXPECT_EQ(db.sceneCount(), 2u);
@@ -168,9 +148,9 @@ TEST(ReferenceDatabase, AddListShowAndEdit) {
 TEST(ReferenceDatabase, BadEditsAreRejectedAndChangeNothing) {
     TempDir dir;
     auto db = srs::ReferenceDatabase::create(dir / "refs.srsdb");
-    db.addScene(makeScene("Art", 2, 1));
-    const auto books = db.addScene(makeScene("Books", 2, 2));
-    EXPECT_THROW(db.addScene(makeScene("Art", 2, 3)), srs::Error);
+    db.addScene(randomScene("Art", 2, 1));
+    const auto books = db.addScene(randomScene("Books", 2, 2));
+    EXPECT_THROW(db.addScene(randomScene("Art", 2, 3)), srs::Error);
     EXPECT_THROW(db.renameScene(books, "Art"), srs::Error);
     EXPECT_THROW(db.renameScene(books, ""), srs::Error);
     EXPECT_THROW(db.removeScene(999), srs::Error);
@@ -185,11 +165,11 @@ TEST(ReferenceDatabase, ReopenKeepsEverything) {
     TempDir dir;
     {
         auto db = srs::ReferenceDatabase::create(dir / "refs.srsdb");
-        db.addScene(makeScene("Art", 4, 1));
+        db.addScene(randomScene("Art", 4, 1));
     }
     auto db = srs::ReferenceDatabase::open(dir / "refs.srsdb");
     ASSERT_EQ(db.sceneCount(), 1u);
-    EXPECT_TRUE(srs::identical(db.scene(*db.findScene("Art")).cell, makeScene("Art", 4, 1).cell));
+    EXPECT_TRUE(srs::identical(db.scene(*db.findScene("Art")).cell, randomScene("Art", 4, 1).cell));
 }
 
 TEST(ReferenceDatabase, ForeignFilesAreRefusedAndLeftUntouched) {
@@ -221,7 +201,7 @@ TEST(ReferenceDatabase, DamagedFileIsRefusedAndLeftUntouched) {
     {
         auto db = srs::ReferenceDatabase::create(path);
         for (int i = 0; i < 20; ++i)
-            db.addScene(makeScene("scene" + std::to_string(i), 20, i));
+            db.addScene(randomScene("scene" + std::to_string(i), 20, i));
         sqlite3* raw = nullptr;
         sqlite3_open(path.string().c_str(), &raw);
         sqlite3_exec(raw, "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
@@ -259,7 +239,7 @@ TEST(ReferenceDatabase, SchemaOneIsMigrated) {
     // a version-1 database as srs 0.1 before places wrote it
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(path.string().c_str(), &raw), SQLITE_OK);
-    const std::string cell = srs::serialiseSceneCell(makeScene("Old", 2, 9).cell);
+    const std::string cell = srs::serialiseSceneCell(randomScene("Old", 2, 9).cell);
     sqlite3_exec(
         raw,
         "PRAGMA application_id = 1397904196; PRAGMA user_version = 1;"
@@ -318,7 +298,7 @@ TEST(ReferenceDatabase, KillDuringBatchImportLosesNothingCommitted) {
         try {
             auto db = srs::ReferenceDatabase::open(path);
             for (int i = 0; i < 100000; ++i)
-                db.addScene(makeScene("scene" + std::to_string(i), 50, i));
+                db.addScene(randomScene("scene" + std::to_string(i), 50, i));
         } catch (...) {
         }
         ::_exit(0);
@@ -354,7 +334,7 @@ TEST(ReferenceDatabase, KillDuringBatchImportLosesNothingCommitted) {
         EXPECT_EQ(list[i].name, "scene" + std::to_string(i));  // a prefix of the batch
         const auto record = db.scene(list[i].id);              // checksum of the cell verified
         EXPECT_TRUE(srs::identical(
-            record.cell, makeScene(list[i].name, 50, static_cast<std::uint64_t>(i)).cell));
+            record.cell, randomScene(list[i].name, 50, static_cast<std::uint64_t>(i)).cell));
         EXPECT_EQ(list[i].tags,
                   std::vector<std::string>{"indoor"});  // tags in the same transaction
     }
@@ -392,9 +372,9 @@ TEST(ReferenceDatabase, TamperedRowsAreNamedAndADamagedCellIsLeftOut) {
     const auto path = dir / "t.srsdb";
     {
         auto db = srs::ReferenceDatabase::create(path);
-        db.addScene(makeScene("good", 5, 1));
-        db.addScene(makeScene("bad", 5, 2));
-        db.addScene(makeScene("hash", 5, 3));
+        db.addScene(randomScene("good", 5, 1));
+        db.addScene(randomScene("bad", 5, 2));
+        db.addScene(randomScene("hash", 5, 3));
     }
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(path.string().c_str(), &raw), SQLITE_OK);
@@ -441,13 +421,13 @@ TEST(ReferenceDatabase, TamperedRowsAreNamedAndADamagedCellIsLeftOut) {
 TEST(ReferenceDatabase, ARemovedSceneComesBackWithItsIdAndCreationTime) {
     TempDir dir;
     auto db = srs::ReferenceDatabase::create(dir / "u.srsdb");
-    (void)db.addScene(makeScene("a", 3, 1));
-    const auto b = db.addScene(makeScene("b", 3, 2));
-    (void)db.addScene(makeScene("c", 3, 3));
+    (void)db.addScene(randomScene("a", 3, 1));
+    const auto b = db.addScene(randomScene("b", 3, 2));
+    (void)db.addScene(randomScene("c", 3, 3));
     const auto record = db.scene(b);
     db.removeScene(b);
     std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // another second of "now"
-    const auto d = db.addScene(makeScene("d", 3, 4));
+    const auto d = db.addScene(randomScene("d", 3, 4));
     EXPECT_NE(d, b);
     const auto back = db.addScene(srs::newSceneOf(record));
     EXPECT_EQ(back, b);
@@ -456,7 +436,7 @@ TEST(ReferenceDatabase, ARemovedSceneComesBackWithItsIdAndCreationTime) {
     EXPECT_EQ(again.summary.name, "b");
     EXPECT_TRUE(srs::identical(again.cell, record.cell));
     // a fresh scene never takes an old id
-    const auto e = db.addScene(makeScene("e", 3, 5));
+    const auto e = db.addScene(randomScene("e", 3, 5));
     EXPECT_GT(e, d);
 }
 
@@ -471,8 +451,8 @@ TEST(ReferenceDatabase, ConcurrentWritersInSeveralProcessesAllCommit) {
     const auto codes = exitCodesOfProcesses(kWriters, [&](int w) {
         auto db = srs::ReferenceDatabase::open(path);
         for (int i = 0; i < kScenesEach; ++i)
-            db.addScene(makeScene("w" + std::to_string(w) + "_" + std::to_string(i), 200,
-                                  static_cast<std::uint64_t>(w * 100 + i)));
+            db.addScene(randomScene("w" + std::to_string(w) + "_" + std::to_string(i), 200,
+                                    static_cast<std::uint64_t>(w * 100 + i)));
         return 0;
     });
     for (const int code : codes)
@@ -491,7 +471,7 @@ TEST(ReferenceDatabase, ReadersOpeningBesideOthersNeverFailLocked) {
     const auto path = dir / "readers.srsdb";
     {
         auto db = srs::ReferenceDatabase::create(path);
-        db.addScene(makeScene("first", 50, 1));
+        db.addScene(randomScene("first", 50, 1));
     }
     constexpr int kProcesses = 4, kRounds = 60;
     const auto codes = exitCodesOfProcesses(kProcesses, [&](int w) {
@@ -500,7 +480,7 @@ TEST(ReferenceDatabase, ReadersOpeningBesideOthersNeverFailLocked) {
             auto db = srs::ReferenceDatabase::open(path);
             if (w == 0 && i % 10 == 0)  // one of them writes now and then
                 db.addScene(
-                    makeScene("w" + std::to_string(i), 50, static_cast<std::uint64_t>(100 + i)));
+                    randomScene("w" + std::to_string(i), 50, static_cast<std::uint64_t>(100 + i)));
             if (db.listScenes().empty())
                 code = 2;
         }
@@ -519,7 +499,7 @@ TEST(ReferenceDatabase, AWriteLockHeldElsewhereIsNamedAfterTheWait) {
     const auto path = dir / "locked.srsdb";
     {
         auto db = srs::ReferenceDatabase::create(path);
-        db.addScene(makeScene("first", 20, 1));
+        db.addScene(randomScene("first", 20, 1));
     }
     sqlite3* holder = nullptr;
     ASSERT_EQ(sqlite3_open(path.string().c_str(), &holder), SQLITE_OK);
@@ -527,7 +507,7 @@ TEST(ReferenceDatabase, AWriteLockHeldElsewhereIsNamedAfterTheWait) {
     auto db = srs::ReferenceDatabase::open(path);
     const auto start = std::chrono::steady_clock::now();
     try {
-        db.addScene(makeScene("second", 20, 2));
+        db.addScene(randomScene("second", 20, 2));
         FAIL() << "written past another connection's write lock";
     } catch (const srs::Error& e) {
         const std::string m = e.what();
@@ -538,6 +518,6 @@ TEST(ReferenceDatabase, AWriteLockHeldElsewhereIsNamedAfterTheWait) {
         << "gave up before the busy timeout";
     sqlite3_exec(holder, "ROLLBACK", nullptr, nullptr, nullptr);
     sqlite3_close(holder);
-    db.addScene(makeScene("second", 20, 2));  // free again: it goes through
+    db.addScene(randomScene("second", 20, 2));  // free again: it goes through
     EXPECT_EQ(db.listScenes().size(), 2u);
 }

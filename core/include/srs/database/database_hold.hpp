@@ -11,8 +11,16 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include "srs/file_system.hpp"
 
 namespace srs {
+
+/// The words of every Error(HoldLost) message ("F: another program broke this process's
+/// hold on the database (...)"), by which a caller that has only the message (a worker's
+/// failure, carried as text) tells it from other errors.
+inline constexpr std::string_view kHoldLostWords = "broke this process's hold on the database";
 
 class DatabaseHold {
   public:
@@ -33,7 +41,7 @@ class DatabaseHold {
 
   private:
     std::filesystem::path file_;  ///< absolute, symlinks resolved
-    unsigned long long device_ = 0, inode_ = 0;
+    FileIdentity identity_;       ///< what file_ named at opening
     bool seesLock_ = false;
 };
 

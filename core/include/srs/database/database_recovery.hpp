@@ -38,16 +38,18 @@ struct DatabaseRecovery {
     std::filesystem::path from, to;
     std::vector<std::string> recovered;  ///< the scenes written to `to`, in id order
     std::vector<UnreadableScene> lost;   ///< the scenes that could not be read
+    /// `progress` said stop: `to` was removed again, and both lists are empty.
+    bool cancelled = false;
 };
 
 /// Writes a new database `to` (which must not exist) with every scene of `from` that
 /// reads back whole, each with its id, name, place, creation time, frames, tags, notes,
 /// thumbnail, parameters and Scene cell; decision calibrations and the shortlist index
 /// are made again by the commands that need them. `progress(done, total)` after each
-/// scene. Throws Error(Corrupt) when `from` cannot be read at all, Error(Io) when `to`
-/// exists.
+/// scene; false stops the recovery and removes `to`. Throws Error(Corrupt) when `from`
+/// cannot be read at all, Error(Io) when `to` exists.
 DatabaseRecovery recoverDatabase(
     const std::filesystem::path& from, const std::filesystem::path& to,
-    const std::function<void(std::size_t, std::size_t)>& progress = {});
+    const std::function<bool(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace srs

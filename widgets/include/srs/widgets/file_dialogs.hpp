@@ -12,7 +12,6 @@
 #include <QString>
 #include <QStringList>
 
-class QFileDialog;
 class QWidget;
 
 namespace srs::widgets {
@@ -26,12 +25,9 @@ class NameOnlyIconProvider : public QFileIconProvider {
     [[nodiscard]] QString type(const QFileInfo& info) const override;
 };
 
-/// Makes `dialog` safe beside open databases: Qt's widget dialog (never the platform's)
-/// with a NameOnlyIconProvider that lives as long as the process. The helpers below call
-/// it; a dialog made elsewhere must too.
-void makeNameOnly(QFileDialog& dialog);
-
-/// QFileDialog::getOpenFileName and its siblings, through makeNameOnly.
+/// QFileDialog::getOpenFileName and its siblings, name-only. The provider must be set before
+/// the dialog is given a folder or a selection (its constructor's would be typed by the
+/// default provider), so no dialog is made elsewhere.
 [[nodiscard]] QString openFileName(QWidget* parent, const QString& caption, const QString& dir = {},
                                    const QString& filter = {});
 [[nodiscard]] QStringList openFileNames(QWidget* parent, const QString& caption,
