@@ -73,6 +73,7 @@ srs_core_stage(database SOURCES src/database/reference_database.cpp
           src/database/vlad_vocabulary.cpp src/database/shortlist_index.cpp
           src/database/shortlist.cpp src/database/distractors.cpp
           src/database/calibrated_query.cpp src/database/database_calibration.cpp
+          src/database/database_parameters.cpp
   PUBLIC_DEPS srs_scene PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 file(GLOB SRS_EVALUATION_SOURCES CONFIGURE_DEPENDS src/evaluation/*.cpp)

@@ -514,6 +514,10 @@
             <numerusform>%n Szenen untersucht: %1 entsprechen einer Referenz, die schon in der Datenbank ist, %2 einer zuvor importierten Szene, %3 können nicht kodiert werden. Markieren Sie, was hinzukommt.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>re-encode: these parameters change the database&apos;s encoding (%1; the database&apos;s parameters: %2). A database never mixes encodings: select every scene to re-encode them all, or leave those keys as they are.</source>
+        <translation>Neu kodieren: diese Parameter ändern die Kodierung der Datenbank (%1; die Parameter der Datenbank: %2). Eine Datenbank mischt nie Kodierungen: wählen Sie jede Szene, um alle neu zu kodieren, oder lassen Sie diese Schlüssel, wie sie sind.</translation>
+    </message>
 </context>
 <context>
     <name>srs::studio::InspectorView</name>
@@ -1917,6 +1921,10 @@ Bilder: %3
     <message>
         <source>&lt;b&gt;No single cause:&lt;/b&gt; the findings below say what the decision rests on.</source>
         <translation>&lt;b&gt;Keine einzelne Ursache:&lt;/b&gt; die Befunde unten sagen, worauf die Entscheidung beruht.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Parameters:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Parameter:&lt;/b&gt; %1</translation>
     </message>
 </context>
 </TS>

@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "srs/database/database_parameters.hpp"
 #include "srs/database/database_recovery.hpp"
 #include "srs/database/distractors.hpp"
 #include "srs/database/reference_database.hpp"
@@ -41,10 +42,17 @@ struct DbOptions {
     int threads = 0;
 };
 
+/// Before the first scenes of a database: the parameters they will be encoded with become
+/// the database's own (database_parameters.hpp), under the profile they came from.
+void keepParametersOfFirstScenes(ReferenceDatabase& db, const DatabaseParameters& inUse) {
+    if (db.sceneCount() == 0)
+        storeDatabaseParameters(db, inUse.parameters, inUse.stored);
+}
+
 /// srs db index: build, rebuild or drop the shortlist index, or say what it holds.
 void index(const DbOptions& o) {
-    const Parameters parameters = parametersFromOption(o.params);
     auto db = ReferenceDatabase::open(o.db);
+    const Parameters parameters = databaseParameters(db, o.params).parameters;
     if (o.drop) {
         db.dropShortlistIndex();
         std::cout << "dropped the shortlist index of " << o.db << '\n';
@@ -89,9 +97,11 @@ void index(const DbOptions& o) {
 
 /// srs db add-distractors: N distractor scenes (distractors.hpp), resumable by name.
 void addDistractors(const DbOptions& o) {
-    Parameters parameters = parametersFromOption(o.params);
-    parameters.features.threads = 1;  // one scene per worker
     auto db = ReferenceDatabase::open(o.db);
+    const DatabaseParameters inUse = databaseParameters(db, o.params);
+    Parameters parameters = inUse.parameters;
+    parameters.features.threads = 1;  // one scene per worker
+    keepParametersOfFirstScenes(db, inUse);
     const auto sources =
         readDistractorSources({o.from.begin(), o.from.end()}, ImageLimits::from(parameters.image));
     for (const auto& s : sources.skipped)
@@ -181,19 +191,24 @@ void addReviewed(ReferenceDatabase& db, const DbOptions& o, const std::vector<Im
 }
 
 void add(const DbOptions& o) {
-    const Parameters given = parametersFromOption(o.params);
     auto db = ReferenceDatabase::open(o.db);
     if (o.skipMatching && !o.review)
         throwBadInput("srs db add: --skip-matching needs --review");
+    DatabaseParameters inUse = databaseParameters(db, o.params);
+    const Parameters& given = inUse.parameters;
     if (!o.manifest.empty()) {
         const auto manifest = readRecognitionManifest(o.manifest);
         // the manifest's own "parameters" apply over --params, as in srs evaluate
         const Parameters parameters = encodingParametersOf(manifest, given);
         const std::string hash = encodingHashHex(parameters);
-        if (!manifest.parametersJson.empty())
+        if (!manifest.parametersJson.empty()) {
             std::cerr << "srs db add: " << o.manifest
-                      << " sets parameters of its own; they apply over "
-                      << (o.params.empty() ? "the defaults" : o.params) << '\n';
+                      << " sets parameters of its own; they apply over " << inUse.profile << '\n';
+            requireDatabaseEncoding(db, parameters, o.manifest + "'s parameters");
+            inUse.parameters = parameters;
+            inUse.stored += ", with " + profileOfFile(o.manifest) + "'s parameters over them";
+        }
+        keepParametersOfFirstScenes(db, inUse);
         ProgressLine progress(
             std::string(o.review ? "srs db add: reading " : "srs db add: encoding ") +
                 manifest.name,
@@ -239,9 +254,11 @@ void add(const DbOptions& o) {
     if (o.review) {
         if (db.findScene(name))
             throwBadInput(o.db + ": a scene named \"" + name + "\" exists (give another --name)");
+        keepParametersOfFirstScenes(db, inUse);
         addReviewed(db, o, {{name, o.place, frames, o.tags}}, given);
         return;
     }
+    keepParametersOfFirstScenes(db, inUse);
     const auto id = db.addScene(encodeNewScene(name, o.place, frames, o.tags, given));
     const auto s = db.scene(id).summary;
     std::cout << "added scene " << id << " \"" << s.name << "\": " << s.keypoints << " keypoints"
@@ -302,8 +319,8 @@ void show(const DbOptions& o) {
 /// srs db calibrate: the decision's floors from the database's cross-place comparisons, and
 /// (decision.calibration_synthetic_views) synthetic same-place views of its references.
 void calibrate(const DbOptions& o) {
-    Parameters parameters = parametersFromOption(o.params);
     auto d = ReferenceDatabase::open(o.db);
+    const Parameters parameters = databaseParameters(d, o.params).parameters;
     const auto references = loadReferences(d);
     std::vector<std::string> notes;
     std::optional<ProgressLine> line;  // the new comparisons, then the new synthetic views
@@ -343,6 +360,24 @@ void calibrate(const DbOptions& o) {
         std::cout << n << '\n';
 }
 
+/// srs db params: the database's own parameters, or --set over them.
+void showOrSetParameters(const DbOptions& o) {
+    auto db = ReferenceDatabase::open(o.db);
+    if (!o.params.empty()) {
+        const DatabaseParameters inUse = databaseParameters(db, o.params);
+        storeDatabaseParameters(db, inUse.parameters, inUse.stored);
+    }
+    const auto stored = db.storedParameters();
+    if (!stored) {
+        std::cout << o.db << ": no parameters of its own yet (commands on it use "
+                  << kThesisDefaultsProfile << ")\n";
+        return;
+    }
+    std::cout << o.db << ": " << stored->profile << " (set " << stored->made << "; encoding hash "
+              << hexOf(stored->encodingHash) << ")\n"
+              << toJson(databaseParameters(db).parameters) << '\n';
+}
+
 /// srs db export: every Scene cell as .srsc and scenes.json.
 void exportScenes(const DbOptions& o) {
     const auto d = ReferenceDatabase::open(o.db);
@@ -372,9 +407,17 @@ void setupDbScenes(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
 
     auto* create = db->add_subcommand("create", "Create an empty database (never overwrites).");
     dbArg(create);
+    create->add_option("--params", o->params,
+                       "parameters JSON: the database's own, which every command on it starts "
+                       "from (default: the thesis defaults)");
     create->callback([o] {
-        (void)ReferenceDatabase::create(o->db);
-        std::cout << "created " << o->db << '\n';
+        const Parameters parameters = parametersFromOption(o->params);
+        auto d = ReferenceDatabase::create(o->db);
+        storeDatabaseParameters(
+            d, parameters, o->params.empty() ? kThesisDefaultsProfile : profileOfFile(o->params));
+        std::cout << "created " << o->db
+                  << " (parameters: " << d.storedParameters().value_or(StoredParameters{}).profile
+                  << ")\n";
     });
 
     auto* addCmd = db->add_subcommand("add",
@@ -390,7 +433,9 @@ void setupDbScenes(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     addCmd->add_option("--manifest", o->manifest, "add every reference of a recognition manifest");
-    addCmd->add_option("--params", o->params, "parameters JSON");
+    addCmd->add_option("--params", o->params,
+                       "parameters JSON, over the database's own (into a database with scenes it "
+                       "may not change the encoding)");
     addCmd->add_flag("--review", o->review,
                      "print, for each new scene, whether the SRS matches it to a scene of the "
                      "database or to an earlier scene of this import (the studio's import review)");
@@ -493,7 +538,8 @@ void setupDbTools(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
         "decision.calibration_synthetic_views synthetic same-place views of its references "
         "made from their frames (docs/real_photos.md).");
     dbArg(calibrateCmd);
-    calibrateCmd->add_option("--params", o->params, "parameters JSON (its decision.* rate)");
+    calibrateCmd->add_option("--params", o->params,
+                             "parameters JSON over the database's own (its decision.* rate)");
     addJsonOption(calibrateCmd, o->calibrateJson, "the calibration");
     calibrateCmd->callback([o] { calibrate(*o); });
 
@@ -502,7 +548,8 @@ void setupDbTools(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
         "Build the shortlist index (VLAD vectors, docs/scale.md) if it is missing, or say what "
         "it holds; queries use it from shortlist.exhaustive_below references on.");
     dbArg(indexCmd);
-    indexCmd->add_option("--params", o->params, "parameters JSON (its shortlist.*)");
+    indexCmd->add_option("--params", o->params,
+                         "parameters JSON over the database's own (its shortlist.*)");
     indexCmd->add_option("--threads", o->threads, "worker threads (0: all)")
         ->check(CLI::Range(0, 256));
     auto* rebuild = indexCmd->add_flag("--rebuild", o->rebuild,
@@ -521,10 +568,21 @@ void setupDbTools(CLI::App* db, const std::shared_ptr<DbOptions>& o) {
     distractorCmd->add_option("--seed", o->seed, "seed of the views")->check(seedValidator());
     distractorCmd->add_option("--from", o->from, "folders or image files to take views of")
         ->required();
-    distractorCmd->add_option("--params", o->params, "parameters JSON");
+    distractorCmd->add_option("--params", o->params,
+                              "parameters JSON over the database's own (it may not change the "
+                              "encoding of a database with scenes)");
     distractorCmd->add_option("--threads", o->threads, "worker threads (0: all)")
         ->check(CLI::Range(0, 256));
     distractorCmd->callback([o] { addDistractors(*o); });
+
+    auto* paramsCmd = db->add_subcommand(
+        "params",
+        "Show the database's own parameters (those its scenes are encoded with, the base of "
+        "every command on it), or --set FILE over them (the encoding may change only while "
+        "the database holds no scene).");
+    dbArg(paramsCmd);
+    paramsCmd->add_option("--set", o->params, "parameters JSON to store over the database's own");
+    paramsCmd->callback([o] { showOrSetParameters(*o); });
 
     auto* exportCmd = db->add_subcommand(
         "export", "Write every scene's Scene cell (.srsc) and scenes.json into DIR.");

@@ -14,6 +14,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "srs/database/database_parameters.hpp"
 #include "srs/database/distractors.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/scene_import.hpp"
@@ -133,7 +134,12 @@ std::vector<ReferenceScene> distractorsOf(const EvaluateOptions& o, const Parame
 }
 
 void runEvaluate(const EvaluateOptions& o) {
-    const Parameters base = parametersFromOption(o.params);
+    // with --distractors DB, the database's own parameters are the base (--params over
+    // them), as in every command on a database (database_parameters.hpp)
+    const Parameters base =
+        !o.distractors.empty() && !isCount(o.distractors)
+            ? databaseParameters(ReferenceDatabase::open(o.distractors), o.params).parameters
+            : parametersFromOption(o.params);
     const auto manifest = readRecognitionManifest(o.manifest);
     EvaluationOptions options;
     options.variants = variantsFromList(o.variants);

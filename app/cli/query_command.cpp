@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "srs/database/calibrated_query.hpp"
+#include "srs/database/database_parameters.hpp"
 #include "srs/database/scene_import.hpp"
 #include "srs/database/shortlist.hpp"
 #include "srs/decision/decision_tables.hpp"
@@ -156,12 +157,12 @@ nlohmann::ordered_json queryJson(const QueryOptions& o, const SceneEncoding& enc
     j["working_size"] = {encoded.cell.workingSize.width, encoded.cell.workingSize.height};
     if (calibration)
         j["calibration"] = nlohmann::ordered_json::parse(calibrationToJson(*calibration));
+    j["parameters_profile"] = explanation.parametersProfile;
     j["parameters"] = nlohmann::ordered_json::parse(toJson(parameters));
     return j;
 }
 
 void runQuery(const QueryOptions& o) {
-    const Parameters parameters = parametersFromOption(o.params);
     const Variant variant = variantFromName(o.variant);
     if (variant.rule == DecisionRule::BagOfWords)
         throwBadInput("srs query: the bow variant runs in srs evaluate");
@@ -176,6 +177,9 @@ void runQuery(const QueryOptions& o) {
     auto db = ReferenceDatabase::open(o.db);
     if (db.sceneCount() == 0)
         throwBadInput(o.db + ": the database holds no scene to compare with (srs db add)");
+    // the database's own parameters, --params over them (database_parameters.hpp)
+    const DatabaseParameters inUse = databaseParameters(db, o.params);
+    const Parameters& parameters = inUse.parameters;
     const SceneCapture capture = loadSceneCapture(o.f1, o.f2, ImageLimits::from(parameters.image));
     EncodingOptions encoding = EncodingOptions::fromVariant(variant);
     const auto encoded = encodeScene(capture, parameters, encoding);
@@ -212,8 +216,9 @@ void runQuery(const QueryOptions& o) {
         context["seed"] = o.seed;
         (void)writeDecisionTables(q.trace, o.tables, toJson(parameters), context.dump());
     }
-    const Explanation explanation =
+    Explanation explanation =
         explainQuery(encoded.cell, &encoded, references, &q.comparisons, q.trace, parameters);
+    explanation.parametersProfile = inUse.profile;
     if (o.json.given()) {
         const auto j = queryJson(o, encoded, variant, dq, explanation, calibration, parameters);
         emitJson(j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace),
@@ -229,8 +234,8 @@ void runQuery(const QueryOptions& o) {
         return;
     }
     std::cout << '\n' << explanationToText(explanation);
-    std::cout << "\nParameters (encoding hash " << encodingHashHex(parameters) << ", seed "
-              << o.seed << "):\n"
+    std::cout << "\nParameters (" << inUse.profile << "; encoding hash "
+              << encodingHashHex(parameters) << ", seed " << o.seed << "):\n"
               << toJson(parameters, -1) << '\n';
 }
 
@@ -248,7 +253,8 @@ void setupQuery(CLI::App& app) {
                     "srs, simp10, simp5, dis_x, ..., en_hue (see srs evaluate)");
     sub->add_option("--threads", o->threads, "worker threads over the references (0: all)")
         ->check(CLI::Range(0, 256));
-    sub->add_option("--params", o->params, "parameters JSON");
+    sub->add_option("--params", o->params,
+                    "parameters JSON, over the database's own (it may not change the encoding)");
     sub->add_option("--draw", o->draw,
                     "PNG: the candidate reference beside the test, cyan correspondences");
     sub->add_option("--tables", o->tables,

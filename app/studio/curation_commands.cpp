@@ -70,24 +70,33 @@ void SceneSetCommand::redo() {
     kind_ == Kind::Add ? addBack() : takeAway();
 }
 
-ReencodeCommand::ReencodeCommand(CurationSession& session, std::vector<EncodingChange> changes)
-    : session_(session), changes_(std::move(changes)) {
+ReencodeCommand::ReencodeCommand(
+    CurationSession& session, std::vector<EncodingChange> changes,
+    std::optional<std::pair<StoredParameters, StoredParameters>> parameters)
+    : session_(session), changes_(std::move(changes)), parameters_(std::move(parameters)) {
     setText(QCoreApplication::translate("srs::studio::Curation", "Re-encode %n scene(s)", nullptr,
                                         int(changes_.size())));
 }
 
-void ReencodeCommand::undo() {
+void ReencodeCommand::write(bool after) {
     session_.attempt([&] {
+        std::vector<EncodingUpdate> updates;
         for (const auto& c : changes_)
-            session_.updateEncoding(c.scene, c.before, c.beforeJson);
+            updates.push_back(
+                {*c.scene, after ? &c.after : &c.before, after ? &c.afterJson : &c.beforeJson});
+        std::optional<StoredParameters> parameters;
+        if (parameters_)
+            parameters = after ? parameters_->second : parameters_->first;
+        session_.updateEncodings(updates, parameters);
     });
 }
 
+void ReencodeCommand::undo() {
+    write(false);
+}
+
 void ReencodeCommand::redo() {
-    session_.attempt([&] {
-        for (const auto& c : changes_)
-            session_.updateEncoding(c.scene, c.after, c.afterJson);
-    });
+    write(true);
 }
 
 }  // namespace srs::studio

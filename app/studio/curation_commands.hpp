@@ -4,7 +4,9 @@
 // redo/undo is a database transaction per scene; a failed one reports
 // through CurationSession::failed and leaves the database as it was.
 #include <QUndoCommand>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "curation_session.hpp"
@@ -57,13 +59,18 @@ struct EncodingChange {
 
 class ReencodeCommand : public QUndoCommand {
   public:
-    ReencodeCommand(CurationSession& session, std::vector<EncodingChange> changes);
+    /// `parameters` (before, after): the database's own, when the re-encoding changes them
+    /// (every scene, with another encoding); written in the same transaction as the cells.
+    ReencodeCommand(CurationSession& session, std::vector<EncodingChange> changes,
+                    std::optional<std::pair<StoredParameters, StoredParameters>> parameters);
     void undo() override;
     void redo() override;
 
   private:
+    void write(bool after);
     CurationSession& session_;
     std::vector<EncodingChange> changes_;
+    std::optional<std::pair<StoredParameters, StoredParameters>> parameters_;
 };
 
 }  // namespace srs::studio

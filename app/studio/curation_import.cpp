@@ -38,6 +38,7 @@
 #include <optional>
 
 #include "curation_commands.hpp"
+#include "srs/database/database_parameters.hpp"
 #include "srs/error.hpp"
 #include "srs/features/feature_drawing.hpp"
 #include "srs/image/image_io.hpp"
@@ -150,11 +151,11 @@ void CurationView::startExamine(ImportItems items) {
         tr("Examining %n scene(s): encoding, and asking the database whether "
            "each is a new place…",
            nullptr, total);
+    // Imports are encoded with the database's own parameters, read now from the writing
+    // connection (the shown database may not have caught up with an undo yet)
+    const Parameters parameters = srs::databaseParameters(session_->database()).parameters;
     startBusy(title);
     const auto database = database_;
-    // Imports are encoded like the database's scenes (an empty database: the defaults).
-    const Parameters parameters =
-        database_->scenes.empty() ? Parameters{} : database_->parameters(0);
     const ImportPolicy policy = policy_;
     const QString path = session_->path();
     job_.setStepText([](int done, int all, const QString& name) {

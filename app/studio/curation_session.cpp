@@ -3,6 +3,7 @@
 #include <QStringList>
 #include <algorithm>
 
+#include "srs/database/database_parameters.hpp"
 #include "srs/database/scene_import.hpp"
 #include "srs/error.hpp"
 
@@ -17,8 +18,11 @@ CurationSession::CurationSession(const QString& path, ReferenceDatabase database
 }
 
 std::unique_ptr<CurationSession> CurationSession::create(const QString& path) {
+    auto database = ReferenceDatabase::create(path.toStdString());
+    // a new database's own parameters: the studio encodes its imports with them
+    storeDatabaseParameters(database, Parameters{}, kThesisDefaultsProfile);
     return std::unique_ptr<CurationSession>(
-        new CurationSession(path, ReferenceDatabase::create(path.toStdString()), nullptr));
+        new CurationSession(path, std::move(database), nullptr));
 }
 
 CurationSession::Handle CurationSession::handle(std::int64_t id) {
@@ -113,6 +117,13 @@ void CurationSession::updateEncoding(const Handle& scene, const SceneCell& cell,
                                      const std::string& parametersJson) {
     touched_.insert(*scene);
     database_.updateEncoding(*scene, cell, parametersJson);
+}
+
+void CurationSession::updateEncodings(const std::vector<EncodingUpdate>& updates,
+                                      const std::optional<StoredParameters>& parameters) {
+    for (const auto& u : updates)
+        touched_.insert(u.id);
+    database_.updateEncodings(updates, parameters);
 }
 
 std::vector<std::string> splitTags(const QString& text) {

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -48,6 +49,10 @@ class CurationSession : public QObject {
     void add(const std::vector<Handle>& handles, const std::vector<NewScene>& scenes);
     void updateEncoding(const Handle& scene, const SceneCell& cell,
                         const std::string& parametersJson);
+    /// Several scenes' encodings and then, when given, the database's parameters, in one
+    /// transaction (ReferenceDatabase::updateEncodings).
+    void updateEncodings(const std::vector<EncodingUpdate>& updates,
+                         const std::optional<StoredParameters>& parameters);
 
     /// Runs `edit`; on srs::Error emits failed() with the message and returns false.
     template <typename Edit>

@@ -17,6 +17,7 @@
 
 #include "curation_commands.hpp"
 #include "curation_view.hpp"
+#include "srs/database/database_parameters.hpp"
 #include "srs/database/frame_pattern.hpp"
 #include "srs/error.hpp"
 #include "srs/session/scene_reencoding.hpp"
@@ -130,6 +131,21 @@ bool CurationView::reencodeScenes(const std::vector<std::int64_t>& ids,
         emit failed(lastError_);
         return false;
     }
+    // a database never mixes encodings: another encoding is for every scene at once
+    // (counted and read on the writing connection: the shown database may lag an edit)
+    const DatabaseParameters own = srs::databaseParameters(session_->database());
+    if (ids.size() < session_->database().sceneCount() &&
+        encodingHash(parameters) != encodingHash(own.parameters)) {
+        QStringList keys;
+        for (const auto& k : encodingDifferences(own.parameters, parameters))
+            keys << QString::fromStdString(k);
+        lastError_ = tr("re-encode: these parameters change the database's encoding (%1; the "
+                        "database's parameters: %2). A database never mixes encodings: select "
+                        "every scene to re-encode them all, or leave those keys as they are.")
+                         .arg(keys.join(QStringLiteral(", ")), QString::fromStdString(own.profile));
+        emit failed(lastError_);
+        return false;
+    }
     std::vector<ReencodeSource> sources;
     for (const auto id : ids) {
         const int index = database_->indexOf(QString::number(id));
@@ -165,7 +181,19 @@ void CurationView::reencoded(ReencodeResult result) {
                            result.cells[i], database_->parametersJson(index),
                            result.parametersJson});
     }
-    session_->undoStack()->push(new ReencodeCommand(*session_, std::move(changes)));
+    // every scene with another encoding: the database's own parameters change with them
+    std::optional<std::pair<StoredParameters, StoredParameters>> parameters;
+    const auto stored = session_->database().storedParameters();
+    const std::uint64_t hash = changes.empty() ? 0 : changes.front().after.parametersHash;
+    if (!changes.empty() && changes.size() == session_->database().sceneCount() && stored &&
+        stored->encodingHash != hash)
+        parameters.emplace(*stored,
+                           StoredParameters{result.parametersJson,
+                                            hash,
+                                            "re-encoded in the studio, formerly " + stored->profile,
+                                            {}});
+    session_->undoStack()->push(
+        new ReencodeCommand(*session_, std::move(changes), std::move(parameters)));
     const QString message = tr("Re-encoded %n scene(s)", nullptr, int(result.ids.size()));
     title_->setText(message);
     emit finished(message);

@@ -190,9 +190,8 @@ void InspectorView::inspectFrames(const QStringList& frames, const QString& labe
         scenes_->clearSelection();  // not a reference of the list
         scenes_->setCurrentRow(-1);
     }
-    startInspection(
-        std::move(paths), label,
-        database_ && !database_->scenes.empty() ? database_->parameters(0) : Parameters{}, stage);
+    startInspection(std::move(paths), label,
+                    database_ ? database_->databaseParameters().parameters : Parameters{}, stage);
 }
 
 void InspectorView::startInspection(std::vector<std::string> frames, const QString& name,

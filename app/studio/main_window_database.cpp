@@ -240,7 +240,8 @@ bool MainWindow::recoverDatabase(const QString& from, const QString& to, bool in
 }
 
 bool MainWindow::recalibrateDatabase() {
-    if (!database_ || database_->scenes.empty() || !database_->parameters(0).decision.calibrated)
+    if (!database_ || database_->scenes.empty() ||
+        !database_->databaseParameters().parameters.decision.calibrated)
         return false;
     if (calibrationJob_.busy()) {
         recalibrateAgain_ = true;  // once more when this one ends: it may have missed the edit

@@ -208,7 +208,7 @@ void QueryView::query(const QString& f1, const QString& f2) {
     f1_->setText(f1);
     f2_->setText(f2);
     const auto database = database_;
-    const Parameters parameters = database_->parameters(0);
+    const Parameters parameters = database_->databaseParameters().parameters;
     busy_ = true;
     lastError_.clear();
     cancel_->show();

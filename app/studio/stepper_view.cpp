@@ -346,9 +346,9 @@ void StepperView::startJob() {
     emit started(tr("%1: %2").arg(manifestPath_, what));
     const auto database = database_;
     const RecognitionManifest manifest = manifest_;
-    Parameters parameters = database_->parameters(0);
+    Parameters parameters = database_->databaseParameters().parameters;
     parameters.features.dRatio = dRatio_->value();
-    const Parameters encodingParameters = database_->parameters(0);
+    const Parameters encodingParameters = database_->databaseParameters().parameters;
     const std::string mKey = matchingKey();
     std::vector<StepperReference> sources;  // an ablation re-encodes the references' frames
     if (key != "srs")

@@ -30,7 +30,8 @@ QString joined(const std::vector<std::string>& v) {
 }  // namespace
 
 DecisionParameters StepperView::decisionParameters() const {
-    DecisionParameters p = database_ ? database_->parameters(0).decision : DecisionParameters{};
+    DecisionParameters p =
+        database_ ? database_->databaseParameters().parameters.decision : DecisionParameters{};
     p.tPercent = tPercent_->value();
     p.nTop = nTop_->value();
     p.dMin = dMin_->value();
@@ -191,7 +192,7 @@ Explanation StepperView::explanationOf(int test) const {
         !it->second->tests[std::size_t(test)])
         return {};
     const StepperEncodings& encodings = *it->second;
-    Parameters parameters = database_->parameters(0);
+    Parameters parameters = database_->databaseParameters().parameters;
     parameters.features.dRatio = dRatio_->value();
     parameters.decision = decisionParameters();
     try {

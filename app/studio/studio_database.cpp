@@ -17,6 +17,17 @@ StudioDatabase::StudioDatabase(const QString& p) : path(p) {
         throw Error(ErrorKind::Io, path.toStdString() + ": no such database file");
     connection_ = std::make_shared<Connection>(path);
     scenes = connection_->db.listScenes();
+    readDatabaseParameters();
+}
+
+void StudioDatabase::readDatabaseParameters() {
+    const std::lock_guard lock(connection_->mutex);
+    try {
+        own_ = srs::databaseParameters(connection_->db);
+    } catch (const Error& e) {
+        own_ = {Parameters{}, std::string(kThesisDefaultsProfile) + " (" + e.what() + ")",
+                kThesisDefaultsProfile};
+    }
 }
 
 StudioDatabase::StudioDatabase(const StudioDatabase& previous,
@@ -41,6 +52,7 @@ StudioDatabase::StudioDatabase(const StudioDatabase& previous,
     }
     for (; next != fresh.end(); ++next)
         scenes.push_back(next->second);
+    readDatabaseParameters();  // a re-encoding of every scene changes them
     const std::lock_guard lock(previous.mutex_);
     for (const auto& [id, image] : previous.thumbnails_)
         if (!ids.count(id))

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "srs/database/database_parameters.hpp"
 #include "srs/database/reference_database.hpp"
 #include "srs/database/shortlist.hpp"
 #include "srs/parameters.hpp"
@@ -40,6 +41,10 @@ class StudioDatabase {
     [[nodiscard]] int indexOf(const QString& name) const;
     /// The index of scene `id`, or -1 (a binary search: scenes are in id order).
     [[nodiscard]] int indexOfId(std::int64_t id) const;
+    /// The database's own parameters (database_parameters.hpp), as every query, stepping,
+    /// import and calibration of the studio uses them, and srs query without --params: read
+    /// when the database is opened or edited (the defaults, so named, when unreadable).
+    [[nodiscard]] const DatabaseParameters& databaseParameters() const { return own_; }
     /// The parameters of scene `index`'s encoding (the defaults when unreadable).
     [[nodiscard]] Parameters parameters(int index) const;
     /// Their JSON as stored (empty when unreadable).
@@ -65,6 +70,7 @@ class StudioDatabase {
                                                             const Parameters& parameters) const;
 
   private:
+    void readDatabaseParameters();
     /// The reading connection, shared with the databases made from this one.
     struct Connection {
         explicit Connection(const QString& path);
@@ -72,6 +78,7 @@ class StudioDatabase {
         ReferenceDatabase db;
     };
     std::shared_ptr<Connection> connection_;
+    DatabaseParameters own_;
     mutable std::mutex mutex_;  ///< guards the caches (taken before connection_->mutex)
     mutable std::map<std::int64_t, QImage> thumbnails_;  ///< by scene id
     mutable std::vector<ReferenceScene> references_;

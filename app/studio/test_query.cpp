@@ -34,6 +34,7 @@ QueryOutcome queryTestScene(const StudioDatabase& database, const Parameters& pa
         out.search = q.search;
         out.explanation = explainQuery(encoding.cell, &encoding, q.references,
                                        &q.result.comparisons, q.result.trace, parameters);
+        out.explanation.parametersProfile = database.databaseParameters().profile;
         out.result = std::move(q.result);
     } catch (const std::exception& e) {
         out.error = QString::fromStdString(e.what());

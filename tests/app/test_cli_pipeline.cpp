@@ -350,17 +350,6 @@ class CliPipelineTest : public QObject {
         if (!haveSamples())
             QSKIP("opencv-doc samples are not installed");
         QTemporaryDir dir;
-        const QString db = dir.filePath(QStringLiteral("refs.srsdb"));
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), db}).exitCode, 0);
-        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("aloeL.jpg"),
-                      sample("aloeR.jpg"), QStringLiteral("--name"), QStringLiteral("aloe")})
-                     .exitCode,
-                 0);
-        for (const char* f : {"graf1.png", "box.png"})
-            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample(f),
-                          QStringLiteral("--name"), QLatin1String(f)})
-                         .exitCode,
-                     0);
         auto writeParams = [&](const QString& name, const QByteArray& json) {
             QFile f(dir.filePath(name));
             QVERIFY(f.open(QIODevice::WriteOnly));
@@ -369,9 +358,29 @@ class CliPipelineTest : public QObject {
         writeParams(QStringLiteral("thesis.json"),
                     R"({"depth": {"camera_moves_right": true, "flow_source": "surf",
                                   "keep_unreliable_without_depth": false}})");
-        const auto q = srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
-                            QStringLiteral("--params"), dir.filePath(QStringLiteral("thesis.json")),
-                            QStringLiteral("--json")});
+        // the same three references in a database of the defaults and in one made with
+        // the thesis's depth settings (a database keeps one encoding: its own parameters)
+        auto build = [&](const QString& db, const QStringList& createArgs) {
+            QCOMPARE(
+                srs(QStringList{QStringLiteral("db"), QStringLiteral("create"), db} + createArgs)
+                    .exitCode,
+                0);
+            QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("aloeL.jpg"),
+                          sample("aloeR.jpg"), QStringLiteral("--name"), QStringLiteral("aloe")})
+                         .exitCode,
+                     0);
+            for (const char* f : {"graf1.png", "box.png"})
+                QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample(f),
+                              QStringLiteral("--name"), QLatin1String(f)})
+                             .exitCode,
+                         0);
+        };
+        const QString db = dir.filePath(QStringLiteral("refs.srsdb"));
+        const QString thesisDb = dir.filePath(QStringLiteral("thesis.srsdb"));
+        build(db, {});
+        build(thesisDb, {QStringLiteral("--params"), dir.filePath(QStringLiteral("thesis.json"))});
+        const auto q = srs({QStringLiteral("query"), thesisDb, sample("aloeR.jpg"),
+                            sample("aloeL.jpg"), QStringLiteral("--json")});
         QCOMPARE(q.exitCode, 0);
         const auto j = QJsonDocument::fromJson(q.out).object();
         QCOMPARE(j.value(QStringLiteral("decision")).toString(), QStringLiteral("REJECT"));
@@ -398,13 +407,11 @@ class CliPipelineTest : public QObject {
             }
         }
         QVERIFY(flip >= 0);
-        writeParams(
-            QStringLiteral("flip.json"),
-            QByteArray(
-                R"({"depth": {"camera_moves_right": true}, "decision": {"d_min_ambiguous": )") +
-                QByteArray::number(flip, 'g', 17) + "}}");
+        writeParams(QStringLiteral("flip.json"),
+                    QByteArray(R"({"decision": {"d_min_ambiguous": )") +
+                        QByteArray::number(flip, 'g', 17) + "}}");
         const auto flipped =
-            srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
+            srs({QStringLiteral("query"), thesisDb, sample("aloeR.jpg"), sample("aloeL.jpg"),
                  QStringLiteral("--params"), dir.filePath(QStringLiteral("flip.json")),
                  QStringLiteral("--json")});
         QCOMPARE(QJsonDocument::fromJson(flipped.out)
@@ -422,14 +429,15 @@ class CliPipelineTest : public QObject {
             QString::fromUtf8(automatic.out).contains(QStringLiteral("encoding.frames_reversed")));
         // the text report lists the findings and the cause
         const auto text =
-            srs({QStringLiteral("query"), db, sample("aloeR.jpg"), sample("aloeL.jpg"),
-                 QStringLiteral("--params"), dir.filePath(QStringLiteral("thesis.json"))});
+            srs({QStringLiteral("query"), thesisDb, sample("aloeR.jpg"), sample("aloeL.jpg")});
         QVERIFY(text.out.contains("Cause: encoding.too_few_keypoints."));
         QVERIFY(text.out.contains("Counterfactuals"));
         QVERIFY(!srs({QStringLiteral("query"), db, sample("aloeL.jpg"), sample("aloeR.jpg"),
                       QStringLiteral("--quiet")})
                      .out.contains("Findings:"));
-        // the calibration: stored by db calibrate, reused by the query, named in its notes
+        // the calibration: stored by db calibrate, reused by the query, named in its notes;
+        // the database was built with the real-photo profile, and calibrate and query take
+        // it from the database without --params (issue 33: they made 0 synthetic views)
         const QString profile = QStringLiteral(SRS_SOURCE_DIR "/resources/params/real_photos.json");
         const QString calDb = dir.filePath(QStringLiteral("profile.srsdb"));
         QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), calDb}).exitCode, 0);
@@ -444,8 +452,7 @@ class CliPipelineTest : public QObject {
                           profile})
                          .exitCode,
                      0);
-        const auto cal = srs({QStringLiteral("db"), QStringLiteral("calibrate"), calDb,
-                              QStringLiteral("--params"), profile});
+        const auto cal = srs({QStringLiteral("db"), QStringLiteral("calibrate"), calDb});
         QCOMPARE(cal.exitCode, 0);
         // 3 references of 3 places: 6 cross-place comparisons; real_photos.json asks for 2
         // synthetic views of each, made from the frames the database names
@@ -453,8 +460,8 @@ class CliPipelineTest : public QObject {
                                   "views; 0 reused)"),
                  cal.out.constData());
         QVERIFY(cal.out.contains("synthetic same-place views of its references"));
-        const auto calq = srs({QStringLiteral("query"), calDb, sample("graf3.png"),
-                               QStringLiteral("--params"), profile, QStringLiteral("--json")});
+        const auto calq =
+            srs({QStringLiteral("query"), calDb, sample("graf3.png"), QStringLiteral("--json")});
         QCOMPARE(calq.exitCode, 0);
         const auto c = QJsonDocument::fromJson(calq.out).object();
         QVERIFY(c.value(QStringLiteral("notes"))
@@ -544,6 +551,107 @@ class CliPipelineTest : public QObject {
         QVERIFY2(viaManifest.size() == 16, qPrintable(viaManifest));
         QCOMPARE(viaManifest, viaParams);
         QVERIFY(viaManifest != defaults);
+    }
+
+    // Issue 33 part 5: a database remembers its parameters. db create --params stores
+    // them; db add, query and calibrate start from them; --params applies over them; a
+    // --params that changes the encoding of a database with scenes is refused naming the
+    // key; the report and the JSON name the profile.
+    void databaseRemembersItsParameters() {
+        if (!haveSamples())
+            QSKIP("opencv-doc samples are not installed");
+        QTemporaryDir dir;
+        auto write = [&](const char* name, const QByteArray& text) {
+            QFile f(dir.filePath(QLatin1String(name)));
+            if (f.open(QIODevice::WriteOnly))
+                f.write(text);
+            return f.fileName();
+        };
+        const QString own = write("own.json", R"({"features": {"surf_hessian_threshold": 900}})");
+        const QString tweak = write("tweak.json", R"({"decision": {"d_min": 0.2}})");
+        const QString other = write("other.json", R"({"features": {"working_long_side": 512}})");
+        const QString db = dir.filePath(QStringLiteral("d.srsdb"));
+        const auto create = srs(
+            {QStringLiteral("db"), QStringLiteral("create"), db, QStringLiteral("--params"), own});
+        QCOMPARE(create.exitCode, 0);
+        QVERIFY2(create.out.contains("own.json"), create.out.constData());
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), db, sample("box.png")}).exitCode,
+                 0);
+        // the scene is encoded as a plain add with --params own.json into a new database
+        const QString fresh = dir.filePath(QStringLiteral("f.srsdb"));
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("create"), fresh}).exitCode, 0);
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("add"), fresh,
+                      QStringLiteral("--params"), own, sample("box.png")})
+                     .exitCode,
+                 0);
+        auto hashOf = [&](const QString& d) {
+            return QJsonDocument::fromJson(srs({QStringLiteral("db"), QStringLiteral("list"), d,
+                                                QStringLiteral("--json")})
+                                               .out)
+                .array()
+                .at(0)
+                .toObject()
+                .value(QStringLiteral("parameters_hash"))
+                .toString();
+        };
+        QCOMPARE(hashOf(db), hashOf(fresh));
+        // srs query without --params: the database's own, named
+        const auto q =
+            srs({QStringLiteral("query"), db, sample("box.png"), QStringLiteral("--json")});
+        QVERIFY2(q.exitCode == 0, q.err.constData());
+        const auto j = QJsonDocument::fromJson(q.out).object();
+        QCOMPARE(j.value(QStringLiteral("parameters_profile")).toString(),
+                 QStringLiteral("the database's own (own.json)"));
+        const auto features = j.value(QStringLiteral("parameters"))
+                                  .toObject()
+                                  .value(QStringLiteral("features"))
+                                  .toObject();
+        QCOMPARE(features.value(QStringLiteral("surf_hessian_threshold")).toDouble(), 900.0);
+        const auto text = srs({QStringLiteral("query"), db, sample("box.png")});
+        QVERIFY2(text.out.contains("Parameters: the database's own (own.json)."),
+                 text.out.constData());
+        // --params over the database's own: a decision key is taken, the encoding kept
+        const auto t = srs({QStringLiteral("query"), db, sample("box.png"),
+                            QStringLiteral("--params"), tweak, QStringLiteral("--json")});
+        QVERIFY2(t.exitCode == 0, t.err.constData());
+        const auto tj = QJsonDocument::fromJson(t.out).object();
+        QCOMPARE(tj.value(QStringLiteral("parameters_profile")).toString(),
+                 QStringLiteral("the database's own (own.json), with tweak.json over them"));
+        const auto tp = tj.value(QStringLiteral("parameters")).toObject();
+        QCOMPARE(tp.value(QStringLiteral("decision"))
+                     .toObject()
+                     .value(QStringLiteral("d_min"))
+                     .toDouble(),
+                 0.2);
+        QCOMPARE(tp.value(QStringLiteral("features"))
+                     .toObject()
+                     .value(QStringLiteral("surf_hessian_threshold"))
+                     .toDouble(),
+                 900.0);
+        // another encoding: refused by query, add and calibrate, naming the key
+        for (const QStringList& args :
+             {QStringList{QStringLiteral("query"), db, sample("box.png")},
+              QStringList{QStringLiteral("db"), QStringLiteral("add"), db, sample("left.jpg")},
+              QStringList{QStringLiteral("db"), QStringLiteral("calibrate"), db}}) {
+            const auto r = srs(args + QStringList{QStringLiteral("--params"), other});
+            QVERIFY2(r.exitCode == 2, qPrintable(args.join(QLatin1Char(' '))));
+            QVERIFY2(r.err.contains("features.working_long_side 0 -> 512"), r.err.constData());
+            QVERIFY2(r.err.contains("other.json"), r.err.constData());
+        }
+        QCOMPARE(QJsonDocument::fromJson(srs({QStringLiteral("db"), QStringLiteral("list"), db,
+                                              QStringLiteral("--json")})
+                                             .out)
+                     .array()
+                     .size(),
+                 1);
+        // srs db params shows them, and --set of a decision key is kept
+        QCOMPARE(srs({QStringLiteral("db"), QStringLiteral("params"), db, QStringLiteral("--set"),
+                      tweak})
+                     .exitCode,
+                 0);
+        const auto shown = srs({QStringLiteral("db"), QStringLiteral("params"), db});
+        QVERIFY2(shown.out.contains("own.json, with tweak.json over them"), shown.out.constData());
+        QVERIFY(shown.out.contains("\"d_min\": 0.2"));
     }
 
     // srs db add --review (issue 17): graf3 is graf1's wall seen 30 degrees further round,

@@ -671,10 +671,20 @@ class StudioCurationTest : public QObject {
         QCOMPARE(reencoded.parametersJson, srs::toJson(stricter, -1));
         // a stricter Hessian threshold keeps a subset of the keypoints
         QVERIFY(reencoded.cell.keypointCount() < original.cell.keypointCount());
+        // every scene of the database, re-encoded: its own parameters are the new ones
+        const auto stored = srs::ReferenceDatabase::open(path.toStdString()).storedParameters();
+        QVERIFY(stored.has_value());
+        QCOMPARE(stored->encodingHash, srs::encodingHash(stricter));
+        QVERIFY2(stored->profile.find("re-encoded in the studio") != std::string::npos,
+                 stored->profile.c_str());
+        QCOMPARE(window.database()->databaseParameters().parameters.features.surfHessianThreshold,
+                 stricter.features.surfHessianThreshold);
         curation->undoStack()->undo();
         const auto back = srs::ReferenceDatabase::open(path.toStdString()).scene(box);
         QVERIFY(srs::identical(back.cell, original.cell));
         QCOMPARE(back.parametersJson, original.parametersJson);
+        QCOMPARE(srs::ReferenceDatabase::open(path.toStdString()).storedParameters()->encodingHash,
+                 srs::encodingHash(srs::Parameters{}));  // the undo brings them back too
         // cancelled: nothing changes
         QVERIFY(curation->reencodeScenes({box}, stricter));
         curation->cancel();
@@ -682,6 +692,20 @@ class StudioCurationTest : public QObject {
         QVERIFY(srs::identical(srs::ReferenceDatabase::open(path.toStdString()).scene(box).cell,
                                original.cell) ||
                 curation->undoStack()->count() == 2);  // it may have finished before the cancel
+        // one scene of two with another encoding: refused, naming the key (never a mix)
+        if (srs::ReferenceDatabase::open(path.toStdString()).scene(box).summary.parametersHash !=
+            original.summary.parametersHash)
+            curation->undoStack()->undo();  // the re-encoding finished before the cancel
+        QVERIFY(curation->importFiles({samples_ + QStringLiteral("/graf1.png")}));
+        QVERIFY(window.waitUntilIdle(120000));
+        QTRY_COMPARE_WITH_TIMEOUT(
+            int(srs::ReferenceDatabase::open(path.toStdString()).sceneCount()), 2, 60000);
+        QVERIFY(!curation->reencodeScenes({box}, stricter));
+        QVERIFY2(curation->lastError().contains(QStringLiteral("features.surf_hessian_threshold")),
+                 qPrintable(curation->lastError()));
+        QVERIFY(!curation->busy());
+        QCOMPARE(srs::ReferenceDatabase::open(path.toStdString()).scene(box).summary.parametersHash,
+                 original.summary.parametersHash);
     }
 
     /// srs-studio --new-db X --import FOLDER, killed (SIGKILL) after its second

@@ -366,6 +366,19 @@ class BadInputCorpus : public QObject {
             << QStringList{QStringLiteral("db"), QStringLiteral("add"),
                            path(QStringLiteral("good.srsdb")), path(QStringLiteral("good.srsdb"))}
             << 2 << QStringLiteral("good.srsdb");
+        // a --params that changes the encoding of a database's scenes: refused naming the key
+        writeBytes(path(QStringLiteral("other_encoding.params.json")),
+                   R"({"features": {"working_long_side": 512}})");
+        for (const QString& command : {QStringLiteral("query"), QStringLiteral("add")}) {
+            QStringList args = command == QStringLiteral("query")
+                                   ? QStringList{QStringLiteral("query")}
+                                   : QStringList{QStringLiteral("db"), QStringLiteral("add")};
+            args << path(QStringLiteral("good.srsdb")) << path(QStringLiteral("good.png"))
+                 << QStringLiteral("--params")
+                 << path(QStringLiteral("other_encoding.params.json"));
+            QTest::newRow(("another encoding's --params, " + command.toUtf8()).constData())
+                << args << 2 << QStringLiteral("features.working_long_side");
+        }
         // a seed past 2^64 - 1 is refused, not wrapped
         QTest::newRow("query --seed 2^64")
             << QStringList{QStringLiteral("query"), path(QStringLiteral("good.srsdb")),

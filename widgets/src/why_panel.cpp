@@ -166,6 +166,11 @@ void WhyPanel::fill() {
         cause_->setText(
             tr("<b>No single cause:</b> the findings below say what the decision "
                "rests on."));
+    if (!explanation_.parametersProfile.empty())
+        cause_->setText(
+            cause_->text() + QStringLiteral("<br>") +
+            tr("<b>Parameters:</b> %1")
+                .arg(QString::fromStdString(explanation_.parametersProfile).toHtmlEscaped()));
 }
 
 }  // namespace srs::widgets

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "srs/parameters/decision_parameters.hpp"
 #include "srs/parameters/depth_parameters.hpp"
@@ -65,6 +66,11 @@ inline constexpr long long kMaxSaliencyPassPixels = 24LL * 4096 * 4096;
 /// features except threads, depth): equal hashes mean a cached encoding is reusable.
 [[nodiscard]] std::uint64_t encodingHash(const Parameters& p);
 [[nodiscard]] std::string encodingHashHex(const Parameters& p);
+/// The encoding keys (those encodingHash reads) whose values differ, each as
+/// "group.key FROM -> TO", in the order of describeParameters(); empty when the two
+/// encode alike.
+[[nodiscard]] std::vector<std::string> encodingDifferences(const Parameters& from,
+                                                           const Parameters& to);
 
 /// One line per key: "group.key  default  [min, max]  doc" (for --help).
 [[nodiscard]] std::string describeParameters();

@@ -156,6 +156,20 @@ ReadScene readScene(sqlite3* db, const std::filesystem::path& file, std::int64_t
     return out;
 }
 
+/// The damaged file's own parameters (schema 7), when they can still be read.
+std::optional<StoredParameters> storedParametersOf(sqlite3* db) {
+    const Query q = prepare(
+        db, "SELECT json, encoding_hash, profile, made FROM database_parameters WHERE id = 1");
+    if (!q || sqlite3_step(q.get()) != SQLITE_ROW)
+        return std::nullopt;
+    const std::string hash = text(q.get(), 1);
+    if (hash.empty() || hash.size() > 16 ||
+        hash.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+        return std::nullopt;
+    return StoredParameters{text(q.get(), 0), std::stoull(hash, nullptr, 16), text(q.get(), 2),
+                            text(q.get(), 3)};
+}
+
 }  // namespace
 
 DatabaseCheck checkDatabase(const std::filesystem::path& file) {
@@ -202,11 +216,19 @@ DatabaseRecovery recoverDatabase(const std::filesystem::path& from, const std::f
     const auto ids = sceneIds(db.get(), stopped);
     {
         auto out = ReferenceDatabase::create(to);  // refuses an existing file
+        if (const auto parameters = storedParametersOf(db.get()))
+            out.setStoredParameters(*parameters);
         for (std::size_t i = 0; i < ids.size() && !r.cancelled; ++i) {
             auto read = readScene(db.get(), from, ids[i]);
             if (read.scene) {
-                out.addScene(*read.scene);
-                r.recovered.push_back(read.scene->name);
+                try {  // the copy never mixes encodings: a scene encoded otherwise is lost
+                    out.addScene(*read.scene);
+                    r.recovered.push_back(read.scene->name);
+                } catch (const Error& e) {
+                    if (e.kind() != ErrorKind::BadInput)
+                        throw;
+                    r.lost.push_back({ids[i], read.scene->name, e.what()});
+                }
             } else {
                 r.lost.push_back(std::move(read.problem));
             }

@@ -14,6 +14,7 @@
 #include "database_format.hpp"
 #include "srs/database/vlad_vocabulary.hpp"
 #include "srs/error.hpp"
+#include "srs/parameters.hpp"
 #include "srs/scene/scene_cell_file.hpp"
 
 namespace srs {
@@ -35,6 +36,9 @@ using detail::kApplicationId;
 //     that reading it never walks a cell's overflow pages), so that a vector copied in
 //     from another database is recomputed, never trusted. The vectors of older schemas
 //     have no key and are recomputed once; their scenes' cell hash is empty until written.
+// v7: the database's own parameters (database_parameters, one row): those its scenes are
+//     encoded with, the base of every command on it (database_parameters.hpp). A database
+//     of an older schema takes its first scene's.
 const char* const kMigrations[] = {
     // 0 -> 1
     "CREATE TABLE scenes ("
@@ -97,9 +101,20 @@ const char* const kMigrations[] = {
     "CREATE TABLE cell_hashes ("
     "  scene_id INTEGER PRIMARY KEY REFERENCES scenes(id) ON DELETE CASCADE,"
     "  hash TEXT NOT NULL);",
+    // 6 -> 7
+    "CREATE TABLE database_parameters ("
+    "  id INTEGER PRIMARY KEY CHECK (id = 1),"
+    "  json TEXT NOT NULL,"
+    "  encoding_hash TEXT NOT NULL,"
+    "  profile TEXT NOT NULL,"
+    "  made TEXT NOT NULL);"
+    "INSERT INTO database_parameters(id, json, encoding_hash, profile, made)"
+    "  SELECT 1, parameters, parameters_hash,"
+    "  'the encoding of its first scene, \"' || name || '\"', created"
+    "  FROM scenes ORDER BY id LIMIT 1;",
 };
 /// Migrations that rebuild a table another one references: run with foreign keys off.
-constexpr bool kRebuildsTable[] = {false, false, false, false, true, false};
+constexpr bool kRebuildsTable[] = {false, false, false, false, true, false, false};
 static_assert(sizeof(kRebuildsTable) / sizeof(kRebuildsTable[0]) == kDatabaseSchemaVersion);
 static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kDatabaseSchemaVersion);
 
@@ -308,6 +323,67 @@ void migrate(sqlite3* db, const std::filesystem::path& file, int from) {
         exec(db, file, ("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
         t.commit();
     }
+}
+
+/// The database's parameters row (schema 7), if any. A tampered hash is named.
+std::optional<StoredParameters> readStoredParameters(sqlite3* db,
+                                                     const std::filesystem::path& file) {
+    Statement s(db, file,
+                "SELECT json, encoding_hash, profile, made FROM database_parameters WHERE id = 1");
+    if (!s.step())
+        return std::nullopt;
+    StoredParameters p;
+    p.json = s.text(0);
+    const std::string hash = s.text(1);
+    if (hash.empty() || hash.size() > 16 ||
+        hash.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+        throw Error(ErrorKind::Corrupt,
+                    file.string() + ": the database's parameters have a damaged encoding hash");
+    p.encodingHash = std::stoull(hash, nullptr, 16);
+    p.profile = s.text(2);
+    p.made = s.text(3);
+    return p;
+}
+
+/// "features.working_long_side 640 -> 512, ..." between two stored parameters' JSON, or
+/// why it cannot be told.
+std::string differingKeys(const std::string& fromJson, const std::string& toJson) {
+    try {
+        const auto keys = encodingDifferences(parametersFromJson(fromJson, "stored"),
+                                              parametersFromJson(toJson, "new"));
+        std::string out;
+        for (const auto& k : keys)
+            out += (out.empty() ? "" : ", ") + k;
+        return out.empty() ? "keys that hash alike but differ" : out;
+    } catch (const Error&) {
+        return "parameters that cannot be read";
+    }
+}
+
+/// Inside a write transaction: refuses `hash` when the database's parameters encode
+/// otherwise, or stores the scene's as the database's when it has none.
+void requireDatabaseEncoding(sqlite3* db, const std::filesystem::path& file, std::uint64_t hash,
+                             const std::string& json, const std::string& sceneName) {
+    const auto stored = readStoredParameters(db, file);
+    if (!stored) {
+        Statement s(db, file,
+                    "INSERT INTO database_parameters(id, json, encoding_hash, profile, made) "
+                    "VALUES (1,?,?,?,?)");
+        s.bind(1, json)
+            .bind(2, hashHex(hash))
+            .bind(3, "the encoding of its first scene, \"" + sceneName + "\"")
+            .bind(4, nowIso8601());
+        s.step();
+        return;
+    }
+    if (stored->encodingHash != hash)
+        throw Error(ErrorKind::BadInput,
+                    file.string() + ": scene \"" + sceneName +
+                        "\" is encoded otherwise than the database's scenes (" +
+                        differingKeys(stored->json, json) +
+                        "; the database's parameters: " + stored->profile +
+                        "): a database never mixes encodings; encode it with the database's "
+                        "parameters (leave those keys out of --params)");
 }
 
 std::vector<std::string> tagsOf(sqlite3* db, const std::filesystem::path& file, std::int64_t id) {
@@ -576,6 +652,8 @@ std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
     const std::string cell = serialiseSceneCell(scene.cell);
     nlohmann::json frames = scene.framePaths;
     Transaction t(db_.get(), path_, hold_.get());
+    requireDatabaseEncoding(db_.get(), path_, scene.cell.parametersHash, scene.parametersJson,
+                            scene.name);
     // an undone removal keeps its id (when still free) and creation time
     std::int64_t id = 0;
     if (scene.restoreId > 0) {
@@ -672,11 +750,13 @@ void ReferenceDatabase::updateText(std::int64_t id, const char* sql, const std::
     t.commit();
 }
 
-void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell,
-                                       const std::string& parametersJson) {
-    const std::string bytes = serialiseSceneCell(cell);
-    Transaction t(db_.get(), path_, hold_.get());
-    Statement s(db_.get(), path_,
+namespace {
+
+/// Inside a write transaction: one scene's new encoding.
+void writeEncoding(sqlite3* db, const std::filesystem::path& file, std::int64_t id,
+                   const std::string& bytes, const SceneCell& cell,
+                   const std::string& parametersJson) {
+    Statement s(db, file,
                 "UPDATE scenes SET cell = ?, parameters = ?, parameters_hash = ?, keypoints = ?, "
                 "has_depth = ? "
                 "WHERE id = ?");
@@ -687,9 +767,70 @@ void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell,
         .bind(5, static_cast<std::int64_t>(cell.hasDepth ? 1 : 0))
         .bind(6, id);
     s.step();
-    requireChanged(db_.get(), path_, id);
-    writeCellHash(db_.get(), path_, id, bytes);
+    requireChanged(db, file, id);
+    writeCellHash(db, file, id, bytes);
+}
+
+/// Inside a write transaction: the database's parameters, refused while a scene is
+/// encoded otherwise.
+void writeStoredParameters(sqlite3* db, const std::filesystem::path& file,
+                           const StoredParameters& p) {
+    Statement other(db, file,
+                    "SELECT name, parameters FROM scenes WHERE parameters_hash <> ? ORDER BY id");
+    other.bind(1, hashHex(p.encodingHash));
+    if (other.step()) {
+        std::size_t n = 1;
+        const std::string name = other.text(0), json = other.text(1);
+        while (other.step())
+            ++n;
+        throw Error(ErrorKind::BadInput,
+                    file.string() + ": " + std::to_string(n) + " scene" +
+                        (n == 1 ? " is" : "s are") + " encoded otherwise than the parameters " +
+                        p.profile + " (scene \"" + name + "\": " + differingKeys(json, p.json) +
+                        "); a database's parameters change only with the encoding of every "
+                        "scene (re-encode them)");
+    }
+    Statement s(db, file,
+                "INSERT OR REPLACE INTO database_parameters(id, json, encoding_hash, profile, "
+                "made) VALUES (1,?,?,?,?)");
+    s.bind(1, p.json)
+        .bind(2, hashHex(p.encodingHash))
+        .bind(3, p.profile)
+        .bind(4, p.made.empty() ? nowIso8601() : p.made);
+    s.step();
+}
+
+}  // namespace
+
+void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell,
+                                       const std::string& parametersJson) {
+    const std::string bytes = serialiseSceneCell(cell);
+    Transaction t(db_.get(), path_, hold_.get());
+    writeEncoding(db_.get(), path_, id, bytes, cell, parametersJson);
     updateShortlistVector(id, cell);
+    t.commit();
+}
+
+void ReferenceDatabase::updateEncodings(const std::vector<EncodingUpdate>& updates,
+                                        const std::optional<StoredParameters>& parameters) {
+    Transaction t(db_.get(), path_, hold_.get());
+    for (const auto& u : updates) {
+        writeEncoding(db_.get(), path_, u.id, serialiseSceneCell(*u.cell), *u.cell,
+                      *u.parametersJson);
+        updateShortlistVector(u.id, *u.cell);
+    }
+    if (parameters)
+        writeStoredParameters(db_.get(), path_, *parameters);
+    t.commit();
+}
+
+std::optional<StoredParameters> ReferenceDatabase::storedParameters() const {
+    return readStoredParameters(db_.get(), path_);
+}
+
+void ReferenceDatabase::setStoredParameters(const StoredParameters& parameters) {
+    Transaction t(db_.get(), path_, hold_.get());
+    writeStoredParameters(db_.get(), path_, parameters);
     t.commit();
 }
 

@@ -190,6 +190,46 @@ class Hasher final : public FieldVisitor {
     std::uint64_t h_ = 14695981039346656037ULL;
 };
 
+/// Every encoding key's value as text, in the listing's order (encodingDifferences).
+class EncodingRecorder final : public FieldVisitor {
+  public:
+    explicit EncodingRecorder(std::vector<std::pair<std::string, std::string>>& out) : out_(out) {}
+    std::string group;
+    void field(std::string_view key, double& value, double, double, std::string_view) override {
+        add(key, formatNumber(value));
+    }
+    void field(std::string_view key, int& value, int, int, std::string_view) override {
+        if (key != "threads")  // as encodingHash: the thread count never changes a result
+            add(key, std::to_string(value));
+    }
+    void field(std::string_view key, bool& value, std::string_view) override {
+        add(key, value ? "true" : "false");
+    }
+    void choice(std::string_view key, int& index, std::initializer_list<std::string_view> names,
+                std::string_view) override {
+        add(key, std::string(*(names.begin() + index)));
+    }
+
+  private:
+    void add(std::string_view key, std::string value) {
+        out_.emplace_back(group + "." + std::string(key), std::move(value));
+    }
+    std::vector<std::pair<std::string, std::string>>& out_;
+};
+
+std::vector<std::pair<std::string, std::string>> encodingValues(const Parameters& parameters) {
+    Parameters p = parameters;
+    std::vector<std::pair<std::string, std::string>> out;
+    EncodingRecorder r(out);
+    forEachGroup(p, [&](std::string_view name, auto d, void* object) {
+        if (name != "saliency" && name != "features" && name != "depth")
+            return;  // the groups encodingHash reads
+        r.group = std::string(name);
+        d(object, r);
+    });
+    return out;
+}
+
 class Lister final : public FieldVisitor {
   public:
     Lister(std::string group, std::ostringstream& out) : group_(std::move(group)), out_(out) {}
@@ -398,6 +438,16 @@ std::string encodingHashHex(const Parameters& p) {
     std::snprintf(buffer, sizeof buffer, "%016llx",
                   static_cast<unsigned long long>(encodingHash(p)));
     return buffer;
+}
+
+std::vector<std::string> encodingDifferences(const Parameters& from, const Parameters& to) {
+    const auto a = encodingValues(from);
+    const auto b = encodingValues(to);
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+        if (a[i].second != b[i].second)
+            out.push_back(a[i].first + " " + a[i].second + " -> " + b[i].second);
+    return out;
 }
 
 std::string describeParameters() {

@@ -411,6 +411,8 @@ std::string explanationToJson(const Explanation& e) {
 
 std::string explanationToText(const Explanation& e) {
     std::ostringstream out;
+    if (!e.parametersProfile.empty())
+        out << "Parameters: " << e.parametersProfile << ".\n";
     out << "Findings:\n";
     for (const auto& f : e.findings)
         out << "  [" << toString(f.severity) << "] " << f.code << ": " << f.message << '\n';

@@ -311,3 +311,25 @@ TEST(Parameters, RealPhotoProfileIsTheOverlayOfSrsCal) {
     bad.features.keypointBudgetMax = 100;
     EXPECT_THROW(srs::validate(bad), srs::Error);
 }
+
+// encodingDifferences names the keys encodingHash reads, by hand: a key of the encoding
+// (features.working_long_side, saliency.*), never the thread count or the decision.
+TEST(Parameters, EncodingDifferencesNameOnlyTheEncodingsKeys) {
+    const srs::Parameters thesis;
+    EXPECT_TRUE(srs::encodingDifferences(thesis, thesis).empty());
+    srs::Parameters other = thesis;
+    other.features.threads = 3;        // never changes a result
+    other.decision.calibrated = true;  // the decision, not the encoding
+    other.shortlist.k = 7;
+    EXPECT_TRUE(srs::encodingDifferences(thesis, other).empty());
+    EXPECT_EQ(srs::encodingHash(thesis), srs::encodingHash(other));
+    other.features.workingLongSide = 640;
+    other.saliency.n2Iterations = thesis.saliency.n2Iterations + 1;
+    const auto keys = srs::encodingDifferences(thesis, other);
+    ASSERT_EQ(keys.size(), 2u);
+    // in the listing's order: saliency comes before features
+    EXPECT_EQ(keys[0], "saliency.n2_iterations " + std::to_string(thesis.saliency.n2Iterations) +
+                           " -> " + std::to_string(other.saliency.n2Iterations));
+    EXPECT_EQ(keys[1], "features.working_long_side 0 -> 640");
+    EXPECT_NE(srs::encodingHash(thesis), srs::encodingHash(other));
+}

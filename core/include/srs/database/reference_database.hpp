@@ -21,7 +21,7 @@ struct sqlite3;
 
 namespace srs {
 
-inline constexpr int kDatabaseSchemaVersion = 6;
+inline constexpr int kDatabaseSchemaVersion = 7;
 
 /// What a new reference scene brings.
 struct NewScene {
@@ -60,6 +60,22 @@ struct SceneRecord {
     SceneCell cell;
 };
 
+/// The parameters a database's scenes are encoded with (schema 7): the base of every
+/// command on the database (database_parameters.hpp).
+struct StoredParameters {
+    std::string json;                ///< toJson(Parameters) as stored
+    std::uint64_t encodingHash = 0;  ///< encodingHash of those parameters
+    std::string profile;             ///< where they came from, in words ("real_photos.json")
+    std::string made;                ///< when they were set, ISO 8601 UTC
+};
+
+/// A scene's new encoding (updateEncodings); the pointers outlive the call.
+struct EncodingUpdate {
+    std::int64_t id = 0;
+    const SceneCell* cell = nullptr;
+    const std::string* parametersJson = nullptr;
+};
+
 /// One scene's global descriptor for the shortlist index.
 struct ShortlistVector {
     std::int64_t sceneId = 0;
@@ -96,7 +112,9 @@ class ReferenceDatabase {
     [[nodiscard]] std::optional<std::string> holdProblem() const;
 
     /// Adds one scene in one transaction; returns its id. Throws
-    /// Error(BadInput) for a duplicate or empty name.
+    /// Error(BadInput) for a duplicate or empty name, and for a scene encoded otherwise
+    /// than the database's parameters (naming the keys): a database never mixes
+    /// encodings. A database without parameters takes the first scene's.
     std::int64_t addScene(const NewScene& scene);
     /// Adds scenes one transaction each (a kill keeps every scene committed
     /// before it); `progress(done, total)` after each.
@@ -110,6 +128,18 @@ class ReferenceDatabase {
     void setPlace(std::int64_t id, const std::string& place);
     /// Replaces the encoding of a scene (re-encoding with other parameters).
     void updateEncoding(std::int64_t id, const SceneCell& cell, const std::string& parametersJson);
+    /// Replaces the encodings of several scenes and then, when given, the database's
+    /// parameters, all in one transaction: a re-encoding of the whole database is never
+    /// half written. The same check as setStoredParameters.
+    void updateEncodings(const std::vector<EncodingUpdate>& updates,
+                         const std::optional<StoredParameters>& parameters = std::nullopt);
+
+    /// The database's own parameters (schema 7), nullopt while it has none (a new
+    /// database that no command has given any, and no scene).
+    [[nodiscard]] std::optional<StoredParameters> storedParameters() const;
+    /// Sets them, in one transaction (`made` is now when empty). Refused, Error(BadInput)
+    /// naming the keys, while a scene is encoded otherwise: re-encode first.
+    void setStoredParameters(const StoredParameters& parameters);
 
     [[nodiscard]] std::vector<SceneSummary> listScenes() const;
     /// One scene's summary, as listScenes gives it, or nullopt when no scene has the id.

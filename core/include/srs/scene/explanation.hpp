@@ -33,6 +33,9 @@ struct Finding {
 struct Explanation {
     std::vector<Finding> findings;
     std::vector<Counterfactual> counterfactuals;
+    /// Which parameters the query ran with, in words (DatabaseParameters::profile, set by
+    /// the caller); empty: not said.
+    std::string parametersProfile;
     /// The first finding of severity Cause, or nullptr.
     [[nodiscard]] const Finding* cause() const;
 };
