@@ -34,6 +34,7 @@ srs_core_stage(base
 
 srs_core_stage(decision
   SOURCES src/decision/rank_correlation.cpp
+          src/decision/weighted_rank_correlation.cpp
           src/decision/match_statistics.cpp
           src/decision/global_configuration_coefficient.cpp
           src/decision/scene_decision.cpp

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "srs/decision/rank_correlation.hpp"
+#include "srs/decision/weighted_rank_correlation.hpp"
 #include "srs/error.hpp"
 
 namespace srs {
@@ -67,6 +68,68 @@ MatchStatisticRow globalConfigurationCoefficient(const MatchingMatrix& matches,
         }
     }
     row.gc = configurationScore(row.nPercent, row.rho, row.tau, available);  // eq 6.3
+    return row;
+}
+
+MatchStatisticRow weightedGlobalConfigurationCoefficient(
+    const MatchingMatrix& matches, std::span<const double> weights, double testWeight,
+    std::size_t testKeypoints, const DimensionMask& available, const DecisionParameters& parameters,
+    std::string referenceId) {
+    if (weights.size() != matches.rows.size())
+        throwBadInput("G_cw: " + std::to_string(weights.size()) + " weights for " +
+                      std::to_string(matches.rows.size()) + " matches");
+    double matched = 0;
+    for (const double w : weights) {
+        if (!std::isfinite(w) || w < 0)
+            throwBadInput("G_cw: a match weight of " + std::to_string(w) +
+                          " (weights are finite and not negative)");
+        matched += w;
+    }
+    if (!std::isfinite(testWeight) || testWeight < 0 || matched > testWeight * (1 + 1e-12))
+        throwBadInput("G_cw: the matches weigh " + std::to_string(matched) + ", the test " +
+                      std::to_string(testWeight));
+    MatchStatisticRow row;
+    row.referenceId = std::move(referenceId);
+    row.place = row.referenceId;
+    row.available = available;
+    row.matches = matches.rows.size();
+    row.testKeypoints = testKeypoints;
+    row.nPercent = testWeight > 0 ? 100.0 * matched / testWeight : 0.0;  // N%_w
+    std::array<std::vector<double>, 3> first, second, weight;
+    for (std::size_t k = 0; k < matches.rows.size(); ++k) {
+        const auto& m = matches.rows[k];
+        if (weights[k] == 0)
+            continue;  // takes no part
+        for (int i = 0; i < 2; ++i)
+            weight[static_cast<std::size_t>(i)].push_back(weights[k]);
+        first[0].push_back(m.x1);
+        first[1].push_back(m.y1);
+        second[0].push_back(m.x2);
+        second[1].push_back(m.y2);
+        if (std::isfinite(m.d1) && std::isfinite(m.d2)) {  // z over the known depths
+            first[2].push_back(m.d1);
+            second[2].push_back(m.d2);
+            weight[2].push_back(weights[k]);
+        }
+    }
+    const auto minimum = static_cast<std::size_t>(parameters.minMatchesForCorrelation);
+    for (std::size_t i = 0; i < 3; ++i) {
+        row.rhoDefined[i] = false;
+        row.tauDefined[i] = false;
+        row.rho[i] = 0.0;
+        row.tau[i] = 0.0;
+        if (!available[i] || first[i].size() < minimum)
+            continue;
+        if (const auto rho = weightedSpearmanRho(first[i], second[i], weight[i])) {
+            row.rho[i] = *rho;
+            row.rhoDefined[i] = true;
+        }
+        if (const auto tau = weightedKendallTau(first[i], second[i], weight[i])) {
+            row.tau[i] = *tau;
+            row.tauDefined[i] = true;
+        }
+    }
+    row.gc = configurationScore(row.nPercent, row.rho, row.tau, available);  // eq 8.1
     return row;
 }
 

@@ -10,6 +10,7 @@
 
 #include "fast_hessian.hpp"
 #include "srs/error.hpp"
+#include "srs/features/keypoint_coverage.hpp"
 #include "srs/parallel_for.hpp"
 #include "srs/stage_timer.hpp"
 
@@ -101,11 +102,14 @@ SurfResult detectAndDescribe(const cv::Mat& image, const FeatureParameters& para
         result.addedBelowThreshold = static_cast<int>(keep - above);
     }
 
-    // Cap by response.
+    // The cap: the strongest, or those covering the frame.
     if (params.surfMaxKeypoints > 0 &&
         static_cast<int>(keypoints.size()) > params.surfMaxKeypoints) {
         const std::size_t before = keypoints.size();
-        keepStrongest(keypoints, static_cast<std::size_t>(params.surfMaxKeypoints));
+        if (params.surfCapSelection == CapSelection::Covering)
+            keepCoveringKeypoints(keypoints, static_cast<std::size_t>(params.surfMaxKeypoints));
+        else
+            keepStrongest(keypoints, static_cast<std::size_t>(params.surfMaxKeypoints));
         result.droppedByCap = static_cast<int>(before - keypoints.size());
     }
     result.detectMilliseconds = millisecondsSince(detectStart);

@@ -12,6 +12,9 @@ void describe(FeatureParameters& p, FieldVisitor& v) {
     v.field("surf_upright", p.surfUpright, "U-SURF: no orientation");
     v.field("surf_max_keypoints", p.surfMaxKeypoints, 0, 10000000,
             "keep at most this many keypoints by response (0: all)");
+    visitChoice(v, "surf_cap_selection", p.surfCapSelection, {"strongest", "anms"},
+                "which keypoints surf_max_keypoints keeps: the strongest, or those covering "
+                "the frame (adaptive non-maximal suppression, Brown et al. 2005)");
     v.field("surf_min_keypoints", p.surfMinKeypoints, 0, 10000000,
             "0: none; else fewer keypoints above the threshold are made up to this many by the "
             "strongest above surf_min_threshold");

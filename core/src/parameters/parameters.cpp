@@ -181,6 +181,8 @@ class Hasher final : public FieldVisitor {
     }
     void choice(std::string_view key, int& index, std::initializer_list<std::string_view>,
                 std::string_view) override {
+        if (index == 0 && key == "surf_cap_selection")
+            return;  // added after databases were made: its default leaves the hash as it was
         mix(key);
         mix(std::to_string(index));
     }

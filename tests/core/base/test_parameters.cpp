@@ -333,3 +333,16 @@ TEST(Parameters, EncodingDifferencesNameOnlyTheEncodingsKeys) {
     EXPECT_EQ(keys[1], "features.working_long_side 0 -> 640");
     EXPECT_NE(srs::encodingHash(thesis), srs::encodingHash(other));
 }
+
+// A key added after databases were made leaves, at its default, every stored encoding's hash
+// as it was: the defaults' and the real-photo profile's hashes as srs 0.x wrote them before
+// features.surf_cap_selection existed (`srs db list --json` / `srs db params` of databases
+// made with them).
+TEST(Parameters, NewKeysAtTheirDefaultKeepTheStoredHashes) {
+    EXPECT_EQ(srs::encodingHashHex(srs::Parameters{}), "76360e51ec0f066e");
+    const auto real = srs::loadParameters(SRS_SOURCE_DIR "/resources/params/real_photos.json");
+    EXPECT_EQ(srs::encodingHashHex(real), "3f4c81589bd509cb");
+    srs::Parameters covering;
+    covering.features.surfCapSelection = srs::CapSelection::Covering;
+    EXPECT_NE(srs::encodingHash(covering), srs::encodingHash(srs::Parameters{}));
+}

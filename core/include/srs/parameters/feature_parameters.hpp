@@ -10,6 +10,10 @@ namespace srs {
 /// is encoded, so that the cell in memory and on disk hold the same values.
 enum class DescriptorStorage { Float32 = 0, Float16 = 1, Int8 = 2 };
 
+/// Which keypoints the whole-frame cap (features.surf_max_keypoints) keeps: the strongest
+/// (the default), or those covering the frame (ANMS, keypoint_coverage.hpp; issue 34).
+enum class CapSelection { Strongest = 0, Covering = 1 };
+
 struct FeatureParameters {
     // SURF (Bay et al. 2008)
     int surfOctaves = 4;          ///< octaves of the Fast-Hessian pyramid
@@ -19,7 +23,8 @@ struct FeatureParameters {
     /// 27 % faster but loses recognition (docs/parameters.md).
     double surfHessianThreshold = 10;
     bool surfUpright = false;  ///< U-SURF: no orientation assignment
-    int surfMaxKeypoints = 0;  ///< 0: no cap; else keep the strongest by response
+    int surfMaxKeypoints = 0;  ///< 0: no cap; else keep this many (surfCapSelection)
+    CapSelection surfCapSelection = CapSelection::Strongest;
     /// 0: none; else, when fewer keypoints are above surf_hessian_threshold, the strongest
     /// above surf_min_threshold make up this many (a detection at the lower threshold).
     int surfMinKeypoints = 0;
