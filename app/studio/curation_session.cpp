@@ -113,12 +113,6 @@ void CurationSession::add(const std::vector<Handle>& handles, const std::vector<
     }
 }
 
-void CurationSession::updateEncoding(const Handle& scene, const SceneCell& cell,
-                                     const std::string& parametersJson) {
-    touched_.insert(*scene);
-    database_.updateEncoding(*scene, cell, parametersJson);
-}
-
 void CurationSession::updateEncodings(const std::vector<EncodingUpdate>& updates,
                                       const std::optional<StoredParameters>& parameters) {
     for (const auto& u : updates)

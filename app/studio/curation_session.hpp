@@ -47,8 +47,6 @@ class CurationSession : public QObject {
     std::vector<NewScene> remove(const std::vector<Handle>& scenes);
     /// Adds the scenes (again); each handle then points at its scene's new id.
     void add(const std::vector<Handle>& handles, const std::vector<NewScene>& scenes);
-    void updateEncoding(const Handle& scene, const SceneCell& cell,
-                        const std::string& parametersJson);
     /// Several scenes' encodings and then, when given, the database's parameters, in one
     /// transaction (ReferenceDatabase::updateEncodings).
     void updateEncodings(const std::vector<EncodingUpdate>& updates,

@@ -6,14 +6,37 @@ namespace srs {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& items) {
-    std::string out;
-    for (const auto& i : items)
-        out += (out.empty() ? "" : ", ") + i;
-    return out;
+/// requireDatabaseEncoding with the database's parameters read already.
+void refuseEncodingChange(const ReferenceDatabase& db,
+                          const std::optional<StoredParameters>& stored,
+                          const Parameters& parameters, const std::string& source) {
+    if (!stored || stored->encodingHash == encodingHash(parameters))
+        return;
+    const std::size_t scenes = db.sceneCount();
+    if (scenes == 0)
+        return;
+    throw Error(ErrorKind::BadInput,
+                source + " changes how " + db.path().string() + "'s " + std::to_string(scenes) +
+                    " scenes are encoded (" +
+                    encodingDifferencesInWords(stored->json, toJson(parameters)) +
+                    "; the database's parameters: " + stored->profile +
+                    "): leave those keys out, or build a new database with them (srs db add "
+                    "NEW.srsdb ... --params)");
 }
 
 }  // namespace
+
+std::string encodingDifferencesInWords(const std::string& fromJson, const std::string& toJson) {
+    try {
+        std::string out;
+        for (const auto& k : encodingDifferences(parametersFromJson(fromJson, "stored"),
+                                                 parametersFromJson(toJson, "new")))
+            out += (out.empty() ? "" : ", ") + k;
+        return out.empty() ? "keys that hash alike but differ" : out;
+    } catch (const Error&) {
+        return "parameters that cannot be read";
+    }
+}
 
 std::string profileOfFile(const std::filesystem::path& file) {
     return file.filename().string();
@@ -22,7 +45,8 @@ std::string profileOfFile(const std::filesystem::path& file) {
 DatabaseParameters databaseParameters(const ReferenceDatabase& db,
                                       const std::filesystem::path& overrides) {
     DatabaseParameters out;
-    if (const auto stored = db.storedParameters()) {
+    const auto stored = db.storedParameters();
+    if (stored) {
         try {
             out.parameters = parametersFromJson(
                 stored->json, db.path().string() + " (the database's parameters)");
@@ -42,7 +66,7 @@ DatabaseParameters databaseParameters(const ReferenceDatabase& db,
     if (!overrides.empty()) {
         out.parameters = loadParameters(overrides, out.parameters);
         validate(out.parameters);
-        requireDatabaseEncoding(db, out.parameters, overrides.string());
+        refuseEncodingChange(db, stored, out.parameters, overrides.string());
         out.profile += ", with " + profileOfFile(overrides) + " over them";
         // a file over the thesis defaults is that file's profile (every file applies over them)
         out.stored = out.stored == kThesisDefaultsProfile
@@ -54,25 +78,7 @@ DatabaseParameters databaseParameters(const ReferenceDatabase& db,
 
 void requireDatabaseEncoding(const ReferenceDatabase& db, const Parameters& parameters,
                              const std::string& source) {
-    if (db.sceneCount() == 0)
-        return;
-    const auto stored = db.storedParameters();
-    if (!stored || stored->encodingHash == encodingHash(parameters))
-        return;
-    Parameters own;
-    std::string keys;
-    try {
-        own = parametersFromJson(stored->json, "the database's parameters");
-        keys = joined(encodingDifferences(own, parameters));
-    } catch (const Error&) {
-        keys = "its stored parameters cannot be read";
-    }
-    throw Error(ErrorKind::BadInput,
-                source + " changes how " + db.path().string() + "'s " +
-                    std::to_string(db.sceneCount()) + " scenes are encoded (" + keys +
-                    "; the database's parameters: " + stored->profile +
-                    "): leave those keys out, or build a new database with them (srs db add "
-                    "NEW.srsdb ... --params)");
+    refuseEncodingChange(db, db.storedParameters(), parameters, source);
 }
 
 void storeDatabaseParameters(ReferenceDatabase& db, const Parameters& parameters,

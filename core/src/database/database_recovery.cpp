@@ -162,12 +162,10 @@ std::optional<StoredParameters> storedParametersOf(sqlite3* db) {
         db, "SELECT json, encoding_hash, profile, made FROM database_parameters WHERE id = 1");
     if (!q || sqlite3_step(q.get()) != SQLITE_ROW)
         return std::nullopt;
-    const std::string hash = text(q.get(), 1);
-    if (hash.empty() || hash.size() > 16 ||
-        hash.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    const auto hash = detail::hashFromHex(text(q.get(), 1));
+    if (!hash)
         return std::nullopt;
-    return StoredParameters{text(q.get(), 0), std::stoull(hash, nullptr, 16), text(q.get(), 2),
-                            text(q.get(), 3)};
+    return StoredParameters{text(q.get(), 0), *hash, text(q.get(), 2), text(q.get(), 3)};
 }
 
 }  // namespace

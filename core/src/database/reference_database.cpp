@@ -12,9 +12,9 @@
 
 #include "../scene/fnv1a.hpp"
 #include "database_format.hpp"
+#include "srs/database/database_parameters.hpp"
 #include "srs/database/vlad_vocabulary.hpp"
 #include "srs/error.hpp"
-#include "srs/parameters.hpp"
 #include "srs/scene/scene_cell_file.hpp"
 
 namespace srs {
@@ -334,36 +334,20 @@ std::optional<StoredParameters> readStoredParameters(sqlite3* db,
         return std::nullopt;
     StoredParameters p;
     p.json = s.text(0);
-    const std::string hash = s.text(1);
-    if (hash.empty() || hash.size() > 16 ||
-        hash.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    const auto hash = detail::hashFromHex(s.text(1));
+    if (!hash)
         throw Error(ErrorKind::Corrupt,
                     file.string() + ": the database's parameters have a damaged encoding hash");
-    p.encodingHash = std::stoull(hash, nullptr, 16);
+    p.encodingHash = *hash;
     p.profile = s.text(2);
     p.made = s.text(3);
     return p;
 }
 
-/// "features.working_long_side 640 -> 512, ..." between two stored parameters' JSON, or
-/// why it cannot be told.
-std::string differingKeys(const std::string& fromJson, const std::string& toJson) {
-    try {
-        const auto keys = encodingDifferences(parametersFromJson(fromJson, "stored"),
-                                              parametersFromJson(toJson, "new"));
-        std::string out;
-        for (const auto& k : keys)
-            out += (out.empty() ? "" : ", ") + k;
-        return out.empty() ? "keys that hash alike but differ" : out;
-    } catch (const Error&) {
-        return "parameters that cannot be read";
-    }
-}
-
 /// Inside a write transaction: refuses `hash` when the database's parameters encode
 /// otherwise, or stores the scene's as the database's when it has none.
-void requireDatabaseEncoding(sqlite3* db, const std::filesystem::path& file, std::uint64_t hash,
-                             const std::string& json, const std::string& sceneName) {
+void keepOneEncoding(sqlite3* db, const std::filesystem::path& file, std::uint64_t hash,
+                     const std::string& json, const std::string& sceneName) {
     const auto stored = readStoredParameters(db, file);
     if (!stored) {
         Statement s(db, file,
@@ -380,7 +364,7 @@ void requireDatabaseEncoding(sqlite3* db, const std::filesystem::path& file, std
         throw Error(ErrorKind::BadInput,
                     file.string() + ": scene \"" + sceneName +
                         "\" is encoded otherwise than the database's scenes (" +
-                        differingKeys(stored->json, json) +
+                        encodingDifferencesInWords(stored->json, json) +
                         "; the database's parameters: " + stored->profile +
                         "): a database never mixes encodings; encode it with the database's "
                         "parameters (leave those keys out of --params)");
@@ -433,12 +417,11 @@ SceneSummary summaryFrom(sqlite3* db, const std::filesystem::path& file, const S
                     file.string() + ": scene " + std::to_string(r.id) + " has damaged frame paths");
     }
     r.notes = s.text(5);
-    const std::string hash = s.text(6);  // 16 hex digits as written; a tampered row is named
-    if (hash.empty() || hash.size() > 16 ||
-        hash.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    const auto hash = detail::hashFromHex(s.text(6));  // a tampered row is named
+    if (!hash)
         throw Error(ErrorKind::Corrupt, file.string() + ": scene " + std::to_string(r.id) + " (\"" +
                                             r.name + "\") has a damaged parameters hash");
-    r.parametersHash = std::stoull(hash, nullptr, 16);
+    r.parametersHash = *hash;
     r.keypoints = static_cast<std::size_t>(s.integer(7));
     r.hasDepth = s.integer(8) != 0;
     r.tags = tagsOf(db, file, r.id);
@@ -652,8 +635,7 @@ std::int64_t ReferenceDatabase::addScene(const NewScene& scene) {
     const std::string cell = serialiseSceneCell(scene.cell);
     nlohmann::json frames = scene.framePaths;
     Transaction t(db_.get(), path_, hold_.get());
-    requireDatabaseEncoding(db_.get(), path_, scene.cell.parametersHash, scene.parametersJson,
-                            scene.name);
+    keepOneEncoding(db_.get(), path_, scene.cell.parametersHash, scene.parametersJson, scene.name);
     // an undone removal keeps its id (when still free) and creation time
     std::int64_t id = 0;
     if (scene.restoreId > 0) {
@@ -786,7 +768,8 @@ void writeStoredParameters(sqlite3* db, const std::filesystem::path& file,
         throw Error(ErrorKind::BadInput,
                     file.string() + ": " + std::to_string(n) + " scene" +
                         (n == 1 ? " is" : "s are") + " encoded otherwise than the parameters " +
-                        p.profile + " (scene \"" + name + "\": " + differingKeys(json, p.json) +
+                        p.profile + " (scene \"" + name +
+                        "\": " + encodingDifferencesInWords(json, p.json) +
                         "); a database's parameters change only with the encoding of every "
                         "scene (re-encode them)");
     }
@@ -804,11 +787,7 @@ void writeStoredParameters(sqlite3* db, const std::filesystem::path& file,
 
 void ReferenceDatabase::updateEncoding(std::int64_t id, const SceneCell& cell,
                                        const std::string& parametersJson) {
-    const std::string bytes = serialiseSceneCell(cell);
-    Transaction t(db_.get(), path_, hold_.get());
-    writeEncoding(db_.get(), path_, id, bytes, cell, parametersJson);
-    updateShortlistVector(id, cell);
-    t.commit();
+    updateEncodings({{id, &cell, &parametersJson}});
 }
 
 void ReferenceDatabase::updateEncodings(const std::vector<EncodingUpdate>& updates,

@@ -1,6 +1,8 @@
 #include "srs/decision/global_configuration_coefficient.hpp"
 
+#include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "srs/decision/rank_correlation.hpp"
@@ -9,17 +11,55 @@
 
 namespace srs {
 
+namespace {
+
+/// A Π_s row's identity and counts, its correlations not yet set.
+MatchStatisticRow newRow(std::string referenceId, const DimensionMask& available,
+                         std::size_t matches, std::size_t testKeypoints) {
+    MatchStatisticRow row;
+    row.referenceId = std::move(referenceId);
+    row.place = row.referenceId;
+    row.available = available;
+    row.matches = matches;
+    row.testKeypoints = testKeypoints;
+    return row;
+}
+
+/// ρ and τ per dimension with `correlate(i)` (which returns them for dimension i), over the
+/// available dimensions of at least `minimum` values (`sizes`), then G over them (eq 6.3):
+/// an undefined correlation counts 0 and is flagged.
+template <class Correlate>
+void setCorrelations(MatchStatisticRow& row, const std::array<std::size_t, 3>& sizes,
+                     std::size_t minimum, Correlate correlate) {
+    for (std::size_t i = 0; i < 3; ++i) {
+        row.rhoDefined[i] = false;
+        row.tauDefined[i] = false;
+        row.rho[i] = 0.0;
+        row.tau[i] = 0.0;
+        if (!row.available[i] || sizes[i] < minimum)
+            continue;
+        const auto [rho, tau] = correlate(i);
+        if (rho) {
+            row.rho[i] = *rho;
+            row.rhoDefined[i] = true;
+        }
+        if (tau) {
+            row.tau[i] = *tau;
+            row.tauDefined[i] = true;
+        }
+    }
+    row.gc = configurationScore(row.nPercent, row.rho, row.tau, row.available);
+}
+
+}  // namespace
+
 MatchStatisticRow globalConfigurationCoefficient(const MatchingMatrix& matches,
                                                  std::size_t testKeypoints,
                                                  const DimensionMask& available,
                                                  const DecisionParameters& parameters,
                                                  std::string referenceId) {
-    MatchStatisticRow row;
-    row.referenceId = std::move(referenceId);
-    row.place = row.referenceId;
-    row.available = available;
-    row.matches = matches.rows.size();
-    row.testKeypoints = testKeypoints;
+    MatchStatisticRow row =
+        newRow(std::move(referenceId), available, matches.rows.size(), testKeypoints);
     if (testKeypoints == 0) {
         if (!matches.rows.empty())
             throwBadInput("G_c: " + std::to_string(matches.rows.size()) +
@@ -49,25 +89,12 @@ MatchStatisticRow globalConfigurationCoefficient(const MatchingMatrix& matches,
             second[2].push_back(m.d2);
         }
     }
-    const auto minimum = static_cast<std::size_t>(parameters.minMatchesForCorrelation);
-    for (int i = 0; i < 3; ++i) {
-        const bool enough = first[static_cast<std::size_t>(i)].size() >= minimum;
-        row.rhoDefined[i] = false;
-        row.tauDefined[i] = false;
-        row.rho[i] = 0.0;
-        row.tau[i] = 0.0;
-        if (!available[i] || !enough)
-            continue;
-        if (const auto rho = spearmanRho(first[i], second[i])) {  // eq 6.6
-            row.rho[i] = *rho;
-            row.rhoDefined[i] = true;
-        }
-        if (const auto tau = kendallTauB(first[i], second[i]).tau) {  // eq 6.7
-            row.tau[i] = *tau;
-            row.tauDefined[i] = true;
-        }
-    }
-    row.gc = configurationScore(row.nPercent, row.rho, row.tau, available);  // eq 6.3
+    setCorrelations(row, {first[0].size(), first[1].size(), first[2].size()},
+                    static_cast<std::size_t>(parameters.minMatchesForCorrelation),
+                    [&](std::size_t i) {
+                        return std::pair{spearmanRho(first[i], second[i]),       // eq 6.6
+                                         kendallTauB(first[i], second[i]).tau};  // eq 6.7
+                    });
     return row;
 }
 
@@ -88,12 +115,8 @@ MatchStatisticRow weightedGlobalConfigurationCoefficient(
     if (!std::isfinite(testWeight) || testWeight < 0 || matched > testWeight * (1 + 1e-12))
         throwBadInput("G_cw: the matches weigh " + std::to_string(matched) + ", the test " +
                       std::to_string(testWeight));
-    MatchStatisticRow row;
-    row.referenceId = std::move(referenceId);
-    row.place = row.referenceId;
-    row.available = available;
-    row.matches = matches.rows.size();
-    row.testKeypoints = testKeypoints;
+    MatchStatisticRow row =
+        newRow(std::move(referenceId), available, matches.rows.size(), testKeypoints);
     row.nPercent = testWeight > 0 ? 100.0 * matched / testWeight : 0.0;  // N%_w
     std::array<std::vector<double>, 3> first, second, weight;
     for (std::size_t k = 0; k < matches.rows.size(); ++k) {
@@ -112,24 +135,12 @@ MatchStatisticRow weightedGlobalConfigurationCoefficient(
             weight[2].push_back(weights[k]);
         }
     }
-    const auto minimum = static_cast<std::size_t>(parameters.minMatchesForCorrelation);
-    for (std::size_t i = 0; i < 3; ++i) {
-        row.rhoDefined[i] = false;
-        row.tauDefined[i] = false;
-        row.rho[i] = 0.0;
-        row.tau[i] = 0.0;
-        if (!available[i] || first[i].size() < minimum)
-            continue;
-        if (const auto rho = weightedSpearmanRho(first[i], second[i], weight[i])) {
-            row.rho[i] = *rho;
-            row.rhoDefined[i] = true;
-        }
-        if (const auto tau = weightedKendallTau(first[i], second[i], weight[i])) {
-            row.tau[i] = *tau;
-            row.tauDefined[i] = true;
-        }
-    }
-    row.gc = configurationScore(row.nPercent, row.rho, row.tau, available);  // eq 8.1
+    setCorrelations(row, {first[0].size(), first[1].size(), first[2].size()},
+                    static_cast<std::size_t>(parameters.minMatchesForCorrelation),
+                    [&](std::size_t i) {
+                        return std::pair{weightedSpearmanRho(first[i], second[i], weight[i]),
+                                         weightedKendallTau(first[i], second[i], weight[i])};
+                    });  // eq 8.1
     return row;
 }
 

@@ -4,13 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <string>
 #include <thread>
 
 #include "fast_hessian.hpp"
 #include "srs/error.hpp"
-#include "srs/features/keypoint_coverage.hpp"
+#include "srs/features/keypoint_cap.hpp"
 #include "srs/parallel_for.hpp"
 #include "srs/stage_timer.hpp"
 
@@ -22,23 +21,6 @@ constexpr int kKeypointsPerTask = 64;
 IntegralImage& callerIntegralImage() {
     thread_local IntegralImage integral;
     return integral;
-}
-
-/// Keeps the `count` strongest keypoints by response (ties: earlier detection
-/// first), in their detection order.
-void keepStrongest(std::vector<SurfKeypoint>& keypoints, std::size_t count) {
-    std::vector<std::size_t> order(keypoints.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return keypoints[a].response > keypoints[b].response;
-    });
-    order.resize(std::min(count, order.size()));
-    std::sort(order.begin(), order.end());
-    std::vector<SurfKeypoint> kept;
-    kept.reserve(order.size());
-    for (const std::size_t i : order)
-        kept.push_back(keypoints[i]);
-    keypoints = std::move(kept);
 }
 
 }  // namespace
@@ -98,7 +80,7 @@ SurfResult detectAndDescribe(const cv::Mat& image, const FeatureParameters& para
             [&](const SurfKeypoint& k) { return k.response > params.surfHessianThreshold; }));
         const std::size_t keep = std::min(
             keypoints.size(), std::max(above, static_cast<std::size_t>(params.surfMinKeypoints)));
-        keepStrongest(keypoints, keep);
+        keepStrongestKeypoints(keypoints, keep);
         result.addedBelowThreshold = static_cast<int>(keep - above);
     }
 
@@ -109,7 +91,7 @@ SurfResult detectAndDescribe(const cv::Mat& image, const FeatureParameters& para
         if (params.surfCapSelection == CapSelection::Covering)
             keepCoveringKeypoints(keypoints, static_cast<std::size_t>(params.surfMaxKeypoints));
         else
-            keepStrongest(keypoints, static_cast<std::size_t>(params.surfMaxKeypoints));
+            keepStrongestKeypoints(keypoints, static_cast<std::size_t>(params.surfMaxKeypoints));
         result.droppedByCap = static_cast<int>(before - keypoints.size());
     }
     result.detectMilliseconds = millisecondsSince(detectStart);

@@ -44,6 +44,11 @@ void requireDatabaseEncoding(const ReferenceDatabase& db, const Parameters& para
 void storeDatabaseParameters(ReferenceDatabase& db, const Parameters& parameters,
                              const std::string& profile);
 
+/// The encoding keys that differ between two parameters' JSON (as a scene or a database
+/// stores them): "features.working_long_side 640 -> 512, ...", or why that cannot be told.
+[[nodiscard]] std::string encodingDifferencesInWords(const std::string& fromJson,
+                                                     const std::string& toJson);
+
 /// How a --params file is named in a profile: its file name.
 [[nodiscard]] std::string profileOfFile(const std::filesystem::path& file);
 

@@ -11,7 +11,7 @@ namespace srs {
 enum class DescriptorStorage { Float32 = 0, Float16 = 1, Int8 = 2 };
 
 /// Which keypoints the whole-frame cap (features.surf_max_keypoints) keeps: the strongest
-/// (the default), or those covering the frame (ANMS, keypoint_coverage.hpp; issue 34).
+/// (the default), or those covering the frame (ANMS, keypoint_cap.hpp; issue 34).
 enum class CapSelection { Strongest = 0, Covering = 1 };
 
 struct FeatureParameters {

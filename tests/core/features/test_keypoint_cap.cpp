@@ -1,4 +1,4 @@
-// Adaptive non-maximal suppression (keypoint_coverage.hpp): the suppression radii of five
+// Adaptive non-maximal suppression (keypoint_cap.hpp): the suppression radii of five
 // keypoints by hand, and on a real photo the cap that covers the frame reaching more of
 // it than the cap of the strongest.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "srs/features/keypoint_coverage.hpp"
+#include "srs/features/keypoint_cap.hpp"
 #include "srs/features/surf.hpp"
 
 namespace {
